@@ -1,0 +1,19 @@
+# The firmware: one library, the same sources for host and Cortex-M4.
+# Sub-folders are the layers of DESIGN.md: robot/ (the tick), behaviours/
+# (heuristics and shared avoidance), motion/ (kinematics, target reaching),
+# util/ (maths, HAL-backed random), hh/ (domain-free learners, later).
+add_library(swarmhh_firmware STATIC
+  util/fw_math.c
+  util/fw_random.c
+  motion/kinematics.c
+  motion/target_reaching.c
+  behaviours/collision_avoidance.c
+  behaviours/gap_avoidance.c
+  robot/robot.c
+)
+target_include_directories(swarmhh_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swarmhh_firmware
+  PUBLIC swarmhh_hal
+  PRIVATE swarmhh_firmware_warnings)
+# libm: glibc on the host, newlib on the board.
+target_link_libraries(swarmhh_firmware PUBLIC m)

@@ -1,0 +1,9 @@
+# Host tests: cmocka unit tests mirroring the source tree, and fuzzers.
+include(${PROJECT_SOURCE_DIR}/cmake/Testing.cmake)
+
+add_subdirectory(unit/firmware)
+add_subdirectory(unit/hal)
+add_subdirectory(unit/proto)
+if(SWARMHH_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,123 @@
+/* Tests for firmware/robot/robot.c: one control tick through the fake HAL. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <string.h>
+
+#include "hal_fake.h"
+#include "robot/robot.h"
+
+#define EPS 1e-4f
+
+static void test_quiet_sensors_cruise_straight_at_v_max(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    robot_t robot;
+    const robot_config_t cfg = robot_default_config();
+    robot_init(&robot, &fake.hal, &cfg);
+    robot_step(&robot);
+    const hal_fake_motor_cmd_t *m = hal_fake_last_motor(&fake);
+    assert_non_null(m);
+    assert_float_equal(m->left_radps, 2.994012f, EPS); /* V_max / R */
+    assert_float_equal(m->right_radps, 2.994012f, EPS);
+    assert_int_equal(robot.ticks, 1);
+    assert_int_equal(fake.random_calls, 0);
+}
+
+static void test_gap_ahead_turns_the_robot_on_the_spot(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    fake.gap[HAL_GAP_FRONT] = true;
+    robot_t robot;
+    const robot_config_t cfg = robot_default_config();
+    robot_init(&robot, &fake.hal, &cfg);
+    robot_step(&robot);
+    const hal_fake_motor_cmd_t *m = hal_fake_last_motor(&fake);
+    assert_float_equal(m->left_radps, -m->right_radps, EPS);
+    assert_true(m->right_radps > 0.0f || m->right_radps < 0.0f);
+    assert_float_equal(robot.last_cmd.v_mps, 0.0f, EPS);
+}
+
+static void test_obstacle_ahead_right_slows_and_steers_left(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    fake.ir[11] = 0.7f; /* 30° right, 0.159 m */
+    robot_t robot;
+    const robot_config_t cfg = robot_default_config();
+    robot_init(&robot, &fake.hal, &cfg);
+    robot_step(&robot);
+    assert_true(robot.last_cmd.v_mps < 0.5f);
+    assert_float_equal(robot.last_cmd.omega_radps, 0.66f, EPS);
+    const hal_fake_motor_cmd_t *m = hal_fake_last_motor(&fake);
+    assert_true(m->right_radps > m->left_radps);
+}
+
+static void run_scripted(hal_fake_t *fake, unsigned ticks)
+{
+    hal_fake_init(fake);
+    fake->random_seed = 99u;
+    robot_t robot;
+    const robot_config_t cfg = robot_default_config();
+    robot_init(&robot, &fake->hal, &cfg);
+    for (unsigned t = 0; t < ticks; ++t) {
+        fake->now_ms = t * cfg.control_period_ms;
+        fake->gap[HAL_GAP_FRONT] = (t % 40u) < 3u;          /* a gap now and then */
+        fake->heading_rad = 0.03f * (float)(t % 100u) - 1.5f;
+        fake->ir[t % HAL_IR_COUNT] = (t % 7u == 0u) ? 0.6f : 0.0f;
+        robot_step(&robot);
+    }
+}
+
+static void test_same_inputs_and_seed_give_identical_commands(void **state)
+{
+    (void)state;
+    static hal_fake_t a, b;
+    run_scripted(&a, 200);
+    run_scripted(&b, 200);
+    assert_int_equal(a.motor_count, 200);
+    assert_true(a.random_calls > 0);
+    assert_int_equal(a.motor_count, b.motor_count);
+    assert_memory_equal(a.motor, b.motor, a.motor_count * sizeof a.motor[0]);
+}
+
+static void test_two_robots_in_one_process_keep_separate_state(void **state)
+{
+    (void)state;
+    hal_fake_t fa, fb;
+    hal_fake_init(&fa);
+    hal_fake_init(&fb);
+    fb.gap[HAL_GAP_FRONT] = true;
+    const robot_config_t cfg = robot_default_config();
+    robot_t ra, rb;
+    robot_init(&ra, &fa.hal, &cfg);
+    robot_init(&rb, &fb.hal, &cfg);
+    robot_step(&ra);
+    robot_step(&rb);
+    robot_step(&ra);
+    assert_int_equal(ra.ticks, 2);
+    assert_int_equal(rb.ticks, 1);
+    assert_int_equal(ra.gap.phase, GAP_AVOIDANCE_IDLE);
+    assert_int_equal(rb.gap.phase, GAP_AVOIDANCE_TURNING);
+    assert_int_equal(fa.motor_count, 2);
+    assert_int_equal(fb.motor_count, 1);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_quiet_sensors_cruise_straight_at_v_max),
+        cmocka_unit_test(test_gap_ahead_turns_the_robot_on_the_spot),
+        cmocka_unit_test(test_obstacle_ahead_right_slows_and_steers_left),
+        cmocka_unit_test(test_same_inputs_and_seed_give_identical_commands),
+        cmocka_unit_test(test_two_robots_in_one_process_keep_separate_state),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
