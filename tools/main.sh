@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The main job: install what is missing, build the optimised host tree and
+# the Cortex-M4 image, and boot the image under QEMU (mps2-an386), showing
+# what the firmware reports over semihosting.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+tools/install_deps.sh
+
+for p in release cortex-m4; do
+  echo "=== configure and build: $p"
+  cmake --preset "$p"
+  cmake --build --preset "$p"
+done
+
+image=build/cortex-m4/hal/board/mps2_an386/swarmhh_smoke.elf
+echo "=== run: $image under qemu-system-arm -M mps2-an386"
+timeout 60 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none -nic none \
+  -semihosting-config enable=on,target=native -kernel "$image"
