@@ -1,0 +1,60 @@
+# Board tests under QEMU mps2-an386 (cortex-m4 preset only; added from
+# hal/board/mps2_an386/CMakeLists.txt). qemu_smoke is the real one: the
+# firmware image must exit 0 and print every tick and the summary. The
+# others prove the harness rejects a bad run (wrong exit status, a hang),
+# that a HardFault is reported and exits non-zero, and that the post-build
+# heap check recognises malloc.
+find_program(SWARMHH_QEMU_ARM qemu-system-arm)
+set(SWARMHH_QEMU_TIMEOUT 30 CACHE STRING "Wall-clock limit of one QEMU board run [s]")
+set(run_qemu ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
+
+# Tests are given the QEMU path even when it was not found: run_qemu.cmake
+# then fails them with a clear message instead of them being skipped.
+function(swarmhh_qemu_test name image)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "ARGS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT ${SWARMHH_QEMU_TIMEOUT})
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DQEMU=${SWARMHH_QEMU_ARM}
+      -DELF=$<TARGET_FILE:${image}>
+      -DTIMEOUT=${ARG_TIMEOUT}
+      ${ARG_ARGS}
+      -P ${run_qemu})
+  math(EXPR ctest_timeout "${ARG_TIMEOUT} + 30")
+  set_tests_properties(${name} PROPERTIES LABELS "board;qemu" TIMEOUT ${ctest_timeout})
+endfunction()
+
+swarmhh_qemu_test(qemu_smoke swarmhh_smoke
+  ARGS -DEXPECT_EXIT=0 -DEXPECT_TICKS=${SWARMHH_SMOKE_TICKS} -DREPEAT_IDENTICAL=ON)
+
+foreach(mode EXIT_STATUS HANG HARDFAULT)
+  string(TOLOWER ${mode} lower)
+  swarmhh_board_image(swarmhh_qemu_probe_${lower} SOURCES probe.c)
+  target_compile_definitions(swarmhh_qemu_probe_${lower} PRIVATE
+    QEMU_PROBE_MODE=QEMU_PROBE_${mode}
+    QEMU_PROBE_TICKS=${SWARMHH_SMOKE_TICKS})
+endforeach()
+
+swarmhh_qemu_test(qemu_smoke_check_rejects_exit_status swarmhh_qemu_probe_exit_status
+  ARGS -DEXPECT_EXIT=0 -DEXPECT_TICKS=${SWARMHH_SMOKE_TICKS}
+       "-DEXPECT_REJECTED=exit status 3, expected 0")
+swarmhh_qemu_test(qemu_smoke_check_rejects_hang swarmhh_qemu_probe_hang
+  TIMEOUT 3
+  ARGS -DEXPECT_EXIT=0 -DEXPECT_TICKS=${SWARMHH_SMOKE_TICKS}
+       "-DEXPECT_REJECTED=timed out")
+swarmhh_qemu_test(qemu_hardfault_reported_exit_2 swarmhh_qemu_probe_hardfault
+  ARGS -DEXPECT_EXIT=2 # BOARD_EXIT_HARDFAULT
+       "-DEXPECT_REGEX=FAULT: HardFault pc=0x[0-9a-f]+ lr=0x[0-9a-f]+ xpsr=0x[0-9a-f]+ cfsr=0x[0-9a-f]+ hfsr=0x40000000")
+
+# The heap check itself: it must name malloc in an image that calls it.
+swarmhh_board_image(swarmhh_qemu_probe_malloc SOURCES probe_malloc.c NO_HEAP_CHECK)
+add_test(NAME board_heap_check_detects_malloc
+  COMMAND ${CMAKE_COMMAND}
+    -DNM=${CMAKE_NM}
+    -DELF=$<TARGET_FILE:swarmhh_qemu_probe_malloc>
+    -DMAP=$<TARGET_FILE_DIR:swarmhh_qemu_probe_malloc>/swarmhh_qemu_probe_malloc.map
+    -DEXPECT_FOUND=malloc
+    -P ${SWARMHH_BOARD_CMAKE_DIR}/check_no_heap.cmake)
+set_tests_properties(board_heap_check_detects_malloc PROPERTIES LABELS "board")
