@@ -1,0 +1,87 @@
+/* Test support: field-by-field message equality for cmocka tests. */
+#include "proto_msg_assert.h"
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+/* Bitwise, so a float NaN or -0.0 must survive exactly, and arrays compare whole. */
+#define ASSERT_FIELD_EQUAL(a, b, field) assert_memory_equal(&(a)->field, &(b)->field, sizeof((a)->field))
+
+void proto_assert_msg_equal(proto_type_t type, const proto_msg_t *want, const proto_msg_t *got)
+{
+    switch (type) {
+    case PROTO_TYPE_VOTING: {
+        const swarmhh_radio_voting_t *a = &want->voting, *b = &got->voting;
+        ASSERT_FIELD_EQUAL(a, b, sender_id);
+        ASSERT_FIELD_EQUAL(a, b, is_proposing);
+        ASSERT_FIELD_EQUAL(a, b, candidate_heuristic);
+        ASSERT_FIELD_EQUAL(a, b, verdict);
+        ASSERT_FIELD_EQUAL(a, b, weight);
+        return;
+    }
+    case PROTO_TYPE_HEURISTIC_SCORE: {
+        const swarmhh_radio_heuristic_score_t *a = &want->heuristic_score, *b = &got->heuristic_score;
+        ASSERT_FIELD_EQUAL(a, b, sender_id);
+        ASSERT_FIELD_EQUAL(a, b, is_proposing);
+        ASSERT_FIELD_EQUAL(a, b, count);
+        ASSERT_FIELD_EQUAL(a, b, scores);
+        return;
+    }
+    case PROTO_TYPE_Q_SCORE: {
+        const swarmhh_radio_q_score_t *a = &want->q_score, *b = &got->q_score;
+        ASSERT_FIELD_EQUAL(a, b, sender_id);
+        ASSERT_FIELD_EQUAL(a, b, state);
+        ASSERT_FIELD_EQUAL(a, b, count);
+        ASSERT_FIELD_EQUAL(a, b, q_scores);
+        ASSERT_FIELD_EQUAL(a, b, reward);
+        return;
+    }
+    case PROTO_TYPE_CONTROL: {
+        const swarmhh_radio_control_t *a = &want->control, *b = &got->control;
+        ASSERT_FIELD_EQUAL(a, b, sender_id);
+        ASSERT_FIELD_EQUAL(a, b, start);
+        ASSERT_FIELD_EQUAL(a, b, control_state);
+        ASSERT_FIELD_EQUAL(a, b, direction);
+        ASSERT_FIELD_EQUAL(a, b, recipient);
+        return;
+    }
+    case PROTO_TYPE_ROBOT_POSE: {
+        const swarmhh_telemetry_robot_pose_t *a = &want->robot_pose, *b = &got->robot_pose;
+        ASSERT_FIELD_EQUAL(a, b, time_ms);
+        ASSERT_FIELD_EQUAL(a, b, robot_id);
+        ASSERT_FIELD_EQUAL(a, b, x_m);
+        ASSERT_FIELD_EQUAL(a, b, y_m);
+        ASSERT_FIELD_EQUAL(a, b, heading_rad);
+        return;
+    }
+    case PROTO_TYPE_ROBOT_LED: {
+        const swarmhh_telemetry_robot_led_t *a = &want->robot_led, *b = &got->robot_led;
+        ASSERT_FIELD_EQUAL(a, b, time_ms);
+        ASSERT_FIELD_EQUAL(a, b, robot_id);
+        ASSERT_FIELD_EQUAL(a, b, colour);
+        return;
+    }
+    case PROTO_TYPE_ROBOT_HEURISTIC: {
+        const swarmhh_telemetry_robot_heuristic_t *a = &want->robot_heuristic, *b = &got->robot_heuristic;
+        ASSERT_FIELD_EQUAL(a, b, time_ms);
+        ASSERT_FIELD_EQUAL(a, b, robot_id);
+        ASSERT_FIELD_EQUAL(a, b, heuristic);
+        ASSERT_FIELD_EQUAL(a, b, locked);
+        return;
+    }
+    case PROTO_TYPE_INTERVAL_REWARD: {
+        const swarmhh_telemetry_interval_reward_t *a = &want->interval_reward, *b = &got->interval_reward;
+        ASSERT_FIELD_EQUAL(a, b, time_ms);
+        ASSERT_FIELD_EQUAL(a, b, robot_id);
+        ASSERT_FIELD_EQUAL(a, b, interval);
+        ASSERT_FIELD_EQUAL(a, b, reward);
+        ASSERT_FIELD_EQUAL(a, b, cleaned_m2);
+        return;
+    }
+    case PROTO_TYPE_COUNT:
+        break;
+    }
+    fail_msg("proto_assert_msg_equal: unknown type %d", (int)type);
+}

@@ -1,0 +1,117 @@
+/* Test support: distinctive, valid sample messages of every proto type. */
+#include "proto_samples.h"
+
+#include <string.h>
+
+/* Exactly representable floats, different for every field and variant. */
+static float sample_float(unsigned variant, unsigned field)
+{
+    return (float)((int)(variant * 100u + field) - 150) * 0.25f;
+}
+
+void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
+{
+    memset(out, 0, sizeof *out);
+    const int8_t v = (int8_t)variant;
+    /* Robot ids use the whole u16 range: 0x8001.. reads negative as int16. */
+    const int16_t id = (int16_t)(uint16_t)(0x8001u + 0x1111u * variant);
+    const int64_t time_ms = INT64_C(0x0102030405060708) * (int64_t)(variant + 1u);
+
+    switch (type) {
+    case PROTO_TYPE_VOTING: {
+        swarmhh_radio_voting_t *m = &out->voting;
+        static const int8_t verdicts[] = {SWARMHH_RADIO_VOTING_T_VERDICT_NONE,
+                                          SWARMHH_RADIO_VOTING_T_VERDICT_ACCEPT,
+                                          SWARMHH_RADIO_VOTING_T_VERDICT_REJECT};
+        m->sender_id = id;
+        m->is_proposing = (int8_t)(variant % 2u == 0u);
+        m->candidate_heuristic = (int8_t)(7 - v);
+        m->verdict = verdicts[variant % 3u];
+        m->weight = sample_float(variant, 1u);
+        break;
+    }
+    case PROTO_TYPE_HEURISTIC_SCORE: {
+        swarmhh_radio_heuristic_score_t *m = &out->heuristic_score;
+        m->sender_id = id;
+        m->is_proposing = (int8_t)(variant % 2u);
+        m->count = (int8_t)(SWARMHH_RADIO_HEURISTIC_SCORE_T_SCORES_MAX - 4 * v);
+        for (unsigned i = 0; i < SWARMHH_RADIO_HEURISTIC_SCORE_T_SCORES_MAX; i++) {
+            m->scores[i] = sample_float(variant, 10u + i);
+        }
+        break;
+    }
+    case PROTO_TYPE_Q_SCORE: {
+        swarmhh_radio_q_score_t *m = &out->q_score;
+        m->sender_id = id;
+        m->state = (int16_t)(SWARMHH_RADIO_Q_SCORE_T_STATE_COUNT - 1 - 1000 * v); /* all 13 bits first */
+        m->count = (int8_t)(8 + v);
+        for (unsigned i = 0; i < SWARMHH_RADIO_Q_SCORE_T_Q_SCORES_MAX; i++) {
+            m->q_scores[i] = sample_float(variant, 30u + i);
+        }
+        m->reward = sample_float(variant, 50u);
+        break;
+    }
+    case PROTO_TYPE_CONTROL: {
+        swarmhh_radio_control_t *m = &out->control;
+        m->sender_id = id;
+        m->start = (int8_t)(variant % 2u == 0u);
+        m->control_state = (int8_t)(-3 + v);
+        m->direction = variant % 2u == 0u ? SWARMHH_RADIO_CONTROL_T_DIRECTION_BACKWARD
+                                          : SWARMHH_RADIO_CONTROL_T_DIRECTION_FORWARD;
+        m->recipient = variant == 1u ? SWARMHH_RADIO_CONTROL_T_RECIPIENT_BROADCAST
+                                     : (int16_t)(0x1234 + v);
+        break;
+    }
+    case PROTO_TYPE_ROBOT_POSE: {
+        swarmhh_telemetry_robot_pose_t *m = &out->robot_pose;
+        m->time_ms = time_ms;
+        m->robot_id = id;
+        m->x_m = sample_float(variant, 60u);
+        m->y_m = sample_float(variant, 61u);
+        m->heading_rad = sample_float(variant, 62u);
+        break;
+    }
+    case PROTO_TYPE_ROBOT_LED: {
+        swarmhh_telemetry_robot_led_t *m = &out->robot_led;
+        m->time_ms = time_ms;
+        m->robot_id = id;
+        m->colour = (int8_t)(2 + v);
+        break;
+    }
+    case PROTO_TYPE_ROBOT_HEURISTIC: {
+        swarmhh_telemetry_robot_heuristic_t *m = &out->robot_heuristic;
+        m->time_ms = time_ms;
+        m->robot_id = id;
+        m->heuristic = (int8_t)(5 + v);
+        m->locked = (int8_t)(variant % 2u == 0u);
+        break;
+    }
+    case PROTO_TYPE_INTERVAL_REWARD: {
+        swarmhh_telemetry_interval_reward_t *m = &out->interval_reward;
+        m->time_ms = time_ms;
+        m->robot_id = id;
+        m->interval = (int32_t)(0x01020304 + (int32_t)variant);
+        m->reward = sample_float(variant, 70u);
+        m->cleaned_m2 = sample_float(variant, 71u);
+        break;
+    }
+    case PROTO_TYPE_COUNT:
+        break;
+    }
+}
+
+const char *proto_sample_type_name(proto_type_t type)
+{
+    switch (type) {
+    case PROTO_TYPE_VOTING: return "voting";
+    case PROTO_TYPE_HEURISTIC_SCORE: return "heuristic_score";
+    case PROTO_TYPE_Q_SCORE: return "q_score";
+    case PROTO_TYPE_CONTROL: return "control";
+    case PROTO_TYPE_ROBOT_POSE: return "robot_pose";
+    case PROTO_TYPE_ROBOT_LED: return "robot_led";
+    case PROTO_TYPE_ROBOT_HEURISTIC: return "robot_heuristic";
+    case PROTO_TYPE_INTERVAL_REWARD: return "interval_reward";
+    case PROTO_TYPE_COUNT: break;
+    }
+    return "unknown";
+}
