@@ -9,11 +9,16 @@ add_library(swarmhh_firmware STATIC
   motion/target_reaching.c
   behaviours/collision_avoidance.c
   behaviours/gap_avoidance.c
+  behaviours/heuristic.c
+  behaviours/exploring.c
+  robot/sense.c
+  robot/reward.c
+  robot/telemetry.c
   robot/robot.c
 )
 target_include_directories(swarmhh_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmhh_firmware
-  PUBLIC swarmhh_hal
+  PUBLIC swarmhh_hal swarmhh_proto
   PRIVATE swarmhh_firmware_warnings)
 # libm: glibc on the host, newlib on the board.
 target_link_libraries(swarmhh_firmware PUBLIC m)

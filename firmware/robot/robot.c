@@ -1,7 +1,10 @@
-/* The robot's control tick: sensor snapshot → gap avoidance (Alg. 5) →
- * collision avoidance (Alg. 4) → wheel speeds (Eq. 3.1, 3.2) → motors.
- * Until a heuristic is selected the command is a straight cruise. */
+/* The robot's control tick: sensor snapshot → heuristic → gap avoidance
+ * (Alg. 5) → collision avoidance (Alg. 4) → wheel speeds (Eq. 3.1, 3.2) →
+ * motors; then the reward of Eq. 3.4 and telemetry of what the robot is
+ * doing, which is all the simulator may show of its mind (DESIGN.md 8). */
 #include "robot/robot.h"
+
+#include "robot/telemetry.h"
 
 robot_config_t robot_default_config(void)
 {
@@ -10,19 +13,40 @@ robot_config_t robot_default_config(void)
         .reach = target_reaching_default_config(),
         .avoid = collision_avoidance_default_config(),
         .gap = gap_avoidance_default_config(),
-        .cruise_speed_mps = 0.5f,  /* Table 3.1: V_max */
-        .control_period_ms = 50u,  /* 20 Hz control */
+        .bhv = bhv_default_config(),
+        .reward = reward_default_config(),
+        .heuristic = BHV_EXPLORING,
+        .collision_avoidance = true,
+        .gap_avoidance = true,
+        .control_period_ms = 50u, /* 20 Hz control */
     };
     return cfg;
 }
 
-void robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
+static bhv_ctx_t make_ctx(const robot_t *robot, const sense_t *s)
+{
+    const bhv_ctx_t ctx = { .hal = robot->hal, .sense = s, .drive = &robot->cfg.drive, .cfg = &robot->cfg.bhv };
+    return ctx;
+}
+
+bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
 {
     robot->hal = hal;
     robot->cfg = *cfg;
     gap_avoidance_init(&robot->gap);
     robot->ticks = 0u;
     robot->last_cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
+    robot->last_interval = (reward_interval_t){ .interval = -1, .end_ms = 0u, .f_mps = 0.0f, .cleaned_m2 = 0.0f };
+
+    sense_t s;
+    sense_read(hal, &s);
+    reward_init(&robot->reward, s.now_ms);
+    const bhv_ctx_t ctx = make_ctx(robot, &s);
+    if (!bhv_enter(&robot->bhv, cfg->heuristic, &ctx)) {
+        return false;
+    }
+    telemetry_heuristic(hal, s.now_ms, robot->bhv.id, bhv_locked(&robot->bhv));
+    return true;
 }
 
 void robot_step(robot_t *robot)
@@ -30,29 +54,41 @@ void robot_step(robot_t *robot)
     const hal_t *hal = robot->hal;
     const robot_config_t *cfg = &robot->cfg;
 
-    float proximity[HAL_IR_COUNT];
-    hal_ir_read(hal, proximity);
-    const gap_sensing_t gap_sense = {
-        .gap_front = hal_gap_read(hal, HAL_GAP_FRONT),
-        .gap_back = hal_gap_read(hal, HAL_GAP_BACK),
-        .heading_rad = hal_compass_read(hal),
-        .now_ms = hal_clock_ms(hal),
-    };
+    sense_t s;
+    sense_read(hal, &s);
 
-    const body_twist_t cruise = { .v_mps = cfg->cruise_speed_mps, .omega_radps = 0.0f };
-    body_twist_t cmd;
-    if (!gap_avoidance_step(&robot->gap, &cfg->gap, &cfg->reach, &cfg->drive, hal,
-                            &gap_sense, cruise, &cmd)) {
-        /* An on-the-spot gap turn is not disturbed by avoidance; otherwise
-         * Alg. 4 shapes the command. */
-        const obstacle_t nearest = collision_avoidance_nearest(proximity);
+    const bhv_ctx_t ctx = make_ctx(robot, &s);
+    bhv_output_t out;
+    bhv_step(&robot->bhv, &ctx, &out);
+
+    body_twist_t cmd = out.cmd;
+    bool turning_off_gap = false;
+    if (out.avoid_gaps && cfg->gap_avoidance) {
+        const gap_sensing_t gs = {
+            .gap_front = s.gap[HAL_GAP_FRONT],
+            .gap_back = s.gap[HAL_GAP_BACK],
+            .heading_rad = s.heading_rad,
+            .now_ms = s.now_ms,
+        };
+        turning_off_gap = gap_avoidance_step(&robot->gap, &cfg->gap, &cfg->reach, &cfg->drive, hal,
+                                             &gs, out.cmd, &cmd);
+    }
+    /* An on-the-spot gap turn is not disturbed by collision avoidance. */
+    if (!turning_off_gap && out.avoid_collisions && cfg->collision_avoidance) {
+        const obstacle_t nearest = collision_avoidance_nearest(s.ir);
         cmd = collision_avoidance_apply(&cfg->avoid, &cfg->drive, &nearest, cmd);
     }
     cmd = diff_drive_saturate(&cfg->drive, cmd);
 
     const wheel_speeds_t wheels = diff_drive_wheels_from_twist(&cfg->drive, cmd);
     hal_motor_set(hal, wheels.left_radps, wheels.right_radps);
-
     robot->last_cmd = cmd;
     robot->ticks++;
+
+    reward_interval_t done;
+    if (reward_update(&robot->reward, &cfg->reward, &s, &done)) {
+        robot->last_interval = done;
+        telemetry_interval_reward(hal, &done);
+        telemetry_heuristic(hal, s.now_ms, robot->bhv.id, bhv_locked(&robot->bhv));
+    }
 }

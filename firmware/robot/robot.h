@@ -1,15 +1,21 @@
-/* A robot's whole firmware state and its control tick: sense, decide,
- * act, all through the HAL it is bound to. One robot_t per robot; the
- * firmware has no other mutable state (DESIGN.md invariant 3). */
+/* A robot's whole firmware state and its control tick: sense, run the
+ * current heuristic, apply gap (Alg. 5) and collision (Alg. 4) avoidance,
+ * drive (Eq. 3.1, 3.2), measure its reward (Eq. 3.4) and report telemetry,
+ * all through the HAL it is bound to. One robot_t per robot; the firmware has
+ * no other mutable state (DESIGN.md invariant 3). */
 #ifndef SWARMHH_FIRMWARE_ROBOT_ROBOT_H
 #define SWARMHH_FIRMWARE_ROBOT_ROBOT_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "behaviours/collision_avoidance.h"
 #include "behaviours/gap_avoidance.h"
+#include "behaviours/heuristic.h"
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
+#include "robot/reward.h"
+#include "robot/sense.h"
 #include "swarmhh/hal/hal.h"
 
 typedef struct robot_config {
@@ -17,7 +23,11 @@ typedef struct robot_config {
     target_reaching_config_t reach;     /* Eq. 3.3, Table 3.1 */
     collision_avoidance_config_t avoid; /* Table 4.2 */
     gap_avoidance_config_t gap;         /* §4.3, Alg. 5 */
-    float cruise_speed_mps;             /* forward speed when nothing else commands one */
+    bhv_config_t bhv;                   /* the heuristics' parameters */
+    reward_config_t reward;             /* Eq. 3.4, Table 4.2 */
+    bhv_id_t heuristic;                 /* the heuristic run (controller fixed:NAME) */
+    bool collision_avoidance;           /* Alg. 4 on (tests may turn it off) */
+    bool gap_avoidance;                 /* Alg. 5 on (tests may turn it off) */
     uint32_t control_period_ms;         /* one control tick */
 } robot_config_t;
 
@@ -25,20 +35,22 @@ typedef struct robot_config {
 typedef struct robot {
     const hal_t *hal;
     robot_config_t cfg;
+    bhv_state_t bhv;
     gap_avoidance_t gap;
+    reward_t reward;
     uint32_t ticks;                     /* control ticks run since robot_init */
     body_twist_t last_cmd;              /* body twist commanded at the last tick */
+    reward_interval_t last_interval;    /* the last finished interval */
 } robot_t;
 
-/* Thesis defaults for every part of the robot. */
+/* Thesis defaults for every part of the robot; runs H2 Exploring. */
 robot_config_t robot_default_config(void);
 
-/* Bind a robot to its HAL and reset its state. */
-void robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg);
+/* Bind a robot to its HAL, reset its state and enter cfg->heuristic.
+ * Returns false if that heuristic is not implemented. */
+bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg);
 
-/* One control tick: read the sensors, run gap avoidance (Alg. 5) and
- * collision avoidance (Alg. 4) over the cruise command, convert to wheel
- * speeds (Eq. 3.1, 3.2) and command the motors. */
+/* One control tick. */
 void robot_step(robot_t *robot);
 
 #endif /* SWARMHH_FIRMWARE_ROBOT_ROBOT_H */

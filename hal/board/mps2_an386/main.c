@@ -78,7 +78,7 @@ int main(void)
 
     const robot_config_t robot_cfg = robot_default_config();
     robot_t robot;
-    robot_init(&robot, &board.hal, &robot_cfg);
+    const bool robot_ready = robot_init(&robot, &board.hal, &robot_cfg);
 
     fmt_line_t line;
     fmt_init(&line);
@@ -97,6 +97,9 @@ int main(void)
     fmt_str(&line, " mm");
     console_line(&line);
 
+    if (!robot_ready) {
+        return smoke_fail(0u, "robot_init refused the configured heuristic");
+    }
     if (robot_cfg.control_period_ms == 0u) {
         return smoke_fail(0u, "control_period_ms is 0: time would not advance");
     }

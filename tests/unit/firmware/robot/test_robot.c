@@ -8,21 +8,30 @@
 
 #include "hal_fake.h"
 #include "robot/robot.h"
+#include "swarmhh/proto/payload.h"
 
 #define EPS 1e-4f
 
-static void test_quiet_sensors_cruise_straight_at_v_max(void **state)
+static void make_dirty(hal_fake_t *fake)
+{
+    for (unsigned i = 0; i < HAL_DIRT_COUNT; ++i) {
+        fake->dirt[i] = 1.0f;
+    }
+}
+
+static void test_dirty_surface_explores_straight_at_v_exp(void **state)
 {
     (void)state;
     hal_fake_t fake;
     hal_fake_init(&fake);
+    make_dirty(&fake);
     robot_t robot;
     const robot_config_t cfg = robot_default_config();
-    robot_init(&robot, &fake.hal, &cfg);
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
     robot_step(&robot);
     const hal_fake_motor_cmd_t *m = hal_fake_last_motor(&fake);
     assert_non_null(m);
-    assert_float_equal(m->left_radps, 2.994012f, EPS); /* V_max / R */
+    assert_float_equal(m->left_radps, 2.994012f, EPS); /* v_exp = V_max; V_max / R */
     assert_float_equal(m->right_radps, 2.994012f, EPS);
     assert_int_equal(robot.ticks, 1);
     assert_int_equal(fake.random_calls, 0);
@@ -36,7 +45,7 @@ static void test_gap_ahead_turns_the_robot_on_the_spot(void **state)
     fake.gap[HAL_GAP_FRONT] = true;
     robot_t robot;
     const robot_config_t cfg = robot_default_config();
-    robot_init(&robot, &fake.hal, &cfg);
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
     robot_step(&robot);
     const hal_fake_motor_cmd_t *m = hal_fake_last_motor(&fake);
     assert_float_equal(m->left_radps, -m->right_radps, EPS);
@@ -49,10 +58,11 @@ static void test_obstacle_ahead_right_slows_and_steers_left(void **state)
     (void)state;
     hal_fake_t fake;
     hal_fake_init(&fake);
+    make_dirty(&fake);
     fake.ir[11] = 0.7f; /* 30° right, 0.159 m */
     robot_t robot;
     const robot_config_t cfg = robot_default_config();
-    robot_init(&robot, &fake.hal, &cfg);
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
     robot_step(&robot);
     assert_true(robot.last_cmd.v_mps < 0.5f);
     assert_float_equal(robot.last_cmd.omega_radps, 0.66f, EPS);
@@ -66,7 +76,7 @@ static void run_scripted(hal_fake_t *fake, unsigned ticks)
     fake->random_seed = 99u;
     robot_t robot;
     const robot_config_t cfg = robot_default_config();
-    robot_init(&robot, &fake->hal, &cfg);
+    assert_true(robot_init(&robot, &fake->hal, &cfg));
     for (unsigned t = 0; t < ticks; ++t) {
         fake->now_ms = t * cfg.control_period_ms;
         fake->gap[HAL_GAP_FRONT] = (t % 40u) < 3u;          /* a gap now and then */
@@ -97,8 +107,8 @@ static void test_two_robots_in_one_process_keep_separate_state(void **state)
     fb.gap[HAL_GAP_FRONT] = true;
     const robot_config_t cfg = robot_default_config();
     robot_t ra, rb;
-    robot_init(&ra, &fa.hal, &cfg);
-    robot_init(&rb, &fb.hal, &cfg);
+    assert_true(robot_init(&ra, &fa.hal, &cfg));
+    assert_true(robot_init(&rb, &fb.hal, &cfg));
     robot_step(&ra);
     robot_step(&rb);
     robot_step(&ra);
@@ -110,14 +120,73 @@ static void test_two_robots_in_one_process_keep_separate_state(void **state)
     assert_int_equal(fb.motor_count, 1);
 }
 
+
+static void test_gap_avoidance_off_drives_into_the_gap(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    make_dirty(&fake);
+    fake.gap[HAL_GAP_FRONT] = true;
+    robot_config_t cfg = robot_default_config();
+    cfg.gap_avoidance = false;
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    robot_step(&robot);
+    assert_float_equal(robot.last_cmd.v_mps, 0.5f, EPS);
+    assert_int_equal(robot.gap.turns, 0);
+}
+
+static void test_init_reports_the_heuristic_and_refuses_unimplemented(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    robot_config_t cfg = robot_default_config();
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    assert_int_equal(fake.telemetry_count, 1);
+    assert_int_equal(fake.telemetry[0].type_id, PROTO_TYPE_ROBOT_HEURISTIC);
+    cfg.heuristic = BHV_COUNT;
+    assert_false(robot_init(&robot, &fake.hal, &cfg));
+}
+
+static void test_interval_end_emits_the_reward(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    make_dirty(&fake);
+    const robot_config_t cfg = robot_default_config();
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    /* 801 ticks of 50 ms moving 2.5 cm each over full dirt: the tick at
+     * 40 s closes interval 0 with f = 800 · 0.025 / 40 = 0.5 m/s. */
+    for (unsigned t = 0; t <= 800u; ++t) {
+        fake.now_ms = t * cfg.control_period_ms;
+        fake.position.x_m = 0.025f * (float)t;
+        robot_step(&robot);
+    }
+    assert_int_equal(robot.last_interval.interval, 0);
+    assert_float_equal(robot.last_interval.f_mps, 0.5f, 1e-3f);
+    bool seen = false;
+    for (unsigned i = 0; i < fake.telemetry_count; ++i) {
+        seen = seen || fake.telemetry[i].type_id == PROTO_TYPE_INTERVAL_REWARD;
+    }
+    assert_true(seen);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_quiet_sensors_cruise_straight_at_v_max),
+        cmocka_unit_test(test_dirty_surface_explores_straight_at_v_exp),
         cmocka_unit_test(test_gap_ahead_turns_the_robot_on_the_spot),
         cmocka_unit_test(test_obstacle_ahead_right_slows_and_steers_left),
         cmocka_unit_test(test_same_inputs_and_seed_give_identical_commands),
         cmocka_unit_test(test_two_robots_in_one_process_keep_separate_state),
+        cmocka_unit_test(test_gap_avoidance_off_drives_into_the_gap),
+        cmocka_unit_test(test_init_reports_the_heuristic_and_refuses_unimplemented),
+        cmocka_unit_test(test_interval_end_emits_the_reward),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,44 @@
+/* Encoding the firmware's telemetry with the generated LCM types. */
+#include "robot/telemetry.h"
+
+#include "swarmhh/proto/payload.h"
+#include "swarmhh_telemetry_interval_reward_t.h"
+#include "swarmhh_telemetry_robot_heuristic_t.h"
+#include "swarmhh/proto/frame.h"
+
+/* The HAL and the frame codec agree on the radio's facts. */
+_Static_assert(PROTO_FRAME_MAX == HAL_RADIO_FRAME_MAX, "frame size: proto and HAL differ");
+_Static_assert((int)PROTO_CHANNEL_HH == (int)HAL_RADIO_HH, "hyper-heuristic channel: proto and HAL differ");
+_Static_assert((int)PROTO_CHANNEL_CONTROL == (int)HAL_RADIO_CONTROL, "control channel: proto and HAL differ");
+
+static void emit(const hal_t *hal, proto_type_t type, const void *msg)
+{
+    uint8_t buf[PROTO_PAYLOAD_MAX];
+    size_t len = 0u;
+    if (proto_payload_encode(type, msg, buf, sizeof buf, &len) == PROTO_FRAME_OK) {
+        hal_telemetry(hal, (uint8_t)type, buf, len);
+    }
+}
+
+void telemetry_heuristic(const hal_t *hal, uint32_t now_ms, bhv_id_t id, bool locked)
+{
+    swarmhh_telemetry_robot_heuristic_t m = {
+        .time_ms = (int64_t)now_ms,
+        .robot_id = (int16_t)hal_robot_id(hal),
+        .heuristic = (int8_t)id,
+        .locked = locked ? 1 : 0,
+    };
+    emit(hal, PROTO_TYPE_ROBOT_HEURISTIC, &m);
+}
+
+void telemetry_interval_reward(const hal_t *hal, const reward_interval_t *done)
+{
+    swarmhh_telemetry_interval_reward_t m = {
+        .time_ms = (int64_t)done->end_ms,
+        .robot_id = (int16_t)hal_robot_id(hal),
+        .interval = done->interval,
+        .reward = done->f_mps,
+        .cleaned_m2 = done->cleaned_m2,
+    };
+    emit(hal, PROTO_TYPE_INTERVAL_REWARD, &m);
+}
