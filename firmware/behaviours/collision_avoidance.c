@@ -16,6 +16,13 @@
  *    added to the behaviour's ω as the avoidance turn, and the sum is
  *    saturated at Ω_max. Line 9 (v ← v × v_multi) is applied as written.
  *
+ * 3. Which sensors. Alg. 4 takes the arg-min over all 12 sensors. Taken
+ *    literally, v_multi → 0 for a robot touching a wall beside or behind
+ *    it, and with the wall abeam ω_multi = 0 too: the robot stops for good
+ *    (seen in simulation on the narrow surfaces of the gaps preset). Only
+ *    what lies in the direction of travel can be run into, so the arg-min is
+ *    over the sensors facing it (bearing strictly within ±π/2).
+ *
  * Avoidance acts while the nearest obstacle is closer than R_avoid. */
 #include "behaviours/collision_avoidance.h"
 
@@ -33,17 +40,22 @@ collision_avoidance_config_t collision_avoidance_default_config(void)
     return cfg;
 }
 
-obstacle_t collision_avoidance_nearest(const float proximity[HAL_IR_COUNT])
+obstacle_t collision_avoidance_nearest(const float proximity[HAL_IR_COUNT], bool forward)
 {
     obstacle_t ob = { .seen = false, .distance_m = HAL_IR_RANGE_M, .bearing_rad = 0.0f };
     float best = 0.0f;
     for (unsigned i = 0; i < HAL_IR_COUNT; ++i) { /* Alg. 4, lines 1–5 */
+        const float bearing = fw_wrap_angle(hal_ir_bearing_rad(i));
+        const float off_travel = forward ? fw_absf(bearing) : FW_PI - fw_absf(bearing);
+        if (off_travel >= FW_HALF_PI - 1e-3f) {
+            continue; /* beside or behind the direction of travel */
+        }
         const float p = fw_clampf(proximity[i], 0.0f, 1.0f);
         if (p > best) { /* line 6: arg-min distance is arg-max proximity */
             best = p;
             ob.seen = true;
             ob.distance_m = (1.0f - p) * HAL_IR_RANGE_M;
-            ob.bearing_rad = fw_wrap_angle(hal_ir_bearing_rad(i));
+            ob.bearing_rad = bearing;
         }
     }
     return ob;

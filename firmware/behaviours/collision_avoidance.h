@@ -23,9 +23,10 @@ typedef struct obstacle {
 
 collision_avoidance_config_t collision_avoidance_default_config(void);
 
-/* Alg. 4, lines 1–7: arg-min over the 12 IR proximities (hal.h's linear
- * distance model). */
-obstacle_t collision_avoidance_nearest(const float proximity[HAL_IR_COUNT]);
+/* Alg. 4, lines 1–7: arg-min over the IR proximities (hal.h's linear
+ * distance model) of the sensors facing the direction of travel: bearings
+ * strictly within ±π/2 of ahead when `forward`, of behind otherwise. */
+obstacle_t collision_avoidance_nearest(const float proximity[HAL_IR_COUNT], bool forward);
 
 /* §4.3: v_multi = 1 − exp(−K_rise · d_obs / R_avoid). */
 float collision_avoidance_v_multi(const collision_avoidance_config_t *cfg, float d_obs_m);

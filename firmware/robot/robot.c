@@ -75,7 +75,7 @@ void robot_step(robot_t *robot)
     }
     /* An on-the-spot gap turn is not disturbed by collision avoidance. */
     if (!turning_off_gap && out.avoid_collisions && cfg->collision_avoidance) {
-        const obstacle_t nearest = collision_avoidance_nearest(s.ir);
+        const obstacle_t nearest = collision_avoidance_nearest(s.ir, cmd.v_mps >= 0.0f);
         cmd = collision_avoidance_apply(&cfg->avoid, &cfg->drive, &nearest, cmd);
     }
     cmd = diff_drive_saturate(&cfg->drive, cmd);

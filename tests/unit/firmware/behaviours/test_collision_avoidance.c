@@ -19,24 +19,36 @@ static void test_default_config_is_table_4_2(void **state)
     assert_float_equal(cfg.r_avoid_m, 0.46f, EPS);
 }
 
-static void test_nearest_picks_the_highest_proximity(void **state)
+static void test_nearest_picks_the_highest_proximity_ahead(void **state)
 {
     (void)state;
     float ir[HAL_IR_COUNT] = { 0 };
-    ir[3] = 0.5f;
-    ir[9] = 0.2f;
-    const obstacle_t ob = collision_avoidance_nearest(ir);
+    ir[2] = 0.5f;
+    ir[10] = 0.2f;
+    ir[6] = 0.9f; /* behind: ignored when driving forward */
+    const obstacle_t ob = collision_avoidance_nearest(ir, true);
     assert_true(ob.seen);
     assert_float_equal(ob.distance_m, 0.265f, EPS); /* (1 − 0.5)·0.53 */
-    assert_float_equal(ob.bearing_rad, FW_HALF_PI, EPS); /* sensor 3 at 90° */
+    assert_float_equal(ob.bearing_rad, FW_PI / 3.0f, EPS); /* sensor 2 at 60° */
 }
 
-static void test_nearest_wraps_rear_bearings_negative(void **state)
+static void test_nearest_ignores_sensors_abeam(void **state)
+{
+    (void)state;
+    float ir[HAL_IR_COUNT] = { 0 };
+    ir[3] = 0.99f; /* 90°: touching the wall alongside */
+    ir[9] = 0.99f; /* 270° */
+    assert_false(collision_avoidance_nearest(ir, true).seen);
+    assert_false(collision_avoidance_nearest(ir, false).seen);
+}
+
+static void test_reversing_looks_behind_and_wraps_bearings_negative(void **state)
 {
     (void)state;
     float ir[HAL_IR_COUNT] = { 0 };
     ir[7] = 0.6f; /* 210° CCW = −150° */
-    const obstacle_t ob = collision_avoidance_nearest(ir);
+    ir[0] = 0.9f; /* ahead: ignored when reversing */
+    const obstacle_t ob = collision_avoidance_nearest(ir, false);
     assert_float_equal(ob.bearing_rad, -2.617994f, EPS);
     assert_float_equal(ob.distance_m, 0.212f, EPS);
 }
@@ -45,7 +57,7 @@ static void test_nothing_in_range_is_not_seen(void **state)
 {
     (void)state;
     const float ir[HAL_IR_COUNT] = { 0 };
-    const obstacle_t ob = collision_avoidance_nearest(ir);
+    const obstacle_t ob = collision_avoidance_nearest(ir, true);
     assert_false(ob.seen);
     assert_float_equal(ob.distance_m, HAL_IR_RANGE_M, EPS);
 }
@@ -83,7 +95,7 @@ static void test_obstacle_ahead_right_slows_and_turns_left(void **state)
     const diff_drive_config_t drive = diff_drive_default_config();
     float ir[HAL_IR_COUNT] = { 0 };
     ir[11] = 0.7f; /* bearing 330° = 30° to the right; d = 0.159 m */
-    const obstacle_t ob = collision_avoidance_nearest(ir);
+    const obstacle_t ob = collision_avoidance_nearest(ir, true);
     const body_twist_t out = collision_avoidance_apply(&cfg, &drive, &ob, (body_twist_t){ 0.5f, 0.0f });
     assert_float_equal(out.v_mps, 0.5f * 0.292241f, EPS); /* v·(1 − e^(−0.159/0.46)) */
     assert_float_equal(out.omega_radps, 0.66f, EPS);      /* +10.47 saturated at Ω_max */
@@ -96,38 +108,41 @@ static void test_obstacle_beyond_r_avoid_leaves_command_alone(void **state)
     const diff_drive_config_t drive = diff_drive_default_config();
     float ir[HAL_IR_COUNT] = { 0 };
     ir[0] = 0.05f; /* d = 0.5035 m > R_avoid */
-    const obstacle_t ob = collision_avoidance_nearest(ir);
+    const obstacle_t ob = collision_avoidance_nearest(ir, true);
     assert_true(ob.seen);
     const body_twist_t out = collision_avoidance_apply(&cfg, &drive, &ob, (body_twist_t){ 0.4f, 0.1f });
     assert_float_equal(out.v_mps, 0.4f, EPS);
     assert_float_equal(out.omega_radps, 0.1f, EPS);
 }
 
-static void test_obstacle_abeam_keeps_the_behaviours_turn(void **state)
+static void test_obstacle_at_60_degrees_left_turns_right_less_hard(void **state)
 {
     (void)state;
     const collision_avoidance_config_t cfg = collision_avoidance_default_config();
     const diff_drive_config_t drive = diff_drive_default_config();
     float ir[HAL_IR_COUNT] = { 0 };
-    ir[3] = 0.5f; /* abeam left, d = 0.265 */
-    const obstacle_t ob = collision_avoidance_nearest(ir);
+    ir[2] = 0.5f; /* 60° left (θ_cw = −60°), d = 0.265 */
+    const obstacle_t ob = collision_avoidance_nearest(ir, true);
+    /* ω_multi = 10·(−π/2 + π/3) = −5.235988; 0.2 − 5.236 saturates at −Ω_max */
     const body_twist_t out = collision_avoidance_apply(&cfg, &drive, &ob, (body_twist_t){ 0.5f, 0.2f });
     assert_float_equal(out.v_mps, 0.5f * 0.437906f, EPS);
-    assert_float_equal(out.omega_radps, 0.2f, EPS);
+    assert_float_equal(out.omega_radps, -0.66f, EPS);
+    assert_float_equal(collision_avoidance_omega_multi(&cfg, -FW_PI / 3.0f), -5.235988f, EPS);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_default_config_is_table_4_2),
-        cmocka_unit_test(test_nearest_picks_the_highest_proximity),
-        cmocka_unit_test(test_nearest_wraps_rear_bearings_negative),
+        cmocka_unit_test(test_nearest_picks_the_highest_proximity_ahead),
+        cmocka_unit_test(test_nearest_ignores_sensors_abeam),
+        cmocka_unit_test(test_reversing_looks_behind_and_wraps_bearings_negative),
         cmocka_unit_test(test_nothing_in_range_is_not_seen),
         cmocka_unit_test(test_v_multi_follows_the_exponential_rise),
         cmocka_unit_test(test_omega_multi_steers_the_obstacle_abeam),
         cmocka_unit_test(test_obstacle_ahead_right_slows_and_turns_left),
         cmocka_unit_test(test_obstacle_beyond_r_avoid_leaves_command_alone),
-        cmocka_unit_test(test_obstacle_abeam_keeps_the_behaviours_turn),
+        cmocka_unit_test(test_obstacle_at_60_degrees_left_turns_right_less_hard),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

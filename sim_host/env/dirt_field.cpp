@@ -1,0 +1,134 @@
+// The dirt density grid and the §3.2.1 cleaning model.
+#include "env/dirt_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmhh::sim {
+
+DirtField::DirtField(const Layout &layout, float cell_m, DirtPattern pattern, int patches,
+                     float patch_radius_m, Rng &rng)
+    : nx_(std::max(1, static_cast<int>(std::ceil(layout.width_m / cell_m)))),
+      ny_(std::max(1, static_cast<int>(std::ceil(layout.height_m / cell_m)))),
+      cell_(cell_m),
+      d_(static_cast<size_t>(nx_) * static_cast<size_t>(ny_), 0.0f)
+{
+    std::vector<Vec2> centres;
+    if (pattern == DirtPattern::kPatchy) {
+        for (int i = 0; i < patches; ++i) {
+            centres.push_back({static_cast<float>(rng.uniform(0.0, layout.width_m)),
+                               static_cast<float>(rng.uniform(0.0, layout.height_m))});
+        }
+    }
+    const float r2 = patch_radius_m * patch_radius_m;
+    for (int iy = 0; iy < ny_; ++iy) {
+        for (int ix = 0; ix < nx_; ++ix) {
+            const Vec2 c{(static_cast<float>(ix) + 0.5f) * cell_, (static_cast<float>(iy) + 0.5f) * cell_};
+            float v = 0.0f;
+            if (!layout.over_gap(c)) {
+                if (pattern == DirtPattern::kUniform) {
+                    v = 1.0f;
+                } else {
+                    for (const Vec2 &p : centres) {
+                        if (length_sq(c - p) <= r2) { v = 1.0f; break; }
+                    }
+                }
+            }
+            d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)] = v;
+        }
+    }
+    initial_m2_ = remaining_m2();
+}
+
+float DirtField::density_at(Vec2 p) const
+{
+    const int ix = static_cast<int>(std::floor(p.x / cell_));
+    const int iy = static_cast<int>(std::floor(p.y / cell_));
+    if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return 0.0f;
+    return density(ix, iy);
+}
+
+double DirtField::remaining_m2() const
+{
+    double sum = 0.0;
+    for (float v : d_) sum += v;
+    return sum * static_cast<double>(cell_) * static_cast<double>(cell_);
+}
+
+double DirtField::clean_segment(Pose from, Vec2 to, float dt_s, const CleaningParams &params)
+{
+    const Vec2 delta = to - from.p;
+    const float dist = length(delta);
+    if (dist < 1e-6f || dt_s <= 0.0f) return 0.0;
+    const float v = dist / dt_s;
+    const float fraction =
+        1.0f - std::pow(1.0f - params.pass_fraction, std::min(params.v_max_mps / v, 1.0e3f));
+    // The head lies across the direction of travel; the swept region is the
+    // rectangle [0, dist) along `along` × [−w/2, w/2] across it, half-open
+    // so consecutive ticks tile a straight run with no cell cleaned twice.
+    const Vec2 along = (1.0f / dist) * delta;
+    const Vec2 side{-along.y, along.x};
+    const float half_w = 0.5f * params.head_width_m();
+    const Vec2 corners[4] = {from.p + half_w * side, from.p - half_w * side, to + half_w * side, to - half_w * side};
+    float minx = corners[0].x, maxx = corners[0].x, miny = corners[0].y, maxy = corners[0].y;
+    for (const Vec2 &c : corners) {
+        minx = std::min(minx, c.x); maxx = std::max(maxx, c.x);
+        miny = std::min(miny, c.y); maxy = std::max(maxy, c.y);
+    }
+    const int iy0 = std::max(0, static_cast<int>(std::floor(miny / cell_)));
+    const int iy1 = std::min(ny_ - 1, static_cast<int>(std::floor(maxy / cell_)));
+    double removed = 0.0;
+    for (int iy = iy0; iy <= iy1; ++iy) {
+        // On this row's centre line, the swept rectangle is an x-interval:
+        // clip x against 0 <= along < dist and |across| <= w/2.
+        const float cy = (static_cast<float>(iy) + 0.5f) * cell_;
+        float xl = minx, xr = maxx;
+        auto clip = [&](float gx, float g0, float lo, float hi) {
+            // constraint lo <= g0 + gx·(x − from.x) <= hi
+            if (std::fabs(gx) < 1e-9f) {
+                if (g0 < lo || g0 > hi) xr = xl - 1.0f;  // row misses
+                return;
+            }
+            float a = from.p.x + (lo - g0) / gx, b = from.p.x + (hi - g0) / gx;
+            if (a > b) std::swap(a, b);
+            xl = std::max(xl, a);
+            xr = std::min(xr, b);
+        };
+        clip(along.x, (cy - from.p.y) * along.y, 0.0f, dist);
+        clip(side.x, (cy - from.p.y) * side.y, -half_w, half_w);
+        if (xr < xl) continue;
+        const int ix0 = std::max(0, static_cast<int>(std::floor(xl / cell_)));
+        const int ix1 = std::min(nx_ - 1, static_cast<int>(std::floor(xr / cell_)));
+        for (int ix = ix0; ix <= ix1; ++ix) {
+            const Vec2 c{(static_cast<float>(ix) + 0.5f) * cell_, cy};
+            const Vec2 rel = c - from.p;
+            const float a = dot(rel, along);
+            if (a < 0.0f || a >= dist) continue;  // exact test on the cell centre
+            if (std::fabs(dot(rel, side)) > half_w) continue;
+            float &cell = d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)];
+            const float take = cell * fraction;
+            cell -= take;
+            removed += take;
+        }
+    }
+    return removed * static_cast<double>(cell_) * static_cast<double>(cell_);
+}
+
+float dirt_in_cone(const DirtField &field, Vec2 centre, float axis_rad, float half_rad, float radius_m)
+{
+    // 4 rings × 5 rays; ring k at radius (k + 0.5)/4 · R weighs by its radius
+    // so each sample stands for an equal-ish share of the sector's area.
+    constexpr int kRings = 4, kRays = 5;
+    float sum = 0.0f, weight = 0.0f;
+    for (int k = 0; k < kRings; ++k) {
+        const float r = (static_cast<float>(k) + 0.5f) / kRings * radius_m;
+        for (int j = 0; j < kRays; ++j) {
+            const float a = axis_rad - half_rad + (static_cast<float>(j) + 0.5f) / kRays * 2.0f * half_rad;
+            sum += r * field.density_at(centre + r * unit_from_angle(a));
+            weight += r;
+        }
+    }
+    return weight > 0.0f ? sum / weight : 0.0f;
+}
+
+}  // namespace swarmhh::sim

@@ -1,0 +1,66 @@
+// The dirt on the surfaces: a density grid in [0, 1] (1 = untouched), zero
+// over gaps, and the cleaning model of §3.2.1.
+//
+// Cleaning model. §3.2.1 gives two figures: a robot collects 14.9 % of the
+// available dirt per pass at V_max = 0.5 m/s, and cleans at most
+// 0.0745 m²/s. Counting cleaned area as dirt removed × area, a head of width
+// w passing at V_max cleans V_max · w · 0.149 m²/s, so both figures hold
+// together only with w = 0.0745 / (0.5 · 0.149) = 1.0 m. The head is
+// therefore 1.0 m wide (wider than the 0.6 m body: the wipers and brushes,
+// and the dirt cameras reach 0.6 m from the centre). A slower pass dwells
+// longer and removes more: fraction(v) = 1 − (1 − 0.149)^(V_max / v), so the
+// rate v · w · fraction(v) is largest at V_max, as the thesis states.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/geom.hpp"
+#include "core/rng.hpp"
+#include "env/layout.hpp"
+
+namespace swarmhh::sim {
+
+struct CleaningParams {
+    float pass_fraction = 0.149f;   // §3.2.1: collected per pass at V_max
+    float v_max_mps = 0.5f;         // Table 3.1
+    float max_rate_m2ps = 0.0745f;  // Table 3.1: maximum cleaning speed
+    // Head width [m] that makes both figures hold (see above).
+    float head_width_m() const { return max_rate_m2ps / (v_max_mps * pass_fraction); }
+};
+
+class DirtField {
+public:
+    DirtField() = default;
+    // Fill the field for `layout`: uniform 1.0, or patchy (random discs of
+    // dirt on clean surface); gap cells hold nothing.
+    DirtField(const Layout &layout, float cell_m, DirtPattern pattern, int patches,
+              float patch_radius_m, Rng &rng);
+
+    int nx() const { return nx_; }
+    int ny() const { return ny_; }
+    float cell_m() const { return cell_; }
+    float density_at(Vec2 p) const;
+    float density(int ix, int iy) const { return d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)]; }
+    // Total dirt [m²-equivalent] still on the surfaces, and at the start.
+    double remaining_m2() const;
+    double initial_m2() const { return initial_m2_; }
+
+    // Clean under a head of width `head_m` centred on the robot moving from
+    // `from` to `to` in `dt_s`: each cell whose centre the head sweeps loses
+    // fraction(v) of its dirt, once. Returns the dirt removed [m²].
+    double clean_segment(Pose from, Vec2 to, float dt_s, const CleaningParams &params);
+
+private:
+    int nx_ = 0, ny_ = 0;
+    float cell_ = 0.05f;
+    std::vector<float> d_;
+    double initial_m2_ = 0.0;
+};
+
+// Mean density in a cone sector (a dirt camera): apex at the robot centre,
+// axis `axis_rad` (world), half-angle `half_rad`, radius `radius_m`, sampled
+// on a fixed polar pattern (deterministic, area-weighted).
+float dirt_in_cone(const DirtField &field, Vec2 centre, float axis_rad, float half_rad, float radius_m);
+
+}  // namespace swarmhh::sim

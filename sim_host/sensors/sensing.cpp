@@ -1,0 +1,77 @@
+// IR ring, gap sensors, dirt cameras and the neighbour index.
+#include "sensors/sensing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmhh::sim {
+namespace {
+constexpr float kPi = 3.14159265358979f;
+}
+
+void DiscIndex::rebuild(const std::vector<Disc> &discs, float width_m, float height_m, float cell_m)
+{
+    discs_ = discs;
+    cell_ = cell_m;
+    nx_ = std::max(1, static_cast<int>(std::ceil(width_m / cell_m)));
+    ny_ = std::max(1, static_cast<int>(std::ceil(height_m / cell_m)));
+    const size_t cells = static_cast<size_t>(nx_) * static_cast<size_t>(ny_);
+    start_.assign(cells + 1, 0);
+    items_.resize(discs_.size());
+    std::vector<size_t> cell_of(discs_.size());
+    for (size_t i = 0; i < discs_.size(); ++i) {
+        const int x = clampi(static_cast<int>(discs_[i].c.x / cell_));
+        const int y = clampy(static_cast<int>(discs_[i].c.y / cell_));
+        cell_of[i] = static_cast<size_t>(y) * static_cast<size_t>(nx_) + static_cast<size_t>(x);
+        start_[cell_of[i] + 1]++;
+    }
+    for (size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+    std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (size_t i = 0; i < discs_.size(); ++i) items_[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
+}
+
+void ir_ring(const DiscIndex &index, const Layout &layout, int self, Pose pose,
+             const RobotGeometry &g, float out[12])
+{
+    // Candidates once for all 12 rays: discs whose edge can be within range
+    // of the body surface. Discs are indexed by centre, so reach covers the
+    // largest radius (obstacles) too.
+    Disc near[64];
+    int n_near = 0;
+    const float reach = g.radius_m + g.ir_range_m + std::max(layout.obstacle_radius_m, g.radius_m);
+    index.for_each_near(pose.p, reach, [&](const Disc &d) {
+        if (d.owner == self || n_near >= 64) return;
+        const float lim = reach + d.r;
+        if (length_sq(d.c - pose.p) <= lim * lim) near[n_near++] = d;
+    });
+    for (int i = 0; i < 12; ++i) {
+        const Vec2 dir = unit_from_angle(pose.heading_rad + static_cast<float>(i) * (2.0f * kPi / 12.0f));
+        const Vec2 origin = pose.p + g.radius_m * dir;
+        float t = ray_box_inside(origin, dir, layout.width_m, layout.height_m, g.ir_range_m);
+        for (int k = 0; k < n_near; ++k) t = std::min(t, ray_circle(origin, dir, near[k].c, near[k].r, g.ir_range_m));
+        out[i] = t >= g.ir_range_m ? 0.0f : 1.0f - t / g.ir_range_m;
+    }
+}
+
+Vec2 gap_sensor_point(Pose pose, bool front, const RobotGeometry &g)
+{
+    const float off = front ? g.gap_sensor_offset_m : -g.gap_sensor_offset_m;
+    return pose.p + off * unit_from_angle(pose.heading_rad);
+}
+
+void dirt_cameras(const DirtField &field, Pose pose, const RobotGeometry &g, float out[4])
+{
+    for (int k = 0; k < 4; ++k) {  // front, left, back, right: axes 0, 90, 180, 270°
+        out[k] = dirt_in_cone(field, pose.p, pose.heading_rad + static_cast<float>(k) * (kPi / 2.0f), kPi / 4.0f,
+                              g.dirt_radius_m);
+    }
+}
+
+void add_unit_noise(float *v, int n, float sigma, Rng &rng)
+{
+    for (int i = 0; i < n; ++i) {
+        v[i] = std::clamp(v[i] + sigma * static_cast<float>(rng.normal()), 0.0f, 1.0f);
+    }
+}
+
+}  // namespace swarmhh::sim

@@ -1,0 +1,82 @@
+// Sensor models of the simulated robot (§3.2.2, DESIGN.md's robot table):
+// the 12-ray IR ring, front and back gap sensors, four dirt-camera cones and
+// the gripper camera, computed from the world's geometry (so they do not
+// depend on the physics backend), with configurable noise.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/geom.hpp"
+#include "core/rng.hpp"
+#include "env/dirt_field.hpp"
+#include "env/layout.hpp"
+
+namespace swarmhh::sim {
+
+struct SensorNoise {
+    // Plausible defaults for a small robot; set `enabled = false` (CLI:
+    // --no-noise) for exact readings.
+    bool enabled = true;
+    float ir_sigma = 0.01f;          // proximity units (0..1)
+    float dirt_sigma = 0.02f;        // dirty fraction
+    float gps_sigma_m = 0.01f;       // 1 cm
+    float compass_sigma_rad = 0.005f;  // 0.3°
+    float gap_flip_prob = 0.0f;      // chance a gap reading is wrong
+};
+
+struct RobotGeometry {
+    float radius_m = 0.3f;           // DESIGN.md
+    float ir_range_m = 0.53f;        // Table 3.1
+    float gap_sensor_offset_m = 0.25f;  // Fig. 3.5: g_f, g_b under the front and back edge
+    float dirt_radius_m = 0.6f;      // §3.2.2
+    float gripper_reach_m = 0.1f;    // neighbour's body within this of ours, in front
+    float gripper_align_rad = 0.2f;  // and within this bearing of straight ahead
+};
+
+// Discs the IR ring can see: robots (owner = robot index) and obstacles
+// (owner = -1), bucketed in a uniform grid for neighbour queries.
+struct Disc {
+    Vec2 c;
+    float r;
+    int owner;
+};
+
+class DiscIndex {
+public:
+    void rebuild(const std::vector<Disc> &discs, float width_m, float height_m, float cell_m);
+    template <typename F>
+    void for_each_near(Vec2 p, float reach_m, F &&f) const
+    {
+        if (start_.empty()) return;
+        const int x0 = clampi(static_cast<int>((p.x - reach_m) / cell_)), x1 = clampi(static_cast<int>((p.x + reach_m) / cell_));
+        const int y0 = clampy(static_cast<int>((p.y - reach_m) / cell_)), y1 = clampy(static_cast<int>((p.y + reach_m) / cell_));
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                const size_t c = static_cast<size_t>(y) * static_cast<size_t>(nx_) + static_cast<size_t>(x);
+                for (uint32_t i = start_[c]; i < start_[c + 1]; ++i) f(discs_[items_[i]]);
+            }
+        }
+    }
+
+private:
+    int clampi(int v) const { return v < 0 ? 0 : (v >= nx_ ? nx_ - 1 : v); }
+    int clampy(int v) const { return v < 0 ? 0 : (v >= ny_ ? ny_ - 1 : v); }
+    std::vector<Disc> discs_;
+    std::vector<uint32_t> start_, items_;
+    int nx_ = 1, ny_ = 1;
+    float cell_ = 2.0f;
+};
+
+// IR proximities of robot `self` at `pose` (hal.h's linear model), noise-free.
+void ir_ring(const DiscIndex &index, const Layout &layout, int self, Pose pose,
+             const RobotGeometry &g, float out[12]);
+// Gap sensor points.
+Vec2 gap_sensor_point(Pose pose, bool front, const RobotGeometry &g);
+// The four dirt cones, noise-free: front, left, back, right.
+void dirt_cameras(const DirtField &field, Pose pose, const RobotGeometry &g, float out[4]);
+
+// Adds noise in place and clamps to [0, 1].
+void add_unit_noise(float *v, int n, float sigma, Rng &rng);
+
+}  // namespace swarmhh::sim

@@ -1,0 +1,44 @@
+// Everything a run depends on: scenario, controller, seed and the models'
+// parameters. A run is a pure function of this (DESIGN.md invariant 4).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "env/dirt_field.hpp"
+#include "env/scenario.hpp"
+#include "physics/physics_world.hpp"
+#include "radio/radio_channel.hpp"
+#include "sensors/sensing.hpp"
+
+namespace swarmhh::sim {
+
+struct SimConfig {
+    Scenario scenario;
+    int robots = 5;
+    // "fixed:NAME" runs heuristic NAME forever; "none" runs no firmware
+    // (robots stand still unless a test scripts them).
+    std::string controller = "fixed:exploring";
+    uint64_t seed = 1;
+    double seconds = 2000.0;
+    std::string physics = "box2d";
+    PhysicsParams physics_params;
+    int control_hz = 20;             // firmware ticks per second
+    int physics_substeps = 3;        // physics steps per tick: 60 Hz
+    double interval_s = 40.0;        // metrics interval (Table 4.2: T)
+    SensorNoise noise;
+    RobotGeometry geometry;
+    RobotBodyDef body;               // pose ignored
+    RadioParams radio;
+    CleaningParams cleaning;
+    bool collision_avoidance = true; // firmware Alg. 4
+    bool gap_avoidance = true;       // firmware Alg. 5
+    // Pose telemetry sampling in the log [s].
+    double pose_log_period_s = 1.0;
+};
+
+// Problems with a configuration (beyond the scenario's own), empty if fine.
+std::vector<std::string> sim_config_problems(const SimConfig &c);
+
+}  // namespace swarmhh::sim
