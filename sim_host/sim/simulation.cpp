@@ -19,7 +19,6 @@ namespace {
 constexpr float kWheelRadius_m = 0.167f;  // Table 3.1: R
 constexpr float kWheelBase_m = 0.4f;      // Table 3.1: L
 constexpr float kVmax_mps = 0.5f;         // Table 3.1
-constexpr float kPi = 3.14159265358979f;
 
 float gauss(Rng &rng, float sigma) { return sigma * static_cast<float>(rng.normal()); }
 

@@ -129,7 +129,6 @@ private:
     RobotMind mind_;
     double cleaned_m2_ = 0.0;
     double cleaned_interval_m2_ = 0.0;
-    float interval_reward_ = 0.0f;
 };
 
 class Simulation {
