@@ -42,6 +42,7 @@ Scenario scenario_preset(const std::string &name)
     } else if (name == "random") {         // §6.2.3 Environment II
         s.random_sequence = true;
         s.episode_s = 600.0f;
+        s.width_m = s.height_m = kObstacleArena_m;  // some episodes have obstacles
     } else {
         std::string known;
         for (const auto &n : scenario_preset_names()) known += (known.empty() ? "" : ", ") + n;

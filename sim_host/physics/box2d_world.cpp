@@ -21,6 +21,7 @@ struct RobotDrive {
     float omega_radps = 0.0f;
     float max_force_n = 0.0f;
     float max_torque_nm = 0.0f;
+    float traction = 1.0f;
 };
 
 class Box2dWorld final : public PhysicsWorld {
@@ -107,6 +108,8 @@ public:
         d.omega_radps = omega_radps;
     }
 
+    void set_traction(BodyId id, float scale) override { drives_.at(id).traction = std::clamp(scale, 0.0f, 1.0f); }
+
     Pose pose(BodyId id) const override
     {
         const b2Body *b = bodies_.at(id);
@@ -156,14 +159,14 @@ private:
         const b2Vec2 vel = b->GetLinearVelocity();
         const b2Vec2 want = d.v_mps * fwd;
         b2Vec2 impulse = m * (want - vel);
-        const float max_j = d.max_force_n * dt_s;
+        const float max_j = d.traction * d.max_force_n * dt_s;
         const float len = impulse.Length();
         if (len > max_j) impulse *= max_j / len;
         b->ApplyLinearImpulseToCenter(impulse, true);
 
         const float inertia = b->GetInertia();
         float ang = inertia * (d.omega_radps - b->GetAngularVelocity());
-        const float max_a = d.max_torque_nm * dt_s;
+        const float max_a = d.traction * d.max_torque_nm * dt_s;
         ang = std::clamp(ang, -max_a, max_a);
         b->ApplyAngularImpulse(ang, true);
     }

@@ -52,6 +52,10 @@ public:
     // forward speed [m/s] along its heading (no lateral slip) and yaw rate.
     virtual void set_drive(BodyId id, float v_mps, float omega_radps) = 0;
 
+    // Share [0, 1] of the robot's traction its wheels have: 0 while the
+    // robot is over a gap (no surface under the wheels; a chain drags it).
+    virtual void set_traction(BodyId id, float scale) = 0;
+
     virtual Pose pose(BodyId id) const = 0;
 
     // A rigid joint holding a and b in their current relative pose (the

@@ -30,7 +30,10 @@ struct RobotGeometry {
     float ir_range_m = 0.53f;        // Table 3.1
     float gap_sensor_offset_m = 0.25f;  // Fig. 3.5: g_f, g_b under the front and back edge
     float dirt_radius_m = 0.6f;      // §3.2.2
-    float gripper_reach_m = 0.1f;    // neighbour's body within this of ours, in front
+    // The gripper arm holds a neighbour whose body is within this of ours,
+    // in front. Centres then sit up to 0.75 m apart: more than a gap's
+    // 0.67 m (§3.3), so a docked pair never has both centres over one gap.
+    float gripper_reach_m = 0.15f;
     float gripper_align_rad = 0.2f;  // and within this bearing of straight ahead
 };
 

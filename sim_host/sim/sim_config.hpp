@@ -34,6 +34,9 @@ struct SimConfig {
     CleaningParams cleaning;
     bool collision_avoidance = true; // firmware Alg. 4
     bool gap_avoidance = true;       // firmware Alg. 5
+    // Start poses for the first episode instead of drawn ones (tests,
+    // scripted demonstrations): one per robot, each on a surface.
+    std::vector<Pose> start_poses;
     // Pose telemetry sampling in the log [s].
     double pose_log_period_s = 1.0;
 };

@@ -36,6 +36,8 @@ std::vector<std::string> sim_config_problems(const SimConfig &c)
     if (c.radio.loss_prob < 0.0f || c.radio.loss_prob > 1.0f) p.push_back("radio loss: must be in [0, 1]");
     if (c.radio.range_m < 0.0f) p.push_back("radio range: must be >= 0");
     if (c.radio.bandwidth_Bps == 0) p.push_back("radio bandwidth: must be > 0");
+    if (!c.start_poses.empty() && static_cast<int>(c.start_poses.size()) != c.robots)
+        p.push_back("start_poses: give one pose per robot");
     if (c.controller != "none" && c.controller.rfind("fixed:", 0) != 0)
         p.push_back("controller: '" + c.controller + "' is not one of: fixed:NAME, none");
     if (c.controller.rfind("fixed:", 0) == 0) {
@@ -58,7 +60,7 @@ SimRobot::SimRobot(Simulation &sim, int index, uint64_t seed)
     hal_ = hal_sim_bind(this);
 }
 
-Pose SimRobot::pose() const { return sim_.world_->pose(body_); }
+Pose SimRobot::pose() const { return alive_ ? sim_.world_->pose(body_) : last_pose_; }
 
 void SimRobot::hal_motor_set(float left_radps, float right_radps)
 {
@@ -213,6 +215,9 @@ Simulation::Simulation(const SimConfig &cfg)
         rc.collision_avoidance = cfg_.collision_avoidance;
         rc.gap_avoidance = cfg_.gap_avoidance;
         rc.control_period_ms = static_cast<uint32_t>(tick_us_ / 1000);
+        // The firmware's reward interval T is the metrics interval, so each
+        // row's reward is the firmware's own for that interval.
+        rc.reward.interval_ms = static_cast<uint32_t>(std::llround(cfg_.interval_s * 1000.0));
         for (auto &r : robots_) {
             if (!robot_init(&r->fw_, &r->hal_, &rc)) throw std::invalid_argument("firmware refused the controller");
             r->has_fw_ = true;
@@ -232,7 +237,14 @@ void Simulation::build_world(EnvType type, bool first)
         s.gaps = (type == EnvType::kGaps || type == EnvType::kGapsObstacles) ? (s.gaps > 0 ? s.gaps : 4) : 0;
     }
     layout_ = make_layout(s, type);
-    const std::vector<Pose> starts = place_robots(layout_, cfg_.robots, cfg_.body.radius_m, layout_rng_);
+    const std::vector<Pose> starts = (first && !cfg_.start_poses.empty())
+                                         ? cfg_.start_poses
+                                         : place_robots(layout_, cfg_.robots, cfg_.body.radius_m, layout_rng_);
+    if (first && !cfg_.start_poses.empty()) {
+        for (const Pose &p : starts) {
+            if (layout_.over_gap(p.p)) throw ScenarioError("start_poses: a start pose is over a gap or off the arena");
+        }
+    }
     std::vector<Vec2> robot_points;
     for (const Pose &p : starts) robot_points.push_back(p.p);
     const int n_obstacles = (type == EnvType::kObstacles || type == EnvType::kGapsObstacles) ? s.obstacles : 0;
@@ -327,6 +339,7 @@ void Simulation::check_falls()
         }
         r->gripped_ = -1;
         r->joint_ = kNoJoint;
+        r->last_pose_ = r->pose();
         r->alive_ = false;
         r->fallen_ = true;
         r->fell_at_s_ = time_s();
@@ -349,6 +362,10 @@ void Simulation::move_obstacles()
 
 void Simulation::emit(int robot, uint8_t type_id, const uint8_t *payload, size_t len)
 {
+    if (!started_) {  // robot_init reports before any observer is attached: keep it for tick 0
+        early_telemetry_.push_back({robot, type_id, std::vector<uint8_t>(payload, payload + len)});
+        return;
+    }
     for (RunObserver *o : observers_) o->on_telemetry(*this, robot, type_id, payload, len);
 }
 
@@ -400,6 +417,9 @@ void Simulation::tick()
 {
     if (tick_ == 0) {
         for (RunObserver *o : observers_) o->on_start(*this);
+        started_ = true;
+        for (const EarlyTelemetry &e : early_telemetry_) emit(e.robot, e.type_id, e.bytes.data(), e.bytes.size());
+        early_telemetry_.clear();
         emit_pose_telemetry();
     }
     // 1. Radio frames due now reach the receive queues.
@@ -435,6 +455,7 @@ void Simulation::tick()
         const float v = kWheelRadius_m * (r->left_ + r->right_) / 2.0f;
         const float w = kWheelRadius_m * (r->right_ - r->left_) / kWheelBase_m;
         world_->set_drive(r->body_, v, w);
+        world_->set_traction(r->body_, layout_.over_gap(r->pose().p) ? 0.0f : 1.0f);
     }
     for (int k = 0; k < cfg_.physics_substeps; ++k) world_->step(dt);
     now_us_ += tick_us_;

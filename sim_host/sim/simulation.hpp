@@ -79,6 +79,7 @@ public:
     bool alive() const { return alive_; }
     bool fallen() const { return fallen_; }
     double fell_at_s() const { return fell_at_s_; }
+    // Where the robot is; for a fallen robot, where it fell.
     Pose pose() const;
     hal_led_t led() const { return led_; }
     int gripping() const { return gripped_; }  // index of the robot our gripper holds, -1 none
@@ -126,6 +127,7 @@ private:
     JointId joint_ = kNoJoint;
     float left_ = 0.0f, right_ = 0.0f;
     Pose tick_start_;
+    Pose last_pose_;
     RobotMind mind_;
     double cleaned_m2_ = 0.0;
     double cleaned_interval_m2_ = 0.0;
@@ -203,6 +205,15 @@ private:
     bool pending_row_ = false;
     IntervalRow row_;
     std::vector<RunObserver *> observers_;
+    // Telemetry emitted before the first tick (the firmware's robot_init
+    // reports), delivered to the observers at tick 0 after on_start.
+    struct EarlyTelemetry {
+        int robot;
+        uint8_t type_id;
+        std::vector<uint8_t> bytes;
+    };
+    bool started_ = false;
+    std::vector<EarlyTelemetry> early_telemetry_;
 };
 
 }  // namespace swarmhh::sim

@@ -1,0 +1,47 @@
+// Shared helpers for the software-in-the-loop tests: configurations with
+// chosen start poses, and running a simulation to a time.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <string>
+#include <vector>
+#include <cstddef>
+#include <setjmp.h>
+extern "C" {
+#include <cmocka.h>  // its own extern "C" guard covers Windows only
+}
+
+#include "sim/simulation.hpp"
+
+namespace sil {
+
+using namespace swarmhh::sim;
+
+// Exact sensors, so a test's expectations are not blurred by noise.
+inline SimConfig quiet_config(const std::string &preset, int robots, double seconds, uint64_t seed = 1)
+{
+    SimConfig c;
+    c.scenario = scenario_preset(preset);
+    c.robots = robots;
+    c.seconds = seconds;
+    c.seed = seed;
+    c.noise.enabled = false;
+    return c;
+}
+
+inline void run_until(Simulation &s, double t_s)
+{
+    while (s.time_s() < t_s - 1e-9) s.tick();
+}
+
+// Drive a robot with fixed wheel speeds [rad/s] from a script.
+inline ScriptFn constant_wheels(float left, float right)
+{
+    return [left, right](const hal_t *hal, uint64_t) { hal_motor_set(hal, left, right); };
+}
+
+constexpr float kVmaxWheel = 0.5f / 0.167f;  // V_max / R [rad/s]
+
+}  // namespace sil
