@@ -47,18 +47,28 @@ public:
     double unit() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
     double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
     bool bernoulli(double p) { return unit() < p; }
-    // Standard normal by Box–Muller (one value per call; no cached pair, so
-    // the stream position depends only on the number of calls).
+    // Standard normal by Box–Muller, both values of each pair used in turn
+    // (the stream position still depends only on the number of calls).
     double normal()
     {
+        if (has_spare_) {
+            has_spare_ = false;
+            return spare_;
+        }
         const double u1 = 1.0 - unit();  // (0, 1]
         const double u2 = unit();
-        return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+        const double r = std::sqrt(-2.0 * std::log(u1));
+        const double a = 6.283185307179586 * u2;
+        spare_ = r * std::sin(a);
+        has_spare_ = true;
+        return r * std::cos(a);
     }
 
 private:
     static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
     uint64_t s_[4];
+    double spare_ = 0.0;
+    bool has_spare_ = false;
 };
 
 // Stream tags: one per consumer of randomness.

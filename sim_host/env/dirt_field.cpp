@@ -11,6 +11,7 @@ DirtField::DirtField(const Layout &layout, float cell_m, DirtPattern pattern, in
     : nx_(std::max(1, static_cast<int>(std::ceil(layout.width_m / cell_m)))),
       ny_(std::max(1, static_cast<int>(std::ceil(layout.height_m / cell_m)))),
       cell_(cell_m),
+      inv_cell_(1.0f / cell_m),
       d_(static_cast<size_t>(nx_) * static_cast<size_t>(ny_), 0.0f)
 {
     std::vector<Vec2> centres;
@@ -38,14 +39,6 @@ DirtField::DirtField(const Layout &layout, float cell_m, DirtPattern pattern, in
         }
     }
     initial_m2_ = remaining_m2();
-}
-
-float DirtField::density_at(Vec2 p) const
-{
-    const int ix = static_cast<int>(std::floor(p.x / cell_));
-    const int iy = static_cast<int>(std::floor(p.y / cell_));
-    if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return 0.0f;
-    return density(ix, iy);
 }
 
 double DirtField::remaining_m2() const
@@ -114,21 +107,30 @@ double DirtField::clean_segment(Pose from, Vec2 to, float dt_s, const CleaningPa
     return removed * static_cast<double>(cell_) * static_cast<double>(cell_);
 }
 
-float dirt_in_cone(const DirtField &field, Vec2 centre, float axis_rad, float half_rad, float radius_m)
+ConePattern::ConePattern(float half_rad, float radius_m)
 {
-    // 4 rings × 5 rays; ring k at radius (k + 0.5)/4 · R weighs by its radius
+    // 3 rings × 4 rays; ring k at radius (k + 0.5)/3 · R weighs by its radius
     // so each sample stands for an equal-ish share of the sector's area.
-    constexpr int kRings = 4, kRays = 5;
-    float sum = 0.0f, weight = 0.0f;
     for (int k = 0; k < kRings; ++k) {
         const float r = (static_cast<float>(k) + 0.5f) / kRings * radius_m;
         for (int j = 0; j < kRays; ++j) {
-            const float a = axis_rad - half_rad + (static_cast<float>(j) + 0.5f) / kRays * 2.0f * half_rad;
-            sum += r * field.density_at(centre + r * unit_from_angle(a));
-            weight += r;
+            const float a = -half_rad + (static_cast<float>(j) + 0.5f) / kRays * 2.0f * half_rad;
+            offsets_[k * kRays + j] = r * unit_from_angle(a);
+            weights_[k * kRays + j] = r;
+            weight_sum_ += r;
         }
     }
-    return weight > 0.0f ? sum / weight : 0.0f;
+}
+
+float ConePattern::mean(const DirtField &field, Vec2 centre, Vec2 axis) const
+{
+    float sum = 0.0f;
+    for (int i = 0; i < kSamples; ++i) {
+        const Vec2 o = offsets_[i];
+        const Vec2 world{axis.x * o.x - axis.y * o.y, axis.y * o.x + axis.x * o.y};
+        sum += weights_[i] * field.density_at(centre + world);
+    }
+    return weight_sum_ > 0.0f ? sum / weight_sum_ : 0.0f;
 }
 
 }  // namespace swarmhh::sim

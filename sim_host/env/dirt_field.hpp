@@ -40,7 +40,14 @@ public:
     int nx() const { return nx_; }
     int ny() const { return ny_; }
     float cell_m() const { return cell_; }
-    float density_at(Vec2 p) const;
+    float density_at(Vec2 p) const
+    {
+        // Truncation equals floor here: negatives are rejected first.
+        if (p.x < 0.0f || p.y < 0.0f) return 0.0f;
+        const int ix = static_cast<int>(p.x * inv_cell_), iy = static_cast<int>(p.y * inv_cell_);
+        if (ix >= nx_ || iy >= ny_) return 0.0f;
+        return density(ix, iy);
+    }
     float density(int ix, int iy) const { return d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)]; }
     // Total dirt [m²-equivalent] still on the surfaces, and at the start.
     double remaining_m2() const;
@@ -54,13 +61,25 @@ public:
 private:
     int nx_ = 0, ny_ = 0;
     float cell_ = 0.05f;
+    float inv_cell_ = 20.0f;
     std::vector<float> d_;
     double initial_m2_ = 0.0;
 };
 
-// Mean density in a cone sector (a dirt camera): apex at the robot centre,
-// axis `axis_rad` (world), half-angle `half_rad`, radius `radius_m`, sampled
-// on a fixed polar pattern (deterministic, area-weighted).
-float dirt_in_cone(const DirtField &field, Vec2 centre, float axis_rad, float half_rad, float radius_m);
+// A dirt camera's view: the mean density over a cone sector with its apex
+// at the robot centre, half-angle `half_rad` and radius `radius_m`, sampled
+// on a fixed polar pattern (deterministic, area-weighted), computed once.
+class ConePattern {
+public:
+    ConePattern(float half_rad, float radius_m);
+    // Mean density with the cone's axis along the unit vector `axis`.
+    float mean(const DirtField &field, Vec2 centre, Vec2 axis) const;
+
+private:
+    static constexpr int kRings = 3, kRays = 4, kSamples = kRings * kRays;
+    Vec2 offsets_[kSamples];
+    float weights_[kSamples];
+    float weight_sum_ = 0.0f;
+};
 
 }  // namespace swarmhh::sim

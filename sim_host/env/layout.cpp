@@ -1,6 +1,7 @@
 // Drawing gaps, start poses and obstacles for a scenario.
 #include "env/layout.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -8,6 +9,36 @@ namespace swarmhh::sim {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
+
+// Points bucketed by a grid of `cell` (≥ the query distance), so placing
+// thousands of obstacles or robots stays linear rather than quadratic.
+class PointGrid {
+public:
+    PointGrid(float width, float height, float cell)
+        : cell_(cell), nx_(std::max(1, static_cast<int>(width / cell) + 1)), ny_(std::max(1, static_cast<int>(height / cell) + 1)),
+          cells_(static_cast<size_t>(nx_) * static_cast<size_t>(ny_))
+    {
+    }
+    void add(Vec2 p) { cells_[index(cx(p.x), cy(p.y))].push_back(p); }
+    // Whether a stored point lies closer than d (d <= cell) to p.
+    bool any_within(Vec2 p, float d) const
+    {
+        const int x = cx(p.x), y = cy(p.y);
+        for (int j = std::max(0, y - 1); j <= std::min(ny_ - 1, y + 1); ++j)
+            for (int i = std::max(0, x - 1); i <= std::min(nx_ - 1, x + 1); ++i)
+                for (const Vec2 &q : cells_[index(i, j)])
+                    if (length_sq(q - p) < d * d) return true;
+        return false;
+    }
+
+private:
+    int cx(float x) const { return std::clamp(static_cast<int>(x / cell_), 0, nx_ - 1); }
+    int cy(float y) const { return std::clamp(static_cast<int>(y / cell_), 0, ny_ - 1); }
+    size_t index(int i, int j) const { return static_cast<size_t>(j) * static_cast<size_t>(nx_) + static_cast<size_t>(i); }
+    float cell_;
+    int nx_, ny_;
+    std::vector<std::vector<Vec2>> cells_;
+};
 
 // Across-strip coordinate of p.
 float across(const Layout &l, Vec2 p) { return l.gap_orientation == GapOrientation::kVertical ? p.x : p.y; }
@@ -93,11 +124,14 @@ std::vector<Pose> place_robots(Layout &l, int n, float robot_radius_m, Rng &rng)
     const float margin = robot_radius_m + 0.05f;   // off walls and gap edges
     const float spacing = 2.0f * robot_radius_m + 0.1f;
     const int start_surface = l.surface_index(l.start_centre);
+    // Start no smaller than what n robots need at 40 % packing.
+    l.start_radius_m = std::max(l.start_radius_m, std::sqrt(static_cast<float>(n) * spacing * spacing / (0.4f * kPi)));
     std::vector<Pose> poses;
     for (int attempt_round = 0; static_cast<int>(poses.size()) < n; ++attempt_round) {
         if (attempt_round > 0) l.start_radius_m *= 1.25f;  // did not fit: widen the start area
         if (attempt_round > 40) throw ScenarioError("robots: cannot place the robots on the start surface");
         poses.clear();
+        PointGrid grid(l.width_m, l.height_m, spacing);
         for (int tries = 0; tries < 200 * n && static_cast<int>(poses.size()) < n; ++tries) {
             const float r = l.start_radius_m * static_cast<float>(std::sqrt(rng.unit()));
             const float th = static_cast<float>(rng.uniform(-kPi, kPi));
@@ -108,11 +142,11 @@ std::vector<Pose> place_robots(Layout &l, int n, float robot_radius_m, Rng &rng)
                 const Vec2 edge = p + margin * unit_from_angle(static_cast<float>(k) * kPi / 4.0f);
                 ok = l.surface_index(edge) == start_surface;
             }
-            for (const Pose &q : poses) {
-                if (!ok) break;
-                ok = length_sq(q.p - p) >= spacing * spacing;
+            ok = ok && !grid.any_within(p, spacing);
+            if (ok) {
+                poses.push_back({p, static_cast<float>(rng.uniform(-kPi, kPi))});
+                grid.add(p);
             }
-            if (ok) poses.push_back({p, static_cast<float>(rng.uniform(-kPi, kPi))});
         }
     }
     return poses;
@@ -125,6 +159,10 @@ std::vector<Vec2> place_obstacles(const Layout &l, int count, float robot_radius
     const float passage = 2.0f * robot_radius_m + 0.1f;  // a robot fits between two obstacles
     const float min_sep = 2.0f * r + passage;
     std::vector<Vec2> out;
+    PointGrid placed(l.width_m, l.height_m, min_sep);
+    const float clear_of_robots = r + robot_radius_m + 0.2f;
+    PointGrid robots(l.width_m, l.height_m, std::max(clear_of_robots, 0.1f));
+    for (const Vec2 &q : keep_clear) robots.add(q);
     const int max_tries = 300 * count + 1000;
     for (int tries = 0; tries < max_tries && static_cast<int>(out.size()) < count; ++tries) {
         const Vec2 p{static_cast<float>(rng.uniform(r, l.width_m - r)),
@@ -134,15 +172,11 @@ std::vector<Vec2> place_obstacles(const Layout &l, int count, float robot_radius
         for (int k = 0; ok && k < 8; ++k) {
             ok = !l.over_gap(p + r * unit_from_angle(static_cast<float>(k) * kPi / 4.0f));
         }
-        for (const Vec2 &q : keep_clear) {
-            if (!ok) break;
-            ok = length(q - p) >= r + robot_radius_m + 0.2f;
+        ok = ok && !robots.any_within(p, clear_of_robots) && !placed.any_within(p, min_sep);
+        if (ok) {
+            out.push_back(p);
+            placed.add(p);
         }
-        for (const Vec2 &q : out) {
-            if (!ok) break;
-            ok = length_sq(q - p) >= min_sep * min_sep;
-        }
-        if (ok) out.push_back(p);
     }
     if (static_cast<int>(out.size()) < count) {
         std::ostringstream m;

@@ -29,7 +29,9 @@ public:
     explicit Box2dWorld(const PhysicsParams &params) : world_(b2Vec2(0.0f, 0.0f)), params_(params)
     {
         world_.SetAllowSleeping(false);
-        world_.SetContinuousPhysics(true);
+        // Robots move at most V_max · dt = 8 mm per 60 Hz step, far less than
+        // any body's size: no tunnelling, so continuous collision is off.
+        world_.SetContinuousPhysics(false);
     }
 
     void set_arena(float width_m, float height_m) override
@@ -44,24 +46,24 @@ public:
         add_box(walls_, width_m + t / 2, height_m / 2, t / 2, height_m / 2 + t);
     }
 
+    // All obstacles are fixtures of one static body: Box2D walks every body
+    // in each step, and thousands of static bodies (the scaled benchmarks)
+    // would cost more than the robots. Moving one replaces its fixture.
     BodyId add_obstacle(Vec2 centre, float radius_m) override
     {
-        b2BodyDef def;
-        def.type = b2_staticBody;
-        def.position.Set(centre.x, centre.y);
-        b2Body *b = world_.CreateBody(&def);
-        b2CircleShape circle;
-        circle.m_radius = radius_m;
-        b2FixtureDef fd;
-        fd.shape = &circle;
-        fd.friction = 0.3f;
-        b->CreateFixture(&fd);
-        return store(b);
+        if (pillars_ == nullptr) {
+            b2BodyDef def;
+            pillars_ = world_.CreateBody(&def);
+        }
+        obstacles_.push_back({add_pillar(centre, radius_m), radius_m});
+        return kObstacleBit | static_cast<BodyId>(obstacles_.size() - 1);
     }
 
     void move_obstacle(BodyId id, Vec2 centre) override
     {
-        body(id)->SetTransform(b2Vec2(centre.x, centre.y), 0.0f);
+        Pillar &p = obstacles_.at(id & ~kObstacleBit);
+        pillars_->DestroyFixture(p.fixture);
+        p.fixture = add_pillar(centre, p.radius_m);
     }
 
     BodyId add_robot(const RobotBodyDef &rd) override
@@ -171,6 +173,17 @@ private:
         b->ApplyAngularImpulse(ang, true);
     }
 
+    b2Fixture *add_pillar(Vec2 centre, float radius_m)
+    {
+        b2CircleShape circle;
+        circle.m_p.Set(centre.x, centre.y);
+        circle.m_radius = radius_m;
+        b2FixtureDef fd;
+        fd.shape = &circle;
+        fd.friction = 0.3f;
+        return pillars_->CreateFixture(&fd);
+    }
+
     static void add_box(b2Body *b, float cx, float cy, float hx, float hy)
     {
         b2PolygonShape box;
@@ -196,7 +209,14 @@ private:
 
     b2World world_;
     PhysicsParams params_;
+    struct Pillar {
+        b2Fixture *fixture;
+        float radius_m;
+    };
+    static constexpr BodyId kObstacleBit = 0x80000000u;  // obstacle ids are fixture indices
     b2Body *walls_ = nullptr;
+    b2Body *pillars_ = nullptr;
+    std::vector<Pillar> obstacles_;
     std::vector<b2Body *> bodies_;
     std::vector<RobotDrive> drives_;
     std::vector<b2Joint *> joints_;

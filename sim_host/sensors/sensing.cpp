@@ -41,13 +41,27 @@ void ir_ring(const DiscIndex &index, const Layout &layout, int self, Pose pose,
     const float reach = g.radius_m + g.ir_range_m + std::max(layout.obstacle_radius_m, g.radius_m);
     index.for_each_near(pose.p, reach, [&](const Disc &d) {
         if (d.owner == self || n_near >= 64) return;
-        const float lim = reach + d.r;
+        const float lim = g.radius_m + g.ir_range_m + d.r;  // its surface within range of ours
         if (length_sq(d.c - pose.p) <= lim * lim) near[n_near++] = d;
     });
+    const float wall_reach = g.radius_m + g.ir_range_m;
+    const bool near_wall = pose.p.x < wall_reach || pose.p.y < wall_reach ||
+                           pose.p.x > layout.width_m - wall_reach || pose.p.y > layout.height_m - wall_reach;
+    if (n_near == 0 && !near_wall) {  // nothing within range of any ray
+        for (int i = 0; i < 12; ++i) out[i] = 0.0f;
+        return;
+    }
+    // The 12 bearings, rotated by the heading once (hal.h: 30° apart, 0 ahead).
+    static const struct Ring {
+        Vec2 d[12];
+        Ring() { for (int i = 0; i < 12; ++i) d[i] = unit_from_angle(static_cast<float>(i) * (2.0f * kPi / 12.0f)); }
+    } ring;
+    const Vec2 h = unit_from_angle(pose.heading_rad);
     for (int i = 0; i < 12; ++i) {
-        const Vec2 dir = unit_from_angle(pose.heading_rad + static_cast<float>(i) * (2.0f * kPi / 12.0f));
+        const Vec2 b = ring.d[i];
+        const Vec2 dir{h.x * b.x - h.y * b.y, h.y * b.x + h.x * b.y};
         const Vec2 origin = pose.p + g.radius_m * dir;
-        float t = ray_box_inside(origin, dir, layout.width_m, layout.height_m, g.ir_range_m);
+        float t = near_wall ? ray_box_inside(origin, dir, layout.width_m, layout.height_m, g.ir_range_m) : g.ir_range_m;
         for (int k = 0; k < n_near; ++k) t = std::min(t, ray_circle(origin, dir, near[k].c, near[k].r, g.ir_range_m));
         out[i] = t >= g.ir_range_m ? 0.0f : 1.0f - t / g.ir_range_m;
     }
@@ -59,12 +73,11 @@ Vec2 gap_sensor_point(Pose pose, bool front, const RobotGeometry &g)
     return pose.p + off * unit_from_angle(pose.heading_rad);
 }
 
-void dirt_cameras(const DirtField &field, Pose pose, const RobotGeometry &g, float out[4])
+void dirt_cameras(const DirtField &field, const ConePattern &cone, Pose pose, float out[4])
 {
-    for (int k = 0; k < 4; ++k) {  // front, left, back, right: axes 0, 90, 180, 270°
-        out[k] = dirt_in_cone(field, pose.p, pose.heading_rad + static_cast<float>(k) * (kPi / 2.0f), kPi / 4.0f,
-                              g.dirt_radius_m);
-    }
+    const Vec2 f = unit_from_angle(pose.heading_rad);
+    const Vec2 axes[4] = {f, {-f.y, f.x}, {-f.x, -f.y}, {f.y, -f.x}};  // front, left, back, right
+    for (int k = 0; k < 4; ++k) out[k] = cone.mean(field, pose.p, axes[k]);
 }
 
 void add_unit_noise(float *v, int n, float sigma, Rng &rng)

@@ -76,8 +76,8 @@ void ir_ring(const DiscIndex &index, const Layout &layout, int self, Pose pose,
              const RobotGeometry &g, float out[12]);
 // Gap sensor points.
 Vec2 gap_sensor_point(Pose pose, bool front, const RobotGeometry &g);
-// The four dirt cones, noise-free: front, left, back, right.
-void dirt_cameras(const DirtField &field, Pose pose, const RobotGeometry &g, float out[4]);
+// The four dirt cones (90° wide), noise-free: front, left, back, right.
+void dirt_cameras(const DirtField &field, const ConePattern &cone, Pose pose, float out[4]);
 
 // Adds noise in place and clamps to [0, 1].
 void add_unit_noise(float *v, int n, float sigma, Rng &rng);

@@ -60,7 +60,7 @@ SimRobot::SimRobot(Simulation &sim, int index, uint64_t seed)
     hal_ = hal_sim_bind(this);
 }
 
-Pose SimRobot::pose() const { return alive_ ? sim_.world_->pose(body_) : last_pose_; }
+Pose SimRobot::pose() const { return pose_; }
 
 void SimRobot::hal_motor_set(float left_radps, float right_radps)
 {
@@ -87,7 +87,7 @@ bool SimRobot::hal_gap_read(hal_gap_sensor_t which)
 
 void SimRobot::hal_dirt_read(float dirt[HAL_DIRT_COUNT])
 {
-    dirt_cameras(sim_.dirt_, pose(), sim_.cfg_.geometry, dirt);
+    dirt_cameras(sim_.dirt_, sim_.dirt_cone_, pose(), dirt);
     if (sim_.cfg_.noise.enabled) add_unit_noise(dirt, HAL_DIRT_COUNT, sim_.cfg_.noise.dirt_sigma, sensor_rng_);
 }
 
@@ -191,7 +191,8 @@ Simulation::Simulation(const SimConfig &cfg)
       interval_ticks_(0),
       pose_log_ticks_(0),
       layout_rng_(make_rng(cfg.seed, RngStream::kLayout)),
-      obstacle_rng_(make_rng(cfg.seed, RngStream::kDynamicObstacles))
+      obstacle_rng_(make_rng(cfg.seed, RngStream::kDynamicObstacles)),
+      dirt_cone_(0.25f * 3.14159265f, cfg.geometry.dirt_radius_m)  // Fig. 3.5: four 90° cones
 {
     const auto problems = sim_config_problems(cfg_);
     if (!problems.empty()) {
@@ -268,7 +269,15 @@ void Simulation::build_world(EnvType type, bool first)
             r.fallen_ = false;
         }
     }
+    refresh_poses();
     rebuild_index();
+}
+
+void Simulation::refresh_poses()
+{
+    for (auto &r : robots_) {
+        if (r->alive_) r->pose_ = world_->pose(r->body_);
+    }
 }
 
 void Simulation::rebuild_index()
@@ -339,7 +348,6 @@ void Simulation::check_falls()
         }
         r->gripped_ = -1;
         r->joint_ = kNoJoint;
-        r->last_pose_ = r->pose();
         r->alive_ = false;
         r->fallen_ = true;
         r->fell_at_s_ = time_s();
@@ -458,6 +466,7 @@ void Simulation::tick()
         world_->set_traction(r->body_, layout_.over_gap(r->pose().p) ? 0.0f : 1.0f);
     }
     for (int k = 0; k < cfg_.physics_substeps; ++k) world_->step(dt);
+    refresh_poses();
     now_us_ += tick_us_;
     tick_++;
 

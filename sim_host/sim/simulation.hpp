@@ -127,7 +127,7 @@ private:
     JointId joint_ = kNoJoint;
     float left_ = 0.0f, right_ = 0.0f;
     Pose tick_start_;
-    Pose last_pose_;
+    Pose pose_;           // after the last physics step (or where it fell)
     RobotMind mind_;
     double cleaned_m2_ = 0.0;
     double cleaned_interval_m2_ = 0.0;
@@ -176,6 +176,7 @@ public:
 private:
     friend class SimRobot;
     void build_world(EnvType type, bool first);
+    void refresh_poses();
     void rebuild_index();
     void check_falls();
     void move_obstacles();
@@ -199,6 +200,7 @@ private:
     std::vector<std::unique_ptr<SimRobot>> robots_;
     RadioChannel radio_;
     DiscIndex index_;
+    ConePattern dirt_cone_;
     int falls_ = 0;
     int episode_ = 0;
     int interval_ = 0;
