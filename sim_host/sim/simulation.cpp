@@ -22,6 +22,9 @@ constexpr float kVmax_mps = 0.5f;         // Table 3.1
 
 float gauss(Rng &rng, float sigma) { return sigma * static_cast<float>(rng.normal()); }
 
+// A period [s] as whole microseconds, at least one.
+uint64_t period_us(float seconds) { return std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(static_cast<double>(seconds) * 1e6))); }
+
 }  // namespace
 
 std::vector<std::string> sim_config_problems(const SimConfig &c)
@@ -96,6 +99,7 @@ hal_status_t SimRobot::hal_gripper_connect()
     if (gripped_ >= 0) return HAL_ERR_BUSY;
     const int j = sim_.aligned_in_front(index_);
     if (j < 0) return HAL_ERR_NOT_ALIGNED;
+    if (sim_.robot(j).gripped_ == index_) return HAL_ERR_BUSY;  // already joined, by its gripper
     joint_ = sim_.world_->weld(body_, sim_.robot(j).body_);
     gripped_ = j;
     return HAL_OK;
@@ -204,6 +208,8 @@ Simulation::Simulation(const SimConfig &cfg)
     interval_ticks_ = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(cfg_.interval_s * 1e6 / static_cast<double>(tick_us_))));
     pose_log_ticks_ = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(cfg_.pose_log_period_s * 1e6 / static_cast<double>(tick_us_))));
     radio_ = RadioChannel(cfg_.radio, cfg_.robots, cfg_.seed);
+    if (cfg_.scenario.obstacle_period_s > 0.0f) next_obstacle_move_us_ = period_us(cfg_.scenario.obstacle_period_s);
+    if (cfg_.scenario.random_sequence) next_episode_us_ = period_us(cfg_.scenario.episode_s);
     for (int i = 0; i < cfg_.robots; ++i) robots_.push_back(std::make_unique<SimRobot>(*this, i, cfg_.seed));
 
     const EnvType first = cfg_.scenario.random_sequence ? draw_episode_type(layout_rng_) : scenario_env_type(cfg_.scenario);
@@ -481,16 +487,14 @@ void Simulation::tick()
     check_falls();
 
     // 5. Schedules: dynamic obstacles, episodes, intervals, pose log.
-    if (cfg_.scenario.obstacle_period_s > 0.0f) {
-        const uint64_t period = static_cast<uint64_t>(std::llround(cfg_.scenario.obstacle_period_s * 1e6));
-        if (now_us_ % period == 0) move_obstacles();
+    if (next_obstacle_move_us_ > 0 && now_us_ >= next_obstacle_move_us_) {
+        move_obstacles();
+        next_obstacle_move_us_ += period_us(cfg_.scenario.obstacle_period_s);
     }
-    if (cfg_.scenario.random_sequence) {
-        const uint64_t period = static_cast<uint64_t>(std::llround(cfg_.scenario.episode_s * 1e6));
-        if (now_us_ % period == 0 && tick_ < total_ticks_) {
-            episode_++;
-            build_world(draw_episode_type(layout_rng_), false);
-        }
+    if (next_episode_us_ > 0 && now_us_ >= next_episode_us_ && tick_ < total_ticks_) {
+        episode_++;
+        build_world(draw_episode_type(layout_rng_), false);
+        next_episode_us_ += period_us(cfg_.scenario.episode_s);
     }
     if (tick_ % interval_ticks_ == 0) close_interval();
     if (tick_ % pose_log_ticks_ == 0) emit_pose_telemetry();

@@ -203,6 +203,8 @@ private:
     ConePattern dirt_cone_;
     int falls_ = 0;
     int episode_ = 0;
+    uint64_t next_obstacle_move_us_ = 0;  // 0: obstacles never move
+    uint64_t next_episode_us_ = 0;        // 0: one environment for the run
     int interval_ = 0;
     bool pending_row_ = false;
     IntervalRow row_;
