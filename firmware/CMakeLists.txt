@@ -10,6 +10,7 @@ add_library(swarmhh_firmware STATIC
   behaviours/collision_avoidance.c
   behaviours/gap_avoidance.c
   behaviours/heuristic.c
+  behaviours/heuristic_set.c
   behaviours/exploring.c
   robot/sense.c
   robot/reward.c
