@@ -10,6 +10,9 @@ packages=(
   liblcm-dev liblcm-bin libglib2.0-dev  # LCM (its .pc needs glib), lcm-gen, log tools
   libcmocka-dev libeigen3-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
+  libcairo2-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev  # simulator: pictures, CLI, scenario files
+  python3 python3-numpy python3-scipy python3-matplotlib python3-tqdm  # campaigns and reports
+  python3-pytest python3-dask python3-distributed
 )
 
 missing=()
