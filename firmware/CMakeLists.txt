@@ -2,6 +2,8 @@
 # Sub-folders are the layers of DESIGN.md: robot/ (the tick), behaviours/
 # (heuristics and shared avoidance), motion/ (kinematics, target reaching),
 # util/ (maths, HAL-backed random), hh/ (domain-free learners, later).
+add_subdirectory(hh)
+
 add_library(swarmhh_firmware STATIC
   util/fw_math.c
   util/fw_random.c
@@ -19,7 +21,7 @@ add_library(swarmhh_firmware STATIC
 )
 target_include_directories(swarmhh_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmhh_firmware
-  PUBLIC swarmhh_hal swarmhh_proto
+  PUBLIC swarmhh_hal swarmhh_proto swarmhh_hh
   PRIVATE swarmhh_firmware_warnings)
 # libm: glibc on the host, newlib on the board.
 target_link_libraries(swarmhh_firmware PUBLIC m)

@@ -4,6 +4,7 @@
  * doing, which is all the simulator may show of its mind (DESIGN.md 8). */
 #include "robot/robot.h"
 
+#include "hh/hh_random.h"
 #include "robot/telemetry.h"
 
 robot_config_t robot_default_config(void)
@@ -15,7 +16,9 @@ robot_config_t robot_default_config(void)
         .gap = gap_avoidance_default_config(),
         .bhv = bhv_default_config(),
         .reward = reward_default_config(),
+        .controller = ROBOT_CTRL_FIXED,
         .heuristic = BHV_EXPLORING,
+        .set = bhv_set_table_7_1(),
         .collision_avoidance = true,
         .gap_avoidance = true,
         .control_period_ms = 50u, /* 20 Hz control */
@@ -29,6 +32,33 @@ static bhv_ctx_t make_ctx(const robot_t *robot, const sense_t *s)
     return ctx;
 }
 
+/* The next heuristic of a learning controller, at a decision point. */
+static bhv_id_t choose(const robot_t *robot)
+{
+    const robot_config_t *cfg = &robot->cfg;
+    if (cfg->controller == ROBOT_CTRL_RANDOM) {
+        const uint8_t i = hh_random_select(hal_random_u32(robot->hal), cfg->set.count); /* §4.5.3 */
+        return cfg->set.ids[i];
+    }
+    return cfg->heuristic;
+}
+
+static bool controller_valid(const robot_config_t *cfg)
+{
+    if (cfg->controller == ROBOT_CTRL_FIXED) {
+        return bhv_implemented(cfg->heuristic);
+    }
+    if (cfg->controller != ROBOT_CTRL_RANDOM || cfg->set.count == 0u || cfg->set.count > BHV_SET_MAX) {
+        return false;
+    }
+    for (uint8_t i = 0; i < cfg->set.count; ++i) {
+        if (!bhv_implemented(cfg->set.ids[i])) {
+            return false;
+        }
+    }
+    return true;
+}
+
 bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
 {
     robot->hal = hal;
@@ -38,11 +68,14 @@ bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
     robot->last_cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
     robot->last_interval = (reward_interval_t){ .interval = -1, .end_ms = 0u, .f_mps = 0.0f, .cleaned_m2 = 0.0f };
 
+    if (!controller_valid(cfg)) {
+        return false;
+    }
     sense_t s;
     sense_read(hal, &s);
     reward_init(&robot->reward, s.now_ms);
     const bhv_ctx_t ctx = make_ctx(robot, &s);
-    if (!bhv_enter(&robot->bhv, cfg->heuristic, &ctx)) {
+    if (!bhv_enter(&robot->bhv, choose(robot), &ctx)) {
         return false;
     }
     telemetry_heuristic(hal, s.now_ms, robot->bhv.id, bhv_locked(&robot->bhv));
@@ -89,6 +122,15 @@ void robot_step(robot_t *robot)
     if (reward_update(&robot->reward, &cfg->reward, &s, &done)) {
         robot->last_interval = done;
         telemetry_interval_reward(hal, &done);
+        /* A decision point (T, Table 4.2); a locked heuristic (an organism
+         * over a gap) is kept until it unlocks. */
+        if (cfg->controller != ROBOT_CTRL_FIXED && !bhv_locked(&robot->bhv)) {
+            const bhv_id_t next = choose(robot);
+            if (next != robot->bhv.id) {
+                bhv_exit(&robot->bhv, &ctx);
+                (void)bhv_enter(&robot->bhv, next, &ctx); /* implemented: checked at init */
+            }
+        }
         telemetry_heuristic(hal, s.now_ms, robot->bhv.id, bhv_locked(&robot->bhv));
     }
 }

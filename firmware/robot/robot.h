@@ -12,11 +12,19 @@
 #include "behaviours/collision_avoidance.h"
 #include "behaviours/gap_avoidance.h"
 #include "behaviours/heuristic.h"
+#include "behaviours/heuristic_set.h"
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
 #include "robot/reward.h"
 #include "robot/sense.h"
 #include "swarmhh/hal/hal.h"
+
+/* Who picks the heuristic (DESIGN.md's controller table). */
+typedef enum robot_controller {
+    ROBOT_CTRL_FIXED = 0,   /* fixed:NAME: cfg.heuristic forever */
+    ROBOT_CTRL_RANDOM,      /* random: Simple Random over cfg.set every interval (§4.5.3) */
+    ROBOT_CTRL_COUNT
+} robot_controller_t;
 
 typedef struct robot_config {
     diff_drive_config_t drive;          /* Table 3.1 */
@@ -25,7 +33,9 @@ typedef struct robot_config {
     gap_avoidance_config_t gap;         /* §4.3, Alg. 5 */
     bhv_config_t bhv;                   /* the heuristics' parameters */
     reward_config_t reward;             /* Eq. 3.4, Table 4.2 */
-    bhv_id_t heuristic;                 /* the heuristic run (controller fixed:NAME) */
+    robot_controller_t controller;
+    bhv_id_t heuristic;                 /* ROBOT_CTRL_FIXED: the heuristic run */
+    bhv_set_t set;                      /* ROBOT_CTRL_RANDOM: the heuristics chosen among */
     bool collision_avoidance;           /* Alg. 4 on (tests may turn it off) */
     bool gap_avoidance;                 /* Alg. 5 on (tests may turn it off) */
     uint32_t control_period_ms;         /* one control tick */
@@ -43,11 +53,13 @@ typedef struct robot {
     reward_interval_t last_interval;    /* the last finished interval */
 } robot_t;
 
-/* Thesis defaults for every part of the robot; runs H2 Exploring. */
+/* Thesis defaults for every part of the robot; runs H2 Exploring; the set
+ * is Table 7.1's nine. */
 robot_config_t robot_default_config(void);
 
-/* Bind a robot to its HAL, reset its state and enter cfg->heuristic.
- * Returns false if that heuristic is not implemented. */
+/* Bind a robot to its HAL, reset its state and enter its first heuristic
+ * (cfg->heuristic, or a random one of cfg->set). Returns false, with the
+ * robot unusable, if a heuristic it could run is not implemented. */
 bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg);
 
 /* One control tick. */

@@ -12,13 +12,19 @@
 #include "radio/radio_channel.hpp"
 #include "sensors/sensing.hpp"
 
+extern "C" {
+#include "robot/robot.h"
+}
+
 namespace swarmhh::sim {
 
 struct SimConfig {
     Scenario scenario;
     int robots = 5;
-    // "fixed:NAME" runs heuristic NAME forever; "none" runs no firmware
-    // (robots stand still unless a test scripts them).
+    // "fixed:NAME" runs heuristic NAME forever; "random[:SET]" picks one of
+    // SET (9, 8, 5 or a comma list; default 9) at random every interval
+    // (§4.5.3, no learning); "none" runs no firmware (robots stand still
+    // unless a test scripts them).
     std::string controller = "fixed:exploring";
     uint64_t seed = 1;
     double seconds = 2000.0;
@@ -40,6 +46,10 @@ struct SimConfig {
     // Pose telemetry sampling in the log [s].
     double pose_log_period_s = 1.0;
 };
+
+// The firmware configuration for c's controller; false with `why` if the
+// controller string is not valid for this firmware.
+bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why);
 
 // Problems with a configuration (beyond the scenario's own), empty if fine.
 std::vector<std::string> sim_config_problems(const SimConfig &c);

@@ -27,6 +27,42 @@ uint64_t period_us(float seconds) { return std::max<uint64_t>(1, static_cast<uin
 
 }  // namespace
 
+bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why)
+{
+    rc = robot_default_config();
+    rc.collision_avoidance = c.collision_avoidance;
+    rc.gap_avoidance = c.gap_avoidance;
+    rc.control_period_ms = static_cast<uint32_t>(1000 / std::max(1, c.control_hz));
+    const std::string &ctl = c.controller;
+    if (ctl == "none") return true;
+    if (ctl.rfind("fixed:", 0) == 0) {
+        const std::string name = ctl.substr(6);
+        rc.controller = ROBOT_CTRL_FIXED;
+        rc.heuristic = bhv_from_name(name.c_str());
+        if (rc.heuristic == BHV_COUNT) { why = "no heuristic named '" + name + "'"; return false; }
+        if (!bhv_implemented(rc.heuristic)) { why = "heuristic '" + name + "' is not implemented yet"; return false; }
+        return true;
+    }
+    if (ctl == "random" || ctl.rfind("random:", 0) == 0) {
+        const std::string spec = ctl == "random" ? "9" : ctl.substr(7);
+        rc.controller = ROBOT_CTRL_RANDOM;
+        if (!bhv_set_parse(spec.c_str(), &rc.set)) {
+            why = "'" + spec + "' is not a heuristic set (9, 8, 5 or a comma list of names)";
+            return false;
+        }
+        for (uint8_t i = 0; i < rc.set.count; ++i) {
+            if (!bhv_implemented(rc.set.ids[i])) {
+                why = std::string("random: heuristic '") + bhv_name(rc.set.ids[i]) +
+                      "' of the set is not implemented yet";
+                return false;
+            }
+        }
+        return true;
+    }
+    why = "'" + ctl + "' is not one of: fixed:NAME, random[:SET], none";
+    return false;
+}
+
 std::vector<std::string> sim_config_problems(const SimConfig &c)
 {
     std::vector<std::string> p = scenario_problems(c.scenario);
@@ -41,14 +77,9 @@ std::vector<std::string> sim_config_problems(const SimConfig &c)
     if (c.radio.bandwidth_Bps == 0) p.push_back("radio bandwidth: must be > 0");
     if (!c.start_poses.empty() && static_cast<int>(c.start_poses.size()) != c.robots)
         p.push_back("start_poses: give one pose per robot");
-    if (c.controller != "none" && c.controller.rfind("fixed:", 0) != 0)
-        p.push_back("controller: '" + c.controller + "' is not one of: fixed:NAME, none");
-    if (c.controller.rfind("fixed:", 0) == 0) {
-        const std::string name = c.controller.substr(6);
-        const bhv_id_t id = bhv_from_name(name.c_str());
-        if (id == BHV_COUNT) p.push_back("controller: no heuristic named '" + name + "'");
-        else if (!bhv_implemented(id)) p.push_back("controller: heuristic '" + name + "' is not implemented yet");
-    }
+    robot_config_t rc;
+    std::string why;
+    if (!firmware_config(c, rc, why)) p.push_back("controller: " + why);
     return p;
 }
 
@@ -216,15 +247,10 @@ Simulation::Simulation(const SimConfig &cfg)
     build_world(first, true);
 
     // Firmware last: it reads its sensors at init.
-    if (cfg_.controller.rfind("fixed:", 0) == 0) {
-        robot_config_t rc = robot_default_config();
-        rc.heuristic = bhv_from_name(cfg_.controller.substr(6).c_str());
-        rc.collision_avoidance = cfg_.collision_avoidance;
-        rc.gap_avoidance = cfg_.gap_avoidance;
-        rc.control_period_ms = static_cast<uint32_t>(tick_us_ / 1000);
-        // The firmware's reward interval T is the metrics interval, so each
-        // row's reward is the firmware's own for that interval.
-        rc.reward.interval_ms = static_cast<uint32_t>(std::llround(cfg_.interval_s * 1000.0));
+    robot_config_t rc;
+    std::string why;
+    firmware_config(cfg_, rc, why);  // validated above
+    if (cfg_.controller != "none") {
         for (auto &r : robots_) {
             if (!robot_init(&r->fw_, &r->hal_, &rc)) throw std::invalid_argument("firmware refused the controller");
             r->has_fw_ = true;

@@ -9,7 +9,13 @@ foreach(_src IN LISTS _fw_sources)
   if(NOT EXISTS ${_test})
     message(FATAL_ERROR "firmware/${_src} has no unit test: expected tests/unit/firmware/${_dir}/test_${_name}.c")
   endif()
+  if(_dir MATCHES "^hh")
+    # The domain barrier: hh tests see the hh library and nothing else.
+    set(_libs swarmhh_hh)
+  else()
+    set(_libs swarmhh_firmware swarmhh_hal_fake)
+  endif()
   swarmhh_add_cmocka_test(test_fw_${_dir}_${_name}
     SOURCES ${_test}
-    LIBS swarmhh_firmware swarmhh_hal_fake)
+    LIBS ${_libs})
 endforeach()

@@ -176,6 +176,40 @@ static void test_interval_end_emits_the_reward(void **state)
     assert_true(seen);
 }
 
+static void test_random_controller_refuses_a_set_with_unimplemented_heuristics(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    robot_config_t cfg = robot_default_config();
+    cfg.controller = ROBOT_CTRL_RANDOM;
+    cfg.set = bhv_set_table_7_1(); /* the bridging heuristics are not in this firmware yet */
+    robot_t robot;
+    assert_false(robot_init(&robot, &fake.hal, &cfg));
+    cfg.set.count = 0u;
+    assert_false(robot_init(&robot, &fake.hal, &cfg));
+}
+
+static void test_random_controller_draws_at_init_and_every_interval(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    make_dirty(&fake); /* exploring draws nothing over dirt: every draw is a decision */
+    robot_config_t cfg = robot_default_config();
+    cfg.controller = ROBOT_CTRL_RANDOM;
+    assert_true(bhv_set_parse("exploring", &cfg.set));
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    assert_int_equal(fake.random_calls, 1);
+    for (unsigned t = 1; t <= 1600u; ++t) { /* 80 s: two decision points */
+        fake.now_ms = t * cfg.control_period_ms;
+        robot_step(&robot);
+    }
+    assert_int_equal(fake.random_calls, 3);
+    assert_int_equal(robot.bhv.id, BHV_EXPLORING);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -187,6 +221,8 @@ int main(void)
         cmocka_unit_test(test_gap_avoidance_off_drives_into_the_gap),
         cmocka_unit_test(test_init_reports_the_heuristic_and_refuses_unimplemented),
         cmocka_unit_test(test_interval_end_emits_the_reward),
+        cmocka_unit_test(test_random_controller_refuses_a_set_with_unimplemented_heuristics),
+        cmocka_unit_test(test_random_controller_draws_at_init_and_every_interval),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
