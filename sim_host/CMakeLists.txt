@@ -22,3 +22,23 @@ target_link_libraries(swarmhh_sim
   PUBLIC swarmhh_firmware swarmhh_proto box2d::box2d PkgConfig::TOMLPP nlohmann_json::nlohmann_json
          PkgConfig::CAIRO PkgConfig::LCM
   PRIVATE swarmhh_warnings)
+
+# Run outputs (RunObserver implementations): metrics CSV/JSON, the LCM
+# telemetry log, cairo pictures, the progress bar; all written atomically.
+add_library(swarmhh_sim_output STATIC
+  output/atomic_file.cpp
+  output/format.cpp
+  output/run_info.cpp
+  output/metrics_writer.cpp
+  output/telemetry_log.cpp
+  output/map_picture.cpp
+  output/progress_bar.cpp
+)
+# fontconfig: cairo's text loads fonts through it; we free its caches at exit.
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+target_link_libraries(swarmhh_sim_output PUBLIC swarmhh_sim PRIVATE PkgConfig::FONTCONFIG swarmhh_warnings)
+target_compile_definitions(swarmhh_sim_output PRIVATE SWARMHH_VERSION="${PROJECT_VERSION}")
+
+# The swarmhh-sim command.
+add_executable(swarmhh-sim app/main.cpp)
+target_link_libraries(swarmhh-sim PRIVATE swarmhh_sim_output CLI11::CLI11 swarmhh_warnings)

@@ -33,6 +33,9 @@ bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why)
     rc.collision_avoidance = c.collision_avoidance;
     rc.gap_avoidance = c.gap_avoidance;
     rc.control_period_ms = static_cast<uint32_t>(1000 / std::max(1, c.control_hz));
+    // The firmware's reward interval T is the metrics interval, so each
+    // row's reward is the firmware's own for that interval.
+    rc.reward.interval_ms = static_cast<uint32_t>(std::llround(c.interval_s * 1000.0));
     const std::string &ctl = c.controller;
     if (ctl == "none") return true;
     if (ctl.rfind("fixed:", 0) == 0) {

@@ -1,0 +1,227 @@
+// swarmhh-sim: run the simulator from the command line. Parses the flags,
+// builds and validates the whole configuration before anything is written,
+// then runs with the metrics writer, telemetry log, pictures and progress
+// bar attached, and prints a one-line summary.
+//
+// Exit status: 0 done; 2 a wrong flag, value, scenario or configuration
+// (nothing written); 1 a failure while running or writing (no output file
+// is left looking complete: see output/atomic_file.hpp).
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "output/format.hpp"
+#include "output/map_picture.hpp"
+#include "output/metrics_writer.hpp"
+#include "output/progress_bar.hpp"
+#include "output/run_info.hpp"
+#include "output/telemetry_log.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+using namespace swarmhh::sim;
+namespace out = swarmhh::sim::output;
+
+constexpr int kExitUsage = 2;
+constexpr int kExitFailure = 1;
+
+struct Options {
+    std::string scenario = "empty";
+    std::string out_dir = "runs/latest";
+    std::vector<double> snapshots_s;
+    bool trajectories = false;
+    bool quiet = false;
+    int image_px = out::map_default_style().longer_side_px;
+    std::string dirt;
+    float width_m = 0.0f, height_m = 0.0f;
+    bool no_noise = false, no_gap_avoidance = false, no_collision_avoidance = false;
+};
+
+bool ends_with(const std::string &s, const std::string &suffix)
+{
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A preset name, or a scenario file (anything that looks like a path).
+Scenario load_scenario(const std::string &arg)
+{
+    const bool is_file = ends_with(arg, ".toml") || ends_with(arg, ".json") || arg.find('/') != std::string::npos ||
+                         arg.find('.') != std::string::npos;
+    return is_file ? scenario_from_file(arg) : scenario_preset(arg);
+}
+
+std::string join(const std::vector<std::string> &v)
+{
+    std::string s;
+    for (const auto &x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+}
+
+// Validators whose messages say what is wanted (CLI11's own print the
+// limits of a double).
+const CLI::Validator kPositive(
+    [](std::string &v) {
+        const double x = std::strtod(v.c_str(), nullptr);
+        return x > 0.0 && std::isfinite(x) ? std::string() : "must be a number > 0, not '" + v + "'";
+    },
+    "> 0");
+const CLI::Validator kNonNegative(
+    [](std::string &v) {
+        const double x = std::strtod(v.c_str(), nullptr);
+        return x >= 0.0 && std::isfinite(x) ? std::string() : "must be a number >= 0, not '" + v + "'";
+    },
+    ">= 0");
+// CLI11 would wrap "-1" into a huge unsigned value.
+const CLI::Validator kUnsigned(
+    [](std::string &v) {
+        return v.find('-') == std::string::npos ? std::string() : "must not be negative, not '" + v + "'";
+    },
+    "");
+
+int fail_usage(const std::string &msg)
+{
+    std::fprintf(stderr, "swarmhh-sim: %s\n", msg.c_str());
+    return kExitUsage;
+}
+
+int run(int argc, char **argv)
+{
+    SimConfig cfg;
+    Options o;
+
+    CLI::App app{"swarmhh-sim: simulate a swarm of facade-cleaning robots, each running the real firmware.\n"
+                 "Writes metrics.csv, team.csv, metrics.json, telemetry.lcmlog, final.png (and snapshots) to --out.",
+                 "swarmhh-sim"};
+    app.option_defaults()->always_capture_default();
+    app.set_version_flag("--version", out::program_version());
+    app.get_formatter()->column_width(34);
+
+    app.add_option("--scenario", o.scenario,
+                   "Preset (" + join(scenario_preset_names()) + ") or a scenario file ending in .toml or .json");
+    app.add_option("--robots", cfg.robots, "Number of robots");
+    app.add_option("--controller", cfg.controller,
+                   "fixed:NAME (one heuristic forever, e.g. fixed:exploring), random[:SET] (a random heuristic of "
+                   "SET = 9, 8, 5 or a comma list of names every interval), or none (no firmware)");
+    app.add_option("--seconds", cfg.seconds, "Simulated time to run [s]")->check(kPositive);
+    app.add_option("--seed", cfg.seed, "Seed: a run is a pure function of its flags and seed")->check(kUnsigned);
+    app.add_option("--out", o.out_dir, "Output folder (created; files in it are replaced)");
+    app.add_option("--snapshot", o.snapshots_s,
+                   "Picture times [s], comma separated, e.g. 200,600,1000: snapshot_<t>s.png")
+        ->default_str("none")
+        ->delimiter(',')
+        ->check(kNonNegative);
+    app.add_flag("--trajectories", o.trajectories, "Draw each robot's path in the pictures");
+    app.add_option("--image-px", o.image_px, "Pictures: the arena's longer side [px]")->check(CLI::Range(64, 16384));
+    app.add_flag("--no-noise", o.no_noise, "Exact sensors (no IR, dirt, GPS or compass noise)");
+    app.add_flag("--no-gap-avoidance", o.no_gap_avoidance, "Turn off the firmware's gap avoidance (Alg. 5)");
+    app.add_flag("--no-collision-avoidance", o.no_collision_avoidance,
+                 "Turn off the firmware's collision avoidance (Alg. 4)");
+    app.add_option("--radio-loss", cfg.radio.loss_prob, "Radio: probability a frame is lost, per receiver [0..1]")
+        ->check(CLI::Range(0.0f, 1.0f));
+    app.add_option("--radio-latency-ms", cfg.radio.latency_ms, "Radio: delivery latency [ms]")->check(kUnsigned);
+    app.add_option("--radio-bandwidth", cfg.radio.bandwidth_Bps, "Radio: bandwidth per robot [bytes/s]")
+        ->check(kUnsigned)
+        ->check(kPositive);
+    app.add_option("--radio-range", cfg.radio.range_m, "Radio: range [m]")->check(kNonNegative);
+    app.add_option("--physics", cfg.physics, "Physics backend: box2d");
+    app.add_option("--interval", cfg.interval_s, "Metrics and reward interval T [s] (Table 4.2)")
+        ->check(kPositive);
+    app.add_option("--width", o.width_m, "Override the scenario's arena width [m]")
+        ->default_str("scenario's")
+        ->check(kPositive);
+    app.add_option("--height", o.height_m, "Override the scenario's arena height [m]")
+        ->default_str("scenario's")
+        ->check(kPositive);
+    app.add_option("--dirt", o.dirt, "Override the scenario's dirt: uniform or patchy")
+        ->default_str("scenario's")
+        ->check(CLI::IsMember({"uniform", "patchy"}));
+    app.add_flag("--quiet", o.quiet, "No progress bar (it is drawn only when stderr is a terminal)");
+    app.footer("Exit status: 0 done, 2 bad flags or configuration (nothing written), 1 failure while running.\n"
+               "Example: swarmhh-sim --scenario gaps --robots 5 --seconds 2000 --seed 1 --snapshot 600,1200 "
+               "--out runs/gaps");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError &e) {
+        const int code = app.exit(e);  // help and version: 0; errors are printed to stderr
+        return code == 0 ? 0 : kExitUsage;
+    }
+
+    // Build the whole configuration and validate it before touching --out.
+    try {
+        cfg.scenario = load_scenario(o.scenario);
+    } catch (const ScenarioError &e) {
+        return fail_usage(e.what());
+    }
+    if (app.count("--width") > 0) cfg.scenario.width_m = o.width_m;
+    if (app.count("--height") > 0) cfg.scenario.height_m = o.height_m;
+    if (!o.dirt.empty()) cfg.scenario.dirt = o.dirt == "patchy" ? DirtPattern::kPatchy : DirtPattern::kUniform;
+    cfg.noise.enabled = !o.no_noise;
+    cfg.gap_avoidance = !o.no_gap_avoidance;
+    cfg.collision_avoidance = !o.no_collision_avoidance;
+    for (double t : o.snapshots_s) {
+        if (t > cfg.seconds) {
+            char msg[160];
+            std::snprintf(msg, sizeof msg, "--snapshot: %g s is after the end of the run (--seconds %g)", t, cfg.seconds);
+            return fail_usage(msg);
+        }
+    }
+    if (o.out_dir.empty()) return fail_usage("--out: must not be empty");
+
+    std::unique_ptr<Simulation> sim;
+    try {
+        sim = std::make_unique<Simulation>(cfg);
+    } catch (const ScenarioError &e) {
+        return fail_usage(e.what());
+    } catch (const std::invalid_argument &e) {
+        return fail_usage(e.what());
+    } catch (const std::exception &e) {  // e.g. out of memory for a huge dirt field
+        std::fprintf(stderr, "swarmhh-sim: error: %s\n", e.what());
+        return kExitFailure;
+    }
+
+    try {
+        std::filesystem::create_directories(o.out_dir);
+        out::MapStyle style = out::map_default_style();
+        style.longer_side_px = o.image_px;
+        style.trajectories = o.trajectories;
+        out::MetricsWriter metrics(o.out_dir);
+        out::TelemetryLog telemetry(o.out_dir);
+        out::MapPictures pictures(o.out_dir, style, o.snapshots_s);
+        out::ProgressBar progress(stderr, out::progress_bar_wanted(o.quiet));
+        sim->add_observer(&metrics);
+        sim->add_observer(&telemetry);
+        sim->add_observer(&pictures);
+        sim->add_observer(&progress);
+        sim->run();
+
+        const RadioStats &radio = sim->radio().stats();
+        const double team = sim->team_cleaned_m2();
+        std::printf("swarmhh-sim: %s, %d robots, %s, %g s, seed %llu: team cleaned %.1f m\xc2\xb2 (%.1f units), "
+                    "falls %d, messages %llu sent / %llu dropped -> %s\n",
+                    cfg.scenario.name.c_str(), cfg.robots, cfg.controller.c_str(), cfg.seconds,
+                    static_cast<unsigned long long>(cfg.seed), team, team / out::kUnitArea_m2, sim->falls(),
+                    static_cast<unsigned long long>(radio.sent), static_cast<unsigned long long>(radio.dropped_total()),
+                    o.out_dir.c_str());
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "swarmhh-sim: error: %s\n", e.what());
+        return kExitFailure;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    const int status = run(argc, argv);
+    out::release_picture_caches();
+    return status;
+}

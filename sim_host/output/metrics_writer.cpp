@@ -1,0 +1,160 @@
+// metrics.csv, team.csv and metrics.json.
+#include "output/metrics_writer.hpp"
+
+#include "output/run_info.hpp"
+
+namespace swarmhh::sim::output {
+
+MetricsWriter::MetricsWriter(std::string dir) : dir_(std::move(dir)) {}
+
+std::string MetricsWriter::robot_csv_header()
+{
+    return "interval,end_s,robot,cleaned_m2,cleaned_total_m2,cleaned_units,reward,heuristic,fallen,msgs_sent,msgs_dropped\n";
+}
+
+std::string MetricsWriter::team_csv_header()
+{
+    return "interval,end_s,team_cleaned_m2,team_cleaned_total_m2,team_cleaned_units,falls_total,msgs_sent,msgs_dropped\n";
+}
+
+std::string MetricsWriter::robot_csv_rows(const IntervalRow &row)
+{
+    std::string out;
+    for (size_t i = 0; i < row.robots.size(); ++i) {
+        const IntervalRow::PerRobot &r = row.robots[i];
+        out += std::to_string(row.interval) + ',' + fmt_double(row.end_s) + ',' + std::to_string(i + 1) + ',' +
+               fmt_double(r.cleaned_m2) + ',' + fmt_double(r.cleaned_total_m2) + ',' +
+               fmt_double(r.cleaned_m2 / kUnitArea_m2) + ',' + fmt_float(r.reward) + ',' +
+               heuristic_label(r.heuristic) + ',' + (r.fallen ? "1" : "0") + ',' + std::to_string(r.msgs_sent) +
+               ',' + std::to_string(r.msgs_dropped) + '\n';
+    }
+    return out;
+}
+
+std::string MetricsWriter::team_csv_row(const IntervalRow &row)
+{
+    return std::to_string(row.interval) + ',' + fmt_double(row.end_s) + ',' + fmt_double(row.team_cleaned_m2) + ',' +
+           fmt_double(row.team_cleaned_total_m2) + ',' + fmt_double(row.team_cleaned_m2 / kUnitArea_m2) + ',' +
+           std::to_string(row.falls_total) + ',' + std::to_string(row.msgs_sent) + ',' +
+           std::to_string(row.msgs_dropped) + '\n';
+}
+
+void MetricsWriter::on_start(const Simulation &sim)
+{
+    robots_csv_ = std::make_unique<AtomicFile>(dir_, "metrics.csv");
+    team_csv_ = std::make_unique<AtomicFile>(dir_, "team.csv");
+    robots_csv_->write(robot_csv_header());
+    team_csv_->write(team_csv_header());
+    seen_fallen_.assign(static_cast<size_t>(sim.robot_count()), false);
+    note_falls(sim);
+}
+
+void MetricsWriter::note_falls(const Simulation &sim)
+{
+    if (sim.episode() != episode_) {  // a new episode revives every robot on a new layout
+        episode_ = sim.episode();
+        Json l = layout_json(sim.layout());
+        l["episode"] = episode_;
+        l["start_s"] = json_double(sim.time_s());
+        layouts_.push_back(std::move(l));
+    }
+    for (int i = 0; i < sim.robot_count(); ++i) {
+        const bool fallen = sim.robot(i).fallen();
+        if (fallen && !seen_fallen_[static_cast<size_t>(i)])
+            falls_.push_back({sim.robot(i).id(), sim.robot(i).fell_at_s(), episode_});
+        seen_fallen_[static_cast<size_t>(i)] = fallen;
+    }
+}
+
+void MetricsWriter::on_tick(const Simulation &sim)
+{
+    // Falls are rare and every robot is checked: cheap next to one physics step.
+    if (sim.falls() != static_cast<int>(falls_.size()) || sim.episode() != episode_) note_falls(sim);
+}
+
+void MetricsWriter::on_interval(const Simulation &, const IntervalRow &row)
+{
+    robots_csv_->write(robot_csv_rows(row));
+    team_csv_->write(team_csv_row(row));
+    // Flushed every interval: a run that dies keeps its rows in the .partial files.
+    robots_csv_->flush();
+    team_csv_->flush();
+
+    Json robots = Json::array();
+    for (size_t i = 0; i < row.robots.size(); ++i) {
+        const IntervalRow::PerRobot &r = row.robots[i];
+        robots.push_back(Json{{"robot", i + 1},
+                              {"cleaned_m2", json_double(r.cleaned_m2)},
+                              {"cleaned_total_m2", json_double(r.cleaned_total_m2)},
+                              {"cleaned_units", json_double(r.cleaned_m2 / kUnitArea_m2)},
+                              {"reward", json_float(r.reward)},
+                              {"heuristic", heuristic_label(r.heuristic)},
+                              {"fallen", r.fallen},
+                              {"msgs_sent", r.msgs_sent},
+                              {"msgs_dropped", r.msgs_dropped}});
+    }
+    intervals_.push_back(Json{{"interval", row.interval},
+                              {"end_s", json_double(row.end_s)},
+                              {"team",
+                               Json{{"cleaned_m2", json_double(row.team_cleaned_m2)},
+                                    {"cleaned_total_m2", json_double(row.team_cleaned_total_m2)},
+                                    {"cleaned_units", json_double(row.team_cleaned_m2 / kUnitArea_m2)},
+                                    {"falls_total", row.falls_total},
+                                    {"msgs_sent", row.msgs_sent},
+                                    {"msgs_dropped", row.msgs_dropped}}},
+                              {"robots", std::move(robots)}});
+}
+
+void MetricsWriter::on_finish(const Simulation &sim)
+{
+    note_falls(sim);
+    const RadioStats &radio = sim.radio().stats();
+
+    Json per_robot = Json::array();
+    for (int i = 0; i < sim.robot_count(); ++i) {
+        const SimRobot &r = sim.robot(i);
+        Json jr{{"robot", r.id()},
+                {"cleaned_m2", json_double(r.cleaned_m2())},
+                {"cleaned_units", json_double(r.cleaned_m2() / kUnitArea_m2)},
+                {"fallen", r.fallen()},
+                {"msgs_sent", sim.radio().stats_of(i).sent},
+                {"msgs_dropped", sim.radio().stats_of(i).dropped_total()}};
+        if (r.fallen()) jr["fell_at_s"] = json_double(r.fell_at_s());
+        per_robot.push_back(std::move(jr));
+    }
+    Json falls = Json::array();
+    for (const Fall &f : falls_)
+        falls.push_back(Json{{"robot", f.robot_id}, {"time_s", json_double(f.time_s)}, {"episode", f.episode}});
+    Json drops;
+    for (int k = 0; k < static_cast<int>(RadioDrop::kCount); ++k)
+        drops[radio_drop_name(static_cast<RadioDrop>(k))] = radio.dropped[static_cast<size_t>(k)];
+
+    Json j;
+    j["program"] = Json{{"name", "swarmhh-sim"}, {"version", program_version()}};
+    j["config"] = config_json(sim.config());
+    j["layout"] = layouts_.empty() ? Json() : layouts_.front();
+    if (sim.config().scenario.random_sequence) j["episodes"] = layouts_;
+    j["unit_area_m2"] = json_double(kUnitArea_m2);
+    j["intervals"] = std::move(intervals_);
+    j["totals"] = Json{{"seconds", json_double(sim.time_s())},
+                       {"ticks", sim.ticks()},
+                       {"team_cleaned_m2", json_double(sim.team_cleaned_m2())},
+                       {"team_cleaned_units", json_double(sim.team_cleaned_m2() / kUnitArea_m2)},
+                       // Of the last episode's dirt field (Environment II draws a new one per episode).
+                       {"dirt_initial_m2", json_double(sim.dirt().initial_m2())},
+                       {"dirt_remaining_m2", json_double(sim.dirt().remaining_m2())},
+                       {"falls", sim.falls()},
+                       {"msgs_sent", radio.sent},
+                       {"msgs_delivered", radio.delivered},
+                       {"msgs_dropped", radio.dropped_total()},
+                       {"robots", std::move(per_robot)}};
+    j["falls"] = std::move(falls);
+    j["radio_drops"] = std::move(drops);
+
+    write_file_atomic(dir_, "metrics.json", j.dump(2) + "\n");
+    robots_csv_->commit();
+    team_csv_->commit();
+    intervals_ = Json::array();
+}
+
+}  // namespace swarmhh::sim::output

@@ -1,0 +1,230 @@
+// Tests of sim_host/output/metrics_writer.cpp: metrics.csv, team.csv and
+// metrics.json against the simulation's own figures.
+#include <nlohmann/json.hpp>
+
+#include "output/format.hpp"
+#include "output/metrics_writer.hpp"
+
+#include "output_support.hpp"
+
+using namespace out_test;
+using swarmhh::sim::output::MetricsWriter;
+
+namespace {
+
+// Keeps the rows the simulation hands to observers.
+struct RowRecorder : RunObserver {
+    std::vector<IntervalRow> rows;
+    void on_interval(const Simulation &, const IntervalRow &r) override { rows.push_back(r); }
+};
+
+}  // namespace
+
+static void test_robot_rows_follow_the_intervals_and_add_up(void **)
+{
+    ScratchDir dir;
+    SimConfig c = quiet_config("empty", 3, 100.0);  // intervals end at 40, 80 and (partial) 100 s
+    Simulation sim(c);
+    MetricsWriter w(dir.str());
+    RowRecorder rec;
+    sim.add_observer(&w);
+    sim.add_observer(&rec);
+    sim.run();
+
+    const auto rows = read_csv(dir / "metrics.csv");
+    assert_string_equal(split(read_file(dir / "metrics.csv"), '\n')[0].c_str(),
+                        "interval,end_s,robot,cleaned_m2,cleaned_total_m2,cleaned_units,reward,heuristic,fallen,msgs_sent,msgs_dropped");
+    assert_int_equal(rows.size(), 1 + 3 * 3);
+    const double end_s[] = {40.0, 80.0, 100.0};
+    double total[3] = {0, 0, 0};
+    for (size_t k = 1; k < rows.size(); ++k) {
+        const auto &r = rows[k];
+        assert_int_equal(r.size(), 11);
+        const int interval = static_cast<int>((k - 1) / 3);
+        const int robot = static_cast<int>((k - 1) % 3);
+        assert_int_equal(std::atoi(r[0].c_str()), interval);
+        assert_near(num(r[1]), end_s[interval], 1e-9);
+        assert_int_equal(std::atoi(r[2].c_str()), robot + 1);  // id = index + 1
+        total[robot] += num(r[3]);
+        assert_near(num(r[4]), total[robot], 1e-6);             // cumulative
+        assert_near(num(r[5]), num(r[3]) / 2.98, 1e-6);        // §4.5.2 unit area
+        assert_near(num(r[3]), rec.rows[static_cast<size_t>(interval)].robots[static_cast<size_t>(robot)].cleaned_m2, 1e-6);
+        if (interval < 2) assert_true(num(r[6]) > 0.0);         // the firmware's reward of a full interval
+        assert_string_equal(r[7].c_str(), "exploring");
+        assert_string_equal(r[8].c_str(), "0");
+        assert_string_equal(r[9].c_str(), "0");
+        assert_string_equal(r[10].c_str(), "0");
+    }
+    for (int i = 0; i < 3; ++i) {
+        assert_true(total[i] > 0.5);  // every robot cleaned something
+        assert_near(total[i], sim.robot(i).cleaned_m2(), 1e-5);
+    }
+
+    const auto team = read_csv(dir / "team.csv");
+    assert_int_equal(team.size(), 1 + 3);
+    assert_string_equal(team[0][2].c_str(), "team_cleaned_m2");
+    double team_total = 0.0;
+    for (size_t k = 1; k < team.size(); ++k) {
+        double sum = 0.0;
+        for (size_t j = 0; j < 3; ++j) sum += num(rows[1 + (k - 1) * 3 + j][3]);
+        assert_near(num(team[k][2]), sum, 1e-5);
+        team_total += num(team[k][2]);
+        assert_near(num(team[k][3]), team_total, 1e-5);
+        assert_near(num(team[k][4]), num(team[k][2]) / 2.98, 1e-6);
+    }
+    assert_near(team_total, sim.team_cleaned_m2(), 1e-5);
+}
+
+static void test_a_shorter_interval_reports_the_firmware_reward_of_each(void **)
+{
+    // T is both the metrics interval and the firmware's reward interval, so
+    // every full interval carries the reward the robot reported for it.
+    ScratchDir dir;
+    SimConfig c = quiet_config("empty", 2, 100.0);
+    c.interval_s = 20.0;
+    Simulation sim(c);
+    MetricsWriter w(dir.str());
+    sim.add_observer(&w);
+    sim.run();
+    const auto rows = read_csv(dir / "metrics.csv");
+    assert_int_equal(rows.size(), 1 + 5 * 2);
+    for (size_t k = 1; k < rows.size(); ++k) {
+        assert_near(num(rows[k][1]), 20.0 * static_cast<double>((k + 1) / 2), 1e-9);
+        if (num(rows[k][3]) > 0.05) assert_true(num(rows[k][6]) > 0.0);  // it cleaned, so it was rewarded
+    }
+}
+
+static void test_json_holds_config_layout_rows_totals_and_version(void **)
+{
+    ScratchDir dir;
+    SimConfig c = quiet_config("gaps", 2, 50.0, 42);
+    c.radio.loss_prob = 0.25f;
+    Simulation sim(c);
+    MetricsWriter w(dir.str());
+    sim.add_observer(&w);
+    sim.run();
+
+    const auto j = nlohmann::json::parse(read_file(dir / "metrics.json"));
+    assert_string_equal(j["program"]["version"].get<std::string>().c_str(), SWARMHH_VERSION);
+    const auto &cfg = j["config"];
+    assert_string_equal(cfg["scenario"]["name"].get<std::string>().c_str(), "gaps");
+    assert_int_equal(cfg["scenario"]["gaps"].get<int>(), 4);
+    assert_int_equal(cfg["robots"].get<int>(), 2);
+    assert_int_equal(cfg["seed"].get<uint64_t>(), 42);
+    assert_string_equal(cfg["controller"].get<std::string>().c_str(), "fixed:exploring");
+    assert_near(cfg["seconds"].get<double>(), 50.0, 0.0);
+    assert_false(cfg["noise"]["enabled"].get<bool>());
+    assert_near(cfg["radio"]["loss_prob"].get<double>(), 0.25, 0.0);  // written as 0.25, not 0.2500000037
+    assert_string_equal(cfg["physics"]["backend"].get<std::string>().c_str(), "box2d");
+
+    const auto &layout = j["layout"];
+    assert_string_equal(layout["type"].get<std::string>().c_str(), "gaps");
+    assert_int_equal(layout["surfaces"].get<int>(), 5);
+    assert_int_equal(layout["gaps"].size(), 4);
+    assert_int_equal(layout["obstacles"].get<int>(), 0);
+    assert_near(layout["arena"]["width_m"].get<double>(), 8.0, 0.0);
+
+    const auto &iv = j["intervals"];
+    assert_int_equal(iv.size(), 2);  // 40 s and the partial 50 s
+    assert_near(iv[1]["end_s"].get<double>(), 50.0, 1e-9);
+    assert_int_equal(iv[1]["robots"].size(), 2);
+    assert_int_equal(iv[1]["robots"][1]["robot"].get<int>(), 2);
+    const double team = iv[0]["team"]["cleaned_m2"].get<double>() + iv[1]["team"]["cleaned_m2"].get<double>();
+    assert_near(j["totals"]["team_cleaned_m2"].get<double>(), sim.team_cleaned_m2(), 1e-6);
+    assert_near(team, sim.team_cleaned_m2(), 1e-5);
+    assert_near(j["totals"]["team_cleaned_units"].get<double>(), sim.team_cleaned_m2() / 2.98, 1e-6);
+    assert_int_equal(j["totals"]["falls"].get<int>(), sim.falls());
+    assert_int_equal(j["falls"].size(), static_cast<size_t>(sim.falls()));
+    for (int k = 0; k < static_cast<int>(RadioDrop::kCount); ++k)
+        assert_true(j["radio_drops"].contains(radio_drop_name(static_cast<RadioDrop>(k))));
+    assert_int_equal(j["radio_drops"].size(), static_cast<size_t>(RadioDrop::kCount));
+}
+
+static void test_a_fall_is_recorded_with_robot_id_and_time(void **)
+{
+    ScratchDir dir;
+    SimConfig c = quiet_config("gaps", 2, 45.0);
+    c.controller = "none";
+    // Robot 1 (index 0) drives into the first gap (x in [1.064, 1.734]); robot 2 stands still.
+    c.start_poses = {{{0.5f, 4.0f}, 0.0f}, {{0.5f, 2.0f}, 0.0f}};
+    Simulation sim(c);
+    sim.set_script(0, constant_wheels(kVmaxWheel, kVmaxWheel));
+    MetricsWriter w(dir.str());
+    sim.add_observer(&w);
+    sim.run();
+    assert_int_equal(sim.falls(), 1);
+
+    const auto j = nlohmann::json::parse(read_file(dir / "metrics.json"));
+    assert_int_equal(j["falls"].size(), 1);
+    assert_int_equal(j["falls"][0]["robot"].get<int>(), 1);
+    assert_near(j["falls"][0]["time_s"].get<double>(), sim.robot(0).fell_at_s(), 1e-6);
+    assert_true(sim.robot(0).fell_at_s() > 0.5 && sim.robot(0).fell_at_s() < 3.0);
+    assert_true(j["totals"]["robots"][0]["fallen"].get<bool>());
+    assert_false(j["totals"]["robots"][1]["fallen"].get<bool>());
+
+    const auto rows = read_csv(dir / "metrics.csv");
+    assert_int_equal(rows.size(), 1 + 2 * 2);
+    assert_string_equal(rows[1][8].c_str(), "1");  // robot 1 fallen at the end of interval 0
+    assert_string_equal(rows[2][8].c_str(), "0");
+    assert_string_equal(rows[1][7].c_str(), "none");  // no firmware: no heuristic
+    const auto team = read_csv(dir / "team.csv");
+    assert_string_equal(team[1][5].c_str(), "1");
+    assert_string_equal(team[2][5].c_str(), "1");
+}
+
+static void test_files_appear_only_when_the_run_finishes(void **)
+{
+    ScratchDir dir;
+    {
+        Simulation sim(quiet_config("empty", 2, 100.0));
+        MetricsWriter w(dir.str());
+        sim.add_observer(&w);
+        run_until(sim, 45.0);  // one interval written to the temporary files
+        assert_false(exists(dir / "metrics.csv"));
+        assert_false(exists(dir / "team.csv"));
+        assert_false(exists(dir / "metrics.json"));
+        assert_true(exists(dir / ".metrics.csv.partial"));
+        assert_true(read_file(dir / ".metrics.csv.partial").size() > 0);
+        // The run is abandoned here (as by an exception): nothing is left behind.
+    }
+    assert_int_equal(list_dir(dir.str()).size(), 0);
+
+    Simulation sim(quiet_config("empty", 2, 60.0));
+    MetricsWriter w(dir.str());
+    sim.add_observer(&w);
+    sim.run();
+    const std::vector<std::string> want = {"metrics.csv", "metrics.json", "team.csv"};
+    assert_true(list_dir(dir.str()) == want);
+}
+
+static void test_same_inputs_give_identical_files_and_another_seed_differs(void **)
+{
+    ScratchDir a, b, other;
+    auto run_into = [](const std::string &d, uint64_t seed) {
+        SimConfig c = quiet_config("obstacles", 3, 80.0, seed);
+        c.noise = SensorNoise{};  // the default, noisy sensors: their streams are seeded too
+        Simulation sim(c);
+        MetricsWriter w(d);
+        sim.add_observer(&w);
+        sim.run();
+    };
+    run_into(a.str(), 5);
+    run_into(b.str(), 5);
+    run_into(other.str(), 6);
+    for (const char *f : {"metrics.csv", "team.csv", "metrics.json"})
+        assert_true(read_file(a / f) == read_file(b / f));
+    assert_true(read_file(a / "metrics.csv") != read_file(other / "metrics.csv"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_robot_rows_follow_the_intervals_and_add_up),
+        cmocka_unit_test(test_a_shorter_interval_reports_the_firmware_reward_of_each),
+        cmocka_unit_test(test_json_holds_config_layout_rows_totals_and_version),
+        cmocka_unit_test(test_a_fall_is_recorded_with_robot_id_and_time),
+        cmocka_unit_test(test_files_appear_only_when_the_run_finishes),
+        cmocka_unit_test(test_same_inputs_give_identical_files_and_another_seed_differs),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
