@@ -13,6 +13,7 @@ swarmhh_lcm_generate(swarmhh_proto_types
     radio/heuristic_score_t.lcm
     radio/q_score_t.lcm
     radio/control_t.lcm
+    radio/beacon_t.lcm
     # Telemetry for the host.
     telemetry/robot_pose_t.lcm
     telemetry/robot_led_t.lcm

@@ -40,15 +40,17 @@ collision_avoidance_config_t collision_avoidance_default_config(void)
     return cfg;
 }
 
-obstacle_t collision_avoidance_nearest(const float proximity[HAL_IR_COUNT], bool forward)
+/* Alg. 4, lines 1–7 over the sensors whose bearing lies strictly within
+ * `max_off_rad` of `axis` (ahead: 0, behind: π). */
+static obstacle_t nearest_within(const float proximity[HAL_IR_COUNT], bool behind, float max_off_rad)
 {
     obstacle_t ob = { .seen = false, .distance_m = HAL_IR_RANGE_M, .bearing_rad = 0.0f };
     float best = 0.0f;
     for (unsigned i = 0; i < HAL_IR_COUNT; ++i) { /* Alg. 4, lines 1–5 */
         const float bearing = fw_wrap_angle(hal_ir_bearing_rad(i));
-        const float off_travel = forward ? fw_absf(bearing) : FW_PI - fw_absf(bearing);
-        if (off_travel >= FW_HALF_PI - 1e-3f) {
-            continue; /* beside or behind the direction of travel */
+        const float off = behind ? FW_PI - fw_absf(bearing) : fw_absf(bearing);
+        if (off >= max_off_rad) {
+            continue;
         }
         const float p = fw_clampf(proximity[i], 0.0f, 1.0f);
         if (p > best) { /* line 6: arg-min distance is arg-max proximity */
@@ -59,6 +61,17 @@ obstacle_t collision_avoidance_nearest(const float proximity[HAL_IR_COUNT], bool
         }
     }
     return ob;
+}
+
+obstacle_t collision_avoidance_nearest(const float proximity[HAL_IR_COUNT], bool forward)
+{
+    /* beside or behind the direction of travel is left out (reading 3) */
+    return nearest_within(proximity, !forward, FW_HALF_PI - 1e-3f);
+}
+
+obstacle_t collision_avoidance_nearest_any(const float proximity[HAL_IR_COUNT])
+{
+    return nearest_within(proximity, false, FW_PI + 1.0f);
 }
 
 float collision_avoidance_v_multi(const collision_avoidance_config_t *cfg, float d_obs_m)

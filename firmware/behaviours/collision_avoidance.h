@@ -28,6 +28,10 @@ collision_avoidance_config_t collision_avoidance_default_config(void);
  * strictly within ±π/2 of ahead when `forward`, of behind otherwise. */
 obstacle_t collision_avoidance_nearest(const float proximity[HAL_IR_COUNT], bool forward);
 
+/* The same arg-min over all 12 sensors, whatever the direction of travel
+ * (flocking's repulsion from the nearest obstacle, §4.3.5). */
+obstacle_t collision_avoidance_nearest_any(const float proximity[HAL_IR_COUNT]);
+
 /* §4.3: v_multi = 1 − exp(−K_rise · d_obs / R_avoid). */
 float collision_avoidance_v_multi(const collision_avoidance_config_t *cfg, float d_obs_m);
 

@@ -14,6 +14,7 @@
       PROTO_CHANNEL_HH)                                                                            \
     X(PROTO_TYPE_Q_SCORE, swarmhh_radio_q_score_t, q_score, PROTO_CHANNEL_HH)                      \
     X(PROTO_TYPE_CONTROL, swarmhh_radio_control_t, control, PROTO_CHANNEL_CONTROL)                 \
+    X(PROTO_TYPE_BEACON, swarmhh_radio_beacon_t, beacon, PROTO_CHANNEL_CONTROL)                    \
     X(PROTO_TYPE_ROBOT_POSE, swarmhh_telemetry_robot_pose_t, robot_pose, PROTO_CHANNEL_COUNT)      \
     X(PROTO_TYPE_ROBOT_LED, swarmhh_telemetry_robot_led_t, robot_led, PROTO_CHANNEL_COUNT)         \
     X(PROTO_TYPE_ROBOT_HEURISTIC, swarmhh_telemetry_robot_heuristic_t, robot_heuristic,            \
@@ -83,6 +84,11 @@ static bool validate_control(const swarmhh_radio_control_t *m)
 {
     return is_bool(m->start) && (m->direction == SWARMHH_RADIO_CONTROL_T_DIRECTION_FORWARD ||
                                  m->direction == SWARMHH_RADIO_CONTROL_T_DIRECTION_BACKWARD);
+}
+
+static bool validate_beacon(const swarmhh_radio_beacon_t *m)
+{
+    return m->heuristic >= 0 && is_finite(m->x_m) && is_finite(m->y_m) && is_finite(m->heading_rad);
 }
 
 /* Telemetry reports what the firmware did, NaN included: only its booleans

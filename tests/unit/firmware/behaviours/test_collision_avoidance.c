@@ -42,6 +42,18 @@ static void test_nearest_ignores_sensors_abeam(void **state)
     assert_false(collision_avoidance_nearest(ir, false).seen);
 }
 
+static void test_nearest_any_looks_all_around(void **state)
+{
+    (void)state;
+    float ir[HAL_IR_COUNT] = { 0 };
+    ir[6] = 0.5f; /* straight behind */
+    ir[3] = 0.4f;
+    const obstacle_t ob = collision_avoidance_nearest_any(ir);
+    assert_true(ob.seen);
+    assert_float_equal(ob.bearing_rad, FW_PI, EPS);
+    assert_float_equal(ob.distance_m, 0.265f, EPS);
+}
+
 static void test_reversing_looks_behind_and_wraps_bearings_negative(void **state)
 {
     (void)state;
@@ -137,6 +149,7 @@ int main(void)
         cmocka_unit_test(test_nearest_picks_the_highest_proximity_ahead),
         cmocka_unit_test(test_nearest_ignores_sensors_abeam),
         cmocka_unit_test(test_reversing_looks_behind_and_wraps_bearings_negative),
+        cmocka_unit_test(test_nearest_any_looks_all_around),
         cmocka_unit_test(test_nothing_in_range_is_not_seen),
         cmocka_unit_test(test_v_multi_follows_the_exponential_rise),
         cmocka_unit_test(test_omega_multi_steers_the_obstacle_abeam),

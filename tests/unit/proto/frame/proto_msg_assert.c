@@ -47,6 +47,16 @@ void proto_assert_msg_equal(proto_type_t type, const proto_msg_t *want, const pr
         ASSERT_FIELD_EQUAL(a, b, recipient);
         return;
     }
+    case PROTO_TYPE_BEACON: {
+        const swarmhh_radio_beacon_t *a = &want->beacon, *b = &got->beacon;
+        ASSERT_FIELD_EQUAL(a, b, sender_id);
+        ASSERT_FIELD_EQUAL(a, b, heuristic);
+        ASSERT_FIELD_EQUAL(a, b, state);
+        ASSERT_FIELD_EQUAL(a, b, x_m);
+        ASSERT_FIELD_EQUAL(a, b, y_m);
+        ASSERT_FIELD_EQUAL(a, b, heading_rad);
+        return;
+    }
     case PROTO_TYPE_ROBOT_POSE: {
         const swarmhh_telemetry_robot_pose_t *a = &want->robot_pose, *b = &got->robot_pose;
         ASSERT_FIELD_EQUAL(a, b, time_ms);

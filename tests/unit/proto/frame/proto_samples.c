@@ -62,6 +62,16 @@ void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
                                      : (int16_t)(0x1234 + v);
         break;
     }
+    case PROTO_TYPE_BEACON: {
+        swarmhh_radio_beacon_t *m = &out->beacon;
+        m->sender_id = id;
+        m->heuristic = (int8_t)(variant % 9u);
+        m->state = (int8_t)(-2 + v);
+        m->x_m = sample_float(variant, 3u);
+        m->y_m = sample_float(variant, 4u);
+        m->heading_rad = sample_float(variant, 5u);
+        break;
+    }
     case PROTO_TYPE_ROBOT_POSE: {
         swarmhh_telemetry_robot_pose_t *m = &out->robot_pose;
         m->time_ms = time_ms;
@@ -107,6 +117,7 @@ const char *proto_sample_type_name(proto_type_t type)
     case PROTO_TYPE_HEURISTIC_SCORE: return "heuristic_score";
     case PROTO_TYPE_Q_SCORE: return "q_score";
     case PROTO_TYPE_CONTROL: return "control";
+    case PROTO_TYPE_BEACON: return "beacon";
     case PROTO_TYPE_ROBOT_POSE: return "robot_pose";
     case PROTO_TYPE_ROBOT_LED: return "robot_led";
     case PROTO_TYPE_ROBOT_HEURISTIC: return "robot_heuristic";

@@ -64,6 +64,7 @@ static void test_every_type_has_an_lcm_size_that_fits_a_frame(void **state)
         [PROTO_TYPE_HEURISTIC_SCORE] = 8 + 2 + 1 + 1 + 16 * 4,
         [PROTO_TYPE_Q_SCORE] = 8 + 2 + 2 + 1 + 16 * 4 + 4,
         [PROTO_TYPE_CONTROL] = 8 + 2 + 1 + 1 + 1 + 2,
+        [PROTO_TYPE_BEACON] = 8 + 2 + 1 + 1 + 3 * 4,
         [PROTO_TYPE_ROBOT_POSE] = 8 + 8 + 2 + 3 * 4,
         [PROTO_TYPE_ROBOT_LED] = 8 + 8 + 2 + 1,
         [PROTO_TYPE_ROBOT_HEURISTIC] = 8 + 8 + 2 + 1 + 1,
@@ -85,6 +86,7 @@ static void test_radio_types_travel_on_their_table_3_2_channel(void **state)
     assert_int_equal(proto_type_channel(PROTO_TYPE_HEURISTIC_SCORE), PROTO_CHANNEL_HH);
     assert_int_equal(proto_type_channel(PROTO_TYPE_Q_SCORE), PROTO_CHANNEL_HH);
     assert_int_equal(proto_type_channel(PROTO_TYPE_CONTROL), PROTO_CHANNEL_CONTROL);
+    assert_int_equal(proto_type_channel(PROTO_TYPE_BEACON), PROTO_CHANNEL_CONTROL);
     for (int t = 0; t < (int)PROTO_TYPE_COUNT; t++) {
         const bool radio = t < (int)PROTO_TYPE_RADIO_COUNT;
         assert_int_equal(proto_type_is_radio((proto_type_t)t), radio);
