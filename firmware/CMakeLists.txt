@@ -14,7 +14,9 @@ add_library(swarmhh_firmware STATIC
   behaviours/heuristic.c
   behaviours/heuristic_set.c
   behaviours/exploring.c
+  behaviours/flocking.c
   robot/sense.c
+  robot/neighbours.c
   robot/reward.c
   robot/telemetry.c
   robot/robot.c
