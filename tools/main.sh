@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build the optimised host tree and
-# the Cortex-M4 image, and boot the image under QEMU (mps2-an386), showing
-# what the firmware reports over semihosting.
+# the Cortex-M4 image, boot the image under QEMU (mps2-an386) showing what
+# the firmware reports over semihosting, then run a short simulator demo
+# (five robots exploring the gaps preset) that writes metrics and pictures
+# into runs/demo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,3 +19,8 @@ image=build/cortex-m4/hal/board/mps2_an386/swarmhh_smoke.elf
 echo "=== run: $image under qemu-system-arm -M mps2-an386"
 timeout 60 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none -nic none \
   -semihosting-config enable=on,target=native -kernel "$image"
+
+echo "=== run: a 600 s simulator demo into runs/demo"
+build/release/sim_host/swarmhh-sim --scenario gaps --robots 5 --controller fixed:exploring \
+  --seconds 600 --seed 1 --snapshot 120,300 --trajectories --out runs/demo
+ls -l runs/demo
