@@ -14,7 +14,8 @@ std::string MetricsWriter::robot_csv_header()
 
 std::string MetricsWriter::team_csv_header()
 {
-    return "interval,end_s,team_cleaned_m2,team_cleaned_total_m2,team_cleaned_units,falls_total,msgs_sent,msgs_dropped\n";
+    return "interval,end_s,team_cleaned_m2,team_cleaned_total_m2,team_cleaned_units,falls_total,msgs_sent,msgs_dropped,"
+           "team_reward\n";
 }
 
 std::string MetricsWriter::robot_csv_rows(const IntervalRow &row)
@@ -31,12 +32,20 @@ std::string MetricsWriter::robot_csv_rows(const IntervalRow &row)
     return out;
 }
 
+// Eq. 3.4 for the team: the sum of the robots' own f over the interval.
+static float team_reward(const IntervalRow &row)
+{
+    float sum = 0.0f;
+    for (const IntervalRow::PerRobot &r : row.robots) sum += r.reward;
+    return sum;
+}
+
 std::string MetricsWriter::team_csv_row(const IntervalRow &row)
 {
     return std::to_string(row.interval) + ',' + fmt_double(row.end_s) + ',' + fmt_double(row.team_cleaned_m2) + ',' +
            fmt_double(row.team_cleaned_total_m2) + ',' + fmt_double(row.team_cleaned_m2 / kUnitArea_m2) + ',' +
            std::to_string(row.falls_total) + ',' + std::to_string(row.msgs_sent) + ',' +
-           std::to_string(row.msgs_dropped) + '\n';
+           std::to_string(row.msgs_dropped) + ',' + fmt_float(team_reward(row)) + '\n';
 }
 
 void MetricsWriter::on_start(const Simulation &sim)
@@ -101,7 +110,8 @@ void MetricsWriter::on_interval(const Simulation &, const IntervalRow &row)
                                     {"cleaned_units", json_double(row.team_cleaned_m2 / kUnitArea_m2)},
                                     {"falls_total", row.falls_total},
                                     {"msgs_sent", row.msgs_sent},
-                                    {"msgs_dropped", row.msgs_dropped}}},
+                                    {"msgs_dropped", row.msgs_dropped},
+                                    {"reward", json_float(team_reward(row))}}},
                               {"robots", std::move(robots)}});
 }
 

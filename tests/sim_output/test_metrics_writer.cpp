@@ -71,7 +71,11 @@ static void test_robot_rows_follow_the_intervals_and_add_up(void **)
         team_total += num(team[k][2]);
         assert_near(num(team[k][3]), team_total, 1e-5);
         assert_near(num(team[k][4]), num(team[k][2]) / 2.98, 1e-6);
+        double reward = 0.0;  // Eq. 3.4 for the team: the robots' own f summed
+        for (size_t j = 0; j < 3; ++j) reward += num(rows[1 + (k - 1) * 3 + j][6]);
+        assert_near(num(team[k][8]), reward, 1e-4);
     }
+    assert_string_equal(team[0][8].c_str(), "team_reward");
     assert_near(team_total, sim.team_cleaned_m2(), 1e-5);
 }
 
