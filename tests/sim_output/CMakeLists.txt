@@ -2,6 +2,7 @@
 # command (sim_host/app): cmocka executables, one per source file, plus a
 # replay of a telemetry log through LCM's own lcm-logplayer.
 set(out_libs swarmhh_sim_output)
+include_directories(${PROJECT_SOURCE_DIR}/tests/sil)  # sil_support.hpp
 
 swarmhh_add_cmocka_test(test_sim_output_format SOURCES test_format.cpp LIBS ${out_libs})
 swarmhh_add_cmocka_test(test_sim_output_atomic_file SOURCES test_atomic_file.cpp LIBS ${out_libs})

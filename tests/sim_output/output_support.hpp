@@ -13,16 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/simulation.hpp"
-
-// cmocka last: its fail() macro clashes with <ios>, so every test includes
-// this header after its other headers.
-#include <cstdarg>
-#include <cstddef>
-#include <setjmp.h>
-extern "C" {  // Debian's cmocka.h has no C++ guard
-#include <cmocka.h>
-}
+// The SIL tests' helpers (quiet_config, run_until, constant_wheels,
+// kVmaxWheel); it includes cmocka last, after <ios>, whose fail() clashes
+// with cmocka's macro, so this header too goes after every other header.
+#include "sil_support.hpp"
 
 namespace out_test {
 
@@ -100,29 +94,10 @@ inline std::vector<std::vector<std::string>> read_csv(const std::string &path)
 
 inline double num(const std::string &s) { return std::strtod(s.c_str(), nullptr); }
 
-// Exact sensors, so expectations are not blurred by noise.
-inline SimConfig quiet_config(const std::string &preset, int robots, double seconds, uint64_t seed = 1)
-{
-    SimConfig c;
-    c.scenario = scenario_preset(preset);
-    c.robots = robots;
-    c.seconds = seconds;
-    c.seed = seed;
-    c.noise.enabled = false;
-    return c;
-}
-
-inline void run_until(Simulation &s, double t_s)
-{
-    while (s.time_s() < t_s - 1e-9) s.tick();
-}
-
-constexpr float kVmaxWheel = 0.5f / 0.167f;  // V_max / R [rad/s]
-
-inline ScriptFn constant_wheels(float left, float right)
-{
-    return [left, right](const hal_t *hal, uint64_t) { hal_motor_set(hal, left, right); };
-}
+using sil::constant_wheels;
+using sil::kVmaxWheel;
+using sil::quiet_config;
+using sil::run_until;
 
 inline void assert_near(double a, double b, double tol)
 {
