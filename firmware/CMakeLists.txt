@@ -15,6 +15,9 @@ add_library(swarmhh_firmware STATIC
   behaviours/heuristic_set.c
   behaviours/exploring.c
   behaviours/flocking.c
+  behaviours/circling.c
+  behaviours/raster_scan.c
+  behaviours/neighbourhood.c
   robot/sense.c
   robot/neighbours.c
   robot/reward.c

@@ -7,8 +7,12 @@
 
 #include <stdbool.h>
 
+#include "behaviours/circling.h"
 #include "behaviours/exploring.h"
+#include "behaviours/neighbourhood.h"
+#include "behaviours/raster_scan.h"
 #include "motion/kinematics.h"
+#include "motion/target_reaching.h"
 #include "robot/sense.h"
 #include "swarmhh/hal/hal.h"
 
@@ -26,9 +30,51 @@ typedef enum bhv_id {
     BHV_COUNT
 } bhv_id_t;
 
+/* The stall watch: a robot whose heuristic keeps it within min_progress of
+ * one spot for window_ms is wedged (in a corner, between a pillar and a
+ * wall, in a knot of robots) where neither its turns nor Alg. 4 get it
+ * out; it backs off and its heuristic is told to choose anew. Near a gap
+ * (a gap sensor saw one in the window) or with something straight behind
+ * it does not back off: the back gap sensor looks straight behind only,
+ * and reversing at a slant carried robots to the edge in simulation; the
+ * heuristic just chooses anew.
+ * Watches H4, H5, H6 and H7. */
+typedef struct bhv_progress_config {
+    uint32_t window_ms;          /* no progress for this long is a stall */
+    float min_progress_m;        /* progress: this far from where the window began */
+    uint32_t backoff_ms;         /* reversing this long ... */
+    float backoff_v_mps;         /* ... at this speed (Alg. 5 looks behind) ... */
+    float backoff_clear_m;       /* ... unless or until something is this near straight behind */
+} bhv_progress_config_t;
+
+typedef struct bhv_progress {
+    hal_position_t anchor;       /* where the window began */
+    uint32_t anchor_ms;
+    bool backing;
+    uint32_t backing_start_ms;
+    bool gap_seen;               /* a gap sensor saw a gap in this window */
+    uint32_t stalls;             /* stalls since enter (for tests) */
+} bhv_progress_t;
+
 /* Configuration of every heuristic, each from its default-config function. */
 typedef struct bhv_config {
     exploring_config_t exploring;
+    circling_config_t circling;
+    raster_scan_config_t raster_scan;     /* H5 and H6 */
+    neighbourhood_config_t neighbourhood;
+    /* Eq. 3.3 gains for the heuristics' go-to-point and on-the-spot turns
+     * (Table 3.1); the same defaults as robot_config_t.reach. */
+    target_reaching_config_t reach;
+    bhv_progress_config_t progress;
+    /* H4, H5, H6, H7: with the back gap sensor over a gap (and the front one
+     * not) and nothing ahead nearer than edge_escape_clear_m, the robot is
+     * not let stand or turn on the spot but drives forward at least
+     * edge_escape_v_mps, off the edge. Robots in the gaps layout's 1.06 m
+     * strips jostle, and one spinning at an edge was pushed in. With
+     * something ahead the escape would only push into it (seen: a robot
+     * between a pillar and an edge, see-sawing for minutes). */
+    float edge_escape_v_mps;
+    float edge_escape_clear_m;
 } bhv_config_t;
 
 /* The running heuristic's own state; one at a time. */
@@ -36,7 +82,11 @@ typedef struct bhv_state {
     bhv_id_t id;
     union {
         exploring_state_t exploring;
+        circling_state_t circling;
+        raster_scan_state_t raster_scan; /* H5 and H6 */
+        neighbourhood_state_t neighbourhood;
     } u;
+    bhv_progress_t progress;             /* the stall watch */
 } bhv_state_t;
 
 /* What a heuristic asks of the robot this tick. */
