@@ -1,0 +1,101 @@
+"""End to end: the shipped smoke campaign gives its tables, figures and
+index.html; optional sections appear exactly when the data carries them."""
+
+import csv
+import html.parser
+import re
+from pathlib import Path
+
+from conftest import ROOT, cli, make_wrapper, tiny_campaign
+
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+class _Links(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.srcs, self.scripts = [], 0
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "img":
+            self.srcs.append(a["src"])
+        if tag == "script":
+            self.scripts += 1
+
+
+def test_smoke_campaign_end_to_end_produces_tables_figures_and_index(tmp_path, sim):
+    out = tmp_path / "smoke"
+    p = cli("run", ROOT / "campaigns" / "smoke.toml", "--out", out, "--simulator", sim, "--report", check=0)
+    assert "24 of 24 runs done" in p.stderr
+    rep = out / "report"
+    md = (rep / "report.md").read_text()
+    # Table 4.3 form: every iteration column, marks against the 'none' baseline.
+    assert "| Environment | Strategy | Iteration 1 | Iteration 2 | Iteration 3 |" in md
+    row = next(ln for ln in md.splitlines() if ln.startswith("| Overall | fixed:exploring robots=3 |"))
+    assert row.count("‡") == 3
+    assert re.search(r"\| empty \| none robots=2 \| 0\.00 ± 0\.00 \| 0\.00 ± 0\.00 \| 0\.00 ± 0\.00 \|", md)
+    # The baseline-per-interval table and the usage table (Table 7.1 form).
+    assert "| Strategy | empty | gaps |" in md
+    assert "| empty: fixed:exploring robots=2 | 100.00 | 0.00 |" in md
+    assert "The runs carry no consensus data" in md
+    with open(rep / "tables" / "iterations.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 12 * 3  # (8 conditions + 4 overall) x 3 iterations
+    assert {r["test_method"] for r in rows} <= {"exact", "asymptotic", "degenerate", ""}
+    for name in ("learning_curve.png", "cumulative.png", "final_boxplot.png", "improvement_0.png"):
+        assert (rep / "figures" / name).read_bytes()[:8] == PNG_MAGIC
+    # index.html shows every picture, each of which exists; no scripts.
+    parser = _Links()
+    parser.feed((rep / "index.html").read_text())
+    assert parser.scripts == 0
+    srcs = set(parser.srcs)
+    pngs = {str(p.relative_to(rep)) for p in rep.rglob("*.png")}
+    assert srcs == pngs
+    assert len([s for s in srcs if s.startswith("snapshots/")]) == 8 * 2  # 40 s + final, one seed per condition
+    for s in srcs:
+        assert (rep / s).read_bytes()[:8] == PNG_MAGIC
+
+
+def test_consensus_and_usage_heat_maps_appear_when_the_runs_carry_them(tmp_path, sim):
+    # A wrapper makes the outputs look like a learner's: robots alternate two
+    # heuristics by interval, and team.csv gains a consensus_s column.
+    post = r'''
+import csv
+rows = list(csv.reader(open(out / "metrics.csv")))
+h = rows[0].index("heuristic")
+for r in rows[1:]:
+    r[h] = "exploring" if int(r[0]) % 2 == 0 else "circling"
+csv.writer(open(out / "metrics.csv", "w", newline="")).writerows(rows)
+team = list(csv.reader(open(out / "team.csv")))
+team[0].append("consensus_s")
+for i, r in enumerate(team[1:]):
+    r.append("" if i == 0 else str(0.25 * i))
+csv.writer(open(out / "team.csv", "w", newline="")).writerows(team)
+'''
+    wrapper = make_wrapper(tmp_path, sim, tmp_path / "calls.log", postprocess=post)
+    camp = tiny_campaign(tmp_path, seeds=2, seconds=160, scenarios='["empty"]',
+                         extra="[report]\nusage_bin = 2")
+    out = tmp_path / "out"
+    cli("run", camp, "--out", out, "--simulator", wrapper, check=0)
+    cli("report", out, check=0)
+    md = (out / "report" / "report.md").read_text()
+    # 4 intervals: exploring in 0 and 2, circling in 1 and 3.
+    assert "| Environment: strategy | H2 exploring | H4 circling |" in md
+    assert "| empty: fixed:exploring | 50.00 | 50.00 |" in md
+    assert (out / "report" / "figures" / "usage_empty__fixed-exploring.png").read_bytes()[:8] == PNG_MAGIC
+    # Consensus per run: mean of 0.25, 0.5, 0.75 = 0.5 s in both seeds.
+    assert "| empty | fixed:exploring | 0.500 ± 0.000 | 6 |" in md
+    assert "no consensus data" not in md
+
+
+def test_report_into_another_folder_is_self_contained(tmp_path, sim):
+    camp = tiny_campaign(tmp_path, seeds=2, scenarios='["empty"]', extra="[record]\nsnapshots = [20]")
+    out = tmp_path / "out"
+    cli("run", camp, "--out", out, "--simulator", sim, check=0)
+    dest = tmp_path / "docs" / "tiny"
+    p = cli("report", out, "--into", dest, check=0)
+    assert Path(p.stdout.strip()) == dest / "index.html"
+    html_text = (dest / "index.html").read_text()
+    assert "../" not in html_text and str(out) not in html_text
+    assert (dest / "snapshots" / "empty__fixed-exploring" / "snapshot_0000020s.png").exists()

@@ -1,0 +1,226 @@
+"""The runner: atomic run folders, resume after SIGKILL and SIGINT, broken
+folders rerun, failed runs retried once and reported."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from collections import Counter
+from pathlib import Path
+
+from conftest import (CLI, cli, make_wrapper, manifest_events, planned_ids, read_log,
+                      tiny_campaign)
+from swarmhh_campaign import store
+
+
+def _done_ids(out):
+    return [e["run"] for e in manifest_events(out) if e["event"] == "done"]
+
+
+def _wait_for(pred, timeout_s=60.0, what="condition"):
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout_s:
+        if pred():
+            return
+        time.sleep(0.05)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+def _session_members(sid):
+    """Live processes of session sid (from /proc/<pid>/stat; zombies don't count)."""
+    members = []
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                stat = (d / "stat").read_text()
+            except OSError:
+                continue
+            fields = stat[stat.rindex(")") + 2:].split()  # state ppid pgrp session ...
+            if fields[0] != "Z" and int(fields[3]) == sid:
+                members.append(int(d.name))
+    return members
+
+
+def _start_runner(camp, out, simulator, session, jobs=2):
+    env = dict(os.environ, WRAP_SESSION=session)
+    return subprocess.Popen([sys.executable, str(CLI), "run", str(camp), "--out", str(out),
+                             "--jobs", str(jobs), "--simulator", str(simulator)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                            stdin=subprocess.DEVNULL, start_new_session=True,
+                            # SIGINT may be ignored by whoever started the tests (a background job)
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+
+
+def test_run_json_records_command_seed_version_and_checksums(tmp_path, sim):
+    camp = tiny_campaign(tmp_path, seeds=2, scenarios='["empty"]', extra="[record]\nsnapshots = [20]")
+    out = tmp_path / "out"
+    cli("run", camp, "--out", out, "--simulator", sim, check=0)
+    rid = "empty__fixed-exploring/seed-0002"
+    d = out / "runs" / rid
+    info = json.loads((d / "run.json").read_text())
+    assert info["seed"] == 2 and info["run"] == rid
+    assert info["command"][0] == str(sim.resolve())
+    assert info["command"][info["command"].index("--seed") + 1] == "2"
+    assert info["command"][-2:] == ["--out", str(d) + f".tmp-{info['command'][-1].rsplit('-', 1)[1]}"]
+    assert info["simulator"]["version"] == subprocess.run([str(sim), "--version"], capture_output=True,
+                                                          text=True).stdout.strip()
+    assert info["condition"]["factors"] == {"scenario": "empty", "controller": "fixed:exploring"}
+    names = {p.name for p in d.iterdir()} - {"run.json"}
+    assert names == set(info["files"]) >= {"metrics.csv", "team.csv", "metrics.json", "telemetry.lcmlog",
+                                           "final.png", "snapshot_0000020s.png"}
+    for name, meta in info["files"].items():
+        assert store.sha256_file(d / name) == meta["sha256"]
+    assert not list((out / "runs" / "empty__fixed-exploring").glob("*.tmp-*"))
+    # Running again finds everything done and runs nothing.
+    again = cli("run", camp, "--out", out, "--simulator", sim, check=0)
+    assert "2 done, 0 to run" in again.stderr
+
+
+def test_sigkill_mid_campaign_then_resume_runs_every_run_exactly_once(tmp_path, sim):
+    log = tmp_path / "calls.log"
+    wrapper = make_wrapper(tmp_path, sim, log, sleep_s=0.25)
+    camp = tiny_campaign(tmp_path, seeds=6)  # 2 scenarios x 6 seeds = 12 runs
+    out = tmp_path / "out"
+    p = _start_runner(camp, out, wrapper, "1")
+    _wait_for(lambda: (out / "manifest.jsonl").exists() and len(_done_ids(out)) >= 3,
+              what="3 finished runs")
+    os.kill(p.pid, signal.SIGKILL)  # the runner only, as after a crash or the OOM killer
+    p.communicate()
+    done1 = set(_done_ids(out))
+    all_ids = set(planned_ids(out))
+    assert 3 <= len(done1) < len(all_ids)
+    # Its simulators die with it (no orphan keeps writing); their .tmp folders stay.
+    _wait_for(lambda: not _session_members(p.pid), what="the killed runner's session to be empty")
+
+    p2 = _start_runner(camp, out, wrapper, "2")
+    o, e = p2.communicate(timeout=120)
+    assert p2.returncode == 0, e
+    second = [rid for kind, s, _, rid in read_log(log) if kind == "start" and s == "2"]
+    # Exactly the runs not finished before the kill, each once; no finished run redone.
+    assert sorted(second) == sorted(all_ids - done1)
+    assert Counter(_done_ids(out)) == Counter({rid: 1 for rid in all_ids})
+    st = cli("status", out, check=0)
+    assert "12 of 12 runs done" in st.stdout and "0 half-written" in st.stdout
+
+
+def test_sigint_stops_cleanly_and_the_next_run_completes(tmp_path, sim):
+    log = tmp_path / "calls.log"
+    wrapper = make_wrapper(tmp_path, sim, log, sleep_s=0.25)
+    camp = tiny_campaign(tmp_path, seeds=5)
+    out = tmp_path / "out"
+    p = _start_runner(camp, out, wrapper, "1")
+    _wait_for(lambda: (out / "manifest.jsonl").exists() and len(_done_ids(out)) >= 2, what="2 runs")
+    os.killpg(p.pid, signal.SIGINT)  # Ctrl-C: the whole foreground group
+    o, e = p.communicate(timeout=60)
+    assert p.returncode == 130, e
+    assert "run the same command again to resume" in e
+    assert not list((out / "runs").glob("*/*.tmp-*"))
+    done1 = set(_done_ids(out))
+    p2 = _start_runner(camp, out, wrapper, "2")
+    p2.communicate(timeout=120)
+    assert p2.returncode == 0
+    second = [rid for kind, s, _, rid in read_log(log) if kind == "start" and s == "2"]
+    assert not done1 & set(second)
+    assert Counter(_done_ids(out)) == Counter({rid: 1 for rid in planned_ids(out)})
+
+
+def test_broken_run_folders_are_detected_and_rerun(tmp_path, sim):
+    log = tmp_path / "calls.log"
+    wrapper = make_wrapper(tmp_path, sim, log)
+    camp = tiny_campaign(tmp_path, seeds=6, scenarios='["empty"]')
+    out = tmp_path / "out"
+    cli("run", camp, "--out", out, "--simulator", wrapper, "--jobs", "2", check=0)
+    runs = out / "runs" / "empty__fixed-exploring"
+    ids = [f"empty__fixed-exploring/seed-{s:04d}" for s in range(1, 7)]
+
+    # seed 1: a flipped byte in an output (checksum mismatch)
+    f = runs / "seed-0001" / "team.csv"
+    b = bytearray(f.read_bytes())
+    b[-2] = ord("7") if b[-2] != ord("7") else ord("8")
+    f.write_bytes(bytes(b))
+    # seed 2: an output file missing
+    (runs / "seed-0002" / "metrics.json").unlink()
+    # seed 3: crashed mid-run: half-written .tmp folder, no run folder, still in the manifest
+    half = runs / "seed-0003.tmp-99999"
+    (runs / "seed-0003").rename(half)
+    (half / "final.png").unlink()
+    # seed 4: folder present but its manifest line gone
+    lines = (out / "manifest.jsonl").read_text().splitlines(keepends=True)
+    lines = [ln for ln in lines if '"empty__fixed-exploring/seed-0004"' not in ln]
+    # seed 5: the manifest's last line cut short by a crash while writing it
+    lines = [ln for ln in lines if '"empty__fixed-exploring/seed-0005"' not in ln]
+    five = next(ln for ln in (out / "manifest.jsonl").read_text().splitlines(keepends=True)
+                if '"empty__fixed-exploring/seed-0005"' in ln)
+    (out / "manifest.jsonl").write_text("".join(lines) + five[: len(five) // 2])
+    # seed 6: run.json deleted
+    (runs / "seed-0006" / "run.json").unlink()
+
+    st = cli("status", out)
+    assert st.returncode == 1
+    assert "0 of 6 runs done" in st.stdout and "1 half-written" in st.stdout
+
+    before = len(read_log(log))
+    p = cli("run", camp, "--out", out, "--simulator", wrapper, "--jobs", "2", check=0)
+    rerun = [rid for kind, _, _, rid in read_log(log)[before:] if kind == "start"]
+    assert sorted(rerun) == ids
+    for needle in ("seed-0001: checksum mismatch: team.csv", "seed-0002: file missing: metrics.json",
+                   "seed-0003: in the manifest, but its folder is missing",
+                   "half-written run folder runs/empty__fixed-exploring/seed-0003.tmp-99999",
+                   "seed-0004: folder present, but not in the manifest",
+                   "seed-0005: folder present, but not in the manifest",
+                   "seed-0006: run.json missing", "line "):
+        assert needle in p.stderr, f"{needle!r} not in:\n{p.stderr}"
+    assert not half.exists()
+    st = cli("status", out, check=0)
+    assert "6 of 6 runs done" in st.stdout and "0 broken" in st.stdout
+
+
+def test_a_failing_run_is_retried_once_recorded_and_reported(tmp_path, sim):
+    log = tmp_path / "calls.log"
+    wrapper = make_wrapper(tmp_path, sim, log, fail_seed=2)
+    camp = tiny_campaign(tmp_path, seeds=3, scenarios='["empty"]')
+    out = tmp_path / "out"
+    p = cli("run", camp, "--out", out, "--simulator", wrapper, "--jobs", "2", check=1)
+    starts = Counter(rid for kind, _, _, rid in read_log(log) if kind == "start")
+    bad = "empty__fixed-exploring/seed-0002"
+    assert starts == {"empty__fixed-exploring/seed-0001": 1, bad: 2, "empty__fixed-exploring/seed-0003": 1}
+    fails = [e for e in manifest_events(out) if e["event"] == "failed"]
+    assert [(e["run"], e["attempt"], e["final"]) for e in fails] == [(bad, 1, False), (bad, 2, True)]
+    assert all("deliberate failure on seed 2" in e["stderr"] for e in fails)
+    assert f"FAILED {bad}" in p.stderr and "deliberate failure on seed 2" in p.stderr
+    assert "2 of 3 runs done" in p.stderr
+    st = cli("status", out, check=1)
+    assert f"FAILED {bad}: swarmhh-sim: exit status 1" in st.stdout
+    cli("report", out, check=0)
+    md = (out / "report" / "report.md").read_text()
+    assert "campaign is incomplete: 1 of 3 runs are not done (1 failed" in md
+    assert f"{bad}: FAILED (not done)" in md and "deliberate failure on seed 2" in md
+
+
+def test_a_run_that_fails_once_succeeds_on_retry_and_is_reported(tmp_path, sim):
+    log = tmp_path / "calls.log"
+    wrapper = make_wrapper(tmp_path, sim, log, fail_seed=1, fail_first_only=True)
+    camp = tiny_campaign(tmp_path, seeds=2, scenarios='["empty"]')
+    out = tmp_path / "out"
+    p = cli("run", camp, "--out", out, "--simulator", wrapper, check=0)
+    assert "1 needed a retry" in p.stderr
+    evs = [(e["event"], e["attempt"]) for e in manifest_events(out)
+           if e["run"] == "empty__fixed-exploring/seed-0001"]
+    assert evs == [("failed", 1), ("done", 2)]
+    cli("report", out, check=0)
+    md = (out / "report" / "report.md").read_text()
+    assert "empty__fixed-exploring/seed-0001: done after retry" in md
+
+
+def test_a_second_runner_on_the_same_folder_is_refused(tmp_path, sim):
+    wrapper = make_wrapper(tmp_path, sim, tmp_path / "calls.log", sleep_s=0.3)
+    camp = tiny_campaign(tmp_path, seeds=4, scenarios='["empty"]')
+    out = tmp_path / "out"
+    p = _start_runner(camp, out, wrapper, "1", jobs=1)
+    _wait_for(lambda: (out / "manifest.jsonl").exists(), what="the first runner")
+    second = cli("run", camp, "--out", out, "--simulator", wrapper, check=2)
+    assert "another runner is working on this campaign" in second.stderr
+    p.communicate(timeout=60)
+    assert p.returncode == 0

@@ -1,0 +1,11 @@
+"""swarmhh experiment campaigns: campaign files, a resumable parallel runner,
+statistics and reports in the thesis's forms.
+
+Modules: spec (campaign files and their validation), simulator (what the
+swarmhh-sim binary accepts), store (run folders, manifest, integrity),
+execute (one run, shared by every engine), runner (local and Dask engines),
+results (loading finished runs), stats (aggregation, Mann-Whitney U, e(t)),
+report (Markdown, PNG and HTML), cli (the swarmhh-campaign command).
+"""
+
+__version__ = "0.1.0"

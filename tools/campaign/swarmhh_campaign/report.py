@@ -1,0 +1,567 @@
+"""A campaign's report in the thesis's forms: Markdown + PNG + a static
+index.html in one folder.
+
+Sections: area per interval (the single-heuristic baseline), team cleaned
+units at chosen iterations with significance marks against a baseline
+(Table 4.3), learning curves with 95 % CI bands (Fig. 4.18, 5.9), box plots
+of final performance (Fig. 4.15), the learning-improvement curve e(t)
+(Fig. 4.16, 4.19), heuristic usage tables and heat maps (Table 7.1,
+Fig. 7.2-7.10), consensus times (Table 7.3, when the runs carry them),
+cleaning-progress pictures (Fig. 4.13), and every failure and retry."""
+
+from __future__ import annotations
+
+import csv
+import math
+import shutil
+import time
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import results, stats, store  # noqa: E402
+from .document import Document  # noqa: E402
+from .simulator import REPO_ROOT  # noqa: E402
+from .spec import fmt_value  # noqa: E402
+
+# Table 7.1's numbering (H0..H8) of the 9-heuristic repository.
+HEURISTIC_ORDER = ("bridging_h", "sweeping", "exploring", "flocking", "circling",
+                   "raster_h", "raster_v", "neighbourhood", "bridging_v")
+# Heat maps aim at about this many time bins when report.usage_bin is 0.
+USAGE_BINS = 10
+FIG_DPI = 110
+UNIT_AREA_M2 = 2.98  # §4.5.2: one robot at full speed for one interval of 40 s
+GENERATED = ("figures", "snapshots", "tables")
+
+
+def _fmt(x, nd=2):
+    return "—" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{nd}f}"
+
+
+def _pm(summary, nd=2):
+    if summary.n == 0:
+        return "—"
+    if summary.n == 1:
+        return f"{_fmt(summary.mean, nd)} (n = 1)"
+    return f"{_fmt(summary.mean, nd)} ± {_fmt(summary.sd, nd)}"
+
+
+def _h_label(name):
+    return f"H{HEURISTIC_ORDER.index(name)} {name}" if name in HEURISTIC_ORDER else name
+
+
+def _h_sort(names):
+    return sorted(names, key=lambda n: (HEURISTIC_ORDER.index(n) if n in HEURISTIC_ORDER else 99, n))
+
+
+class _Design:
+    """Conditions arranged as scenario x variant, and baseline matching."""
+
+    def __init__(self, data: results.CampaignData):
+        self.data = data
+        self.conds = data.conditions
+        self.scenarios = list(dict.fromkeys(c["factors"]["scenario"] for c in self.conds))
+        self.variants = list(dict.fromkeys(c["variant"] for c in self.conds))
+        self.cell = {(c["factors"]["scenario"], c["variant"]): c for c in self.conds}
+        self.variant_factors = {c["variant"]: {k: v for k, v in c["factors"].items() if k != "scenario"}
+                                for c in self.conds}
+
+    def runs(self, c):
+        return self.data.runs.get(c["id"], [])
+
+    def find(self, factors):
+        for c in self.conds:
+            if all(_same(c["factors"].get(k), v) for k, v in factors.items()) and \
+                    len(c["factors"]) == len(factors):
+                return c
+        return None
+
+    def counterpart(self, c, selector):
+        """The condition equal to c except for the selector's factors."""
+        if not selector or all(_same(c["factors"].get(k), v) for k, v in selector.items()):
+            return None
+        return self.find({**c["factors"], **selector})
+
+    def variant_counterpart(self, variant, selector):
+        if not selector or "scenario" in selector:
+            return None
+        f = self.variant_factors[variant]
+        if all(_same(f.get(k), v) for k, v in selector.items()):
+            return None
+        want = {**f, **selector}
+        for v, vf in self.variant_factors.items():
+            if len(vf) == len(want) and all(_same(vf.get(k), x) for k, x in want.items()):
+                return v
+        return None
+
+    def pooled(self, variant):
+        return [r for s in self.scenarios if (s, variant) in self.cell for r in self.runs(self.cell[(s, variant)])]
+
+
+def _same(a, b):
+    if isinstance(a, bool) or isinstance(b, bool):
+        return a is b or a == b and type(a) is type(b)
+    return a == b
+
+
+def _at(runs, attr, it):
+    """Values of a per-interval attribute at iteration it (1-based) across runs."""
+    return [getattr(r, attr)[it - 1] for r in runs if len(getattr(r, attr)) >= it]
+
+
+def _run_mean_units(r):
+    return float(np.nanmean(r.units)) if len(r.units) else math.nan
+
+
+def _final_cum(r):
+    return float(r.cum_units[-1]) if len(r.cum_units) else math.nan
+
+
+def _write_csv(path: Path, header, rows):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+
+
+def _legend(ax):
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7)
+
+
+def _subplots(n):
+    cols = min(n, 2)
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(6.4 * cols, 3.9 * rows), squeeze=False)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    return fig, list(axes.flat[:n])
+
+
+def build(out_dir, into=None) -> Path:
+    data = results.load(out_dir)
+    rep = Path(into).resolve() if into else data.out_dir / "report"
+    rep.mkdir(parents=True, exist_ok=True)
+    for sub in GENERATED:
+        store.remove_tree(rep / sub)
+    for sub in GENERATED:
+        (rep / sub).mkdir()
+    d = _Design(data)
+    camp = data.campaign
+    rspec = camp.get("report", {})
+    doc = Document(f"Campaign {camp['name']}: report")
+
+    _overview(doc, data, d)
+    _area_table(doc, data, d, rep)
+    _iteration_table(doc, data, d, rep, rspec)
+    _learning_curves(doc, data, d, rep)
+    _box_plots(doc, data, d, rep)
+    _improvement(doc, data, d, rep, rspec)
+    _usage(doc, data, d, rep, rspec)
+    _consensus(doc, data, d, rep)
+    _snapshots(doc, data, d, rep)
+    _failures(doc, data)
+
+    (rep / "report.md").write_text(doc.markdown(), encoding="utf-8")
+    (rep / "index.html").write_text(doc.html(), encoding="utf-8")
+    return rep / "index.html"
+
+
+def _overview(doc, data, d):
+    camp, sc = data.campaign, data.scan
+    planned = len(data.plan["runs"])
+    done = len(sc.done)
+    if camp.get("description"):
+        doc.para(camp["description"])
+    cfile = Path(camp["file"])
+    try:
+        cfile = cfile.relative_to(REPO_ROOT)
+    except ValueError:
+        pass
+    reproduce = (f"tools/campaign/swarmhh-campaign run {cfile} --out DIR; "
+                 f"tools/campaign/swarmhh-campaign report DIR")
+    sims = ", ".join(f"{s.get('version')} (sha256 {str(s.get('sha256'))[:12]}…)" for s in data.simulators) or "—"
+    doc.table(["", ""], [
+        ["campaign file", str(cfile)],
+        ["reproduce", reproduce],
+        ["runs done / planned", f"{done} / {planned}"],
+        ["conditions", f"{len(d.conds)} ({len(d.scenarios)} scenario(s) x {len(d.variants)} variant(s))"],
+        ["seeds", ", ".join(str(s) for s in camp["seeds"]) if len(camp["seeds"]) <= 12
+         else f"{camp['seeds'][0]} … {camp['seeds'][-1]} ({len(camp['seeds'])})"],
+        ["simulated time per run", f"{camp['seconds']:g} s ({camp['seconds'] / camp['interval_s']:g} intervals "
+                                   f"of T = {camp['interval_s']:g} s)"],
+        ["simulator", sims],
+        ["generated", time.strftime("%Y-%m-%d %H:%M")],
+    ], caption="Campaign", align_left_cols=2)
+    if len(data.simulators) > 1:
+        doc.note("the runs were made by more than one simulator binary (see the table above).")
+    missing = planned - done
+    if missing:
+        finals = [rid for rid in sc.missing if rid in sc.failures]
+        doc.note(f"the campaign is incomplete: {missing} of {planned} runs are not done"
+                 + (f" ({len(finals)} failed: see Failures)" if finals else "")
+                 + (f"; {len(sc.invalid)} run folder(s) are broken and will be rerun" if sc.invalid else "")
+                 + ". Statistics below use the runs present.")
+    doc.para("Performance is the area the team cleaned, in the thesis's unit area: 2.98 m², what one robot "
+             "cleans in one interval T = 40 s at full speed (§4.5.2).")
+    rows = []
+    for s in d.scenarios:
+        r = next((r for v in d.variants if (s, v) in d.cell for r in d.runs(d.cell[(s, v)])), None)
+        if r is None:
+            continue
+        a = r.layout.get("arena") or {}
+        rows.append([s, f"{a.get('width_m', math.nan):g} m x {a.get('height_m', math.nan):g} m",
+                     str(r.layout.get("obstacles", "—")), str(r.layout.get("surfaces", "—")),
+                     _fmt(r.dirt_initial_m2, 1), _fmt(r.dirt_initial_m2 / UNIT_AREA_M2, 1)])
+    if rows:
+        doc.table(["Environment", "arena", "obstacles", "surfaces", "dirt at start [m²]", "[unit area]"], rows,
+                  caption="Environments (first finished run of each; obstacle and gap positions vary by seed)")
+
+
+def _area_table(doc, data, d, rep):
+    doc.heading(1, "Area cleaned per interval")
+    doc.para("Mean ± sd across seeds of each run's mean team area cleaned per interval [unit area]: "
+             "the single-heuristic baseline table.")
+    header = ["Strategy"] + d.scenarios
+    rows, csvrows = [], []
+    for v in d.variants:
+        row = [v]
+        for s in d.scenarios:
+            c = d.cell.get((s, v))
+            vals = [_run_mean_units(r) for r in d.runs(c)] if c else []
+            sm = stats.summarize(vals)
+            row.append(_pm(sm, 3) if c else "")
+            if c:
+                csvrows.append([s, v, sm.n, sm.mean, sm.sd, sm.ci_half])
+        rows.append(row)
+    doc.table(header, rows, caption="Team area per interval [unit area], mean ± sd")
+    _write_csv(rep / "tables" / "area_per_interval.csv",
+               ["scenario", "strategy", "n", "mean_units", "sd_units", "ci95_half"], csvrows)
+    doc.para("Data: `tables/area_per_interval.csv`.")
+
+
+def _iteration_table(doc, data, d, rep, rspec):
+    intervals = rspec.get("intervals") or []
+    base = rspec.get("baseline") or {}
+    doc.heading(1, "Team cleaned units at chosen iterations")
+    if not intervals:
+        doc.para("No iterations chosen (report.intervals).")
+        return
+    btxt = ", ".join(f"{k} = {fmt_value(v)}" for k, v in base.items())
+    if base:
+        doc.para(f"Total area cleaned by the team up to each iteration [unit area], mean ± sd across seeds "
+                 f"(the form of Table 4.3). Against the baseline ({btxt}) in the same environment, by the "
+                 f"two-sided Mann–Whitney U test: ‡ p < 0.05, ⊖ p ≥ 0.05; baseline rows carry no mark.")
+    else:
+        doc.para("Total area cleaned by the team up to each iteration [unit area], mean ± sd across seeds "
+                 "(the form of Table 4.3). No baseline named (report.baseline), so no significance marks.")
+    header = ["Environment", "Strategy"] + [f"Iteration {t}" for t in intervals]
+    rows, csvrows = [], []
+
+    def cells(env, strategy, runs, base_runs):
+        row = [env, strategy]
+        for t in intervals:
+            x = _at(runs, "cum_units", t)
+            sm = stats.summarize(x)
+            mw = stats.mann_whitney(x, _at(base_runs, "cum_units", t)) if base_runs is not None else None
+            row.append(_pm(sm) + (f" {mw.mark}" if mw else ""))
+            csvrows.append([env, strategy, t, sm.n, sm.mean, sm.sd, sm.ci_half,
+                            mw.u if mw else "", mw.p if mw else "", mw.method if mw else ""])
+        return row
+
+    for s in d.scenarios:
+        for v in d.variants:
+            c = d.cell.get((s, v))
+            if not c:
+                continue
+            b = d.counterpart(c, base)
+            rows.append(cells(s, v, d.runs(c), d.runs(b) if b else None))
+    if len(d.scenarios) > 1:
+        for v in d.variants:
+            bv = d.variant_counterpart(v, base)
+            rows.append(cells("Overall", v, d.pooled(v), d.pooled(bv) if bv else None))
+    doc.table(header, rows, caption="Team cleaned units (cumulative), mean ± sd", align_left_cols=2)
+    _write_csv(rep / "tables" / "iterations.csv",
+               ["environment", "strategy", "iteration", "n", "mean_units", "sd_units", "ci95_half",
+                "mannwhitney_u", "p_two_sided", "test_method"], csvrows)
+    doc.para("Data with U statistics, p-values and the test method (exact without ties and up to "
+             f"{stats.EXACT_MAX_N} runs per group, otherwise the normal approximation with tie and continuity "
+             "corrections): `tables/iterations.csv`.")
+
+
+def _learning_curves(doc, data, d, rep):
+    doc.heading(1, "Learning curves")
+    for attr, fname, ylabel, what in (
+            ("units", "learning_curve.png", "team area per interval [unit area]",
+             "Team area cleaned in each interval"),
+            ("cum_units", "cumulative.png", "team area cleaned so far [unit area]",
+             "Total team area cleaned up to each iteration")):
+        fig, axes = _subplots(len(d.scenarios))
+        for ax, s in zip(axes, d.scenarios):
+            for v in d.variants:
+                c = d.cell.get((s, v))
+                if not c or not d.runs(c):
+                    continue
+                agg = stats.aggregate(results.matrix(d.runs(c), attr))
+                t = np.arange(1, len(agg["mean"]) + 1)
+                line, = ax.plot(t, agg["mean"], label=v, lw=1.4)
+                half = np.nan_to_num(agg["ci_half"])
+                ax.fill_between(t, agg["mean"] - half, agg["mean"] + half, color=line.get_color(),
+                                alpha=0.2, lw=0)
+            ax.set_title(s)
+            ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+            ax.set_xlabel(f"iteration (T = {data.campaign['interval_s']:g} s)")
+            ax.set_ylabel(ylabel)
+            ax.grid(alpha=0.3)
+            _legend(ax)
+        fig.tight_layout()
+        fig.savefig(rep / "figures" / fname, dpi=FIG_DPI)
+        plt.close(fig)
+        doc.image(f"figures/{fname}", f"{what}: mean across seeds with 95 % confidence band "
+                                      f"(Student t) (the form of Fig. 4.18, 5.9).")
+
+
+def _box_plots(doc, data, d, rep):
+    doc.heading(1, "Final performance")
+    nv = len(d.variants)
+    fig, ax = plt.subplots(figsize=(max(6.4, 1.2 + len(d.scenarios) * (0.5 + 0.45 * nv)), 4.2))
+    width = 0.8 / max(nv, 1)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for j, v in enumerate(d.variants):
+        vals, pos = [], []
+        for i, s in enumerate(d.scenarios):
+            c = d.cell.get((s, v))
+            x = [_final_cum(r) for r in d.runs(c)] if c else []
+            if x:
+                vals.append(x)
+                pos.append(i - 0.4 + width * (j + 0.5))
+        if vals:
+            bp = ax.boxplot(vals, positions=pos, widths=width * 0.85, patch_artist=True, manage_ticks=False,
+                            medianprops={"color": "black"})
+            for box in bp["boxes"]:
+                box.set_facecolor(colors[j % len(colors)])
+                box.set_alpha(0.6)
+            ax.plot([], [], "s", color=colors[j % len(colors)], label=v)
+    ax.set_xticks(range(len(d.scenarios)))
+    ax.set_xticklabels(d.scenarios)
+    ax.set_ylabel("team area cleaned in the run [unit area]")
+    ax.grid(axis="y", alpha=0.3)
+    _legend(ax)
+    fig.tight_layout()
+    fig.savefig(rep / "figures" / "final_boxplot.png", dpi=FIG_DPI)
+    plt.close(fig)
+    doc.image("figures/final_boxplot.png", "Distribution across seeds of the total area cleaned per run, "
+                                           "by environment (the form of Fig. 4.15).")
+
+
+def _improvement(doc, data, d, rep, rspec):
+    pairs = rspec.get("improvement") or []
+    doc.heading(1, "Improvement by learning")
+    doc.para("e(t) = Σ_{i≤t} (f_i^L − f_i^NL) / Σ_{i≤t} f_i^NL (§4.5.3), f_i the mean across seeds of the team "
+             "area cleaned in interval i, for a learning condition L against a reference NL.")
+    if not pairs:
+        doc.para("No pairs named in the campaign (report.improvement), so no curve.")
+        return
+    intervals = rspec.get("intervals") or []
+    for k, pair in enumerate(pairs):
+        matches = []
+        for c in d.conds:
+            if all(_same(c["factors"].get(f), v) for f, v in pair["learner"].items()):
+                ref = d.find({**c["factors"], **pair["reference"]})
+                if ref and d.runs(c) and d.runs(ref):
+                    matches.append((c, ref))
+        doc.heading(2, f"e(t): {pair['name']}")
+        if not matches:
+            doc.para("No matching pair of conditions with finished runs.")
+            continue
+        fig, axes = _subplots(len(matches))
+        rows = []
+        for ax, (c, ref) in zip(axes, matches):
+            fl = stats.aggregate(results.matrix(d.runs(c), "units"))["mean"]
+            fn = stats.aggregate(results.matrix(d.runs(ref), "units"))["mean"]
+            e = stats.improvement_curve(fl, fn)
+            t = np.arange(1, len(e) + 1)
+            ax.plot(t, 100 * e, "o", ms=3, label="e(t)")
+            slope, icpt = stats.trend(e)
+            if not math.isnan(slope):
+                ax.plot(t, 100 * (slope * t + icpt), "-", color="tab:blue", lw=1, label="trend")
+            ax.axhline(0, color="k", lw=0.6)
+            ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+            ax.set_title(f"{c['label']}\nvs {ref['variant']}", fontsize=8)
+            ax.set_xlabel("iteration")
+            ax.set_ylabel("e(t) [%]")
+            ax.grid(alpha=0.3)
+            _legend(ax)
+            ok = ~np.isnan(e)
+            above = 100.0 * float(np.mean(e[ok] > 0)) if ok.any() else math.nan
+            rows.append([c["factors"]["scenario"], c["variant"], ref["variant"]]
+                        + [_fmt(100 * e[t_ - 1], 1) if t_ <= len(e) else "—" for t_ in intervals]
+                        + [_fmt(above, 0)])
+        fig.tight_layout()
+        fname = f"improvement_{k}.png"
+        fig.savefig(rep / "figures" / fname, dpi=FIG_DPI)
+        plt.close(fig)
+        doc.table(["Environment", "Learner", "Reference"] + [f"e({t}) [%]" for t in intervals]
+                  + ["points > 0 [%]"], rows, caption=f"e(t): {pair['name']}", align_left_cols=3)
+        doc.image(f"figures/{fname}", f"e(t) per iteration with its least-squares trend "
+                                      f"(the form of Fig. 4.16, 4.19): {pair['name']}.")
+
+
+def _usage(doc, data, d, rep, rspec):
+    doc.heading(1, "Heuristic usage")
+    start = max(1, int(rspec.get("usage_from") or 1))
+    used = set()
+    per_cond = {}
+    for c in d.conds:
+        total = {}
+        for r in d.runs(c):
+            for i, cnt in enumerate(r.usage):
+                if i + 1 >= start:
+                    for h, n in cnt.items():
+                        total[h] = total.get(h, 0) + n
+        per_cond[c["id"]] = total
+        used |= set(total)
+    names = _h_sort(used)
+    if not names:
+        doc.para("No heuristic data in the runs.")
+        return
+    doc.para("Share of robot-intervals spent in each heuristic [%]"
+             + (f", from iteration {start} on" if start > 1 else "")
+             + " (the form of Table 7.1; H numbers as in Table 7.1).")
+    rows, csvrows = [], []
+    for c in d.conds:
+        tot = per_cond[c["id"]]
+        n = sum(tot.values())
+        rows.append([f"{c['factors']['scenario']}: {c['variant']}"]
+                    + [_fmt(100.0 * tot.get(h, 0) / n, 2) if n else "—" for h in names])
+        csvrows += [[c["factors"]["scenario"], c["variant"], h, tot.get(h, 0), n] for h in names]
+    doc.table(["Environment: strategy"] + [_h_label(h) for h in names], rows, caption="Heuristic percentage")
+    _write_csv(rep / "tables" / "heuristic_usage.csv",
+               ["scenario", "strategy", "heuristic", "robot_intervals", "total_robot_intervals"], csvrows)
+
+    doc.heading(2, "Heuristic usage over time")
+    single = []
+    for c in d.conds:
+        runs = d.runs(c)
+        hs = _h_sort({h for r in runs for cnt in r.usage for h in cnt})
+        if len(hs) <= 1:
+            single.append(f"{c['label']} ({hs[0] if hs else 'no data'})")
+            continue
+        n = max(r.n_intervals for r in runs)
+        bin_n = int(rspec.get("usage_bin") or 0) or max(1, math.ceil(n / USAGE_BINS))
+        nb = math.ceil(n / bin_n)
+        share = np.zeros((len(hs), nb))
+        for b in range(nb):
+            cnt = {}
+            for r in runs:
+                for cn in r.usage[b * bin_n:(b + 1) * bin_n]:
+                    for h, k in cn.items():
+                        cnt[h] = cnt.get(h, 0) + k
+            tot = sum(cnt.values())
+            if tot:
+                share[:, b] = [100.0 * cnt.get(h, 0) / tot for h in hs]
+        fig, ax = plt.subplots(figsize=(max(5.0, 1.5 + 0.45 * nb), 0.9 + 0.35 * len(hs)))
+        im = ax.imshow(share, aspect="auto", cmap="viridis", vmin=0, vmax=100, interpolation="nearest")
+        ax.set_yticks(range(len(hs)))
+        ax.set_yticklabels([_h_label(h) for h in hs], fontsize=8)
+        ax.set_xticks(range(nb))
+        ax.set_xticklabels([f"{b * bin_n + 1}" for b in range(nb)], fontsize=7)
+        ax.set_xlabel(f"iteration (bins of {bin_n})")
+        ax.set_title(c["label"], fontsize=9)
+        fig.colorbar(im, ax=ax, label="share [%]")
+        fig.tight_layout()
+        fname = f"usage_{c['id']}.png"
+        fig.savefig(rep / "figures" / fname, dpi=FIG_DPI)
+        plt.close(fig)
+        doc.image(f"figures/{fname}", f"Share of robot-intervals per heuristic in bins of {bin_n} iterations, "
+                                      f"all seeds (the form of Fig. 7.2–7.10): {c['label']}.")
+    if single:
+        doc.para("One heuristic throughout, so no heat map: " + "; ".join(single) + ".")
+
+
+def _consensus(doc, data, d, rep):
+    has = [c for c in d.conds if any(r.consensus is not None for r in d.runs(c))]
+    if not has:
+        doc.heading(1, "Time to reach consensus")
+        doc.para("The runs carry no consensus data (team.csv has no consensus_s column), so there is no "
+                 "Table 7.3 here; the section fills in once a group-decision controller reports the time "
+                 "its collective decisions take.")
+        return
+    doc.heading(1, "Time to reach consensus")
+    doc.para("Mean ± sd across seeds of each run's mean time to reach a collective decision [s] "
+             "(the form of Table 7.3).")
+    rows, csvrows = [], []
+    for c in has:
+        per_run = [float(np.nanmean(r.consensus)) for r in d.runs(c)
+                   if r.consensus is not None and np.any(~np.isnan(r.consensus))]
+        decisions = sum(int(np.sum(~np.isnan(r.consensus))) for r in d.runs(c) if r.consensus is not None)
+        sm = stats.summarize(per_run)
+        rows.append([c["factors"]["scenario"], c["variant"], _pm(sm, 3), str(decisions)])
+        csvrows.append([c["factors"]["scenario"], c["variant"], sm.n, sm.mean, sm.sd, decisions])
+    doc.table(["Environment", "Strategy", "consensus time [s]", "decisions"], rows, align_left_cols=2)
+    _write_csv(rep / "tables" / "consensus.csv",
+               ["scenario", "strategy", "runs", "mean_s", "sd_s", "decisions"], csvrows)
+
+
+def _snapshots(doc, data, d, rep):
+    doc.heading(1, "Cleaning progress")
+    shown = []
+    times = sorted({t for c in d.conds for r in d.runs(c)[:1] for t, _ in r.snapshots})
+    for c in d.conds:
+        runs = d.runs(c)
+        if not runs:
+            continue
+        r = runs[0]
+        dest = rep / "snapshots" / c["id"]
+        dest.mkdir(parents=True, exist_ok=True)
+        by_t = {}
+        for t, p in r.snapshots:
+            shutil.copyfile(p, dest / p.name)
+            by_t[t] = f"snapshots/{c['id']}/{p.name}"
+        cells = [(by_t.get(t), f"t = {t:g} s") for t in times]
+        if r.final_png:
+            shutil.copyfile(r.final_png, dest / "final.png")
+            end = r.end_s[-1] if len(r.end_s) else data.campaign["seconds"]
+            cells.append((f"snapshots/{c['id']}/final.png", f"final ({end:g} s)"))
+        shown.append((f"{c['label']} (seed {r.seed})", cells))
+    if not shown:
+        doc.para("No finished runs.")
+        return
+    doc.para("The arena of one seed per condition at the recorded times and at the end: cleaned area, "
+             "obstacles and gaps as the simulator draws them (the form of Fig. 4.13).")
+    doc.grid(["Condition"] + [f"{t:g} s" for t in times] + ["final"], shown)
+
+
+def _failures(doc, data):
+    sc = data.scan
+    doc.heading(1, "Failures and retries")
+    if not sc.failures and not sc.missing and not sc.invalid:
+        doc.para("Every planned run finished, none needed a retry.")
+        return
+    items = []
+    for rid, evs in sorted(sc.failures.items()):
+        outcome = ("done after retry" if rid in sc.done
+                   else "FAILED (not done)" if any(e.get("final") for e in evs) else "not done")
+        items.append((rid, outcome, evs))
+    if items:
+        doc.table(["Run", "Outcome", "Failed attempts", "Last reason"],
+                  [[rid, o, str(len(evs)), evs[-1].get("reason") or ""] for rid, o, evs in items],
+                  caption="Runs with failed attempts", align_left_cols=4)
+        for rid, o, evs in items:
+            last = evs[-1]
+            doc.heading(2, f"{rid}: {o}")
+            doc.pre("command: " + " ".join(last.get("command") or []) + "\n\n"
+                    + "\n---\n".join(f"attempt {e.get('attempt')} ({e.get('time', '')}): {e.get('reason')}\n"
+                                     + (e.get("stderr") or "").rstrip() for e in evs))
+    never = [rid for rid in sc.missing if rid not in sc.failures]
+    if never:
+        doc.para(f"Not run yet: {len(never)} run(s): " + ", ".join(never[:20]) + (" …" if len(never) > 20 else ""))
+    if sc.invalid:
+        doc.para("Broken run folders (rerun at the next `run`): "
+                 + "; ".join(f"{rid}: {why}" for rid, why in sc.invalid))
