@@ -165,8 +165,11 @@ std::vector<Vec2> place_obstacles(const Layout &l, int count, float robot_radius
     for (const Vec2 &q : keep_clear) robots.add(q);
     const int max_tries = 300 * count + 1000;
     for (int tries = 0; tries < max_tries && static_cast<int>(out.size()) < count; ++tries) {
-        const Vec2 p{static_cast<float>(rng.uniform(r, l.width_m - r)),
-                     static_cast<float>(rng.uniform(r, l.height_m - r))};
+        // Off the walls by a robot-wide passage too: a pillar nearer a wall
+        // than a robot's width leaves a slot a robot can wedge into for good.
+        const float m = r + passage;
+        const Vec2 p{static_cast<float>(rng.uniform(m, l.width_m - m)),
+                     static_cast<float>(rng.uniform(m, l.height_m - m))};
         bool ok = length(p - l.start_centre) >= l.start_radius_m + r + robot_radius_m;
         // The whole pillar stands on one surface.
         for (int k = 0; ok && k < 8; ++k) {

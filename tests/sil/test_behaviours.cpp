@@ -245,47 +245,21 @@ static void test_neighbourhood_search_cleans_more_than_exploring_on_patchy_dirt(
 
 // ---- Every heuristic on every preset -----------------------------------------
 
-namespace {
-
-// A robot whose body touches a wall and a pillar that stands nearer the
-// wall than a robot is wide: the presets' pillars keep a robot-wide
-// passage between each other but not to the walls, and Box2D then holds a
-// robot that has crept into such a slot for good, whatever its wheels do
-// (reported to the simulator's owners; reproduced with scripted wheels).
-bool held_in_a_pillar_wall_slot(const Simulation &s, int i)
-{
-    const Layout &l = s.layout();
-    const Vec2 p = s.robot(i).pose().p;
-    constexpr float kTouch = 0.03f;
-    const float wall_gap[4] = {p.x - kBodyR, p.y - kBodyR, l.width_m - p.x - kBodyR, l.height_m - p.y - kBodyR};
-    for (const Vec2 &o : l.obstacles) {
-        if (length(o - p) - l.obstacle_radius_m - kBodyR > kTouch) continue;
-        const float pillar_to_wall[4] = {o.x - l.obstacle_radius_m, o.y - l.obstacle_radius_m,
-                                         l.width_m - o.x - l.obstacle_radius_m, l.height_m - o.y - l.obstacle_radius_m};
-        for (int w = 0; w < 4; ++w) {
-            if (wall_gap[w] < kTouch && pillar_to_wall[w] < 2.0f * kBodyR + kTouch) return true;
-        }
-    }
-    return false;
-}
-
-}  // namespace
-
 static void test_every_heuristic_on_every_preset_keeps_moving_and_never_falls(void **)
 {
     const char *heuristics[] = {"circling", "raster_h", "raster_v", "neighbourhood"};
     const char *presets[] = {"empty", "obstacles", "gaps", "gaps_obstacles", "dynamic_obstacles"};
     constexpr double kRun_s = 1800.0;
     constexpr float kProgress_m = 0.3f;
-    // Seed 2. Over seeds 1–6 (120 runs of 30 min) three runs fail this
-    // test: Neighbourhood Search on obstacles, seed 1 (a robot turning for
-    // minutes beside the pillar-wall slot of held_in_a_pillar_wall_slot,
-    // 0.08 m from being held in it); Neighbourhood Search on gaps, seed 5
+    // Seed 2. Over seeds 1–6 (120 runs of 30 min) three runs failed this
+    // test before pillars kept a robot-wide passage from the walls too:
+    // Neighbourhood Search on obstacles, seed 1 (a robot turning for
+    // minutes beside a pillar-wall slot narrower than a robot, where Box2D
+    // held robots for good); Neighbourhood Search on gaps, seed 5
     // (a robot pushed over the edge by a neighbour while it turned at the
     // edge, 1 fall); Raster Scan (vertical) on dynamic obstacles, seed 6
     // (0.30 m in one window, on the limit).
     constexpr uint64_t kSeed = 2;
-    int held = 0;
     for (const char *h : heuristics) {
         for (const char *preset : presets) {
             SimConfig c = noisy_config(preset, 5, kRun_s, kSeed);
@@ -314,15 +288,9 @@ static void test_every_heuristic_on_every_preset_keeps_moving_and_never_falls(vo
                     const size_t k = static_cast<size_t>(i);
                     if (farthest[k] <= kProgress_m && s.robot(i).alive()) {  // a fall is counted below
                         const Vec2 p = s.robot(i).pose().p;
-                        if (held_in_a_pillar_wall_slot(s, i)) {
-                            held++;
-                            std::printf("# %s on %s: robot %d held in a pillar-wall slot at (%.2f, %.2f), t = %.0f s\n",
-                                        h, preset, i, p.x, p.y, s.time_s());
-                        } else {
-                            std::printf("FAIL %s on %s: robot %d moved %.2f m in the window ending %.0f s, at (%.2f, %.2f)\n",
-                                        h, preset, i, farthest[k], s.time_s(), p.x, p.y);
-                            fail();
-                        }
+                        std::printf("FAIL %s on %s: robot %d moved %.2f m in the window ending %.0f s, at (%.2f, %.2f)\n",
+                                    h, preset, i, farthest[k], s.time_s(), p.x, p.y);
+                        fail();
                     }
                     anchor[k] = s.robot(i).pose().p;
                     farthest[k] = 0.0f;
@@ -332,7 +300,6 @@ static void test_every_heuristic_on_every_preset_keeps_moving_and_never_falls(vo
             assert_int_equal(s.falls(), 0);
         }
     }
-    std::printf("# windows with a robot held in a pillar-wall slot: %d\n", held);
 }
 
 int main()

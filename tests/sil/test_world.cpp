@@ -27,6 +27,9 @@ static void test_obstacles_keep_off_gaps_the_start_area_and_each_other(void **)
                 assert_false(l.over_gap(o - Vec2{l.obstacle_radius_m, 0.0f}));
                 for (size_t j = i + 1; j < l.obstacles.size(); ++j)
                     assert_true(length(o - l.obstacles[j]) >= 2 * l.obstacle_radius_m + 0.6f);
+                // A robot-wide passage to the walls too: no slot to wedge into.
+                const float wall = std::min(std::min(o.x, o.y), std::min(l.width_m - o.x, l.height_m - o.y));
+                assert_true(wall >= l.obstacle_radius_m + 0.6f);
             }
         }
     }
