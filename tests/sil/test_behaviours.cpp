@@ -11,7 +11,6 @@ using namespace sil;
 namespace {
 
 constexpr double kTickS = 0.05;   // 20 Hz control (SimConfig default)
-constexpr float kBodyR = 0.3f;    // DESIGN.md: body radius
 
 SimConfig noisy_config(const std::string &preset, int robots, double seconds, uint64_t seed = 1)
 {
