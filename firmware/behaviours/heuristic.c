@@ -25,6 +25,7 @@ bhv_config_t bhv_default_config(void)
 {
     bhv_config_t cfg = {
         .exploring = exploring_default_config(),
+        .flocking = flocking_default_config(),
         .circling = circling_default_config(),
         .raster_scan = raster_scan_default_config(),
         .neighbourhood = neighbourhood_default_config(),
@@ -69,6 +70,7 @@ bool bhv_implemented(bhv_id_t id)
 {
     switch (id) {
     case BHV_EXPLORING:
+    case BHV_FLOCKING:
     case BHV_CIRCLING:
     case BHV_RASTER_H:
     case BHV_RASTER_V:
@@ -174,6 +176,9 @@ bool bhv_enter(bhv_state_t *st, bhv_id_t id, const bhv_ctx_t *ctx)
     case BHV_EXPLORING:
         exploring_enter(&st->u.exploring);
         break;
+    case BHV_FLOCKING:
+        flocking_enter(&st->u.flocking);
+        break;
     case BHV_CIRCLING:
         circling_enter(&st->u.circling, &ctx->cfg->circling, ctx->sense);
         break;
@@ -196,6 +201,7 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
 {
     out->avoid_collisions = true;
     out->avoid_gaps = true;
+    out->beacon = st->id == BHV_FLOCKING; /* §4.3.5: teammates average our position */
     if (watches_progress(st->id) && progress_step(st, ctx, out)) {
         /* Alg. 4 would scale the back-off by what touches the robot beside
          * and behind it, i.e. stop it in the wedge it is backing out of;
@@ -207,6 +213,10 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
     case BHV_EXPLORING:
         out->cmd = exploring_step(&st->u.exploring, &ctx->cfg->exploring, ctx->drive, ctx->hal,
                                   ctx->sense);
+        break;
+    case BHV_FLOCKING:
+        out->cmd = flocking_step(&st->u.flocking, &ctx->cfg->flocking, &ctx->cfg->reach, ctx->drive,
+                                 ctx->sense, ctx->neighbours, (int8_t)BHV_FLOCKING);
         break;
     case BHV_CIRCLING:
         out->cmd = circling_step(&st->u.circling, &ctx->cfg->circling, &ctx->cfg->reach, ctx->drive,

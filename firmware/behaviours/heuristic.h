@@ -9,10 +9,12 @@
 
 #include "behaviours/circling.h"
 #include "behaviours/exploring.h"
+#include "behaviours/flocking.h"
 #include "behaviours/neighbourhood.h"
 #include "behaviours/raster_scan.h"
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
+#include "robot/neighbours.h"
 #include "robot/sense.h"
 #include "swarmhh/hal/hal.h"
 
@@ -59,6 +61,7 @@ typedef struct bhv_progress {
 /* Configuration of every heuristic, each from its default-config function. */
 typedef struct bhv_config {
     exploring_config_t exploring;
+    flocking_config_t flocking;
     circling_config_t circling;
     raster_scan_config_t raster_scan;     /* H5 and H6 */
     neighbourhood_config_t neighbourhood;
@@ -82,6 +85,7 @@ typedef struct bhv_state {
     bhv_id_t id;
     union {
         exploring_state_t exploring;
+        flocking_state_t flocking;
         circling_state_t circling;
         raster_scan_state_t raster_scan; /* H5 and H6 */
         neighbourhood_state_t neighbourhood;
@@ -94,13 +98,16 @@ typedef struct bhv_output {
     body_twist_t cmd;
     bool avoid_collisions;   /* run Alg. 4 over cmd */
     bool avoid_gaps;         /* run Alg. 5 over cmd */
+    bool beacon;             /* broadcast our position (teammates need it) */
 } bhv_output_t;
 
 /* What every heuristic call gets: the HAL (for randomness and the gripper),
- * this tick's snapshot, the drive limits and the heuristics' configuration. */
+ * this tick's snapshot, the neighbours heard recently, the drive limits and
+ * the heuristics' configuration. */
 typedef struct bhv_ctx {
     const hal_t *hal;
     const sense_t *sense;
+    const neighbours_t *neighbours;
     const diff_drive_config_t *drive;
     const bhv_config_t *cfg;
 } bhv_ctx_t;

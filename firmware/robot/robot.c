@@ -5,6 +5,7 @@
 #include "robot/robot.h"
 
 #include "hh/hh_random.h"
+#include "swarmhh/proto/frame.h"
 #include "robot/telemetry.h"
 
 robot_config_t robot_default_config(void)
@@ -22,14 +23,71 @@ robot_config_t robot_default_config(void)
         .collision_avoidance = true,
         .gap_avoidance = true,
         .control_period_ms = 50u, /* 20 Hz control */
+        /* Not in the thesis: 4 Hz keeps a flock's picture of itself within
+         * 0.125 m at V_max, at ~140 B/s of the radio per robot. */
+        .beacon_period_ms = 250u,
+        .neighbour_max_age_ms = 1000u, /* four missed beacons */
     };
     return cfg;
 }
 
 static bhv_ctx_t make_ctx(const robot_t *robot, const sense_t *s)
 {
-    const bhv_ctx_t ctx = { .hal = robot->hal, .sense = s, .drive = &robot->cfg.drive, .cfg = &robot->cfg.bhv };
+    const bhv_ctx_t ctx = { .hal = robot->hal,
+                            .sense = s,
+                            .neighbours = &robot->neighbours,
+                            .drive = &robot->cfg.drive,
+                            .cfg = &robot->cfg.bhv };
     return ctx;
+}
+
+/* Everything waiting on the control channel: beacons go to the neighbour
+ * table; frames the codec refuses are counted (DESIGN.md 7: no side effect). */
+static void receive_control(robot_t *robot, uint32_t now_ms)
+{
+    uint8_t buf[HAL_RADIO_FRAME_MAX];
+    size_t len;
+    while ((len = hal_radio_receive(robot->hal, HAL_RADIO_CONTROL, buf, sizeof buf)) > 0u) {
+        proto_frame_header_t hdr;
+        proto_msg_t msg;
+        if (proto_frame_decode(buf, len, &hdr, &msg) != PROTO_FRAME_OK) {
+            robot->rx_rejected++;
+            continue;
+        }
+        if (hdr.type == PROTO_TYPE_BEACON) {
+            const neighbour_t n = { .id = hdr.sender_id,
+                                    .heuristic = msg.beacon.heuristic,
+                                    .state = msg.beacon.state,
+                                    .x_m = msg.beacon.x_m,
+                                    .y_m = msg.beacon.y_m,
+                                    .heading_rad = msg.beacon.heading_rad,
+                                    .heard_ms = now_ms };
+            neighbours_heard(&robot->neighbours, &n, now_ms);
+        }
+    }
+    neighbours_expire(&robot->neighbours, now_ms, robot->cfg.neighbour_max_age_ms);
+}
+
+static void send_beacon(robot_t *robot, const sense_t *s)
+{
+    if (robot->beacon_sent && (uint32_t)(s->now_ms - robot->last_beacon_ms) < robot->cfg.beacon_period_ms) {
+        return;
+    }
+    const uint16_t id = hal_robot_id(robot->hal);
+    swarmhh_radio_beacon_t b = { .sender_id = (int16_t)id,
+                                 .heuristic = (int8_t)robot->bhv.id,
+                                 .state = 0,
+                                 .x_m = s->position.x_m,
+                                 .y_m = s->position.y_m,
+                                 .heading_rad = s->heading_rad };
+    const proto_frame_header_t hdr = proto_frame_header_for(PROTO_TYPE_BEACON, id, robot->tx_sequence++);
+    uint8_t frame[PROTO_FRAME_MAX];
+    size_t len = 0u;
+    if (proto_frame_encode(&hdr, &b, frame, sizeof frame, &len) == PROTO_FRAME_OK) {
+        (void)hal_radio_send(robot->hal, HAL_RADIO_CONTROL, frame, len); /* a full queue drops it */
+    }
+    robot->last_beacon_ms = s->now_ms;
+    robot->beacon_sent = true;
 }
 
 /* The next heuristic of a learning controller, at a decision point. */
@@ -64,6 +122,11 @@ bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
     robot->hal = hal;
     robot->cfg = *cfg;
     gap_avoidance_init(&robot->gap);
+    neighbours_init(&robot->neighbours);
+    robot->tx_sequence = 0u;
+    robot->last_beacon_ms = 0u;
+    robot->beacon_sent = false;
+    robot->rx_rejected = 0u;
     robot->ticks = 0u;
     robot->last_cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
     robot->last_interval = (reward_interval_t){ .interval = -1, .end_ms = 0u, .f_mps = 0.0f, .cleaned_m2 = 0.0f };
@@ -89,10 +152,14 @@ void robot_step(robot_t *robot)
 
     sense_t s;
     sense_read(hal, &s);
+    receive_control(robot, s.now_ms);
 
     const bhv_ctx_t ctx = make_ctx(robot, &s);
     bhv_output_t out;
     bhv_step(&robot->bhv, &ctx, &out);
+    if (out.beacon) {
+        send_beacon(robot, &s);
+    }
 
     body_twist_t cmd = out.cmd;
     bool turning_off_gap = false;

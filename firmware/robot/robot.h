@@ -15,6 +15,7 @@
 #include "behaviours/heuristic_set.h"
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
+#include "robot/neighbours.h"
 #include "robot/reward.h"
 #include "robot/sense.h"
 #include "swarmhh/hal/hal.h"
@@ -39,6 +40,8 @@ typedef struct robot_config {
     bool collision_avoidance;           /* Alg. 4 on (tests may turn it off) */
     bool gap_avoidance;                 /* Alg. 5 on (tests may turn it off) */
     uint32_t control_period_ms;         /* one control tick */
+    uint32_t beacon_period_ms;          /* beacons while the heuristic asks for them */
+    uint32_t neighbour_max_age_ms;      /* a neighbour not heard this long is forgotten */
 } robot_config_t;
 
 /* Everything one robot's firmware knows, in one struct. */
@@ -48,6 +51,11 @@ typedef struct robot {
     bhv_state_t bhv;
     gap_avoidance_t gap;
     reward_t reward;
+    neighbours_t neighbours;            /* from beacons on the control channel */
+    uint16_t tx_sequence;               /* frame sequence numbers */
+    uint32_t last_beacon_ms;
+    bool beacon_sent;                   /* a beacon has gone out since init */
+    uint32_t rx_rejected;               /* frames the codec refused */
     uint32_t ticks;                     /* control ticks run since robot_init */
     body_twist_t last_cmd;              /* body twist commanded at the last tick */
     reward_interval_t last_interval;    /* the last finished interval */

@@ -202,6 +202,7 @@ typedef struct dispatch {
     bhv_config_t cfg;
     diff_drive_config_t drive;
     sense_t s;
+    neighbours_t nbrs;
     bhv_ctx_t ctx;
     bhv_state_t st;
     bhv_output_t out;
@@ -214,7 +215,8 @@ static void dispatch_setup(dispatch_t *d)
     d->drive = diff_drive_default_config();
     d->s = (sense_t){ 0 };
     d->s.position = (hal_position_t){ 2.0f, 3.0f };
-    d->ctx = (bhv_ctx_t){ &d->fake.hal, &d->s, &d->drive, &d->cfg };
+    neighbours_init(&d->nbrs);
+    d->ctx = (bhv_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg };
     assert_true(bhv_enter(&d->st, BHV_CIRCLING, &d->ctx));
 }
 
@@ -333,7 +335,8 @@ static void test_dispatch_runs_circling_with_avoidance_on(void **state)
     const bhv_config_t cfg = bhv_default_config();
     const diff_drive_config_t drive = diff_drive_default_config();
     sense_t s = { 0 };
-    const bhv_ctx_t ctx = { &fake.hal, &s, &drive, &cfg };
+    const neighbours_t none = { .count = 0u, .replaced = 0u };
+    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg };
     bhv_state_t st;
     assert_true(bhv_implemented(BHV_CIRCLING));
     assert_true(bhv_enter(&st, BHV_CIRCLING, &ctx));

@@ -33,12 +33,18 @@ static void test_enter_refuses_unimplemented_and_keeps_state(void **state)
     const bhv_config_t cfg = bhv_default_config();
     const diff_drive_config_t drive = diff_drive_default_config();
     sense_t s = { 0 };
-    const bhv_ctx_t ctx = { &f.hal, &s, &drive, &cfg };
+    const neighbours_t none = { .count = 0u, .replaced = 0u };
+    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg };
     bhv_state_t st;
     assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
     assert_false(bhv_enter(&st, BHV_SWEEPING, &ctx));
     assert_int_equal(st.id, BHV_EXPLORING);
     assert_false(bhv_implemented(BHV_SWEEPING));
+    assert_true(bhv_implemented(BHV_FLOCKING));
+    assert_true(bhv_enter(&st, BHV_FLOCKING, &ctx));
+    bhv_output_t out;
+    bhv_step(&st, &ctx, &out);
+    assert_true(out.beacon); /* teammates need our position */
 }
 
 static void test_step_routes_to_exploring_with_avoidance_on(void **state)
@@ -50,7 +56,8 @@ static void test_step_routes_to_exploring_with_avoidance_on(void **state)
     const diff_drive_config_t drive = diff_drive_default_config();
     sense_t s = { 0 };
     for (unsigned i = 0; i < HAL_DIRT_COUNT; ++i) s.dirt[i] = 1.0f;
-    const bhv_ctx_t ctx = { &f.hal, &s, &drive, &cfg };
+    const neighbours_t none = { .count = 0u, .replaced = 0u };
+    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg };
     bhv_state_t st;
     assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
     bhv_output_t out;
@@ -71,7 +78,8 @@ static void test_exit_releases_the_gripper(void **state)
     const diff_drive_config_t drive = diff_drive_default_config();
     sense_t s = { 0 };
     s.gripper = HAL_GRIPPER_CONNECTED;
-    const bhv_ctx_t ctx = { &f.hal, &s, &drive, &cfg };
+    const neighbours_t none = { .count = 0u, .replaced = 0u };
+    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg };
     bhv_state_t st;
     assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
     bhv_exit(&st, &ctx);

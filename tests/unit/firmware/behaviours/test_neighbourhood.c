@@ -230,7 +230,8 @@ static void test_dispatch_runs_neighbourhood_search(void **state)
     const bhv_config_t cfg = bhv_default_config();
     const diff_drive_config_t drive = diff_drive_default_config();
     sense_t s = { 0 };
-    const bhv_ctx_t ctx = { &fake.hal, &s, &drive, &cfg };
+    const neighbours_t none = { .count = 0u, .replaced = 0u };
+    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg };
     bhv_state_t st;
     assert_true(bhv_implemented(BHV_NEIGHBOURHOOD));
     assert_true(bhv_enter(&st, BHV_NEIGHBOURHOOD, &ctx));

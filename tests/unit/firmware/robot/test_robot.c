@@ -8,6 +8,7 @@
 
 #include "hal_fake.h"
 #include "robot/robot.h"
+#include "swarmhh/proto/frame.h"
 #include "swarmhh/proto/payload.h"
 
 #define EPS 1e-4f
@@ -210,6 +211,76 @@ static void test_random_controller_draws_at_init_and_every_interval(void **state
     assert_int_equal(robot.bhv.id, BHV_EXPLORING);
 }
 
+static void test_beacons_heard_fill_the_neighbour_table_and_bad_frames_are_counted(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    const robot_config_t cfg = robot_default_config();
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    swarmhh_radio_beacon_t b = { .sender_id = 9, .heuristic = BHV_FLOCKING, .state = 0,
+                                 .x_m = 1.5f, .y_m = 2.5f, .heading_rad = 0.25f };
+    const proto_frame_header_t hdr = proto_frame_header_for(PROTO_TYPE_BEACON, 9u, 1u);
+    uint8_t frame[PROTO_FRAME_MAX];
+    size_t len = 0u;
+    assert_int_equal(proto_frame_encode(&hdr, &b, frame, sizeof frame, &len), PROTO_FRAME_OK);
+    assert_true(hal_fake_push_rx(&fake, HAL_RADIO_CONTROL, frame, len));
+    frame[len - 1u] ^= 0x01u; /* a corrupted copy */
+    assert_true(hal_fake_push_rx(&fake, HAL_RADIO_CONTROL, frame, len));
+    fake.now_ms = 50u;
+    robot_step(&robot);
+    assert_int_equal(robot.neighbours.count, 1);
+    assert_int_equal(robot.neighbours.n[0].id, 9);
+    assert_float_equal(robot.neighbours.n[0].y_m, 2.5f, 0.0f);
+    assert_int_equal(robot.rx_rejected, 1);
+    fake.now_ms = 1100u; /* not heard for over a second: forgotten */
+    robot_step(&robot);
+    assert_int_equal(robot.neighbours.count, 0);
+}
+
+static void test_flocking_robot_broadcasts_beacons_at_four_hertz(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    fake.robot_id = 3u;
+    fake.position = (hal_position_t){ 4.0f, 5.0f };
+    robot_config_t cfg = robot_default_config();
+    cfg.heuristic = BHV_FLOCKING;
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    for (unsigned t = 0; t < 20u; ++t) { /* one second */
+        fake.now_ms = t * cfg.control_period_ms;
+        robot_step(&robot);
+    }
+    assert_int_equal(fake.sent_count, 4); /* at 0, 250, 500, 750 ms */
+    proto_frame_header_t hdr;
+    proto_msg_t msg;
+    assert_int_equal(proto_frame_decode(fake.sent[1].bytes, fake.sent[1].len, &hdr, &msg), PROTO_FRAME_OK);
+    assert_int_equal(fake.sent[1].channel, HAL_RADIO_CONTROL);
+    assert_int_equal(hdr.type, PROTO_TYPE_BEACON);
+    assert_int_equal(hdr.sender_id, 3);
+    assert_int_equal(hdr.sequence, 1);
+    assert_int_equal(msg.beacon.heuristic, BHV_FLOCKING);
+    assert_float_equal(msg.beacon.x_m, 4.0f, 0.0f);
+}
+
+static void test_exploring_robot_keeps_radio_silence(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    const robot_config_t cfg = robot_default_config();
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    for (unsigned t = 0; t < 40u; ++t) {
+        fake.now_ms = t * cfg.control_period_ms;
+        robot_step(&robot);
+    }
+    assert_int_equal(fake.sent_count, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -223,6 +294,9 @@ int main(void)
         cmocka_unit_test(test_interval_end_emits_the_reward),
         cmocka_unit_test(test_random_controller_refuses_a_set_with_unimplemented_heuristics),
         cmocka_unit_test(test_random_controller_draws_at_init_and_every_interval),
+        cmocka_unit_test(test_beacons_heard_fill_the_neighbour_table_and_bad_frames_are_counted),
+        cmocka_unit_test(test_flocking_robot_broadcasts_beacons_at_four_hertz),
+        cmocka_unit_test(test_exploring_robot_keeps_radio_silence),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
