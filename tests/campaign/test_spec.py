@@ -113,7 +113,7 @@ def test_controller_the_simulator_rejects_fails_validation_and_nothing_runs(tmp_
 
 
 def test_shipped_campaigns_are_valid(sim):
-    for name in ("smoke.toml", "baseline_single_heuristic.toml"):
+    for name in ("smoke.toml", "baseline_single_heuristic.toml", "random_selection.toml"):
         c = spec.load(ROOT / "campaigns" / name, simulator=sim, dry_check=True, jobs=2)
         assert c.runs
     base = spec.load(ROOT / "campaigns" / "baseline_single_heuristic.toml", simulator=sim, dry_check=False)
