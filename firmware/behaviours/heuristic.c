@@ -29,7 +29,6 @@ bhv_config_t bhv_default_config(void)
         .circling = circling_default_config(),
         .raster_scan = raster_scan_default_config(),
         .neighbourhood = neighbourhood_default_config(),
-        .reach = target_reaching_default_config(),
         .progress = {
             /* Longer than the longest legitimate stand: a π turn on the spot
              * at Ω_max (4.8 s) and Eq. 3.3's slow last 0.1 rad; shorter than
@@ -215,21 +214,21 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
                                   ctx->sense);
         break;
     case BHV_FLOCKING:
-        out->cmd = flocking_step(&st->u.flocking, &ctx->cfg->flocking, &ctx->cfg->reach, ctx->drive,
+        out->cmd = flocking_step(&st->u.flocking, &ctx->cfg->flocking, ctx->reach, ctx->drive,
                                  ctx->sense, ctx->neighbours, (int8_t)BHV_FLOCKING);
         break;
     case BHV_CIRCLING:
-        out->cmd = circling_step(&st->u.circling, &ctx->cfg->circling, &ctx->cfg->reach, ctx->drive,
+        out->cmd = circling_step(&st->u.circling, &ctx->cfg->circling, ctx->reach, ctx->drive,
                                  ctx->hal, ctx->sense);
         break;
     case BHV_RASTER_H:
     case BHV_RASTER_V:
-        out->cmd = raster_scan_step(&st->u.raster_scan, &ctx->cfg->raster_scan, &ctx->cfg->reach,
+        out->cmd = raster_scan_step(&st->u.raster_scan, &ctx->cfg->raster_scan, ctx->reach,
                                     ctx->drive, ctx->hal, ctx->sense);
         break;
     case BHV_NEIGHBOURHOOD:
         out->cmd = neighbourhood_step(&st->u.neighbourhood, &ctx->cfg->neighbourhood,
-                                      &ctx->cfg->reach, ctx->drive, ctx->sense);
+                                      ctx->reach, ctx->drive, ctx->sense);
         break;
     default: /* not implemented: stand still (bhv_enter refuses these) */
         out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };

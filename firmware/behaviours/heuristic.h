@@ -65,9 +65,6 @@ typedef struct bhv_config {
     circling_config_t circling;
     raster_scan_config_t raster_scan;     /* H5 and H6 */
     neighbourhood_config_t neighbourhood;
-    /* Eq. 3.3 gains for the heuristics' go-to-point and on-the-spot turns
-     * (Table 3.1); the same defaults as robot_config_t.reach. */
-    target_reaching_config_t reach;
     bhv_progress_config_t progress;
     /* H4, H5, H6, H7: with the back gap sensor over a gap (and the front one
      * not) and nothing ahead nearer than edge_escape_clear_m, the robot is
@@ -102,14 +99,16 @@ typedef struct bhv_output {
 } bhv_output_t;
 
 /* What every heuristic call gets: the HAL (for randomness and the gripper),
- * this tick's snapshot, the neighbours heard recently, the drive limits and
- * the heuristics' configuration. */
+ * this tick's snapshot, the neighbours heard recently, the drive limits,
+ * the heuristics' configuration and the robot's Eq. 3.3 gains (Table 3.1)
+ * for their go-to-point and on-the-spot turns. */
 typedef struct bhv_ctx {
     const hal_t *hal;
     const sense_t *sense;
     const neighbours_t *neighbours;
     const diff_drive_config_t *drive;
     const bhv_config_t *cfg;
+    const target_reaching_config_t *reach;
 } bhv_ctx_t;
 
 bhv_config_t bhv_default_config(void);

@@ -37,7 +37,8 @@ static bhv_ctx_t make_ctx(const robot_t *robot, const sense_t *s)
                             .sense = s,
                             .neighbours = &robot->neighbours,
                             .drive = &robot->cfg.drive,
-                            .cfg = &robot->cfg.bhv };
+                            .cfg = &robot->cfg.bhv,
+                            .reach = &robot->cfg.reach };
     return ctx;
 }
 

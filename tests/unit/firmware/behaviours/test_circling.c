@@ -203,6 +203,7 @@ typedef struct dispatch {
     diff_drive_config_t drive;
     sense_t s;
     neighbours_t nbrs;
+    target_reaching_config_t reach;
     bhv_ctx_t ctx;
     bhv_state_t st;
     bhv_output_t out;
@@ -216,7 +217,8 @@ static void dispatch_setup(dispatch_t *d)
     d->s = (sense_t){ 0 };
     d->s.position = (hal_position_t){ 2.0f, 3.0f };
     neighbours_init(&d->nbrs);
-    d->ctx = (bhv_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg };
+    d->reach = target_reaching_default_config();
+    d->ctx = (bhv_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg, &d->reach };
     assert_true(bhv_enter(&d->st, BHV_CIRCLING, &d->ctx));
 }
 
@@ -336,7 +338,8 @@ static void test_dispatch_runs_circling_with_avoidance_on(void **state)
     const diff_drive_config_t drive = diff_drive_default_config();
     sense_t s = { 0 };
     const neighbours_t none = { .count = 0u, .replaced = 0u };
-    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg };
+    const target_reaching_config_t reach = target_reaching_default_config();
+    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach };
     bhv_state_t st;
     assert_true(bhv_implemented(BHV_CIRCLING));
     assert_true(bhv_enter(&st, BHV_CIRCLING, &ctx));

@@ -231,7 +231,8 @@ static void test_dispatch_runs_neighbourhood_search(void **state)
     const diff_drive_config_t drive = diff_drive_default_config();
     sense_t s = { 0 };
     const neighbours_t none = { .count = 0u, .replaced = 0u };
-    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg };
+    const target_reaching_config_t reach = target_reaching_default_config();
+    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach };
     bhv_state_t st;
     assert_true(bhv_implemented(BHV_NEIGHBOURHOOD));
     assert_true(bhv_enter(&st, BHV_NEIGHBOURHOOD, &ctx));
