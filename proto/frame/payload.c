@@ -20,6 +20,8 @@
     X(PROTO_TYPE_ROBOT_HEURISTIC, swarmhh_telemetry_robot_heuristic_t, robot_heuristic,            \
       PROTO_CHANNEL_COUNT)                                                                         \
     X(PROTO_TYPE_INTERVAL_REWARD, swarmhh_telemetry_interval_reward_t, interval_reward,            \
+      PROTO_CHANNEL_COUNT)                                                                         \
+    X(PROTO_TYPE_GROUP_DECISION, swarmhh_telemetry_group_decision_t, group_decision,               \
       PROTO_CHANNEL_COUNT)
 
 #define COUNT_ONE(id, ctype, member, channel) +1
@@ -114,6 +116,12 @@ static bool validate_interval_reward(const swarmhh_telemetry_interval_reward_t *
 {
     (void)m;
     return true;
+}
+
+static bool validate_group_decision(const swarmhh_telemetry_group_decision_t *m)
+{
+    return m->role >= SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_LED &&
+           m->role <= SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_ALONE;
 }
 
 /* ---- Type properties -------------------------------------------------------- */

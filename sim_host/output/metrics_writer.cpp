@@ -15,7 +15,7 @@ std::string MetricsWriter::robot_csv_header()
 std::string MetricsWriter::team_csv_header()
 {
     return "interval,end_s,team_cleaned_m2,team_cleaned_total_m2,team_cleaned_units,falls_total,msgs_sent,msgs_dropped,"
-           "team_reward\n";
+           "team_reward,decisions,consensus_s\n";
 }
 
 std::string MetricsWriter::robot_csv_rows(const IntervalRow &row)
@@ -45,7 +45,9 @@ std::string MetricsWriter::team_csv_row(const IntervalRow &row)
     return std::to_string(row.interval) + ',' + fmt_double(row.end_s) + ',' + fmt_double(row.team_cleaned_m2) + ',' +
            fmt_double(row.team_cleaned_total_m2) + ',' + fmt_double(row.team_cleaned_m2 / kUnitArea_m2) + ',' +
            std::to_string(row.falls_total) + ',' + std::to_string(row.msgs_sent) + ',' +
-           std::to_string(row.msgs_dropped) + ',' + fmt_float(team_reward(row)) + '\n';
+           std::to_string(row.msgs_dropped) + ',' + fmt_float(team_reward(row)) + ',' +
+           std::to_string(row.decisions) + ',' + (row.decisions > 0 ? fmt_double(row.consensus_s) : std::string()) +
+           '\n';
 }
 
 void MetricsWriter::on_start(const Simulation &sim)
@@ -111,7 +113,9 @@ void MetricsWriter::on_interval(const Simulation &, const IntervalRow &row)
                                     {"falls_total", row.falls_total},
                                     {"msgs_sent", row.msgs_sent},
                                     {"msgs_dropped", row.msgs_dropped},
-                                    {"reward", json_float(team_reward(row))}}},
+                                    {"reward", json_float(team_reward(row))},
+                                    {"decisions", row.decisions},
+                                    {"consensus_s", row.decisions > 0 ? json_double(row.consensus_s) : Json()}}},
                               {"robots", std::move(robots)}});
 }
 

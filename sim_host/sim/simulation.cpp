@@ -215,6 +215,9 @@ void SimRobot::hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len
         } else if (type_id == PROTO_TYPE_INTERVAL_REWARD) {
             mind_.last_interval = m.interval_reward.interval;
             mind_.last_reward = m.interval_reward.reward;
+        } else if (type_id == PROTO_TYPE_GROUP_DECISION &&
+                   m.group_decision.role == SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_LED) {
+            sim_.consensus_interval_s_.push_back(static_cast<double>(m.group_decision.consensus_ms) / 1000.0);
         }
     }
     sim_.emit(index_, type_id, payload, len);
@@ -450,6 +453,13 @@ void Simulation::close_interval()
         r->cleaned_interval_m2_ = 0.0;
     }
     row_.falls_total = falls_;
+    row_.decisions = static_cast<int>(consensus_interval_s_.size());
+    if (!consensus_interval_s_.empty()) {
+        double sum = 0.0;
+        for (double t : consensus_interval_s_) sum += t;
+        row_.consensus_s = sum / static_cast<double>(consensus_interval_s_.size());
+    }
+    consensus_interval_s_.clear();
     row_.msgs_sent = radio_.stats().sent;
     row_.msgs_dropped = radio_.stats().dropped_total();
     pending_row_ = true;  // the firmware reports its reward at its next tick

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -51,6 +52,11 @@ struct IntervalRow {
     double team_cleaned_m2 = 0.0;
     double team_cleaned_total_m2 = 0.0;
     int falls_total = 0;
+    // Group decisions (MAB controller) that ended in this interval, counted
+    // at the robot that led each (group_decision_t ROLE_LED), and their mean
+    // time from proposal to agreement [s] (Table 7.3); NaN with none.
+    int decisions = 0;
+    double consensus_s = std::numeric_limits<double>::quiet_NaN();
     uint64_t msgs_sent = 0;
     uint64_t msgs_dropped = 0;
 };
@@ -207,6 +213,7 @@ private:
     uint64_t next_episode_us_ = 0;        // 0: one environment for the run
     int interval_ = 0;
     bool pending_row_ = false;
+    std::vector<double> consensus_interval_s_;  // led decisions ended since the last interval closed
     IntervalRow row_;
     std::vector<RunObserver *> observers_;
     // Telemetry emitted before the first tick (the firmware's robot_init

@@ -74,8 +74,13 @@ static void test_robot_rows_follow_the_intervals_and_add_up(void **)
         double reward = 0.0;  // Eq. 3.4 for the team: the robots' own f summed
         for (size_t j = 0; j < 3; ++j) reward += num(rows[1 + (k - 1) * 3 + j][6]);
         assert_near(num(team[k][8]), reward, 1e-4);
+        // A fixed heuristic makes no group decisions: none counted, no time.
+        assert_string_equal(team[k][9].c_str(), "0");
+        assert_true(team[k].size() == 10 || team[k][10].empty());
     }
     assert_string_equal(team[0][8].c_str(), "team_reward");
+    assert_string_equal(team[0][9].c_str(), "decisions");
+    assert_string_equal(team[0][10].c_str(), "consensus_s");
     assert_near(team_total, sim.team_cleaned_m2(), 1e-5);
 }
 

@@ -486,10 +486,11 @@ def _usage(doc, data, d, rep, rspec):
 
 
 def _consensus(doc, data, d, rep):
-    has = [c for c in d.conds if any(r.consensus is not None for r in d.runs(c))]
+    has = [c for c in d.conds if any(r.consensus is not None and np.any(~np.isnan(r.consensus))
+                                     for r in d.runs(c))]
     if not has:
         doc.heading(1, "Time to reach consensus")
-        doc.para("The runs carry no consensus data (team.csv has no consensus_s column), so there is no "
+        doc.para("The runs carry no consensus data (team.csv's consensus_s column is empty), so there is no "
                  "Table 7.3 here; the section fills in once a group-decision controller reports the time "
                  "its collective decisions take.")
         return

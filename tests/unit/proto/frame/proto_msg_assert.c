@@ -90,6 +90,17 @@ void proto_assert_msg_equal(proto_type_t type, const proto_msg_t *want, const pr
         ASSERT_FIELD_EQUAL(a, b, cleaned_m2);
         return;
     }
+    case PROTO_TYPE_GROUP_DECISION: {
+        const swarmhh_telemetry_group_decision_t *a = &want->group_decision, *b = &got->group_decision;
+        ASSERT_FIELD_EQUAL(a, b, time_ms);
+        ASSERT_FIELD_EQUAL(a, b, robot_id);
+        ASSERT_FIELD_EQUAL(a, b, heuristic);
+        ASSERT_FIELD_EQUAL(a, b, method);
+        ASSERT_FIELD_EQUAL(a, b, role);
+        ASSERT_FIELD_EQUAL(a, b, rounds);
+        ASSERT_FIELD_EQUAL(a, b, consensus_ms);
+        return;
+    }
     case PROTO_TYPE_COUNT:
         break;
     }

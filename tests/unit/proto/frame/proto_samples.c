@@ -105,6 +105,17 @@ void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
         m->cleaned_m2 = sample_float(variant, 71u);
         break;
     }
+    case PROTO_TYPE_GROUP_DECISION: {
+        swarmhh_telemetry_group_decision_t *m = &out->group_decision;
+        m->time_ms = time_ms;
+        m->robot_id = id;
+        m->heuristic = (int8_t)(3 + v);
+        m->method = (int8_t)(variant % 3u);
+        m->role = (int8_t)(variant % 3u);
+        m->rounds = (int8_t)(1 + v);
+        m->consensus_ms = (int32_t)(0x00030201 + (int32_t)variant);
+        break;
+    }
     case PROTO_TYPE_COUNT:
         break;
     }
@@ -122,6 +133,7 @@ const char *proto_sample_type_name(proto_type_t type)
     case PROTO_TYPE_ROBOT_LED: return "robot_led";
     case PROTO_TYPE_ROBOT_HEURISTIC: return "robot_heuristic";
     case PROTO_TYPE_INTERVAL_REWARD: return "interval_reward";
+    case PROTO_TYPE_GROUP_DECISION: return "group_decision";
     case PROTO_TYPE_COUNT: break;
     }
     return "unknown";

@@ -21,6 +21,7 @@
 #include "swarmhh_radio_heuristic_score_t.h"
 #include "swarmhh_radio_q_score_t.h"
 #include "swarmhh_radio_voting_t.h"
+#include "swarmhh_telemetry_group_decision_t.h"
 #include "swarmhh_telemetry_interval_reward_t.h"
 #include "swarmhh_telemetry_robot_heuristic_t.h"
 #include "swarmhh_telemetry_robot_led_t.h"
@@ -43,6 +44,7 @@ typedef enum proto_type {
     PROTO_TYPE_ROBOT_LED,        /* swarmhh_telemetry_robot_led_t */
     PROTO_TYPE_ROBOT_HEURISTIC,  /* swarmhh_telemetry_robot_heuristic_t */
     PROTO_TYPE_INTERVAL_REWARD,  /* swarmhh_telemetry_interval_reward_t */
+    PROTO_TYPE_GROUP_DECISION,   /* swarmhh_telemetry_group_decision_t */
     PROTO_TYPE_COUNT
 } proto_type_t;
 
@@ -72,6 +74,7 @@ typedef union proto_msg {
     swarmhh_telemetry_robot_led_t robot_led;
     swarmhh_telemetry_robot_heuristic_t robot_heuristic;
     swarmhh_telemetry_interval_reward_t interval_reward;
+    swarmhh_telemetry_group_decision_t group_decision;
 } proto_msg_t;
 
 /* True for the types that travel in radio frames. */
