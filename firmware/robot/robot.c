@@ -20,6 +20,7 @@ robot_config_t robot_default_config(void)
         .controller = ROBOT_CTRL_FIXED,
         .heuristic = BHV_EXPLORING,
         .set = bhv_set_table_7_1(),
+        .mab = ctrl_mab_default_config(),
         .collision_avoidance = true,
         .gap_avoidance = true,
         .control_period_ms = 50u, /* 20 Hz control */
@@ -107,7 +108,8 @@ static bool controller_valid(const robot_config_t *cfg)
     if (cfg->controller == ROBOT_CTRL_FIXED) {
         return bhv_implemented(cfg->heuristic);
     }
-    if (cfg->controller != ROBOT_CTRL_RANDOM || cfg->set.count == 0u || cfg->set.count > BHV_SET_MAX) {
+    if ((cfg->controller != ROBOT_CTRL_RANDOM && cfg->controller != ROBOT_CTRL_MAB) || cfg->set.count == 0u ||
+        cfg->set.count > BHV_SET_MAX || cfg->set.count > HH_BANDIT_ARMS_MAX) {
         return false;
     }
     for (uint8_t i = 0; i < cfg->set.count; ++i) {
@@ -116,6 +118,17 @@ static bool controller_valid(const robot_config_t *cfg)
         }
     }
     return true;
+}
+
+/* Apply heuristic `next` (a no-op if it runs already). */
+static void switch_to(robot_t *robot, bhv_id_t next, const bhv_ctx_t *ctx, uint32_t now_ms)
+{
+    if (next == robot->bhv.id) {
+        return;
+    }
+    bhv_exit(&robot->bhv, ctx);
+    (void)bhv_enter(&robot->bhv, next, ctx); /* implemented: checked at init */
+    telemetry_heuristic(robot->hal, now_ms, robot->bhv.id, bhv_locked(&robot->bhv));
 }
 
 bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
@@ -139,7 +152,9 @@ bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
     sense_read(hal, &s);
     reward_init(&robot->reward, s.now_ms);
     const bhv_ctx_t ctx = make_ctx(robot, &s);
-    if (!bhv_enter(&robot->bhv, choose(robot), &ctx)) {
+    const bhv_id_t first = cfg->controller == ROBOT_CTRL_MAB ? ctrl_mab_init(&robot->mab, &cfg->mab, hal, &cfg->set)
+                                                            : choose(robot);
+    if (!bhv_enter(&robot->bhv, first, &ctx)) {
         return false;
     }
     telemetry_heuristic(hal, s.now_ms, robot->bhv.id, bhv_locked(&robot->bhv));
@@ -156,6 +171,13 @@ void robot_step(robot_t *robot)
     receive_control(robot, s.now_ms);
 
     const bhv_ctx_t ctx = make_ctx(robot, &s);
+    if (cfg->controller == ROBOT_CTRL_MAB) {
+        bhv_id_t next;
+        if (ctrl_mab_step(&robot->mab, &cfg->mab, hal, &cfg->set, bhv_locked(&robot->bhv), s.now_ms,
+                          &robot->tx_sequence, &next)) {
+            switch_to(robot, next, &ctx, s.now_ms);
+        }
+    }
     bhv_output_t out;
     bhv_step(&robot->bhv, &ctx, &out);
     if (out.beacon) {
@@ -192,12 +214,13 @@ void robot_step(robot_t *robot)
         telemetry_interval_reward(hal, &done);
         /* A decision point (T, Table 4.2); a locked heuristic (an organism
          * over a gap) is kept until it unlocks. */
-        if (cfg->controller != ROBOT_CTRL_FIXED && !bhv_locked(&robot->bhv)) {
-            const bhv_id_t next = choose(robot);
-            if (next != robot->bhv.id) {
-                bhv_exit(&robot->bhv, &ctx);
-                (void)bhv_enter(&robot->bhv, next, &ctx); /* implemented: checked at init */
-            }
+        if (cfg->controller == ROBOT_CTRL_MAB) {
+            /* Eq. 4.1-4.3 for the heuristic that ran, then the group decides
+             * (§4.2.4, §4.4.2); its answer arrives in a later tick. */
+            ctrl_mab_interval_end(&robot->mab, &cfg->mab, hal, &cfg->set, robot->bhv.id, done.f_mps,
+                                  bhv_locked(&robot->bhv), s.now_ms);
+        } else if (cfg->controller == ROBOT_CTRL_RANDOM && !bhv_locked(&robot->bhv)) {
+            switch_to(robot, choose(robot), &ctx, s.now_ms);
         }
         telemetry_heuristic(hal, s.now_ms, robot->bhv.id, bhv_locked(&robot->bhv));
     }

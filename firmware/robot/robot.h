@@ -15,6 +15,7 @@
 #include "behaviours/heuristic_set.h"
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
+#include "robot/controller_mab.h"
 #include "robot/neighbours.h"
 #include "robot/reward.h"
 #include "robot/sense.h"
@@ -24,6 +25,7 @@
 typedef enum robot_controller {
     ROBOT_CTRL_FIXED = 0,   /* fixed:NAME: cfg.heuristic forever */
     ROBOT_CTRL_RANDOM,      /* random: Simple Random over cfg.set every interval (§4.5.3) */
+    ROBOT_CTRL_MAB,         /* mab: bandit scores + group decision over cfg.set (§4.2, §4.4) */
     ROBOT_CTRL_COUNT
 } robot_controller_t;
 
@@ -36,7 +38,8 @@ typedef struct robot_config {
     reward_config_t reward;             /* Eq. 3.4, Table 4.2 */
     robot_controller_t controller;
     bhv_id_t heuristic;                 /* ROBOT_CTRL_FIXED: the heuristic run */
-    bhv_set_t set;                      /* ROBOT_CTRL_RANDOM: the heuristics chosen among */
+    bhv_set_t set;                      /* ROBOT_CTRL_RANDOM, _MAB: the heuristics chosen among */
+    ctrl_mab_config_t mab;              /* ROBOT_CTRL_MAB: Table 4.2, selection, decision */
     bool collision_avoidance;           /* Alg. 4 on (tests may turn it off) */
     bool gap_avoidance;                 /* Alg. 5 on (tests may turn it off) */
     uint32_t control_period_ms;         /* one control tick */
@@ -59,6 +62,7 @@ typedef struct robot {
     uint32_t ticks;                     /* control ticks run since robot_init */
     body_twist_t last_cmd;              /* body twist commanded at the last tick */
     reward_interval_t last_interval;    /* the last finished interval */
+    ctrl_mab_t mab;                     /* ROBOT_CTRL_MAB's learner and decision */
 } robot_t;
 
 /* Thesis defaults for every part of the robot; runs H2 Exploring; the set

@@ -2,6 +2,7 @@
 #include "robot/telemetry.h"
 
 #include "swarmhh/proto/payload.h"
+#include "swarmhh_telemetry_group_decision_t.h"
 #include "swarmhh_telemetry_interval_reward_t.h"
 #include "swarmhh_telemetry_robot_heuristic_t.h"
 #include "swarmhh/proto/frame.h"
@@ -41,4 +42,19 @@ void telemetry_interval_reward(const hal_t *hal, const reward_interval_t *done)
         .cleaned_m2 = done->cleaned_m2,
     };
     emit(hal, PROTO_TYPE_INTERVAL_REWARD, &m);
+}
+
+void telemetry_group_decision(const hal_t *hal, uint32_t now_ms, bhv_id_t id, uint8_t method, uint8_t role,
+                              uint8_t rounds, uint32_t consensus_ms)
+{
+    swarmhh_telemetry_group_decision_t m = {
+        .time_ms = (int64_t)now_ms,
+        .robot_id = (int16_t)hal_robot_id(hal),
+        .heuristic = (int8_t)id,
+        .method = (int8_t)method,
+        .role = (int8_t)role,
+        .rounds = (int8_t)(rounds > 127u ? 127u : rounds),
+        .consensus_ms = (int32_t)(consensus_ms > 0x7FFFFFFFu ? 0x7FFFFFFFu : consensus_ms),
+    };
+    emit(hal, PROTO_TYPE_GROUP_DECISION, &m);
 }

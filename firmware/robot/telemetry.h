@@ -16,4 +16,11 @@ void telemetry_heuristic(const hal_t *hal, uint32_t now_ms, bhv_id_t id, bool lo
 /* A finished reward interval (swarmhh_telemetry_interval_reward_t). */
 void telemetry_interval_reward(const hal_t *hal, const reward_interval_t *done);
 
+/* A group decision as this robot saw it end
+ * (swarmhh_telemetry_group_decision_t): the agreed heuristic, the decision
+ * method (hh_decide_t), how the robot came to it (ROLE_*), the proposals
+ * made and the time from its start to agreement. */
+void telemetry_group_decision(const hal_t *hal, uint32_t now_ms, bhv_id_t id, uint8_t method, uint8_t role,
+                              uint8_t rounds, uint32_t consensus_ms);
+
 #endif /* SWARMHH_FIRMWARE_ROBOT_TELEMETRY_H */

@@ -27,6 +27,62 @@ uint64_t period_us(float seconds) { return std::max<uint64_t>(1, static_cast<uin
 
 }  // namespace
 
+namespace {
+
+bool set_implemented(const bhv_set_t &set, const std::string &who, std::string &why)
+{
+    for (uint8_t i = 0; i < set.count; ++i) {
+        if (!bhv_implemented(set.ids[i])) {
+            why = who + ": heuristic '" + bhv_name(set.ids[i]) + "' of the set is not implemented yet";
+            return false;
+        }
+    }
+    return true;
+}
+
+// mab[:OPT[:OPT...]]: each OPT is a selection (sr, gr, rw: §4.2.4), a
+// decision (vote, maxsum, maxmin: §4.2.4, §4.4) or a heuristic set (9, 8, 5
+// or a comma list of names); each kind at most once. Defaults: rw, vote, 9.
+bool mab_config(const std::string &ctl, robot_config_t &rc, std::string &why)
+{
+    rc.controller = ROBOT_CTRL_MAB;
+    rc.set = bhv_set_table_7_1();
+    rc.mab.decision.select = HH_SELECT_RW;
+    rc.mab.decision.decide = HH_DECIDE_VOTE;
+    bool have_select = false, have_decide = false, have_set = false;
+    size_t at = 3;  // after "mab"
+    while (at < ctl.size()) {
+        const size_t from = at + 1;  // skip ':'
+        size_t to = ctl.find(':', from);
+        if (to == std::string::npos) to = ctl.size();
+        const std::string opt = ctl.substr(from, to - from);
+        at = to;
+        const auto once = [&](bool &have, const char *kind) {
+            if (have) { why = "mab: two " + std::string(kind) + "s given ('" + opt + "')"; return false; }
+            have = true;
+            return true;
+        };
+        if (opt == "sr" || opt == "gr" || opt == "rw") {
+            if (!once(have_select, "selection method")) return false;
+            rc.mab.decision.select = opt == "sr" ? HH_SELECT_SR : opt == "gr" ? HH_SELECT_GR : HH_SELECT_RW;
+        } else if (opt == "vote" || opt == "maxsum" || opt == "maxmin") {
+            if (!once(have_decide, "decision method")) return false;
+            rc.mab.decision.decide = opt == "vote" ? HH_DECIDE_VOTE : opt == "maxsum" ? HH_DECIDE_MAXSUM : HH_DECIDE_MAXMIN;
+        } else {
+            if (!once(have_set, "heuristic set")) return false;
+            if (opt.empty() || !bhv_set_parse(opt.c_str(), &rc.set)) {
+                why = "mab: '" + opt + "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin) or a "
+                      "heuristic set (9, 8, 5 or a comma list of names)";
+                return false;
+            }
+        }
+    }
+    if (rc.set.count > HH_BANDIT_ARMS_MAX) { why = "mab: a set of more than 16 heuristics"; return false; }
+    return set_implemented(rc.set, "mab", why);
+}
+
+}  // namespace
+
 bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why)
 {
     rc = robot_default_config();
@@ -53,16 +109,10 @@ bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why)
             why = "'" + spec + "' is not a heuristic set (9, 8, 5 or a comma list of names)";
             return false;
         }
-        for (uint8_t i = 0; i < rc.set.count; ++i) {
-            if (!bhv_implemented(rc.set.ids[i])) {
-                why = std::string("random: heuristic '") + bhv_name(rc.set.ids[i]) +
-                      "' of the set is not implemented yet";
-                return false;
-            }
-        }
-        return true;
+        return set_implemented(rc.set, "random", why);
     }
-    why = "'" + ctl + "' is not one of: fixed:NAME, random[:SET], none";
+    if (ctl == "mab" || ctl.rfind("mab:", 0) == 0) return mab_config(ctl, rc, why);
+    why = "'" + ctl + "' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none";
     return false;
 }
 
