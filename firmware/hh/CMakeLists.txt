@@ -3,6 +3,10 @@
 # behaviour or HAL header included here fails to compile.
 add_library(swarmhh_hh STATIC
   hh_random.c
+  hh_bandit.c
+  hh_group.c
 )
 target_include_directories(swarmhh_hh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmhh_hh PRIVATE swarmhh_firmware_warnings)
+# libm (sqrtf, logf): glibc on the host, newlib on the board.
+target_link_libraries(swarmhh_hh PUBLIC m)

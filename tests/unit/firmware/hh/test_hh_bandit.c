@@ -1,0 +1,300 @@
+/* Tests for firmware/hh/hh_bandit.c: Eq. 4.1-4.3 scores by hand, Eq. 4.4 and
+ * 4.5 selection, Table 4.2 defaults, and a non-robot 4-armed bandit solved by
+ * the same learner. Built against firmware/hh alone: no HAL or behaviour
+ * header is reachable (the domain barrier, DESIGN.md invariant 1). */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+
+#include "hh_bandit.h"
+
+
+/* The test's own generator (xorshift32, Marsaglia 2003), not the firmware's. */
+static uint32_t xorshift32(uint32_t *s)
+{
+    uint32_t x = *s;
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    *s = x;
+    return x;
+}
+
+static double unit01(uint32_t *s)
+{
+    return (double)xorshift32(s) / 4294967296.0;
+}
+
+/* Standard normal by Irwin-Hall: the sum of 12 uniforms minus 6. */
+static double normal01(uint32_t *s)
+{
+    double z = -6.0;
+    for (int i = 0; i < 12; ++i) {
+        z += unit01(s);
+    }
+    return z;
+}
+
+/* |count - n p| ≤ 4.5 σ of Binomial(n, p): a false failure has p ≈ 7e-6 per arm. */
+static void assert_binomial(unsigned count, unsigned n, double p)
+{
+    const double mean = (double)n * p;
+    const double sd = sqrt((double)n * p * (1.0 - p));
+    assert_true(fabs((double)count - mean) <= 4.5 * sd + 1e-9);
+}
+
+static void test_default_config_is_table_4_2(void **state)
+{
+    (void)state;
+    const hh_bandit_config_t c = hh_bandit_default_config();
+    assert_true(c.theta == 0.29f);
+    assert_true(c.alpha == 0.99f);
+    assert_true(c.beta == 0.01f);
+    assert_true(c.gamma == 0.9f);
+    assert_true(c.initial_score > 0.0f); /* RW needs positive initial scores */
+    assert_true(c.initial_jitter == 0.0f); /* §4.4.2: the same score for all */
+}
+
+static void test_init_gives_every_arm_the_same_score_and_no_uses(void **state)
+{
+    (void)state;
+    const hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_t b;
+    hh_bandit_init(&b, &c, 5, 0x1234u);
+    assert_int_equal(hh_bandit_count(&b), 5);
+    for (uint8_t i = 0; i < 5; ++i) {
+        assert_true(hh_bandit_score(&b, i) == c.initial_score);
+        assert_int_equal(hh_bandit_uses(&b, i), 0);
+        assert_true(hh_bandit_ucb(&b, i) == 0.0f);
+    }
+    hh_bandit_init(&b, &c, 40, 0u);
+    assert_int_equal(hh_bandit_count(&b), HH_BANDIT_ARMS_MAX);
+    hh_bandit_init(&b, &c, 0, 0u);
+    assert_int_equal(hh_bandit_count(&b), 1);
+}
+
+static void test_init_jitter_stays_within_bounds_and_follows_the_word(void **state)
+{
+    (void)state;
+    hh_bandit_config_t c = hh_bandit_default_config();
+    c.initial_jitter = 0.25f;
+    hh_bandit_t a, b, other;
+    hh_bandit_init(&a, &c, 8, 77u);
+    hh_bandit_init(&b, &c, 8, 77u);
+    hh_bandit_init(&other, &c, 8, 78u);
+    int distinct = 0, differs = 0;
+    for (uint8_t i = 0; i < 8; ++i) {
+        const float s = hh_bandit_score(&a, i);
+        assert_true(s >= c.initial_score - c.initial_jitter);
+        assert_true(s <= c.initial_score + c.initial_jitter);
+        assert_true(s == hh_bandit_score(&b, i)); /* same word, same scores */
+        distinct += (i > 0 && s != hh_bandit_score(&a, 0));
+        differs += (s != hh_bandit_score(&other, i));
+    }
+    assert_true(distinct > 0);
+    assert_true(differs > 0);
+}
+
+/* By hand, Table 4.2 (θ .29, α .99, β .01, γ .9), ĥ_0 = 1, k = 3:
+ * 1. arm 0, f = 0.5: n = (1,0,0), N = 1, M = √(2 ln 1 / 1) = 0; no previous
+ *    heuristic, f^ij term 0. h = .99·.5 = .495;
+ *    ĥ0 = .29·.495 + .71·1 = 0.85355.
+ * 2. arm 1 after 0, f = 1: N = 2, n1 = 1, M = √(2 ln 2) = 1.1774100;
+ *    f^10 = mean{1} = 1. h = .99 + .01 + .9·1.1774100 = 2.0596690;
+ *    ĥ1 = .29·2.0596690 + .71 = 1.3073040.
+ * 3. arm 1 after 1, f = 0: N = 3, n1 = 2, M = √(2 ln 3 / 2) = 1.0481471;
+ *    f^11 = 0. h = .9·1.0481471 = 0.9433324;
+ *    ĥ1 = .29·0.9433324 + .71·1.3073040 = 1.2017522.
+ * 4. arm 0 after 1, f = 2: N = 4, n0 = 2, M = √(2 ln 4 / 2) = 1.1774100;
+ *    f^01 = 2. h = 1.98 + .02 + 1.0596690 = 3.0596690;
+ *    ĥ0 = .29·3.0596690 + .71·0.85355 = 1.4933245.
+ * 5. arm 1 after 0, f = 3: f^10 = mean{1, 3} = 2. */
+static void test_scores_follow_eq_4_1_to_4_3_by_hand(void **state)
+{
+    (void)state;
+    const hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_t b;
+    hh_bandit_init(&b, &c, 3, 0u);
+
+    hh_bandit_update(&b, &c, 0, 0.5f);
+    assert_float_equal(hh_bandit_score(&b, 0), 0.85355f, 1e-5f);
+    assert_true(hh_bandit_score(&b, 1) == 1.0f); /* unused arms keep their score */
+    assert_true(hh_bandit_score(&b, 2) == 1.0f);
+
+    hh_bandit_update(&b, &c, 1, 1.0f);
+    assert_float_equal(hh_bandit_ucb(&b, 1), 1.1774100f, 1e-5f);
+    assert_float_equal(hh_bandit_pair(&b, 1, 0), 1.0f, 1e-6f);
+    assert_float_equal(hh_bandit_score(&b, 1), 1.3073040f, 1e-5f);
+    assert_float_equal(hh_bandit_score(&b, 0), 0.85355f, 1e-5f);
+
+    hh_bandit_update(&b, &c, 1, 0.0f);
+    assert_float_equal(hh_bandit_score(&b, 1), 1.2017522f, 1e-5f);
+
+    hh_bandit_update(&b, &c, 0, 2.0f);
+    assert_float_equal(hh_bandit_pair(&b, 0, 1), 2.0f, 1e-6f);
+    assert_float_equal(hh_bandit_score(&b, 0), 1.4933245f, 1e-5f);
+    assert_int_equal(hh_bandit_uses(&b, 0), 2);
+    assert_int_equal(hh_bandit_uses(&b, 1), 2);
+
+    hh_bandit_update(&b, &c, 1, 3.0f);
+    assert_float_equal(hh_bandit_pair(&b, 1, 0), 2.0f, 1e-6f);
+}
+
+static void test_update_ignores_bad_index_and_non_finite_reward(void **state)
+{
+    (void)state;
+    const hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_t b;
+    hh_bandit_init(&b, &c, 3, 0u);
+    hh_bandit_update(&b, &c, 3, 1.0f);
+    hh_bandit_update(&b, &c, 0, NAN);
+    hh_bandit_update(&b, &c, 1, INFINITY);
+    for (uint8_t i = 0; i < 3; ++i) {
+        assert_int_equal(hh_bandit_uses(&b, i), 0);
+        assert_true(hh_bandit_score(&b, i) == 1.0f);
+    }
+}
+
+static void test_gr_picks_argmax_with_ties_to_lowest_index(void **state)
+{
+    (void)state;
+    const hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_t b;
+    hh_bandit_init(&b, &c, 4, 0u);
+    assert_int_equal(hh_bandit_select(&b, HH_SELECT_GR, 0u), 0); /* all equal */
+    hh_bandit_set_score(&b, 0, 0.5f);
+    hh_bandit_set_score(&b, 1, 2.0f);
+    hh_bandit_set_score(&b, 2, 2.0f);
+    hh_bandit_set_score(&b, 3, 1.0f);
+    assert_int_equal(hh_bandit_select(&b, HH_SELECT_GR, 0xFFFFFFFFu), 1);
+    hh_bandit_set_score(&b, 3, 7.0f);
+    assert_int_equal(hh_bandit_select(&b, HH_SELECT_GR, 0u), 3);
+}
+
+static void test_rw_selection_frequency_follows_eq_4_5(void **state)
+{
+    (void)state;
+    /* ĥ = (1, 2, 3, 0, -1): p = (1/6, 2/6, 3/6, 0, 0), the negative clipped. */
+    const hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_t b;
+    hh_bandit_init(&b, &c, 5, 0u);
+    const float s[5] = { 1.0f, 2.0f, 3.0f, 0.0f, -1.0f };
+    for (uint8_t i = 0; i < 5; ++i) {
+        hh_bandit_set_score(&b, i, s[i]);
+    }
+    enum { DRAWS = 60000 };
+    unsigned counts[5] = { 0 };
+    uint32_t seed = 2463534242u;
+    for (int n = 0; n < DRAWS; ++n) {
+        counts[hh_bandit_select(&b, HH_SELECT_RW, xorshift32(&seed))]++;
+    }
+    assert_binomial(counts[0], DRAWS, 1.0 / 6.0);
+    assert_binomial(counts[1], DRAWS, 2.0 / 6.0);
+    assert_binomial(counts[2], DRAWS, 3.0 / 6.0);
+    assert_int_equal(counts[3], 0);
+    assert_int_equal(counts[4], 0);
+    /* The wheel's edges: word 0 → first positive arm, all ones → last one. */
+    assert_int_equal(hh_bandit_select(&b, HH_SELECT_RW, 0u), 0);
+    assert_int_equal(hh_bandit_select(&b, HH_SELECT_RW, 0xFFFFFFFFu), 2);
+}
+
+static void test_rw_without_positive_scores_is_uniform(void **state)
+{
+    (void)state;
+    const hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_t b;
+    hh_bandit_init(&b, &c, 3, 0u);
+    hh_bandit_set_score(&b, 0, -1.0f);
+    hh_bandit_set_score(&b, 1, 0.0f);
+    hh_bandit_set_score(&b, 2, -2.0f);
+    enum { DRAWS = 30000 };
+    unsigned counts[3] = { 0 };
+    uint32_t seed = 99u;
+    for (int n = 0; n < DRAWS; ++n) {
+        counts[hh_bandit_select(&b, HH_SELECT_RW, xorshift32(&seed))]++;
+    }
+    for (int i = 0; i < 3; ++i) {
+        assert_binomial(counts[i], DRAWS, 1.0 / 3.0);
+    }
+}
+
+static void test_sr_is_uniform_whatever_the_scores(void **state)
+{
+    (void)state;
+    const hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_t b;
+    hh_bandit_init(&b, &c, 4, 0u);
+    hh_bandit_set_score(&b, 2, 100.0f);
+    enum { DRAWS = 40000 };
+    unsigned counts[4] = { 0 };
+    uint32_t seed = 7u;
+    for (int n = 0; n < DRAWS; ++n) {
+        counts[hh_bandit_select(&b, HH_SELECT_SR, xorshift32(&seed))]++;
+    }
+    for (int i = 0; i < 4; ++i) {
+        assert_binomial(counts[i], DRAWS, 0.25);
+    }
+}
+
+/* A problem with no robot in it: 4 arms paying Gaussian rewards of mean
+ * (0.2, 0.4, 0.6, 1.0), sd 0.1. Run `steps` pulls with `sel`, count how often
+ * the best arm (3) is chosen in the second half. */
+static double best_arm_share(hh_select_t sel, uint32_t seed, int steps)
+{
+    static const double mean[4] = { 0.2, 0.4, 0.6, 1.0 };
+    const hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_t b;
+    hh_bandit_init(&b, &c, 4, xorshift32(&seed));
+    int best = 0;
+    for (int t = 0; t < steps; ++t) {
+        const uint8_t arm = hh_bandit_select(&b, sel, xorshift32(&seed));
+        const double f = mean[arm] + 0.1 * normal01(&seed);
+        hh_bandit_update(&b, &c, arm, (float)f);
+        best += (t >= steps / 2 && arm == 3);
+    }
+    return (double)best / (double)(steps - steps / 2);
+}
+
+static void test_learner_solves_a_gaussian_four_armed_bandit(void **state)
+{
+    (void)state;
+    /* 10 seeds × 1000 pulls; uniform choice would give the best arm 25 %.
+     * Measured at this commit: GR 0.992 mean (0.920 worst seed), RW 0.377.
+     * GR must pick the best arm in ≥ 85 % of the late pulls on average and
+     * ≥ 70 % on every seed. RW keeps exploring by design (p ∝ ĥ, Eq. 4.5,
+     * and every ĥ carries an exploration term γ M of order 1 next to f ≤ 1),
+     * so it is asked to beat uniform clearly: ≥ 32 %, about 8 σ of the
+     * 5000-pull share above 25 %. */
+    double gr = 0.0, rw = 0.0, gr_min = 1.0;
+    for (uint32_t s = 1; s <= 10; ++s) {
+        const double g = best_arm_share(HH_SELECT_GR, 1000u + s, 1000);
+        gr += g / 10.0;
+        gr_min = g < gr_min ? g : gr_min;
+        rw += best_arm_share(HH_SELECT_RW, 2000u + s, 1000) / 10.0;
+    }
+    print_message("best-arm share in pulls 500-999: GR mean %.3f (min %.3f), RW mean %.3f\n",
+                  gr, gr_min, rw);
+    assert_true(gr >= 0.85);
+    assert_true(gr_min >= 0.70);
+    assert_true(rw >= 0.32);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_default_config_is_table_4_2),
+        cmocka_unit_test(test_init_gives_every_arm_the_same_score_and_no_uses),
+        cmocka_unit_test(test_init_jitter_stays_within_bounds_and_follows_the_word),
+        cmocka_unit_test(test_scores_follow_eq_4_1_to_4_3_by_hand),
+        cmocka_unit_test(test_update_ignores_bad_index_and_non_finite_reward),
+        cmocka_unit_test(test_gr_picks_argmax_with_ties_to_lowest_index),
+        cmocka_unit_test(test_rw_selection_frequency_follows_eq_4_5),
+        cmocka_unit_test(test_rw_without_positive_scores_is_uniform),
+        cmocka_unit_test(test_sr_is_uniform_whatever_the_scores),
+        cmocka_unit_test(test_learner_solves_a_gaussian_four_armed_bandit),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
