@@ -5,6 +5,7 @@ add_library(swarmhh_hh STATIC
   hh_random.c
   hh_bandit.c
   hh_group.c
+  hh_decision.c
 )
 target_include_directories(swarmhh_hh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmhh_hh PRIVATE swarmhh_firmware_warnings)
