@@ -243,7 +243,13 @@ static void hh_on_lead(hh_decision_t *d, const hh_bandit_t *b, const hh_msg_t *m
     default:
         if (hh_settling(d, now_ms) && d->adopted_ranked &&
             !hh_outranks(d, w, m->sender, d->adopted_weight, d->adopted_id)) {
-            return; /* a straggler of the decision just made */
+            /* A straggler of the decision just made. The winner announces
+             * it once more (its FINAL carries the winner's rank, which the
+             * straggler will yield to); everyone else stays quiet. */
+            if (d->adopted_id == d->self_id && d->finals_left == 0u) {
+                d->finals_left = 1u;
+            }
+            return;
         }
         hh_follow(d, b, m, w, now_ms, random_word);
         return;

@@ -44,15 +44,20 @@
  *    broadcast final_repeats times, one per tick, against loss.
  *  - After a decision a robot settles for settle_ms: a FINAL of a different
  *    heuristic from a higher-ranked robot replaces what it adopted (this
- *    heals a leader that missed the winner's lead), a lower-ranked lead or
- *    FINAL is ignored, a higher-ranked lead is followed. After settle_ms any
+ *    heals a leader that missed the winner's lead), a lower-ranked FINAL is
+ *    ignored, a lower-ranked lead is ignored except by the winner, which
+ *    repeats its FINAL for the straggler, and a higher-ranked lead is
+ *    followed. After settle_ms any
  *    lead or FINAL starts a new decision. So no robot waits forever and a
  *    split, if the losses make one, lasts until the next decision.
  *  - consensus_ms is the time from this robot's start (or, for a robot that
  *    had not started, from the first lead it heard) to its result.
- * Limitation: no round number rides in the messages (every field is
+ * Limitations: no round number rides in the messages (every field is
  * spoken for), so a VOTE delayed past a whole window into the next round of
- * the same leader and candidate counts in that round, once per peer. */
+ * the same leader and candidate counts in that round, once per peer; and a
+ * FINAL delayed by more than settle_ms is taken for a new decision. A
+ * follower that misses every FINAL repeat falls back on its own selection,
+ * which may differ from the group's until the next decision. */
 #ifndef SWARMHH_FIRMWARE_HH_HH_DECISION_H
 #define SWARMHH_FIRMWARE_HH_HH_DECISION_H
 

@@ -403,19 +403,54 @@ static void test_duplicated_everything_still_gives_one_result_each(void **state)
     }
 }
 
-static void test_voting_converges_under_20_percent_loss(void **state)
+static void test_late_straggler_adopts_the_decision_just_made(void **state)
 {
     (void)state;
-    /* 100 trials of 5 robots all starting at once, random weights and
-     * scores, RW selection, each delivery lost with p = 0.2. Converged: by
-     * 10 s after the start every robot's latest result is the same. Bound:
-     * at least 95 trials converge. (Splits come from a robot missing all
-     * three FINAL repeats, 0.2^3 per robot and trial.) */
+    /* Robots 0-2 decide on 2 while robot 3 is out of range; it comes back
+     * and proposes 3 with a lower weight inside the settle period. The
+     * peers ignore it, the winner (robot 2, weight 3) repeats its FINAL, and
+     * the straggler yields instead of deciding alone. */
+    swarm_init(4, HH_DECIDE_VOTE, HH_SELECT_GR, 11u);
+    for (int i = 0; i < 3; ++i) {
+        set_scores(i, 0.0f, 0.0f, 1.0f, 0.0f);
+    }
+    set_scores(3, 0.0f, 0.0f, 0.0f, 1.0f);
+    sw.weight[3] = 0.5f;
+    sw.present[3] = false;
+    for (int i = 0; i < 3; ++i) {
+        swarm_start(i);
+    }
+    swarm_collect();
+    swarm_run_ms(1000u);
+    assert_int_equal(sw.sent[HH_MSG_FINAL][2], 3);
+    sw.present[3] = true;
+    swarm_start(3);
+    swarm_collect();
+    swarm_run_ms(2000u);
+    assert_true(swarm_agrees());
+    assert_int_equal(sw.result[3], 2);
+    assert_int_equal(sw.results[3], 1);
+    assert_int_equal(sw.sent[HH_MSG_FINAL][3], 0);
+    assert_int_equal(sw.sent[HH_MSG_FINAL][2], 4); /* one more, for the straggler */
+    for (int i = 0; i < 3; ++i) {
+        assert_int_equal(sw.results[i], 1);
+    }
+}
+
+/* 100 trials of 5 robots all starting at once, random weights and scores,
+ * RW selection, each delivery lost with p = 0.2. Converged: 10 s after the
+ * start every robot's latest result is the same. Returns how many trials
+ * converged. A split needs a follower to miss all three FINAL repeats
+ * (0.2^3 = 0.8 %) and then fall back on a different heuristic: with four
+ * followers about 3 % of trials, so ≈ 97 converge (measured: vote 100,
+ * MAX-SUM 96, MAX-MIN 97). The bound, 90, is 4 σ below that. */
+static int converge_under_loss(hh_decide_t decide)
+{
     int converged = 0;
     uint32_t worst_ms = 0u;
     uint32_t seed = 0xC0FFEEu;
     for (int trial = 0; trial < 100; ++trial) {
-        swarm_init(5, HH_DECIDE_VOTE, HH_SELECT_RW, xorshift32(&seed) | 1u);
+        swarm_init(5, decide, HH_SELECT_RW, xorshift32(&seed) | 1u);
         sw.loss = 0.2;
         for (int i = 0; i < 5; ++i) {
             sw.weight[i] = (float)(xorshift32(&seed) % 1000u) / 10.0f;
@@ -433,9 +468,22 @@ static void test_voting_converges_under_20_percent_loss(void **state)
             }
         }
     }
-    print_message("20%% loss: %d/100 trials converged, slowest last result at %u ms\n", converged,
-                  (unsigned)worst_ms);
-    assert_true(converged >= 95);
+    print_message("20%% loss, decide %d: %d/100 trials converged, slowest last result at %u ms\n",
+                  (int)decide, converged, (unsigned)worst_ms);
+    return converged;
+}
+
+static void test_voting_converges_under_20_percent_loss(void **state)
+{
+    (void)state;
+    assert_true(converge_under_loss(HH_DECIDE_VOTE) >= 90);
+}
+
+static void test_score_exchange_converges_under_20_percent_loss(void **state)
+{
+    (void)state;
+    assert_true(converge_under_loss(HH_DECIDE_MAXSUM) >= 90);
+    assert_true(converge_under_loss(HH_DECIDE_MAXMIN) >= 90);
 }
 
 static void score_rows(void)
@@ -550,7 +598,9 @@ int main(void)
         cmocka_unit_test(test_leader_that_missed_the_winner_is_corrected_by_its_final),
         cmocka_unit_test(test_duplicated_votes_are_counted_once),
         cmocka_unit_test(test_duplicated_everything_still_gives_one_result_each),
+        cmocka_unit_test(test_late_straggler_adopts_the_decision_just_made),
         cmocka_unit_test(test_voting_converges_under_20_percent_loss),
+        cmocka_unit_test(test_score_exchange_converges_under_20_percent_loss),
         cmocka_unit_test(test_maxsum_adopts_eq_4_7_over_all_rows),
         cmocka_unit_test(test_maxmin_adopts_eq_4_8_over_all_rows),
         cmocka_unit_test(test_full_outbox_drops_with_a_counter),
