@@ -1,7 +1,7 @@
 # The firmware: one library, the same sources for host and Cortex-M4.
 # Sub-folders are the layers of DESIGN.md: robot/ (the tick), behaviours/
 # (heuristics and shared avoidance), motion/ (kinematics, target reaching),
-# util/ (maths, HAL-backed random), hh/ (domain-free learners, later).
+# util/ (maths, HAL-backed random), hh/ (domain-free learners and group decisions).
 add_subdirectory(hh)
 
 add_library(swarmhh_firmware STATIC
@@ -22,6 +22,8 @@ add_library(swarmhh_firmware STATIC
   robot/neighbours.c
   robot/reward.c
   robot/telemetry.c
+  robot/group_radio.c
+  robot/controller_mab.c
   robot/robot.c
 )
 target_include_directories(swarmhh_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

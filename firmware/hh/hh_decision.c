@@ -425,6 +425,22 @@ bool hh_decision_take_result(hh_decision_t *d, uint8_t *heuristic, uint32_t *con
     return true;
 }
 
+bool hh_decision_take(hh_decision_t *d, hh_decision_result_t *r)
+{
+    if (!d->result_ready) {
+        return false;
+    }
+    const bool own = d->adopted_ranked && d->adopted_id == d->self_id;
+    /* Score exchange counts the leader's own row among the answers. */
+    const uint8_t peers = own && !hh_voting(d) && d->answers > 0u ? (uint8_t)(d->answers - 1u) : d->answers;
+    r->how = !d->adopted_ranked ? HH_RESULT_ALONE
+             : !own             ? HH_RESULT_ADOPTED
+             : peers > 0u       ? HH_RESULT_LED
+                                : HH_RESULT_ALONE;
+    r->rounds = own ? (hh_voting(d) ? d->round : 1u) : 0u;
+    return hh_decision_take_result(d, &r->heuristic, &r->consensus_ms);
+}
+
 hh_decision_state_t hh_decision_state(const hh_decision_t *d)
 {
     return d->state;

@@ -177,6 +177,24 @@ void hh_decision_tick(hh_decision_t *d, const hh_bandit_t *b, uint32_t now_ms,
 /* Next outbound message, oldest first; false when none. */
 bool hh_decision_pop(hh_decision_t *d, hh_msg_t *out);
 
+/* How a robot came to a result (for the consensus times of Table 7.3). */
+typedef enum hh_result_how {
+    HH_RESULT_LED = 0,   /* it led and heard at least one peer */
+    HH_RESULT_ADOPTED,   /* it adopted a peer's FINAL */
+    HH_RESULT_ALONE,     /* it led and heard nobody, or a wait timed out into its own selection */
+    HH_RESULT_HOW_COUNT
+} hh_result_how_t;
+
+typedef struct hh_decision_result {
+    uint8_t heuristic;
+    uint32_t consensus_ms;   /* from this robot's start (or first lead heard) to the result */
+    hh_result_how_t how;
+    uint8_t rounds;          /* VOTE rounds this robot led (1 for score exchange, 0 if it followed) */
+} hh_decision_result_t;
+
+/* The result as hh_decision_take_result gives it, with how it came about. */
+bool hh_decision_take(hh_decision_t *d, hh_decision_result_t *r);
+
 /* The agreed heuristic, once per agreement (own, adopted from a FINAL, a
  * fall-back, or a later correction); the caller switches to it and restarts
  * its interval. false when nothing new. */

@@ -56,6 +56,8 @@ typedef struct swarm {
     int results[ROBOTS_MAX];
     uint8_t result[ROBOTS_MAX];
     uint32_t consensus_ms[ROBOTS_MAX];
+    hh_result_how_t how[ROBOTS_MAX];
+    uint8_t rounds[ROBOTS_MAX];
     uint32_t result_at_ms[ROBOTS_MAX];
     int sent[HH_MSG_KIND_COUNT][ROBOTS_MAX];
     uint8_t proposed[ROBOTS_MAX][64]; /* candidates of each PROPOSE, in order */
@@ -174,12 +176,13 @@ static void swarm_step(void)
     }
     swarm_collect();
     for (int i = 0; i < sw.n; ++i) {
-        uint8_t h;
-        uint32_t c;
-        if (sw.present[i] && hh_decision_take_result(&sw.dec[i], &h, &c)) {
+        hh_decision_result_t r;
+        if (sw.present[i] && hh_decision_take(&sw.dec[i], &r)) {
             sw.results[i]++;
-            sw.result[i] = h;
-            sw.consensus_ms[i] = c;
+            sw.result[i] = r.heuristic;
+            sw.consensus_ms[i] = r.consensus_ms;
+            sw.how[i] = r.how;
+            sw.rounds[i] = r.rounds;
             sw.result_at_ms[i] = sw.now_ms;
         }
     }
@@ -229,6 +232,14 @@ static void test_voting_reaches_one_heuristic_adopted_by_all(void **state)
     assert_int_equal(sw.results[4], 1);
     assert_true(sw.consensus_ms[4] >= 256u);
     assert_true(sw.consensus_ms[4] <= 32u * 300u);
+    /* How each came to it: robot 4 led (and says how many rounds), the
+     * others adopted its FINAL. */
+    assert_int_equal(sw.how[4], HH_RESULT_LED);
+    assert_true(sw.rounds[4] >= 1u);
+    for (int i = 0; i < 4; ++i) {
+        assert_int_equal(sw.how[i], HH_RESULT_ADOPTED);
+        assert_int_equal(sw.rounds[i], 0u);
+    }
 }
 
 static void test_colliding_proposals_resolve_to_the_highest_weight(void **state)
@@ -323,6 +334,7 @@ static void test_lone_robot_decides_alone_after_the_window(void **state)
     assert_int_equal(sw.results[0], 1);
     assert_int_equal(sw.result[0], 3);
     assert_int_equal(sw.consensus_ms[0], 300u); /* the first tick at or past 256 ms */
+    assert_int_equal(sw.how[0], HH_RESULT_ALONE); /* nobody answered: no consensus */
     assert_int_equal(hh_decision_state(&sw.dec[0]), HH_DECISION_IDLE);
 }
 
@@ -344,6 +356,7 @@ static void test_followers_give_up_when_the_proposer_vanishes(void **state)
         assert_int_equal(sw.result[i], 1); /* their own (GR) selection */
         assert_true(sw.result_at_ms[i] - t0 <= give_up_ms + 2u * TICK_MS);
         assert_int_equal(sw.consensus_ms[i], give_up_ms);
+        assert_int_equal(sw.how[i], HH_RESULT_ALONE); /* a fall-back, not an agreement */
         assert_int_equal(hh_decision_state(&sw.dec[i]), HH_DECISION_IDLE);
     }
 }
@@ -518,6 +531,9 @@ static void test_maxsum_adopts_eq_4_7_over_all_rows(void **state)
     assert_int_equal(sw.sent[HH_MSG_FINAL][0], 3);
     assert_int_equal(sw.sent[HH_MSG_FINAL][1] + sw.sent[HH_MSG_FINAL][2], 0);
     assert_int_equal(sw.consensus_ms[0], 300u);
+    assert_int_equal(sw.how[0], HH_RESULT_LED); /* its row and the peers' */
+    assert_int_equal(sw.rounds[0], 1u);
+    assert_int_equal(sw.how[1], HH_RESULT_ADOPTED);
     run_score_exchange(HH_DECIDE_MAXSUM, false, 2);
     assert_true(swarm_agrees());
     assert_int_equal(sw.result[1], 0);
