@@ -1,0 +1,119 @@
+// SIL: the MAB hyper-heuristic (§4.2, §4.4) through the real firmware: the
+// robots' group decisions over the simulated radio bring the swarm to one
+// heuristic after every interval, with voting, MAX-SUM and MAX-MIN, with and
+// without frame loss; decision times come from the firmware's own telemetry.
+#include "sil_support.hpp"
+
+#include "swarmhh/proto/payload.h"
+
+using namespace sil;
+
+namespace {
+
+// Collects the firmware's group_decision_t telemetry.
+struct DecisionLog final : RunObserver {
+    std::vector<swarmhh_telemetry_group_decision_t> led;  // ROLE_LED only
+    int adopted = 0, alone = 0;
+    void on_telemetry(const Simulation &, int robot, uint8_t type_id, const uint8_t *payload, size_t len) override
+    {
+        if (robot < 0 || type_id != PROTO_TYPE_GROUP_DECISION) return;
+        proto_msg_t m;
+        assert_int_equal(proto_payload_decode(PROTO_TYPE_GROUP_DECISION, payload, len, &m), PROTO_FRAME_OK);
+        if (m.group_decision.role == SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_LED) led.push_back(m.group_decision);
+        if (m.group_decision.role == SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_ADOPTED) adopted++;
+        if (m.group_decision.role == SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_ALONE) alone++;
+    }
+};
+
+// The six heuristics every preset runs without self-assembly.
+const char *kSet = "exploring,flocking,circling,raster_h,raster_v,neighbourhood";
+
+struct Agreement {
+    int checked = 0;  // decision points looked at
+    int agreed = 0;   // of them, all robots ran one heuristic `settle_s` later
+    int longest_split = 0;  // most consecutive decision points split
+    std::vector<swarmhh_telemetry_group_decision_t> led;
+};
+
+// Run `intervals` intervals of T = 40 s and look, `settle_s` after each
+// decision point, whether every robot runs the same heuristic.
+Agreement run(const std::string &decide, float loss, int robots, int intervals, double settle_s, uint64_t seed)
+{
+    SimConfig c = quiet_config("empty", robots, 40.0 * intervals, seed);
+    c.noise = SensorNoise{};
+    c.scenario.width_m = c.scenario.height_m = 12.0f;
+    c.controller = "mab:rw:" + decide + ":" + kSet;
+    c.radio.loss_prob = loss;
+    Simulation s(c);
+    DecisionLog log;
+    s.add_observer(&log);
+    Agreement a;
+    int split_run = 0;
+    for (int k = 1; k < intervals; ++k) {
+        run_until(s, 40.0 * k + settle_s);
+        const int h0 = s.robot(0).mind().heuristic;
+        bool same = true;
+        for (int i = 1; i < s.robot_count(); ++i) same = same && s.robot(i).mind().heuristic == h0;
+        a.checked++;
+        a.agreed += same ? 1 : 0;
+        split_run = same ? 0 : split_run + 1;
+        a.longest_split = std::max(a.longest_split, split_run);
+        if (!same) std::printf("  %s, loss %.1f, seed %llu: split %.0f s after decision %d\n", decide.c_str(),
+                               static_cast<double>(loss), static_cast<unsigned long long>(seed), settle_s, k);
+    }
+    a.led = log.led;
+    return a;
+}
+
+}  // namespace
+
+// Without loss every decision must reach every robot: the decision's own
+// timeouts (a 256 ms reply window per round, at most 32 voting rounds) end
+// within ~10 s, so 12 s after each decision point all five robots run the
+// same heuristic, every time. One decision is led per interval.
+static void test_five_robots_agree_after_every_decision(void **)
+{
+    for (const char *decide : {"vote", "maxsum", "maxmin"}) {
+        const Agreement a = run(decide, 0.0f, 5, 15, 12.0, 1);
+        std::printf("%s: agreed %d of %d, %zu led decisions\n", decide, a.agreed, a.checked, a.led.size());
+        assert_int_equal(a.agreed, a.checked);
+        assert_int_equal(static_cast<int>(a.led.size()), a.checked);
+        for (const auto &d : a.led) {
+            assert_true(d.consensus_ms <= 12000);
+            // Score exchange is one request and one window (Fig. 4.12): the
+            // first 50 ms tick at or past 256 ms.
+            if (std::string(decide) != "vote") assert_int_equal(d.consensus_ms, 300);
+        }
+    }
+}
+
+// 20 % of frames lost per receiver. A follower that misses all three FINAL
+// repeats (0.2^3 = 0.8 % per follower and decision) keeps its own choice
+// until the next decision, so a split may show at one decision point but
+// must not persist. Over 3 seeds × 14 decisions per method we ask that at
+// least 90 % agree 12 s after the decision point, and that no split outlives
+// the next decision.
+static void test_agreement_survives_twenty_percent_loss(void **)
+{
+    for (const char *decide : {"vote", "maxsum", "maxmin"}) {
+        int checked = 0, agreed = 0;
+        for (uint64_t seed = 1; seed <= 3; ++seed) {
+            const Agreement a = run(decide, 0.2f, 5, 15, 12.0, seed);
+            checked += a.checked;
+            agreed += a.agreed;
+            assert_true(!a.led.empty());
+            assert_true(a.longest_split <= 1);
+        }
+        std::printf("%s with 20%% loss: agreed %d of %d\n", decide, agreed, checked);
+        assert_true(agreed * 10 >= checked * 9);
+    }
+}
+
+int main()
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_five_robots_agree_after_every_decision),
+        cmocka_unit_test(test_agreement_survives_twenty_percent_loss),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
