@@ -36,6 +36,7 @@ struct Options {
     std::string scenario = "empty";
     std::string out_dir = "runs/latest";
     std::vector<double> snapshots_s;
+    std::vector<std::string> failures;
     bool trajectories = false;
     bool quiet = false;
     int image_px = out::map_default_style().longer_side_px;
@@ -125,6 +126,11 @@ int run(int argc, char **argv)
     app.add_flag("--no-gap-avoidance", o.no_gap_avoidance, "Turn off the firmware's gap avoidance (Alg. 5)");
     app.add_flag("--no-collision-avoidance", o.no_collision_avoidance,
                  "Turn off the firmware's collision avoidance (Alg. 4)");
+    app.add_option("--fail", o.failures,
+                   "Robot failures, ROBOT@SECONDS, comma separated (e.g. 3@1000): that robot (1-based) stops for "
+                   "good at that time, its body left in place")
+        ->default_str("none")
+        ->delimiter(',');
     app.add_option("--radio-loss", cfg.radio.loss_prob, "Radio: probability a frame is lost, per receiver [0..1]")
         ->check(CLI::Range(0.0f, 1.0f));
     app.add_option("--radio-latency-ms", cfg.radio.latency_ms, "Radio: delivery latency [ms]")->check(kUnsigned);
@@ -168,6 +174,23 @@ int run(int argc, char **argv)
     cfg.noise.enabled = !o.no_noise;
     cfg.gap_avoidance = !o.no_gap_avoidance;
     cfg.collision_avoidance = !o.no_collision_avoidance;
+    for (const std::string &f : o.failures) {
+        const size_t at = f.find('@');
+        char *end = nullptr;
+        SimConfig::Failure fl;
+        bool ok = at != std::string::npos && at > 0;
+        if (ok) {
+            const long id = std::strtol(f.c_str(), &end, 10);
+            ok = end == f.c_str() + at && id >= 1 && id <= 1000000;
+            fl.robot_id = static_cast<int>(id);
+        }
+        if (ok) {
+            fl.at_s = std::strtod(f.c_str() + at + 1, &end);
+            ok = end != f.c_str() + at + 1 && *end == '\0' && fl.at_s >= 0.0 && fl.at_s <= cfg.seconds;
+        }
+        if (!ok) return fail_usage("--fail: '" + f + "' is not ROBOT@SECONDS with 1 <= ROBOT and 0 <= SECONDS <= --seconds");
+        cfg.failures.push_back(fl);
+    }
     for (double t : o.snapshots_s) {
         if (t > cfg.seconds) {
             char msg[160];

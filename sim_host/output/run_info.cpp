@@ -75,6 +75,12 @@ Json config_json(const SimConfig &c)
                          {"v_max_mps", json_float(c.cleaning.v_max_mps)},
                          {"max_rate_m2ps", json_float(c.cleaning.max_rate_m2ps)},
                          {"head_width_m", json_float(c.cleaning.head_width_m())}};
+    if (!c.failures.empty()) {
+        Json fails = Json::array();
+        for (const SimConfig::Failure &f : c.failures)
+            fails.push_back(Json{{"robot", f.robot_id}, {"at_s", json_double(f.at_s)}});
+        j["failures"] = fails;
+    }
     if (!c.start_poses.empty()) {
         Json poses = Json::array();
         for (const Pose &p : c.start_poses)

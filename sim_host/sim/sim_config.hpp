@@ -43,6 +43,15 @@ struct SimConfig {
     // Start poses for the first episode instead of drawn ones (tests,
     // scripted demonstrations): one per robot, each on a surface.
     std::vector<Pose> start_poses;
+    // Robots that fail mid-run (§4.5's robustness runs: 1 of 5 fails): at
+    // at_s robot `robot_id` (1-based) stops for good. Its firmware no longer
+    // runs, its motors stop and its radio falls silent; its body stays
+    // where it is, an obstacle to the others, and it cleans no more.
+    struct Failure {
+        int robot_id = 1;
+        double at_s = 0.0;
+    };
+    std::vector<Failure> failures;
     // Pose telemetry sampling in the log [s].
     double pose_log_period_s = 1.0;
 };

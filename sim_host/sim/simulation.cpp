@@ -128,6 +128,11 @@ std::vector<std::string> sim_config_problems(const SimConfig &c)
     if (c.radio.loss_prob < 0.0f || c.radio.loss_prob > 1.0f) p.push_back("radio loss: must be in [0, 1]");
     if (c.radio.range_m < 0.0f) p.push_back("radio range: must be >= 0");
     if (c.radio.bandwidth_Bps == 0) p.push_back("radio bandwidth: must be > 0");
+    for (const SimConfig::Failure &f : c.failures) {
+        if (f.robot_id < 1 || f.robot_id > c.robots)
+            p.push_back("failures: robot " + std::to_string(f.robot_id) + " is not one of 1.." + std::to_string(c.robots));
+        if (!(f.at_s >= 0.0)) p.push_back("failures: a failure time must be >= 0 s");
+    }
     if (!c.start_poses.empty() && static_cast<int>(c.start_poses.size()) != c.robots)
         p.push_back("start_poses: give one pose per robot");
     robot_config_t rc;
@@ -535,9 +540,16 @@ void Simulation::tick()
     radio_.deliver(now_us_, pos, alive);
 
     // 2. Every robot's firmware (or script) runs one tick, in id order.
+    for (const SimConfig::Failure &f : cfg_.failures) {
+        SimRobot &r = *robots_[static_cast<size_t>(f.robot_id - 1)];
+        if (!r.failed_ && static_cast<double>(now_us_) >= f.at_s * 1e6) {
+            r.failed_ = true;
+            r.left_ = r.right_ = 0.0f;
+        }
+    }
     rebuild_index();
     for (auto &r : robots_) {
-        if (!r->alive_) continue;
+        if (!r->alive_ || r->failed_) continue;
         r->tick_start_ = r->pose();
         if (r->script_) r->script_(&r->hal_, tick_);
         else if (r->has_fw_) robot_step(&r->fw_);
@@ -568,7 +580,7 @@ void Simulation::tick()
     // 4. Cleaning along each robot's path this tick, then falling.
     const float tick_s = static_cast<float>(tick_us_) * 1e-6f;
     for (auto &r : robots_) {
-        if (!r->alive_) continue;
+        if (!r->alive_ || r->failed_) continue;
         const double got = dirt_.clean_segment(r->tick_start_, r->pose().p, tick_s, cfg_.cleaning);
         r->cleaned_m2_ += got;
         r->cleaned_interval_m2_ += got;

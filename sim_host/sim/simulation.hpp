@@ -83,6 +83,7 @@ public:
     int index() const { return index_; }
     uint16_t id() const { return static_cast<uint16_t>(index_ + 1); }
     bool alive() const { return alive_; }
+    bool failed() const { return failed_; }  // stopped by SimConfig::failures
     bool fallen() const { return fallen_; }
     double fell_at_s() const { return fell_at_s_; }
     // Where the robot is; for a fallen robot, where it fell.
@@ -120,6 +121,7 @@ private:
     int index_;
     BodyId body_ = kNoBody;
     bool alive_ = true;
+    bool failed_ = false;
     bool fallen_ = false;
     double fell_at_s_ = 0.0;
     hal_t hal_{};

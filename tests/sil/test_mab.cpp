@@ -109,11 +109,41 @@ static void test_agreement_survives_twenty_percent_loss(void **)
     }
 }
 
+// One of five robots fails at 100 s (SimConfig::failures): it stops where
+// it is and falls silent. It never proposes again, so the four others must
+// go on deciding without it: each decision point still ends in agreement
+// among the four within 12 s (no wait on the failed robot stalls them),
+// and the failed robot cleans nothing more.
+static void test_the_swarm_keeps_deciding_when_a_robot_fails(void **)
+{
+    for (const char *decide : {"vote", "maxsum"}) {
+        SimConfig c = quiet_config("empty", 5, 600.0, 4);
+        c.noise = SensorNoise{};
+        c.scenario.width_m = c.scenario.height_m = 12.0f;
+        c.controller = std::string("mab:rw:") + decide + ":" + kSet;
+        c.failures = {{2, 100.0}};
+        Simulation s(c);
+        run_until(s, 100.5);
+        assert_true(s.robot(1).failed());
+        const Vec2 stopped = s.robot(1).pose().p;
+        const double cleaned = s.robot(1).cleaned_m2();
+        for (int k = 3; k < 15; ++k) {
+            run_until(s, 40.0 * k + 12.0);
+            const int h0 = s.robot(0).mind().heuristic;
+            for (int i = 2; i < 5; ++i) assert_int_equal(s.robot(i).mind().heuristic, h0);
+        }
+        assert_true(s.robot(0).firmware()->mab.decisions >= 12u);
+        assert_true(length(s.robot(1).pose().p - stopped) < 0.5f);  // only pushed, never driven
+        assert_true(s.robot(1).cleaned_m2() == cleaned);
+    }
+}
+
 int main()
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_five_robots_agree_after_every_decision),
         cmocka_unit_test(test_agreement_survives_twenty_percent_loss),
+        cmocka_unit_test(test_the_swarm_keeps_deciding_when_a_robot_fails),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
