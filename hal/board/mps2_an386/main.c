@@ -18,6 +18,8 @@
 #define SMOKE_TICKS ((uint32_t)SWARMHH_SMOKE_TICKS) /* control ticks the run lasts */
 #define SMOKE_POSE_EVERY 5u    /* ticks between pose lines */
 #define SMOKE_MILLI 1000.0f    /* console prints SI values ×1000 */
+#define SMOKE_INTERVAL_MS 1000u /* the MAB controller's interval T in this run */
+#define SMOKE_DECIDE_MS 500u    /* a lone decision takes one 256 ms reply window, within this */
 
 static void smoke_fmt_pose(fmt_line_t *line, const hal_board_t *board, const robot_t *robot)
 {
@@ -76,7 +78,13 @@ int main(void)
     hal_board_t board;
     hal_board_init(&board, &board_cfg);
 
-    const robot_config_t robot_cfg = robot_default_config();
+    /* The MAB controller (§4.2), with a 1 s interval so the short run makes
+     * decisions: alone on the board, each one proposes, waits out its
+     * reply window and decides by itself. */
+    robot_config_t robot_cfg = robot_default_config();
+    robot_cfg.controller = ROBOT_CTRL_MAB;
+    robot_cfg.reward.interval_ms = SMOKE_INTERVAL_MS;
+    (void)bhv_set_parse("exploring,circling,neighbourhood", &robot_cfg.set);
     robot_t robot;
     const bool robot_ready = robot_init(&robot, &board.hal, &robot_cfg);
 
@@ -143,6 +151,8 @@ int main(void)
     fmt_u32(&line, board.radio_frames[HAL_RADIO_CONTROL]);
     fmt_str(&line, " radio_rejected=");
     fmt_u32(&line, board.radio_rejected);
+    fmt_str(&line, " decisions=");
+    fmt_u32(&line, robot.mab.decisions);
     fmt_str(&line, " telemetry=");
     fmt_u32(&line, board.telemetry_messages);
     fmt_str(&line, " clock=");
@@ -166,6 +176,9 @@ int main(void)
     fmt_str(&line, " B)");
     console_line(&line);
 
+    if (robot.mab.decisions < (SMOKE_TICKS * robot_cfg.control_period_ms - SMOKE_DECIDE_MS) / SMOKE_INTERVAL_MS) {
+        return smoke_fail(SMOKE_TICKS, "the MAB controller made fewer decisions than its intervals");
+    }
     if (board.radio_rejected != 0u) {
         return smoke_fail(SMOKE_TICKS, "the firmware made radio calls with invalid arguments");
     }
