@@ -11,12 +11,31 @@
  *     nearest thing any IR sensor sees (teammates included), when one does.
  * With no teammate nearby, x̄ and Ō are the robot's own position and
  * heading, so it runs straight ahead (and Alg. 4 keeps it off obstacles).
- * The target is reached with Eq. 3.3. */
+ * The target is reached with Eq. 3.3.
+ *
+ * The rules have no way out of a wedge: a flock whose Ō points into a
+ * wall or between pillars keeps every target there, R_rep only holding the
+ * front robots off it, and the group stands pressed together (seen: four
+ * of five robots standing for ten minutes between two pillars, and robots
+ * on the gaps preset's 1.06 m strip pushed over its edge by the group
+ * behind them). The dispatch's stall watch then backs a robot off and
+ * flocking_blocked turns it on the spot to a heading away and runs it
+ * straight from there for a while. The turn alone is undone at once (the
+ * robot's own heading is not in Ō; its target stays in the wedge: seen,
+ * five robots knotted for minutes at an end of the 1.06 m strip, each
+ * turning away and back every 10 s); during the run the teammates average
+ * its new heading into Ō, and those that stalled with it run out too.
+ * The same run takes a robot at the group's edge on a strip away from the
+ * gap its target lay over (R_rep from the teammate inward points out by a
+ * full metre; seen: Eq. 3.3 turning it to the gap and Alg. 5 from it, on
+ * the spot, until the measuring window closed). */
 #include "behaviours/flocking.h"
 
 #include <math.h>
 
 #include "behaviours/collision_avoidance.h"
+#include "util/fw_math.h"
+#include "util/fw_random.h"
 
 flocking_config_t flocking_default_config(void)
 {
@@ -26,6 +45,12 @@ flocking_config_t flocking_default_config(void)
         /* Not in the thesis: ~8 body lengths, well inside radio range, so
          * separate groups flock separately. */
         .flock_radius_m = 5.0f,
+        /* As Circling's turn: above Eq. 3.3's θ_threshold (0.02 rad); a π
+         * turn at Ω_max takes 4.8 s, and Eq. 3.3 slows the last 0.11 rad. */
+        .turn_tolerance_rad = 0.05f,
+        .turn_timeout_ms = 8000u,
+        /* 2 m at V_max: over three body lengths, out of the knot. */
+        .run_ms = 4000u,
     };
     return cfg;
 }
@@ -35,6 +60,19 @@ void flocking_enter(flocking_state_t *st)
     st->teammates = 0u;
     st->target_x_m = 0.0f;
     st->target_y_m = 0.0f;
+    st->turning = false;
+    st->running = false;
+    st->turn_heading_rad = 0.0f;
+    st->turn_start_ms = 0u;
+}
+
+void flocking_blocked(flocking_state_t *st, const hal_t *hal, const sense_t *s)
+{
+    st->turning = true;
+    st->running = false;
+    st->turn_heading_rad =
+        fw_wrap_angle(s->heading_rad + FW_PI + fw_random_range(hal, -FW_HALF_PI, FW_HALF_PI));
+    st->turn_start_ms = s->now_ms;
 }
 
 body_twist_t flocking_step(flocking_state_t *st, const flocking_config_t *cfg,
@@ -42,6 +80,23 @@ body_twist_t flocking_step(flocking_state_t *st, const flocking_config_t *cfg,
                            const sense_t *s, const neighbours_t *nbrs, int8_t flocking_id)
 {
     const float px = s->position.x_m, py = s->position.y_m;
+    if (st->turning) { /* after a stall: on the spot to the new heading */
+        const float error = fw_wrap_angle(st->turn_heading_rad - s->heading_rad);
+        const bool timed_out = (uint32_t)(s->now_ms - st->turn_start_ms) >= cfg->turn_timeout_ms;
+        if (fw_absf(error) > cfg->turn_tolerance_rad && !timed_out) {
+            return target_reaching_twist(reach, drive, 0.0f, 0.0f, error);
+        }
+        st->turning = false;
+        st->running = true;
+        st->turn_start_ms = s->now_ms;
+    }
+    if (st->running) {
+        if ((uint32_t)(s->now_ms - st->turn_start_ms) < cfg->run_ms) {
+            const body_twist_t run = { .v_mps = drive->v_max_mps, .omega_radps = 0.0f };
+            return run;
+        }
+        st->running = false;
+    }
     float sum_x = 0.0f, sum_y = 0.0f, sum_sin = 0.0f, sum_cos = 0.0f;
     uint8_t n = 0u;
     const float r2 = cfg->flock_radius_m * cfg->flock_radius_m;

@@ -4,27 +4,42 @@
 #ifndef SWARMHH_FIRMWARE_BEHAVIOURS_FLOCKING_H
 #define SWARMHH_FIRMWARE_BEHAVIOURS_FLOCKING_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
 #include "robot/neighbours.h"
 #include "robot/sense.h"
+#include "swarmhh/hal/hal.h"
 
 typedef struct flocking_config {
     float s_x;               /* S_x, Table 4.2: 0.5 */
     float s_z;               /* S_z, Table 4.2: 0.5 */
     float flock_radius_m;    /* teammates farther than this are not "nearby" */
+    float turn_tolerance_rad;  /* the turn away after a stall is done within this */
+    uint32_t turn_timeout_ms;  /* a turn away that takes longer is cut short */
+    uint32_t run_ms;         /* after the turn away, straight ahead at V_max this long */
 } flocking_config_t;
 
 typedef struct flocking_state {
     uint8_t teammates;       /* n at the last step */
     float target_x_m;        /* (x', z') at the last step, world frame */
     float target_y_m;
+    bool turning;            /* turning away on the spot after a stall ... */
+    bool running;            /* ... then running straight from there */
+    float turn_heading_rad;  /* the turn's world heading */
+    uint32_t turn_start_ms;  /* when the turn, then the run, began */
 } flocking_state_t;
 
 flocking_config_t flocking_default_config(void);
 void flocking_enter(flocking_state_t *st);
+
+/* The robot has made no progress (the dispatch's stall watch, after its
+ * back-off): turn on the spot to a heading drawn within ±π/2 of straight
+ * back, run straight for run_ms, then flock on. Teammates average the new
+ * heading into Ō meanwhile. */
+void flocking_blocked(flocking_state_t *st, const hal_t *hal, const sense_t *s);
 
 /* One step. `flocking_id` is the heuristic number teammates report in their
  * beacons while flocking; `self_id` is left out of the averages. */

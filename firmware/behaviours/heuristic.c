@@ -1,5 +1,5 @@
 /* The heuristic repository's dispatch: names, ids and the enter/step/exit
- * calls routed to each heuristic's own file; and, around H4–H7, the stall
+ * calls routed to each heuristic's own file; and, around H2–H7, the stall
  * watch and edge escape (heuristic.h) that keep a robot from standing for
  * good where Alg. 4 and 5 alone leave it. */
 #include "behaviours/heuristic.h"
@@ -82,7 +82,8 @@ bool bhv_implemented(bhv_id_t id)
 
 static bool watches_progress(bhv_id_t id)
 {
-    return id == BHV_CIRCLING || id == BHV_RASTER_H || id == BHV_RASTER_V || id == BHV_NEIGHBOURHOOD;
+    return id == BHV_EXPLORING || id == BHV_FLOCKING || id == BHV_CIRCLING || id == BHV_RASTER_H ||
+           id == BHV_RASTER_V || id == BHV_NEIGHBOURHOOD;
 }
 
 static void progress_restart(bhv_progress_t *p, const sense_t *s)
@@ -97,6 +98,12 @@ static void progress_restart(bhv_progress_t *p, const sense_t *s)
 static void progress_blocked(bhv_state_t *st, const bhv_ctx_t *ctx)
 {
     switch (st->id) {
+    case BHV_EXPLORING:
+        exploring_blocked(&st->u.exploring, &ctx->cfg->exploring, ctx->hal, ctx->sense);
+        break;
+    case BHV_FLOCKING:
+        flocking_blocked(&st->u.flocking, ctx->hal, ctx->sense);
+        break;
     case BHV_CIRCLING:
         circling_blocked(&st->u.circling, ctx->drive, ctx->hal, ctx->sense);
         break;
@@ -210,8 +217,8 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
     }
     switch (st->id) {
     case BHV_EXPLORING:
-        out->cmd = exploring_step(&st->u.exploring, &ctx->cfg->exploring, ctx->drive, ctx->hal,
-                                  ctx->sense);
+        out->cmd = exploring_step(&st->u.exploring, &ctx->cfg->exploring, ctx->reach, ctx->drive,
+                                  ctx->hal, ctx->sense);
         break;
     case BHV_FLOCKING:
         out->cmd = flocking_step(&st->u.flocking, &ctx->cfg->flocking, ctx->reach, ctx->drive,

@@ -40,7 +40,7 @@ typedef enum bhv_id {
  * it does not back off: the back gap sensor looks straight behind only,
  * and reversing at a slant carried robots to the edge in simulation; the
  * heuristic just chooses anew.
- * Watches H4, H5, H6 and H7. */
+ * Watches H2–H7. */
 typedef struct bhv_progress_config {
     uint32_t window_ms;          /* no progress for this long is a stall */
     float min_progress_m;        /* progress: this far from where the window began */
@@ -66,7 +66,7 @@ typedef struct bhv_config {
     raster_scan_config_t raster_scan;     /* H5 and H6 */
     neighbourhood_config_t neighbourhood;
     bhv_progress_config_t progress;
-    /* H4, H5, H6, H7: with the back gap sensor over a gap (and the front one
+    /* H2–H7: with the back gap sensor over a gap (and the front one
      * not) and nothing ahead nearer than edge_escape_clear_m, the robot is
      * not let stand or turn on the spot but drives forward at least
      * edge_escape_v_mps, off the edge. Robots in the gaps layout's 1.06 m

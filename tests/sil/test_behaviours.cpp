@@ -246,7 +246,21 @@ static void test_neighbourhood_search_cleans_more_than_exploring_on_patchy_dirt(
 
 static void test_every_heuristic_on_every_preset_keeps_moving_and_never_falls(void **)
 {
-    const char *heuristics[] = {"circling", "raster_h", "raster_v", "neighbourhood"};
+    // Exploring and Flocking joined the list when the stall watch and edge
+    // escape (heuristic.c) were extended to them. Before that, over seeds
+    // 1–6 (60 runs), Exploring failed 4 of 6 on gaps by falls (seeds 1, 2,
+    // 3, 6: 6 falls, robots at the strip's edge pushed in by a neighbour
+    // creeping into them) and 5 of 6 by stalls (seeds 1, 3, 4, 5, 6: knots
+    // of 4–5 robots standing at the strip's top end for 6 to 24 minutes),
+    // and passed everywhere else; Flocking failed 26 of 30: stalls on every
+    // preset (empty seeds 1–3, obstacles 1–6, gaps 1–2, gaps_obstacles 1–6,
+    // dynamic_obstacles 1–3 and 5–6: the flock standing pressed against a
+    // wall or between pillars) and falls on gaps (seeds 2–6, 7 falls) and
+    // gaps_obstacles (seed 2, 1). After it: none over seeds 1–6; over seeds
+    // 7–12, Flocking none, Exploring 1 fall on gaps in each of seeds 9 and
+    // 11 (a robot boxed in at the strip's top end by two neighbours, the
+    // wall and the gap, pushed over the edge while it turned on the spot).
+    const char *heuristics[] = {"exploring", "flocking", "circling", "raster_h", "raster_v", "neighbourhood"};
     const char *presets[] = {"empty", "obstacles", "gaps", "gaps_obstacles", "dynamic_obstacles"};
     constexpr double kRun_s = 1800.0;
     constexpr float kProgress_m = 0.3f;
@@ -268,7 +282,7 @@ static void test_every_heuristic_on_every_preset_keeps_moving_and_never_falls(vo
             // (§3.3: 8 m, 4 gaps of 0.67 m), share a corridor one robot
             // wide: two cannot pass, and at its ends they pin each other
             // against the walls for minutes (longest measured over seeds
-            // 1–8: 335 s; Exploring, for comparison, 1712 s and 9 falls).
+            // 1–8: 335 s; Exploring, before its stall watch, 1712 s and 9 falls).
             // There the window is 6 min; everywhere else 2 min.
             const bool corridor = std::string(preset) == "gaps";
             const uint64_t window = static_cast<uint64_t>((corridor ? 360.0 : 120.0) / kTickS);

@@ -6,6 +6,9 @@
 
 #include "behaviours/flocking.h"
 #include "behaviours/heuristic.h"
+#include "hal_fake.h"
+
+#include <math.h>
 
 #define EPS 1e-4f
 
@@ -101,10 +104,49 @@ static void test_nearest_obstacle_pushes_the_target_away(void **state)
     assert_float_equal(f.st.target_y_m, 0.0f, EPS);
 }
 
+static void test_blocked_turns_away_runs_straight_then_flocks_again(void **state)
+{
+    (void)state;
+    fx_t f = make();
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    const uint32_t word = 0x80000000u; /* unit 0.5 → 0 of [−π/2, π/2): straight back */
+    hal_fake_script_random(&fake, &word, 1u);
+    f.s.position = (hal_position_t){ 1.0f, 2.0f };
+    f.s.heading_rad = 0.0f;
+    f.s.now_ms = 1000u;
+    flocking_blocked(&f.st, &fake.hal, &f.s);
+    assert_true(f.st.turning);
+    assert_float_equal(fabsf(f.st.turn_heading_rad), 3.14159265f, EPS);
+    f.s.now_ms += 50u;
+    body_twist_t t = flocking_step(&f.st, &f.cfg, &f.reach, &f.drive, &f.s, &f.nbrs, BHV_FLOCKING);
+    assert_float_equal(t.v_mps, 0.0f, 0.0f); /* on the spot */
+    assert_true(fabsf(t.omega_radps) > 0.5f);
+    f.s.heading_rad = 3.14159265f; /* turned */
+    f.s.now_ms += 50u;
+    const uint32_t run_from = f.s.now_ms;
+    /* a teammate far ahead along +x would draw it back at once */
+    f.nbrs.n[0] = mate(7u, 3.0f, 2.0f, 0.0f, BHV_FLOCKING);
+    f.nbrs.count = 1u;
+    t = flocking_step(&f.st, &f.cfg, &f.reach, &f.drive, &f.s, &f.nbrs, BHV_FLOCKING);
+    assert_true(f.st.running);
+    assert_float_equal(t.v_mps, f.drive.v_max_mps, EPS); /* straight on, away */
+    assert_float_equal(t.omega_radps, 0.0f, 0.0f);
+    f.s.now_ms = run_from + f.cfg.run_ms - 50u;
+    t = flocking_step(&f.st, &f.cfg, &f.reach, &f.drive, &f.s, &f.nbrs, BHV_FLOCKING);
+    assert_float_equal(t.omega_radps, 0.0f, 0.0f);
+    f.s.now_ms = run_from + f.cfg.run_ms;
+    t = flocking_step(&f.st, &f.cfg, &f.reach, &f.drive, &f.s, &f.nbrs, BHV_FLOCKING);
+    assert_false(f.st.running); /* the rules again: turning back to the teammate */
+    assert_int_equal(f.st.teammates, 1);
+    assert_true(fabsf(t.omega_radps) > 0.5f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_default_s_is_table_4_2),
+        cmocka_unit_test(test_blocked_turns_away_runs_straight_then_flocks_again),
         cmocka_unit_test(test_alone_it_runs_straight_ahead),
         cmocka_unit_test(test_target_is_mean_position_plus_s_along_mean_orientation),
         cmocka_unit_test(test_circular_mean_handles_headings_across_pi),

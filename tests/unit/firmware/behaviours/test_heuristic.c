@@ -90,6 +90,114 @@ static void test_exit_releases_the_gripper(void **state)
     assert_int_equal(f.gripper, HAL_GRIPPER_OPEN);
 }
 
+/* ---- the stall watch and edge escape around H2 and H3 ---- */
+
+#define TICK_MS 50u
+#define EPS 1e-5f
+
+typedef struct dispatch {
+    hal_fake_t fake;
+    bhv_config_t cfg;
+    diff_drive_config_t drive;
+    sense_t s;
+    neighbours_t nbrs;
+    target_reaching_config_t reach;
+    bhv_ctx_t ctx;
+    bhv_state_t st;
+    bhv_output_t out;
+} dispatch_t;
+
+static void dispatch_setup(dispatch_t *d, bhv_id_t id)
+{
+    hal_fake_init(&d->fake);
+    d->cfg = bhv_default_config();
+    d->drive = diff_drive_default_config();
+    d->s = (sense_t){ 0 };
+    d->s.position = (hal_position_t){ 2.0f, 3.0f };
+    for (unsigned i = 0; i < HAL_DIRT_COUNT; ++i) d->s.dirt[i] = 1.0f; /* Exploring runs straight */
+    neighbours_init(&d->nbrs);
+    d->reach = target_reaching_default_config();
+    d->ctx = (bhv_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg, &d->reach };
+    assert_true(bhv_enter(&d->st, id, &d->ctx));
+}
+
+static void dispatch_step(dispatch_t *d)
+{
+    d->s.now_ms += TICK_MS;
+    bhv_step(&d->st, &d->ctx, &d->out);
+}
+
+/* The robot never moves (wedged): after the window it backs off, then the
+ * heuristic turns on the spot, without Alg. 4. */
+static void stall_and_back_off(dispatch_t *d)
+{
+    const unsigned window = d->cfg.progress.window_ms / TICK_MS;
+    for (unsigned k = 1; k < window; ++k) {
+        dispatch_step(d);
+        assert_true(d->out.cmd.v_mps > 0.0f);
+    }
+    dispatch_step(d);
+    assert_int_equal(d->st.progress.stalls, 1);
+    assert_float_equal(d->out.cmd.v_mps, -d->cfg.progress.backoff_v_mps, EPS);
+    assert_false(d->out.avoid_collisions);
+    const unsigned backoff = d->cfg.progress.backoff_ms / TICK_MS;
+    for (unsigned k = 0; k < backoff; ++k) {
+        dispatch_step(d);
+    }
+    assert_float_equal(d->out.cmd.v_mps, 0.0f, 0.0f); /* the turn away */
+    assert_true(d->out.cmd.omega_radps != 0.0f);
+    assert_false(d->out.avoid_collisions);
+}
+
+static void test_stall_watch_backs_exploring_off_and_turns_it_away(void **state)
+{
+    (void)state;
+    dispatch_t d;
+    dispatch_setup(&d, BHV_EXPLORING);
+    stall_and_back_off(&d);
+    assert_true(d.st.u.exploring.turning);
+    d.s.heading_rad = d.st.u.exploring.target_heading_rad; /* turned */
+    dispatch_step(&d);
+    assert_float_equal(d.out.cmd.v_mps, d.cfg.exploring.v_exp_mps, EPS); /* Alg. 6 walks on */
+    assert_float_equal(d.out.cmd.omega_radps, 0.0f, 0.0f);
+    assert_true(d.out.avoid_collisions);
+}
+
+static void test_stall_watch_turns_flocking_away_then_runs_it_straight(void **state)
+{
+    (void)state;
+    dispatch_t d;
+    dispatch_setup(&d, BHV_FLOCKING); /* alone: it would run straight, but it is wedged */
+    stall_and_back_off(&d);
+    assert_true(d.st.u.flocking.turning);
+    d.s.heading_rad = d.st.u.flocking.turn_heading_rad; /* turned */
+    const unsigned run = d.cfg.flocking.run_ms / TICK_MS;
+    for (unsigned k = 0; k < run; ++k) {
+        dispatch_step(&d);
+        d.s.position.x_m += 0.025f; /* moving: no new stall */
+        assert_float_equal(d.out.cmd.v_mps, d.drive.v_max_mps, EPS);
+        assert_float_equal(d.out.cmd.omega_radps, 0.0f, 0.0f);
+        assert_true(d.out.avoid_collisions);
+    }
+    assert_true(d.st.u.flocking.running);
+    dispatch_step(&d); /* run over: flocking again (alone: straight ahead) */
+    assert_false(d.st.u.flocking.running);
+    assert_int_equal(d.st.progress.stalls, 1);
+}
+
+static void test_edge_escape_drives_exploring_off_an_edge_behind_while_it_turns(void **state)
+{
+    (void)state;
+    dispatch_t d;
+    dispatch_setup(&d, BHV_EXPLORING);
+    exploring_blocked(&d.st.u.exploring, &d.cfg.exploring, &d.fake.hal, &d.s);
+    d.s.gap[HAL_GAP_BACK] = true;
+    dispatch_step(&d);
+    assert_float_equal(d.out.cmd.v_mps, d.cfg.edge_escape_v_mps, EPS);
+    assert_true(d.out.cmd.omega_radps != 0.0f);
+    assert_true(d.out.avoid_collisions);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -97,6 +205,9 @@ int main(void)
         cmocka_unit_test(test_enter_refuses_unimplemented_and_keeps_state),
         cmocka_unit_test(test_step_routes_to_exploring_with_avoidance_on),
         cmocka_unit_test(test_exit_releases_the_gripper),
+        cmocka_unit_test(test_stall_watch_backs_exploring_off_and_turns_it_away),
+        cmocka_unit_test(test_stall_watch_turns_flocking_away_then_runs_it_straight),
+        cmocka_unit_test(test_edge_escape_drives_exploring_off_an_edge_behind_while_it_turns),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
