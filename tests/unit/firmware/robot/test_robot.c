@@ -205,6 +205,9 @@ static void test_random_controller_draws_at_init_and_every_interval(void **state
     assert_int_equal(fake.random_calls, 1);
     for (unsigned t = 1; t <= 1600u; ++t) { /* 80 s: two decision points */
         fake.now_ms = t * cfg.control_period_ms;
+        /* The robot gets somewhere (V_max along x), so the stall watch,
+         * which would draw a new heading, stays quiet. */
+        fake.position.x_m = 0.025f * (float)t;
         robot_step(&robot);
     }
     assert_int_equal(fake.random_calls, 3);
