@@ -18,6 +18,8 @@ add_library(swarmhh_firmware STATIC
   behaviours/circling.c
   behaviours/raster_scan.c
   behaviours/neighbourhood.c
+  behaviours/docking.c
+  behaviours/bridging.c
   robot/sense.c
   robot/neighbours.c
   robot/reward.c

@@ -29,6 +29,8 @@ bhv_config_t bhv_default_config(void)
         .circling = circling_default_config(),
         .raster_scan = raster_scan_default_config(),
         .neighbourhood = neighbourhood_default_config(),
+        .docking = docking_default_config(),
+        .bridging = bridging_default_config(),
         .progress = {
             /* Longer than the longest legitimate stand: a π turn on the spot
              * at Ω_max (4.8 s) and Eq. 3.3's slow last 0.1 rad; shorter than
@@ -68,6 +70,8 @@ bhv_id_t bhv_from_name(const char *name)
 bool bhv_implemented(bhv_id_t id)
 {
     switch (id) {
+    case BHV_BRIDGING_H:
+    case BHV_BRIDGING_V:
     case BHV_EXPLORING:
     case BHV_FLOCKING:
     case BHV_CIRCLING:
@@ -190,6 +194,12 @@ bool bhv_enter(bhv_state_t *st, bhv_id_t id, const bhv_ctx_t *ctx)
     case BHV_NEIGHBOURHOOD:
         neighbourhood_enter(&st->u.neighbourhood, ctx->sense);
         break;
+    case BHV_BRIDGING_H:
+        bridging_enter(&st->u.bridging, BRIDGING_HORIZONTAL, ctx);
+        break;
+    case BHV_BRIDGING_V:
+        bridging_enter(&st->u.bridging, BRIDGING_VERTICAL, ctx);
+        break;
     default: /* refused above */
         break;
     }
@@ -201,6 +211,8 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
     out->avoid_collisions = true;
     out->avoid_gaps = true;
     out->beacon = st->id == BHV_FLOCKING; /* §4.3.5: teammates average our position */
+    out->beacon_state = 0;
+    out->send_control = false;
     if (watches_progress(st->id) && progress_step(st, ctx, out)) {
         /* Alg. 4 would scale the back-off by what touches the robot beside
          * and behind it, i.e. stop it in the wedge it is backing out of;
@@ -230,9 +242,26 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
         out->cmd = neighbourhood_step(&st->u.neighbourhood, &ctx->cfg->neighbourhood,
                                       ctx->reach, ctx->drive, ctx->sense);
         break;
+    case BHV_BRIDGING_H:
+    case BHV_BRIDGING_V:
+        bridging_step(&st->u.bridging, ctx, out); /* sets the flags too */
+        break;
     default: /* not implemented: stand still (bhv_enter refuses these) */
         out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
         break;
+    }
+    const bool roaming_bridger = (st->id == BHV_BRIDGING_H || st->id == BHV_BRIDGING_V) &&
+                                 bridging_roaming(&st->u.bridging);
+    if (roaming_bridger) {
+        /* The edge escape below, without the on-the-spot rule (Alg. 6 turns
+         * while moving). */
+        const sense_t *s = ctx->sense;
+        if (s->gap[HAL_GAP_BACK] && !s->gap[HAL_GAP_FRONT] && out->cmd.v_mps < ctx->cfg->edge_escape_v_mps) {
+            const obstacle_t ahead = collision_avoidance_nearest(s->ir, true);
+            if (!ahead.seen || ahead.distance_m >= ctx->cfg->edge_escape_clear_m) {
+                out->cmd.v_mps = ctx->cfg->edge_escape_v_mps;
+            }
+        }
     }
     if (watches_progress(st->id)) {
         const sense_t *s = ctx->sense;
@@ -253,16 +282,27 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
 
 void bhv_exit(bhv_state_t *st, const bhv_ctx_t *ctx)
 {
-    (void)st;
-    /* No heuristic may leave the robot attached to a partner (issue 4's
-     * docking heuristics rely on this). */
-    if (ctx->sense->gripper == HAL_GRIPPER_CONNECTED) {
-        hal_gripper_disconnect(ctx->hal);
+    switch (st->id) {
+    case BHV_BRIDGING_H:
+    case BHV_BRIDGING_V:
+        bridging_exit(&st->u.bridging, ctx); /* gripper released, LED off */
+        break;
+    default:
+        /* No heuristic may leave the robot attached to a partner. */
+        if (ctx->sense->gripper == HAL_GRIPPER_CONNECTED) {
+            hal_gripper_disconnect(ctx->hal);
+        }
+        break;
     }
 }
 
 bool bhv_locked(const bhv_state_t *st)
 {
-    (void)st;
-    return false;
+    switch (st->id) {
+    case BHV_BRIDGING_H:
+    case BHV_BRIDGING_V:
+        return bridging_locked(&st->u.bridging); /* §5.4.2 condition 8 */
+    default:
+        return false;
+    }
 }

@@ -7,7 +7,9 @@
 
 #include <stdbool.h>
 
+#include "behaviours/bridging.h"
 #include "behaviours/circling.h"
+#include "behaviours/docking.h"
 #include "behaviours/exploring.h"
 #include "behaviours/flocking.h"
 #include "behaviours/neighbourhood.h"
@@ -65,6 +67,8 @@ typedef struct bhv_config {
     circling_config_t circling;
     raster_scan_config_t raster_scan;     /* H5 and H6 */
     neighbourhood_config_t neighbourhood;
+    docking_config_t docking;             /* shared by H0, H1, H8 */
+    bridging_config_t bridging;           /* H0 and H8 */
     bhv_progress_config_t progress;
     /* H4, H5, H6, H7: with the back gap sensor over a gap (and the front one
      * not) and nothing ahead nearer than edge_escape_clear_m, the robot is
@@ -86,9 +90,33 @@ typedef struct bhv_state {
         circling_state_t circling;
         raster_scan_state_t raster_scan; /* H5 and H6 */
         neighbourhood_state_t neighbourhood;
+        bridging_state_t bridging;       /* H0 and H8 */
     } u;
     bhv_progress_t progress;             /* the stall watch */
 } bhv_state_t;
+
+/* A control message (Table 3.2, proto/radio/control_t.lcm) as the
+ * heuristics see it; robot.c encodes and decodes the frames. */
+typedef struct bhv_control_msg {
+    uint16_t sender_id;      /* hal_robot_id of the sender */
+    bool start;              /* true: move as an organism; false: stop */
+    int8_t control_state;    /* the sender's FSM state (the behaviour's values) */
+    int8_t direction;        /* BHV_DIRECTION_* */
+    uint16_t recipient;      /* a robot id, or BHV_RECIPIENT_BROADCAST */
+} bhv_control_msg_t;
+
+#define BHV_DIRECTION_FORWARD 0      /* control_t.DIRECTION_FORWARD */
+#define BHV_DIRECTION_BACKWARD 1     /* control_t.DIRECTION_BACKWARD */
+#define BHV_RECIPIENT_BROADCAST 0xFFFFu
+#define BHV_INBOX_MAX 8u
+
+/* The control messages received since the last tick, oldest first; more
+ * than BHV_INBOX_MAX in one tick are dropped and counted. */
+typedef struct bhv_inbox {
+    bhv_control_msg_t msg[BHV_INBOX_MAX];
+    uint8_t count;
+    uint32_t dropped;
+} bhv_inbox_t;
 
 /* What a heuristic asks of the robot this tick. */
 typedef struct bhv_output {
@@ -96,12 +124,16 @@ typedef struct bhv_output {
     bool avoid_collisions;   /* run Alg. 4 over cmd */
     bool avoid_gaps;         /* run Alg. 5 over cmd */
     bool beacon;             /* broadcast our position (teammates need it) */
+    int8_t beacon_state;     /* the beacon's behaviour-specific state */
+    bool send_control;       /* broadcast `control` on the control channel now */
+    bhv_control_msg_t control;
 } bhv_output_t;
 
 /* What every heuristic call gets: the HAL (for randomness and the gripper),
  * this tick's snapshot, the neighbours heard recently, the drive limits,
- * the heuristics' configuration and the robot's Eq. 3.3 gains (Table 3.1)
- * for their go-to-point and on-the-spot turns. */
+ * the heuristics' configuration, the robot's Eq. 3.3 gains (Table 3.1)
+ * for their go-to-point and on-the-spot turns, and the control messages
+ * received (the organism heuristics' move and stop signals). */
 typedef struct bhv_ctx {
     const hal_t *hal;
     const sense_t *sense;
@@ -109,6 +141,7 @@ typedef struct bhv_ctx {
     const diff_drive_config_t *drive;
     const bhv_config_t *cfg;
     const target_reaching_config_t *reach;
+    const bhv_inbox_t *inbox;            /* control messages for this tick */
 } bhv_ctx_t;
 
 bhv_config_t bhv_default_config(void);

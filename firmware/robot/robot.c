@@ -38,14 +38,16 @@ static bhv_ctx_t make_ctx(const robot_t *robot, const sense_t *s)
                             .neighbours = &robot->neighbours,
                             .drive = &robot->cfg.drive,
                             .cfg = &robot->cfg.bhv,
-                            .reach = &robot->cfg.reach };
+                            .reach = &robot->cfg.reach,
+                            .inbox = &robot->inbox };
     return ctx;
 }
 
 /* Everything waiting on the control channel: beacons go to the neighbour
- * table; frames the codec refuses are counted (DESIGN.md 7: no side effect). */
+ * table, control messages to the heuristic's inbox; frames the codec refuses are counted (DESIGN.md 7: no side effect). */
 static void receive_control(robot_t *robot, uint32_t now_ms)
 {
+    robot->inbox.count = 0u; /* last tick's messages were the heuristic's to read */
     uint8_t buf[HAL_RADIO_FRAME_MAX];
     size_t len;
     while ((len = hal_radio_receive(robot->hal, HAL_RADIO_CONTROL, buf, sizeof buf)) > 0u) {
@@ -64,12 +66,46 @@ static void receive_control(robot_t *robot, uint32_t now_ms)
                                     .heading_rad = msg.beacon.heading_rad,
                                     .heard_ms = now_ms };
             neighbours_heard(&robot->neighbours, &n, now_ms);
+        } else if (hdr.type == PROTO_TYPE_CONTROL) {
+            /* For the running heuristic (the organism's move and stop). */
+            if (robot->inbox.count >= BHV_INBOX_MAX) {
+                robot->inbox.dropped++;
+                continue;
+            }
+            robot->inbox.msg[robot->inbox.count++] = (bhv_control_msg_t){
+                .sender_id = hdr.sender_id,
+                .start = msg.control.start != 0,
+                .control_state = msg.control.control_state,
+                .direction = msg.control.direction,
+                .recipient = (uint16_t)msg.control.recipient,
+            };
         }
     }
     neighbours_expire(&robot->neighbours, now_ms, robot->cfg.neighbour_max_age_ms);
 }
 
-static void send_beacon(robot_t *robot, const sense_t *s)
+static void send_frame(robot_t *robot, proto_type_t type, const void *msg)
+{
+    const proto_frame_header_t hdr = proto_frame_header_for(type, hal_robot_id(robot->hal), robot->tx_sequence++);
+    uint8_t frame[PROTO_FRAME_MAX];
+    size_t len = 0u;
+    if (proto_frame_encode(&hdr, msg, frame, sizeof frame, &len) == PROTO_FRAME_OK) {
+        (void)hal_radio_send(robot->hal, HAL_RADIO_CONTROL, frame, len); /* a full queue drops it */
+    }
+}
+
+/* A heuristic's control message (Table 3.2), now. */
+static void send_control(robot_t *robot, const bhv_control_msg_t *m)
+{
+    const swarmhh_radio_control_t c = { .sender_id = (int16_t)hal_robot_id(robot->hal),
+                                        .start = m->start ? 1 : 0,
+                                        .control_state = m->control_state,
+                                        .direction = m->direction,
+                                        .recipient = (int16_t)m->recipient };
+    send_frame(robot, PROTO_TYPE_CONTROL, &c);
+}
+
+static void send_beacon(robot_t *robot, const sense_t *s, int8_t state)
 {
     if (robot->beacon_sent && (uint32_t)(s->now_ms - robot->last_beacon_ms) < robot->cfg.beacon_period_ms) {
         return;
@@ -77,16 +113,11 @@ static void send_beacon(robot_t *robot, const sense_t *s)
     const uint16_t id = hal_robot_id(robot->hal);
     swarmhh_radio_beacon_t b = { .sender_id = (int16_t)id,
                                  .heuristic = (int8_t)robot->bhv.id,
-                                 .state = 0,
+                                 .state = state,
                                  .x_m = s->position.x_m,
                                  .y_m = s->position.y_m,
                                  .heading_rad = s->heading_rad };
-    const proto_frame_header_t hdr = proto_frame_header_for(PROTO_TYPE_BEACON, id, robot->tx_sequence++);
-    uint8_t frame[PROTO_FRAME_MAX];
-    size_t len = 0u;
-    if (proto_frame_encode(&hdr, &b, frame, sizeof frame, &len) == PROTO_FRAME_OK) {
-        (void)hal_radio_send(robot->hal, HAL_RADIO_CONTROL, frame, len); /* a full queue drops it */
-    }
+    send_frame(robot, PROTO_TYPE_BEACON, &b);
     robot->last_beacon_ms = s->now_ms;
     robot->beacon_sent = true;
 }
@@ -124,6 +155,8 @@ bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
     robot->cfg = *cfg;
     gap_avoidance_init(&robot->gap);
     neighbours_init(&robot->neighbours);
+    robot->inbox.count = 0u;
+    robot->inbox.dropped = 0u;
     robot->tx_sequence = 0u;
     robot->last_beacon_ms = 0u;
     robot->beacon_sent = false;
@@ -158,8 +191,11 @@ void robot_step(robot_t *robot)
     const bhv_ctx_t ctx = make_ctx(robot, &s);
     bhv_output_t out;
     bhv_step(&robot->bhv, &ctx, &out);
+    if (out.send_control) {
+        send_control(robot, &out.control);
+    }
     if (out.beacon) {
-        send_beacon(robot, &s);
+        send_beacon(robot, &s, out.beacon_state);
     }
 
     body_twist_t cmd = out.cmd;
@@ -201,4 +237,19 @@ void robot_step(robot_t *robot)
         }
         telemetry_heuristic(hal, s.now_ms, robot->bhv.id, bhv_locked(&robot->bhv));
     }
+}
+
+bool robot_select_heuristic(robot_t *robot, bhv_id_t id)
+{
+    if (!bhv_implemented(id)) {
+        return false;
+    }
+    sense_t s;
+    sense_read(robot->hal, &s);
+    const bhv_ctx_t ctx = make_ctx(robot, &s);
+    bhv_exit(&robot->bhv, &ctx);
+    (void)bhv_enter(&robot->bhv, id, &ctx);
+    robot->cfg.heuristic = id;
+    telemetry_heuristic(robot->hal, s.now_ms, robot->bhv.id, bhv_locked(&robot->bhv));
+    return true;
 }

@@ -52,6 +52,7 @@ typedef struct robot {
     gap_avoidance_t gap;
     reward_t reward;
     neighbours_t neighbours;            /* from beacons on the control channel */
+    bhv_inbox_t inbox;                  /* control messages for the running heuristic */
     uint16_t tx_sequence;               /* frame sequence numbers */
     uint32_t last_beacon_ms;
     bool beacon_sent;                   /* a beacon has gone out since init */
@@ -72,5 +73,11 @@ bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg);
 
 /* One control tick. */
 void robot_step(robot_t *robot);
+
+/* Switch to heuristic `id` now, as a decision point would (the running one
+ * exits, releasing what it holds), whatever the controller; for a board's
+ * console and for tests. Returns false (nothing changed) if `id` is not
+ * implemented. A fixed controller keeps running `id` from then on. */
+bool robot_select_heuristic(robot_t *robot, bhv_id_t id);
 
 #endif /* SWARMHH_FIRMWARE_ROBOT_ROBOT_H */

@@ -218,7 +218,7 @@ static void dispatch_setup(dispatch_t *d)
     d->s.position = (hal_position_t){ 2.0f, 3.0f };
     neighbours_init(&d->nbrs);
     d->reach = target_reaching_default_config();
-    d->ctx = (bhv_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg, &d->reach };
+    d->ctx = (bhv_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg, &d->reach, NULL };
     assert_true(bhv_enter(&d->st, BHV_CIRCLING, &d->ctx));
 }
 
@@ -339,7 +339,7 @@ static void test_dispatch_runs_circling_with_avoidance_on(void **state)
     sense_t s = { 0 };
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach };
+    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     assert_true(bhv_implemented(BHV_CIRCLING));
     assert_true(bhv_enter(&st, BHV_CIRCLING, &ctx));

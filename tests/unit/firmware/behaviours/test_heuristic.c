@@ -35,7 +35,7 @@ static void test_enter_refuses_unimplemented_and_keeps_state(void **state)
     sense_t s = { 0 };
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach };
+    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
     assert_false(bhv_enter(&st, BHV_SWEEPING, &ctx));
@@ -59,7 +59,7 @@ static void test_step_routes_to_exploring_with_avoidance_on(void **state)
     for (unsigned i = 0; i < HAL_DIRT_COUNT; ++i) s.dirt[i] = 1.0f;
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach };
+    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
     bhv_output_t out;
@@ -82,7 +82,7 @@ static void test_exit_releases_the_gripper(void **state)
     s.gripper = HAL_GRIPPER_CONNECTED;
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach };
+    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
     bhv_exit(&st, &ctx);

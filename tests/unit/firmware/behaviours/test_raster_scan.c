@@ -403,7 +403,7 @@ static void test_dispatch_runs_both_raster_scans(void **state)
     sense_t s = { 0 };
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach };
+    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     bhv_output_t out;
     assert_true(bhv_implemented(BHV_RASTER_H));

@@ -1,0 +1,536 @@
+/* H0 and H8 Bridging (bridging.h): the FSM of Fig. 5.7 over the beacons of
+ * nearby bridging robots, the docking primitive and control messages. */
+#include "behaviours/bridging.h"
+
+#include <math.h>
+
+#include "behaviours/collision_avoidance.h"
+#include "behaviours/heuristic.h"
+#include "util/fw_math.h"
+#include "util/fw_random.h"
+
+bridging_config_t bridging_default_config(void)
+{
+    bridging_config_t cfg = {
+        /* Not in the thesis ("nearby"): the IR range is 0.53 m and the radio's
+         * 200 m (Table 4.1); 4 m takes in a start area of five robots (its
+         * radius is 1.4 m) and leaves apart groups at opposite walls of the
+         * 8 m surface. */
+        .group_radius_m = 4.0f,
+        .expected_group = 0u, /* §5.4.2: the group size is not known */
+        /* "a pre-defined fixed speed" (§5.4.2), not given: half V_max. */
+        .move_v_mps = 0.25f,
+        /* Ahead of the leading end: stopping from 0.25 m/s takes one tick
+         * (1.25 cm) and the move signal one radio hop; 0.2 m leaves the rest
+         * for the members to follow. */
+        .reverse_clear_m = 0.2f,
+        .reverse_hold_ms = 2000u,
+        /* Rule 9: "dirt behind". Never-cleaned surface reads 1.0; one pass
+         * leaves 0.851 (§3.2.1): above 0.9 the surface behind is mostly dirty. */
+        .dirt_behind = 0.9f,
+        /* A head waits for the first member at most this long (two docking
+         * attempts), then gives up. */
+        .head_timeout_ms = 120000u,
+        /* Long enough for the rest to finish assembling without it. */
+        .backoff_ms = 60000u,
+        /* Beacons every 250 ms (robot.c): four of them say "no gap" before a
+         * member leaves the crossing. */
+        .cross_hold_ms = 1000u,
+        /* Alg. 4 guards the approach until this near the approach point:
+         * two and a half body lengths, past the members already in line. */
+        .free_approach_m = 1.5f,
+        /* There, at most 0.15 m/s, and stopped by anything within 0.05 m
+         * ahead (±60°): it turns, and waits, but does not push. */
+        .near_v_mps = 0.15f,
+        .near_clear_m = 0.05f,
+        /* Steering for a point 1 m down the track: a gentle correction, the
+         * line's own length is 3 m for five robots. */
+        .lookahead_m = 1.0f,
+        /* Searching at half V_max: Alg. 6 at V_max in the gaps layout's
+         * 1.06 m corridors pushed robots over the edge (Exploring: 9 falls in
+         * 30 min, tests/sil/test_behaviours.cpp). */
+        .roam_v_mps = 0.25f,
+    };
+    return cfg;
+}
+
+bool bridging_fsm_connected(int8_t fsm)
+{
+    return fsm == BRIDGING_HEAD_READY || fsm == BRIDGING_DOCKED || fsm == BRIDGING_MOVE_FWD ||
+           fsm == BRIDGING_MOVE_BACK || fsm == BRIDGING_CROSS_FWD || fsm == BRIDGING_CROSS_BACK;
+}
+
+static bool fsm_moving(int8_t fsm)
+{
+    return fsm == BRIDGING_MOVE_FWD || fsm == BRIDGING_MOVE_BACK || fsm == BRIDGING_CROSS_FWD ||
+           fsm == BRIDGING_CROSS_BACK;
+}
+
+static bool fsm_crossing(int8_t fsm) { return fsm == BRIDGING_CROSS_FWD || fsm == BRIDGING_CROSS_BACK; }
+
+static bool fsm_backward(int8_t fsm) { return fsm == BRIDGING_MOVE_BACK || fsm == BRIDGING_CROSS_BACK; }
+
+float bridging_line_heading_rad(bridging_axis_t axis)
+{
+    return axis == BRIDGING_HORIZONTAL ? FW_PI : -0.5f * FW_PI; /* facing the head: −x or −y */
+}
+
+/* Rules 1–3 compare the coordinate along the axis. */
+static float along(bridging_axis_t axis, float x, float y) { return axis == BRIDGING_HORIZONTAL ? x : y; }
+
+/* a before b along the axis (ties by id, so every robot agrees). */
+static bool before(bridging_axis_t axis, float ax, float ay, uint16_t aid, float bx, float by, uint16_t bid)
+{
+    const float ca = along(axis, ax, ay), cb = along(axis, bx, by);
+    return ca < cb || (ca == cb && aid < bid);
+}
+
+static bhv_id_t my_id(const bridging_state_t *st)
+{
+    return st->axis == BRIDGING_HORIZONTAL ? BHV_BRIDGING_H : BHV_BRIDGING_V;
+}
+
+/* A bridging neighbour of ours near enough to group with. */
+static bool groupmate(const bridging_state_t *st, const bhv_ctx_t *ctx, const neighbour_t *n)
+{
+    const float dx = n->x_m - ctx->sense->position.x_m, dy = n->y_m - ctx->sense->position.y_m;
+    const float r = ctx->cfg->bridging.group_radius_m;
+    return n->heuristic == (int8_t)my_id(st) && n->state != (int8_t)BRIDGING_BACKOFF &&
+           dx * dx + dy * dy <= r * r;
+}
+
+static const neighbour_t *find(const neighbours_t *t, uint16_t id)
+{
+    for (uint8_t i = 0; i < t->count; ++i) {
+        if (t->n[i].id == id) {
+            return &t->n[i];
+        }
+    }
+    return NULL;
+}
+
+/* What the robot sees of its group this tick. */
+typedef struct group_view {
+    uint8_t connected;           /* connected members heard (self excluded) */
+    uint8_t undocked;            /* undocked bridging robots heard (self excluded) */
+    bool crossing;               /* a connected member reports crossing */
+    int8_t moving_fsm;           /* a connected member's moving state, or -1 */
+    const neighbour_t *end;      /* connected member farthest along the axis */
+    const neighbour_t *head;     /* without a line: the undocked robot least along the axis */
+    bool self_is_head;
+    uint8_t rank;                /* our place behind the end (rule 5), 1 = next to it */
+    bool behind_me;              /* a connected member one spacing behind us */
+} group_view_t;
+
+static group_view_t look(const bridging_state_t *st, const bhv_ctx_t *ctx)
+{
+    const sense_t *s = ctx->sense;
+    const uint16_t me = hal_robot_id(ctx->hal);
+    const float px = s->position.x_m, py = s->position.y_m;
+    const float spacing = ctx->cfg->docking.d_dock_m;
+    group_view_t g = { 0u, 0u, false, -1, NULL, NULL, false, 1u, false };
+    const neighbours_t *t = ctx->neighbours;
+    for (uint8_t i = 0; i < t->count; ++i) {
+        const neighbour_t *n = &t->n[i];
+        if (!groupmate(st, ctx, n)) {
+            continue;
+        }
+        if (bridging_fsm_connected(n->state)) {
+            g.connected++;
+            g.crossing = g.crossing || fsm_crossing(n->state);
+            if (fsm_moving(n->state)) {
+                g.moving_fsm = n->state;
+            }
+            if (g.end == NULL || before(st->axis, g.end->x_m, g.end->y_m, g.end->id, n->x_m, n->y_m, n->id)) {
+                g.end = n;
+            }
+            /* Behind us: past us along the axis by about one spacing, on our line. */
+            const float d_along = along(st->axis, n->x_m, n->y_m) - along(st->axis, px, py);
+            const float d_side = st->axis == BRIDGING_HORIZONTAL ? n->y_m - py : n->x_m - px;
+            if (d_along > 0.5f * spacing && d_along < 1.5f * spacing && fw_absf(d_side) < 0.5f * spacing) {
+                g.behind_me = true;
+            }
+        } else {
+            g.undocked++;
+            if (g.head == NULL || before(st->axis, n->x_m, n->y_m, n->id, g.head->x_m, g.head->y_m, g.head->id)) {
+                g.head = n;
+            }
+        }
+    }
+    /* Without a line the head is the undocked robot least along the axis
+     * (rule 1), which may be us. */
+    if (g.end == NULL && g.undocked > 0u &&
+        (g.head == NULL || before(st->axis, px, py, me, g.head->x_m, g.head->y_m, g.head->id))) {
+        g.self_is_head = true;
+    }
+    /* Rule 5: our rank among the undocked robots behind the line's end (or
+     * behind the head, who is not ranked). */
+    for (uint8_t i = 0; i < t->count; ++i) {
+        const neighbour_t *n = &t->n[i];
+        if (!groupmate(st, ctx, n) || bridging_fsm_connected(n->state) || (g.end == NULL && n == g.head)) {
+            continue;
+        }
+        if (before(st->axis, n->x_m, n->y_m, n->id, px, py, me)) {
+            g.rank++;
+        }
+    }
+    return g;
+}
+
+static void enter(bridging_state_t *st, bridging_fsm_t fsm, const sense_t *s)
+{
+    if (fsm_moving((int8_t)fsm) && !fsm_moving((int8_t)st->fsm)) {
+        /* The line's track: our lateral coordinate as the organism sets off. */
+        st->lateral_m = st->axis == BRIDGING_HORIZONTAL ? s->position.y_m : s->position.x_m;
+    }
+    st->fsm = fsm;
+    st->since_ms = s->now_ms;
+}
+
+static void send(bhv_output_t *out, const bhv_ctx_t *ctx, bool start, bridging_fsm_t state)
+{
+    out->send_control = true;
+    out->control = (bhv_control_msg_t){ .sender_id = hal_robot_id(ctx->hal),
+                                        .start = start,
+                                        .control_state = (int8_t)state,
+                                        .direction = fsm_backward((int8_t)state) ? BHV_DIRECTION_BACKWARD
+                                                                                 : BHV_DIRECTION_FORWARD,
+                                        .recipient = BHV_RECIPIENT_BROADCAST };
+}
+
+/* The move signal of a member to the organism: our state becomes `state`. */
+static void signal_move(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out, bridging_fsm_t state)
+{
+    send(out, ctx, true, state);
+    enter(st, state, ctx->sense);
+    st->moves_sent++;
+}
+
+/* Condition 7 (rule 8), checked by the line's last member: every nearby
+ * bridging robot connected — or, swarm-level (§4.3.2), the known group
+ * size reached. Rule 9 picks the direction. */
+static void maybe_start(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g, bhv_output_t *out)
+{
+    const bridging_config_t *cfg = &ctx->cfg->bridging;
+    const bool tail = !g->behind_me && g->connected > 0u;
+    const bool complete = g->undocked == 0u ||
+                          (cfg->expected_group > 0u && (uint32_t)g->connected + 1u >= cfg->expected_group);
+    if (!tail || !complete) {
+        return;
+    }
+    /* Rule 9: dirt behind → backwards; otherwise a random direction. */
+    bool backward;
+    if (ctx->sense->dirt[HAL_DIRT_BACK] > cfg->dirt_behind) {
+        backward = true;
+    } else {
+        backward = (hal_random_u32(ctx->hal) & 1u) != 0u;
+    }
+    signal_move(st, ctx, out, backward ? BRIDGING_MOVE_BACK : BRIDGING_MOVE_FWD);
+}
+
+/* Rule 10 and the organism's stop: control messages from groupmates. */
+static void receive(bridging_state_t *st, const bhv_ctx_t *ctx)
+{
+    const uint16_t me = hal_robot_id(ctx->hal);
+    for (uint8_t i = 0; ctx->inbox != NULL && i < ctx->inbox->count; ++i) {
+        const bhv_control_msg_t *m = &ctx->inbox->msg[i];
+        const neighbour_t *n = find(ctx->neighbours, m->sender_id);
+        if ((m->recipient != BHV_RECIPIENT_BROADCAST && m->recipient != me) || n == NULL ||
+            !groupmate(st, ctx, n) || !bridging_fsm_connected((int8_t)st->fsm)) {
+            continue;
+        }
+        const bool back = m->direction == BHV_DIRECTION_BACKWARD;
+        if (!m->start) {
+            /* Stop to absorb a newcomer; never over a gap (condition 8). */
+            if (fsm_moving((int8_t)st->fsm) && !fsm_crossing((int8_t)st->fsm)) {
+                enter(st, st->partner_id != 0u ? BRIDGING_DOCKED : BRIDGING_HEAD_READY, ctx->sense);
+            }
+        } else if (fsm_crossing((int8_t)st->fsm)) {
+            st->fsm = back ? BRIDGING_CROSS_BACK : BRIDGING_CROSS_FWD;
+        } else {
+            enter(st, back ? BRIDGING_MOVE_BACK : BRIDGING_MOVE_FWD, ctx->sense); /* rule 10 */
+        }
+    }
+}
+
+/* Alg. 6's straight runs with Alg. 4 and 5 (Fig. 5.7, conditions 1, 2). */
+static void roam(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
+{
+    exploring_config_t ecfg = ctx->cfg->exploring;
+    ecfg.v_exp_mps = ctx->cfg->bridging.roam_v_mps;
+    out->cmd = exploring_step(&st->roam, &ecfg, ctx->drive, ctx->hal, ctx->sense);
+    out->avoid_collisions = true;
+    out->avoid_gaps = true;
+    hal_led_set(ctx->hal, st->fsm == BRIDGING_BACKOFF ? HAL_LED_OFF : HAL_LED_RED);
+}
+
+/* Start (or re-aim) docking behind the line's end, or behind the head. */
+static void aim(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g)
+{
+    const neighbour_t *ref = g->end != NULL ? g->end : g->head;
+    const float spacing = ctx->cfg->docking.d_dock_m;
+    const float heading = bridging_line_heading_rad(st->axis);
+    /* The robot ahead of us: rank − 1 spacings behind the reference, on its
+     * line (rule 5: x_h + r_i · d_dock with the line's end for the head). */
+    const float k = (float)(g->rank - 1u) * spacing;
+    const float qx = st->axis == BRIDGING_HORIZONTAL ? ref->x_m + k : ref->x_m;
+    const float qy = st->axis == BRIDGING_HORIZONTAL ? ref->y_m : ref->y_m + k;
+    if (st->fsm != BRIDGING_DOCKING) {
+        enter(st, BRIDGING_DOCKING, ctx->sense);
+        docking_start(&st->dock, ctx->sense, qx, qy, heading);
+    } else {
+        if (g->rank < st->rank) {
+            st->dock.start_ms = ctx->sense->now_ms; /* the line grew: a fresh wait */
+        }
+        docking_retarget(&st->dock, qx, qy, heading);
+    }
+    st->rank = g->rank;
+    st->partner_id = g->rank == 1u ? ref->id : 0u;
+    /* Only the first in rank may close in; the others hold at their
+     * approach point until the line reaches them. */
+    st->dock.hold = g->rank != 1u;
+}
+
+static void give_up(bridging_state_t *st, const bhv_ctx_t *ctx)
+{
+    if (ctx->sense->gripper == HAL_GRIPPER_CONNECTED) {
+        hal_gripper_disconnect(ctx->hal);
+    }
+    st->gave_up++;
+    st->partner_id = 0u;
+    enter(st, BRIDGING_BACKOFF, ctx->sense);
+}
+
+void bridging_enter(bridging_state_t *st, bridging_axis_t axis, const bhv_ctx_t *ctx)
+{
+    st->axis = axis;
+    st->fsm = BRIDGING_SEARCH;
+    st->since_ms = ctx->sense->now_ms;
+    st->last_gap_ms = 0u;
+    st->last_reverse_ms = ctx->sense->now_ms;
+    st->lateral_m = 0.0f;
+    st->rank = 1u;
+    st->partner_id = 0u;
+    docking_start(&st->dock, ctx->sense, 0.0f, 0.0f, 0.0f);
+    exploring_enter(&st->roam);
+    st->moves_sent = 0u;
+    st->reversals = 0u;
+    st->crossings = 0u;
+    st->gave_up = 0u;
+}
+
+/* Unconnected states: search, head, docking, backoff. */
+static void step_free(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g, bhv_output_t *out)
+{
+    const sense_t *s = ctx->sense;
+    const bridging_config_t *cfg = &ctx->cfg->bridging;
+    if (st->fsm == BRIDGING_BACKOFF) {
+        if ((uint32_t)(s->now_ms - st->since_ms) >= cfg->backoff_ms) {
+            enter(st, BRIDGING_SEARCH, s);
+        }
+        roam(st, ctx, out);
+        return;
+    }
+    if (g->end == NULL && g->undocked == 0u) { /* nobody to bridge with */
+        enter(st, BRIDGING_SEARCH, s);
+        roam(st, ctx, out);
+        return;
+    }
+    if (g->end != NULL && g->moving_fsm >= 0) { /* a line on the move: wait for it to stop */
+        if (st->fsm != BRIDGING_SEARCH) {
+            enter(st, BRIDGING_SEARCH, s);
+        }
+        roam(st, ctx, out);
+        return;
+    }
+    if (g->end == NULL && g->self_is_head) { /* rule 4 */
+        if (st->fsm != BRIDGING_HEAD) {
+            enter(st, BRIDGING_HEAD, s);
+        }
+        hal_led_set(ctx->hal, HAL_LED_RED);
+        if (docking_turn_to(ctx->reach, ctx->drive, s, bridging_line_heading_rad(st->axis),
+                            ctx->cfg->docking.align_tol_rad, &out->cmd)) {
+            enter(st, BRIDGING_HEAD_READY, s);
+            docking_signal(ctx->hal, true);
+        }
+        return;
+    }
+    if (st->fsm == BRIDGING_DOCKING && (s->gap[HAL_GAP_FRONT] || s->gap[HAL_GAP_BACK])) {
+        /* The connection point lies over or beyond a gap: no robot on its
+         * own may go there (seen: horizontal lines on the gaps preset's
+         * 1.06 m surfaces put every member past the first behind a gap, and
+         * Eq. 3.3 pulled robots in against Alg. 5). */
+        give_up(st, ctx);
+        roam(st, ctx, out);
+        return;
+    }
+    aim(st, ctx, g);
+    docking_signal(ctx->hal, false);
+    const docking_phase_t ph = docking_step(&st->dock, &ctx->cfg->docking, ctx->reach, ctx->drive,
+                                            ctx->hal, s, &out->cmd);
+    if (ph == DOCKING_DONE) {
+        enter(st, BRIDGING_DOCKED, s);
+        docking_signal(ctx->hal, true); /* rule 6 */
+        maybe_start(st, ctx, g, out);
+        return;
+    }
+    if (ph == DOCKING_FAILED) {
+        give_up(st, ctx);
+        roam(st, ctx, out);
+        return;
+    }
+    /* Alg. 4 and 5 on the way; the last metre, the turn and the creep are
+     * left to Eq. 3.3: Alg. 4's ω_multi (K_ω = 10 /s) would keep a robot
+     * beside a wall or its line from turning to a point beside it (seen:
+     * 45 s circling 0.13 m from the approach point). */
+    const bool near = docking_to_approach_m(&st->dock, &ctx->cfg->docking, s) <= cfg->free_approach_m;
+    out->avoid_collisions = ph == DOCKING_APPROACH && !near;
+    if (ph == DOCKING_APPROACH && near) {
+        /* Without Alg. 4, slowly, and never pushing: a robot pushed at an
+         * edge falls (seen, with the approach at V_max). */
+        out->cmd.v_mps = fw_clampf(out->cmd.v_mps, -cfg->near_v_mps, cfg->near_v_mps);
+        const obstacle_t ob = collision_avoidance_nearest(s->ir, out->cmd.v_mps >= 0.0f);
+        const float off = fw_absf(fw_wrap_angle(ob.bearing_rad - (out->cmd.v_mps >= 0.0f ? 0.0f : FW_PI)));
+        if (ob.seen && ob.distance_m < cfg->near_clear_m && off <= 2.0f * HAL_IR_SPACING_RAD + 1e-3f) {
+            out->cmd.v_mps = 0.0f;
+        }
+    }
+    out->avoid_gaps = true;
+}
+
+/* The leading end in the direction of travel sees an obstacle (cond. 10, 11). */
+static bool blocked_ahead(const bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g)
+{
+    const bool back = fsm_backward((int8_t)st->fsm);
+    const bool leading = back ? !g->behind_me : ctx->sense->gripper == HAL_GRIPPER_OPEN;
+    if (!leading) {
+        return false;
+    }
+    const obstacle_t ob = collision_avoidance_nearest(ctx->sense->ir, !back);
+    if (ob.seen && ob.distance_m < ctx->cfg->bridging.reverse_clear_m &&
+        fw_absf(fw_wrap_angle(ob.bearing_rad - (back ? FW_PI : 0.0f))) <= HAL_IR_SPACING_RAD + 1e-3f) {
+        return true;
+    }
+    return false;
+}
+
+/* Connected states: head ready, docked, moving, crossing. */
+static void step_line(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g, bhv_output_t *out)
+{
+    const sense_t *s = ctx->sense;
+    const bridging_config_t *cfg = &ctx->cfg->bridging;
+    out->avoid_collisions = false; /* the IR sees our own members */
+    out->avoid_gaps = false;       /* a line crosses gaps */
+    out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
+
+    /* The robot we hold left the heuristic or the run: let go; we head what
+     * is behind us. A gripper found open (the partner was removed) too. */
+    if (st->fsm != BRIDGING_HEAD_READY && st->partner_id != 0u) {
+        const neighbour_t *p = find(ctx->neighbours, st->partner_id);
+        const bool gone = p == NULL || p->heuristic != (int8_t)my_id(st) || s->gripper != HAL_GRIPPER_CONNECTED;
+        if (gone && !fsm_crossing((int8_t)st->fsm)) {
+            if (s->gripper == HAL_GRIPPER_CONNECTED) {
+                hal_gripper_disconnect(ctx->hal);
+            }
+            st->partner_id = 0u;
+            enter(st, BRIDGING_HEAD_READY, s);
+        }
+    }
+    docking_signal(ctx->hal, true);
+
+    if (st->fsm == BRIDGING_HEAD_READY || st->fsm == BRIDGING_DOCKED) {
+        if (g->moving_fsm >= 0) { /* a lost move signal: the members' state says it */
+            enter(st, fsm_backward(g->moving_fsm) ? BRIDGING_MOVE_BACK : BRIDGING_MOVE_FWD, s);
+        } else if (g->connected == 0u && g->undocked == 0u && st->partner_id == 0u) {
+            enter(st, BRIDGING_SEARCH, s); /* a line of one: search again */
+            return;
+        } else if (st->fsm == BRIDGING_HEAD_READY && g->connected == 0u &&
+                   (uint32_t)(s->now_ms - st->since_ms) >= cfg->head_timeout_ms) {
+            give_up(st, ctx); /* nobody docked to us */
+            return;
+        } else if (st->fsm == BRIDGING_DOCKED || g->connected > 0u) {
+            maybe_start(st, ctx, g, out);
+        }
+        if (!fsm_moving((int8_t)st->fsm)) {
+            return;
+        }
+    }
+
+    /* Moving (conditions 7–11). */
+    const bool over_gap = s->gap[HAL_GAP_FRONT] || s->gap[HAL_GAP_BACK];
+    if (over_gap || g->crossing) {
+        st->last_gap_ms = s->now_ms;
+    }
+    const bool back = fsm_backward((int8_t)st->fsm);
+    const bool crossing_now = over_gap || g->crossing ||
+                              (fsm_crossing((int8_t)st->fsm) &&
+                               (uint32_t)(s->now_ms - st->last_gap_ms) < cfg->cross_hold_ms);
+    if (crossing_now && !fsm_crossing((int8_t)st->fsm)) {
+        st->crossings++; /* condition 8 */
+    }
+    st->fsm = crossing_now ? (back ? BRIDGING_CROSS_BACK : BRIDGING_CROSS_FWD)
+                           : (back ? BRIDGING_MOVE_BACK : BRIDGING_MOVE_FWD); /* 8, 9 */
+    /* A newcomer to absorb: the tail stops the organism (not over a gap). */
+    if (!crossing_now && g->undocked > 0u && g->end != NULL && !g->behind_me && g->moving_fsm >= 0 &&
+        cfg->expected_group == 0u) {
+        send(out, ctx, false, BRIDGING_DOCKED);
+        enter(st, BRIDGING_DOCKED, s);
+        return;
+    }
+    if (blocked_ahead(st, ctx, g) && (uint32_t)(s->now_ms - st->last_reverse_ms) >= cfg->reverse_hold_ms) {
+        const bool crossing = fsm_crossing((int8_t)st->fsm);
+        const bridging_fsm_t next = back ? (crossing ? BRIDGING_CROSS_FWD : BRIDGING_MOVE_FWD)
+                                         : (crossing ? BRIDGING_CROSS_BACK : BRIDGING_MOVE_BACK);
+        send(out, ctx, true, next); /* conditions 10, 11 */
+        st->fsm = next;
+        st->last_reverse_ms = s->now_ms;
+        st->reversals++;
+    }
+    const bool backward = fsm_backward((int8_t)st->fsm);
+    /* Every member steers for a point lookahead_m down the line where it
+     * was when the organism first moved (its lateral coordinate then): they
+     * steer alike, so the welds are not wrenched, and a line does not drift
+     * sideways off its surface (seen: 0.4 m in 3 min holding the heading
+     * alone, the members' headings differing by their docking errors). */
+    const float travel = backward ? 1.0f : -1.0f; /* along +axis when backwards */
+    const float la = along(st->axis, s->position.x_m, s->position.y_m) + travel * cfg->lookahead_m;
+    const float tx = st->axis == BRIDGING_HORIZONTAL ? la : st->lateral_m;
+    const float ty = st->axis == BRIDGING_HORIZONTAL ? st->lateral_m : la;
+    float want = atan2f(ty - s->position.y_m, tx - s->position.x_m);
+    if (backward) {
+        want = fw_wrap_angle(want + FW_PI);
+    }
+    const float err = fw_wrap_angle(want - s->heading_rad);
+    const body_twist_t turn = target_reaching_twist(ctx->reach, ctx->drive, 0.0f, 0.0f, err);
+    out->cmd = (body_twist_t){ .v_mps = (backward ? -1.0f : 1.0f) * cfg->move_v_mps,
+                               .omega_radps = turn.omega_radps };
+}
+
+void bridging_step(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
+{
+    out->beacon = true; /* §5.4.2: heuristic and location, continuously */
+    receive(st, ctx);
+    const group_view_t g = look(st, ctx);
+    if (bridging_fsm_connected((int8_t)st->fsm)) {
+        step_line(st, ctx, &g, out);
+    } else {
+        out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
+        out->avoid_collisions = false;
+        out->avoid_gaps = true;
+        step_free(st, ctx, &g, out);
+    }
+    out->beacon_state = (int8_t)st->fsm;
+}
+
+void bridging_exit(bridging_state_t *st, const bhv_ctx_t *ctx)
+{
+    (void)st;
+    docking_release(ctx->hal, ctx->sense);
+}
+
+bool bridging_locked(const bridging_state_t *st) { return fsm_crossing((int8_t)st->fsm); }
+
+bool bridging_roaming(const bridging_state_t *st)
+{
+    return st->fsm == BRIDGING_SEARCH || st->fsm == BRIDGING_BACKOFF;
+}

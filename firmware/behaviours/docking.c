@@ -1,0 +1,162 @@
+/* Docking and the LED handshake (docking.h): approach with Eq. 3.3, align,
+ * creep, connect only to green (§5.4.2 rules 5–7). */
+#include "behaviours/docking.h"
+
+#include <math.h>
+
+#include "util/fw_math.h"
+
+docking_config_t docking_default_config(void)
+{
+    docking_config_t cfg = {
+        /* Not in the thesis. The gripper holds a partner whose centre is
+         * 0.55–0.75 m ahead (two radii of 0.3 m plus its 0.15 m reach); the
+         * creep connects as soon as the partner is within reach, so lines
+         * end up spaced ~0.745 m: more than a gap's 0.67 m (§3.3), so two
+         * neighbours in a line are never over one gap together. */
+        .d_dock_m = 0.745f,
+        /* The approach point sits 0.15 m beyond the docking point: out of
+         * the gripper's reach, so the creep starts aligned. */
+        .approach_extra_m = 0.15f,
+        /* Within the gripper's lateral tolerance (±0.2 rad at 0.75 m is
+         * ±0.15 m) with room for the creep's own correction. */
+        .approach_tol_m = 0.05f,
+        .align_tol_rad = 0.05f,
+        /* 1 mm per 20 Hz tick... 2.5 mm: the weld closes within a few mm of
+         * full reach. */
+        .creep_v_mps = 0.05f,
+        /* Bodies 5 cm from touching: the gripper's minimum (hal_sim). */
+        .creep_min_m = 0.6f,
+        /* A 4 m approach at V_max takes 8 s; a partner waited for may take
+         * its own attempt. 60 s bounds the wait for one that fell or left. */
+        .timeout_ms = 60000u,
+    };
+    return cfg;
+}
+
+void docking_start(docking_t *d, const sense_t *s, float partner_x_m, float partner_y_m,
+                   float heading_rad)
+{
+    d->phase = DOCKING_APPROACH;
+    d->start_ms = s->now_ms;
+    d->waits = 0u;
+    d->hold = false;
+    docking_retarget(d, partner_x_m, partner_y_m, heading_rad);
+}
+
+void docking_retarget(docking_t *d, float partner_x_m, float partner_y_m, float heading_rad)
+{
+    d->partner_x_m = partner_x_m;
+    d->partner_y_m = partner_y_m;
+    d->heading_rad = heading_rad;
+}
+
+/* World offset (dx, dy) into the body frame. */
+static void to_body(const sense_t *s, float dx, float dy, float *bx, float *by)
+{
+    const float c = cosf(s->heading_rad), sn = sinf(s->heading_rad);
+    *bx = c * dx + sn * dy;
+    *by = -sn * dx + c * dy;
+}
+
+bool docking_turn_to(const target_reaching_config_t *reach, const diff_drive_config_t *drive,
+                     const sense_t *s, float heading_rad, float tol_rad, body_twist_t *cmd)
+{
+    const float err = fw_wrap_angle(heading_rad - s->heading_rad);
+    *cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
+    if (fw_absf(err) < tol_rad) {
+        return true;
+    }
+    *cmd = target_reaching_twist(reach, drive, 0.0f, 0.0f, err); /* Eq. 3.3, angular case */
+    return false;
+}
+
+docking_phase_t docking_step(docking_t *d, const docking_config_t *cfg,
+                             const target_reaching_config_t *reach,
+                             const diff_drive_config_t *drive, const hal_t *hal,
+                             const sense_t *s, body_twist_t *cmd)
+{
+    *cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
+    if (d->phase == DOCKING_DONE || d->phase == DOCKING_FAILED) {
+        return d->phase;
+    }
+    if ((uint32_t)(s->now_ms - d->start_ms) >= cfg->timeout_ms) {
+        d->phase = DOCKING_FAILED;
+        return d->phase;
+    }
+    const float ux = cosf(d->heading_rad), uy = sinf(d->heading_rad);
+    const float back = cfg->d_dock_m + cfg->approach_extra_m;
+    const float ax = d->partner_x_m - back * ux, ay = d->partner_y_m - back * uy;
+    float bx, by;
+    if (d->phase == DOCKING_APPROACH) {
+        to_body(s, ax - s->position.x_m, ay - s->position.y_m, &bx, &by);
+        if (sqrtf(bx * bx + by * by) >= cfg->approach_tol_m) {
+            *cmd = target_reaching_point(reach, drive, bx, by); /* Eq. 3.3 */
+            return d->phase;
+        }
+        d->phase = DOCKING_ALIGN;
+    }
+    if (d->phase == DOCKING_ALIGN) {
+        to_body(s, ax - s->position.x_m, ay - s->position.y_m, &bx, &by);
+        if (sqrtf(bx * bx + by * by) >= 2.0f * cfg->approach_tol_m) {
+            d->phase = DOCKING_APPROACH; /* pushed off the approach point */
+            return d->phase;
+        }
+        if (!docking_turn_to(reach, drive, s, d->heading_rad, cfg->align_tol_rad, cmd)) {
+            return d->phase;
+        }
+        d->phase = DOCKING_CREEP;
+    }
+    /* DOCKING_CREEP: rule 7, connect only to green. Off the docking line
+     * (the partner point moved, or we were pushed): approach again. */
+    to_body(s, d->partner_x_m - s->position.x_m, d->partner_y_m - s->position.y_m, &bx, &by);
+    if (fw_absf(by) > 2.0f * cfg->approach_tol_m || bx > back + 2.0f * cfg->approach_tol_m ||
+        fw_absf(fw_wrap_angle(d->heading_rad - s->heading_rad)) > 4.0f * cfg->align_tol_rad) {
+        d->phase = DOCKING_APPROACH;
+        return d->phase;
+    }
+    if (d->hold) {
+        d->waits++;
+        return d->phase;
+    }
+    if (s->gripper_camera == HAL_LED_GREEN) {
+        if (s->gripper == HAL_GRIPPER_CONNECTED || hal_gripper_connect(hal) == HAL_OK) {
+            d->phase = DOCKING_DONE;
+            return d->phase;
+        }
+    }
+    const float dist = sqrtf(bx * bx + by * by);
+    if (s->gripper_camera != HAL_LED_OFF) {
+        d->waits++; /* in reach, not green yet: wait, standing */
+        return d->phase;
+    }
+    if (dist < cfg->creep_min_m) {
+        d->phase = DOCKING_FAILED; /* at the partner and nothing to hold */
+        return d->phase;
+    }
+    /* Straight at the partner; Eq. 3.3 steers, the creep speed caps. */
+    *cmd = target_reaching_point(reach, drive, bx, by);
+    cmd->v_mps = fw_clampf(cmd->v_mps, 0.0f, cfg->creep_v_mps);
+    return d->phase;
+}
+
+float docking_to_approach_m(const docking_t *d, const docking_config_t *cfg, const sense_t *s)
+{
+    const float back = cfg->d_dock_m + cfg->approach_extra_m;
+    const float dx = d->partner_x_m - back * cosf(d->heading_rad) - s->position.x_m;
+    const float dy = d->partner_y_m - back * sinf(d->heading_rad) - s->position.y_m;
+    return sqrtf(dx * dx + dy * dy);
+}
+
+void docking_signal(const hal_t *hal, bool docked)
+{
+    hal_led_set(hal, docked ? HAL_LED_GREEN : HAL_LED_RED); /* §5.4.2 rule 6 */
+}
+
+void docking_release(const hal_t *hal, const sense_t *s)
+{
+    if (s->gripper == HAL_GRIPPER_CONNECTED) {
+        hal_gripper_disconnect(hal);
+    }
+    hal_led_set(hal, HAL_LED_OFF);
+}
