@@ -36,6 +36,9 @@ bridging_config_t bridging_default_config(void)
         /* Beacons every 250 ms (robot.c): four of them say "no gap" before a
          * member leaves the crossing. */
         .cross_hold_ms = 1000u,
+        /* Four beacon periods (robot.c: 250 ms) after a stop, members still
+         * reporting a move missed it... or we missed the move. */
+        .adopt_after_ms = 1000u,
         /* Alg. 4 guards the approach until this near the approach point:
          * two and a half body lengths, past the members already in line. */
         .free_approach_m = 1.5f,
@@ -107,6 +110,24 @@ static const neighbour_t *find(const neighbours_t *t, uint16_t id)
         }
     }
     return NULL;
+}
+
+/* The robot one spacing ahead of us (the one we hold) still bridges, by
+ * its beacon. */
+static bool ahead_is_mate(const bridging_state_t *st, const bhv_ctx_t *ctx)
+{
+    const sense_t *s = ctx->sense;
+    const float d = ctx->cfg->docking.d_dock_m;
+    const float ax = s->position.x_m + d * cosf(s->heading_rad), ay = s->position.y_m + d * sinf(s->heading_rad);
+    const float tol = 0.5f * d; /* beacons lag a period: 6 cm at 0.25 m/s */
+    for (uint8_t i = 0; i < ctx->neighbours->count; ++i) {
+        const neighbour_t *n = &ctx->neighbours->n[i];
+        const float dx = n->x_m - ax, dy = n->y_m - ay;
+        if (dx * dx + dy * dy <= tol * tol) {
+            return n->heuristic == (int8_t)my_id(st);
+        }
+    }
+    return false;
 }
 
 /* What the robot sees of its group this tick. */
@@ -212,7 +233,7 @@ static void signal_move(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t
 static void maybe_start(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g, bhv_output_t *out)
 {
     const bridging_config_t *cfg = &ctx->cfg->bridging;
-    const bool tail = !g->behind_me && g->connected > 0u;
+    const bool tail = st->holding && !g->behind_me;
     const bool complete = g->undocked == 0u ||
                           (cfg->expected_group > 0u && (uint32_t)g->connected + 1u >= cfg->expected_group);
     if (!tail || !complete) {
@@ -243,7 +264,7 @@ static void receive(bridging_state_t *st, const bhv_ctx_t *ctx)
         if (!m->start) {
             /* Stop to absorb a newcomer; never over a gap (condition 8). */
             if (fsm_moving((int8_t)st->fsm) && !fsm_crossing((int8_t)st->fsm)) {
-                enter(st, st->partner_id != 0u ? BRIDGING_DOCKED : BRIDGING_HEAD_READY, ctx->sense);
+                enter(st, st->holding ? BRIDGING_DOCKED : BRIDGING_HEAD_READY, ctx->sense);
             }
         } else if (fsm_crossing((int8_t)st->fsm)) {
             st->fsm = back ? BRIDGING_CROSS_BACK : BRIDGING_CROSS_FWD;
@@ -298,6 +319,7 @@ static void give_up(bridging_state_t *st, const bhv_ctx_t *ctx)
     }
     st->gave_up++;
     st->partner_id = 0u;
+    st->holding = false;
     enter(st, BRIDGING_BACKOFF, ctx->sense);
 }
 
@@ -311,6 +333,7 @@ void bridging_enter(bridging_state_t *st, bridging_axis_t axis, const bhv_ctx_t 
     st->lateral_m = 0.0f;
     st->rank = 1u;
     st->partner_id = 0u;
+    st->holding = false;
     docking_start(&st->dock, ctx->sense, 0.0f, 0.0f, 0.0f);
     exploring_enter(&st->roam);
     st->moves_sent = 0u;
@@ -369,6 +392,7 @@ static void step_free(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
     const docking_phase_t ph = docking_step(&st->dock, &ctx->cfg->docking, ctx->reach, ctx->drive,
                                             ctx->hal, s, &out->cmd);
     if (ph == DOCKING_DONE) {
+        st->holding = true;
         enter(st, BRIDGING_DOCKED, s);
         docking_signal(ctx->hal, true); /* rule 6 */
         maybe_start(st, ctx, g, out);
@@ -423,32 +447,45 @@ static void step_line(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
     out->avoid_gaps = false;       /* a line crosses gaps */
     out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
 
-    /* The robot we hold left the heuristic or the run: let go; we head what
-     * is behind us. A gripper found open (the partner was removed) too. */
-    if (st->fsm != BRIDGING_HEAD_READY && st->partner_id != 0u) {
-        const neighbour_t *p = find(ctx->neighbours, st->partner_id);
-        const bool gone = p == NULL || p->heuristic != (int8_t)my_id(st) || s->gripper != HAL_GRIPPER_CONNECTED;
-        if (gone && !fsm_crossing((int8_t)st->fsm)) {
-            if (s->gripper == HAL_GRIPPER_CONNECTED) {
-                hal_gripper_disconnect(ctx->hal);
-            }
-            st->partner_id = 0u;
-            enter(st, BRIDGING_HEAD_READY, s);
+    /* The robot we hold left the heuristic (its beacon says so, or stops)
+     * or the run (the gripper is found open): let go; we head what is
+     * behind us, or search again if nothing is. Over a gap we hold on
+     * whatever its beacon says: letting go there drops someone. */
+    if (st->holding && (s->gripper != HAL_GRIPPER_CONNECTED ||
+                        (!fsm_crossing((int8_t)st->fsm) && !ahead_is_mate(st, ctx)))) {
+        if (s->gripper == HAL_GRIPPER_CONNECTED) {
+            hal_gripper_disconnect(ctx->hal);
         }
+        st->holding = false;
+        st->partner_id = 0u;
+        enter(st, g->behind_me ? BRIDGING_HEAD_READY : BRIDGING_SEARCH, s);
+        if (st->fsm == BRIDGING_SEARCH) {
+            return;
+        }
+    }
+    if (!st->holding && !g->behind_me && !fsm_crossing((int8_t)st->fsm) &&
+        (fsm_moving((int8_t)st->fsm) || st->fsm == BRIDGING_DOCKED)) {
+        enter(st, BRIDGING_SEARCH, s); /* a line of one */
+        return;
     }
     docking_signal(ctx->hal, true);
 
     if (st->fsm == BRIDGING_HEAD_READY || st->fsm == BRIDGING_DOCKED) {
-        if (g->moving_fsm >= 0) { /* a lost move signal: the members' state says it */
+        if (g->moving_fsm >= 0 && (uint32_t)(s->now_ms - st->since_ms) >= cfg->adopt_after_ms) {
+            /* A lost move signal: the members' beacons say they move. Not
+             * sooner: a stop leaves beacons saying "moving" for a beacon
+             * period, and following them undid the stop (seen). */
             enter(st, fsm_backward(g->moving_fsm) ? BRIDGING_MOVE_BACK : BRIDGING_MOVE_FWD, s);
-        } else if (g->connected == 0u && g->undocked == 0u && st->partner_id == 0u) {
-            enter(st, BRIDGING_SEARCH, s); /* a line of one: search again */
-            return;
-        } else if (st->fsm == BRIDGING_HEAD_READY && g->connected == 0u &&
-                   (uint32_t)(s->now_ms - st->since_ms) >= cfg->head_timeout_ms) {
-            give_up(st, ctx); /* nobody docked to us */
-            return;
-        } else if (st->fsm == BRIDGING_DOCKED || g->connected > 0u) {
+        } else if (!st->holding && !g->behind_me) { /* a head nobody has docked to yet */
+            if (g->undocked == 0u) {
+                enter(st, BRIDGING_SEARCH, s);
+                return;
+            }
+            if ((uint32_t)(s->now_ms - st->since_ms) >= cfg->head_timeout_ms) {
+                give_up(st, ctx);
+                return;
+            }
+        } else {
             maybe_start(st, ctx, g, out);
         }
         if (!fsm_moving((int8_t)st->fsm)) {

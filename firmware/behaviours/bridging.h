@@ -69,6 +69,7 @@ typedef struct bridging_config {
     float dirt_behind;           /* rule 9: dirt behind above this → move backwards */
     uint32_t head_timeout_ms;    /* a head nobody docks to gives up */
     uint32_t backoff_ms;         /* after giving up: roam this long */
+    uint32_t adopt_after_ms;     /* standing this long, follow members whose beacons say they move */
     uint32_t cross_hold_ms;      /* crossing lasts this long after the last gap seen */
     float free_approach_m;       /* docking: no Alg. 4 this near the approach point */
     float near_v_mps;            /* docking near the approach point: speed cap */
@@ -85,7 +86,8 @@ typedef struct bridging_state {
     uint32_t last_reverse_ms;
     float lateral_m;             /* moving: the track's coordinate across the axis */
     uint8_t rank;                /* docking: places behind the line's end (rule 5) */
-    uint16_t partner_id;         /* the robot ahead: docked to / docking to (0 none) */
+    uint16_t partner_id;         /* docking: the line's end we dock to (0: a robot not there yet) */
+    bool holding;                /* our gripper holds the robot ahead (we docked) */
     docking_t dock;
     exploring_state_t roam;      /* SEARCH and BACKOFF run Alg. 6's straight runs */
     /* Counters, for tests and telemetry. */

@@ -26,6 +26,9 @@ struct SimConfig {
     // (§4.5.3, no learning); "none" runs no firmware (robots stand still
     // unless a test scripts them).
     std::string controller = "fixed:exploring";
+    // Per-robot overrides of `controller` (tests of mixed groups): robot i
+    // runs robot_controllers[i] when that is given and not empty.
+    std::vector<std::string> robot_controllers;
     uint64_t seed = 1;
     double seconds = 2000.0;
     std::string physics = "box2d";
@@ -50,6 +53,9 @@ struct SimConfig {
 // The firmware configuration for c's controller; false with `why` if the
 // controller string is not valid for this firmware.
 bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why);
+
+// The controller robot i runs: its override, or c.controller.
+const std::string &robot_controller(const SimConfig &c, int i);
 
 // Problems with a configuration (beyond the scenario's own), empty if fine.
 std::vector<std::string> sim_config_problems(const SimConfig &c);

@@ -27,6 +27,12 @@ uint64_t period_us(float seconds) { return std::max<uint64_t>(1, static_cast<uin
 
 }  // namespace
 
+const std::string &robot_controller(const SimConfig &c, int i)
+{
+    const size_t k = static_cast<size_t>(i);
+    return k < c.robot_controllers.size() && !c.robot_controllers[k].empty() ? c.robot_controllers[k] : c.controller;
+}
+
 bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why)
 {
     rc = robot_default_config();
@@ -83,6 +89,14 @@ std::vector<std::string> sim_config_problems(const SimConfig &c)
     robot_config_t rc;
     std::string why;
     if (!firmware_config(c, rc, why)) p.push_back("controller: " + why);
+    if (static_cast<int>(c.robot_controllers.size()) > c.robots) p.push_back("robot_controllers: more than one per robot");
+    for (size_t i = 0; i < c.robot_controllers.size(); ++i) {
+        if (c.robot_controllers[i].empty()) continue;
+        SimConfig one = c;
+        one.controller = c.robot_controllers[i];
+        if (one.controller == "none" || !firmware_config(one, rc, why))
+            p.push_back("robot_controllers[" + std::to_string(i) + "]: " + (one.controller == "none" ? "none is for the whole run" : why));
+    }
     return p;
 }
 
@@ -250,11 +264,13 @@ Simulation::Simulation(const SimConfig &cfg)
     build_world(first, true);
 
     // Firmware last: it reads its sensors at init.
-    robot_config_t rc;
-    std::string why;
-    firmware_config(cfg_, rc, why);  // validated above
     if (cfg_.controller != "none") {
         for (auto &r : robots_) {
+            SimConfig one = cfg_;
+            one.controller = robot_controller(cfg_, r->index_);
+            robot_config_t rc;
+            std::string why;
+            firmware_config(one, rc, why);  // validated above
             if (!robot_init(&r->fw_, &r->hal_, &rc)) throw std::invalid_argument("firmware refused the controller");
             r->has_fw_ = true;
         }
@@ -302,6 +318,10 @@ void Simulation::build_world(EnvType type, bool first)
         if (!first) {  // a new episode revives every robot on the new start area
             r.alive_ = true;
             r.fallen_ = false;
+        }
+        if (r.removed_) {  // ... but one a test took out stays out
+            world_->remove_body(r.body_);
+            r.alive_ = false;
         }
     }
     refresh_poses();
@@ -365,6 +385,33 @@ std::vector<int> Simulation::organism_of(int i) const
     return out;
 }
 
+void Simulation::release_grips_on(SimRobot &r)
+{
+    for (auto &o : robots_) {
+        if (o->gripped_ == r.index_) { o->gripped_ = -1; o->joint_ = kNoJoint; }
+    }
+    r.gripped_ = -1;
+    r.joint_ = kNoJoint;
+}
+
+void Simulation::remove_robot(int i)
+{
+    SimRobot &r = *robots_.at(static_cast<size_t>(i));
+    if (!r.alive_) return;
+    release_grips_on(r);  // its body's joints go with it
+    r.alive_ = false;
+    r.removed_ = true;
+    world_->remove_body(r.body_);
+    rebuild_index();
+}
+
+bool Simulation::select_heuristic(int i, bhv_id_t id)
+{
+    SimRobot &r = *robots_.at(static_cast<size_t>(i));
+    if (!r.alive_ || !r.has_fw_) return false;
+    return robot_select_heuristic(&r.fw_, id);
+}
+
 void Simulation::check_falls()
 {
     for (auto &r : robots_) {
@@ -378,11 +425,7 @@ void Simulation::check_falls()
         }
         if (held) continue;
         // Falls: out of the run. Partners' grippers let go of it.
-        for (auto &o : robots_) {
-            if (o->gripped_ == r->index_) { o->gripped_ = -1; o->joint_ = kNoJoint; }
-        }
-        r->gripped_ = -1;
-        r->joint_ = kNoJoint;
+        release_grips_on(*r);
         r->alive_ = false;
         r->fallen_ = true;
         r->fell_at_s_ = time_s();

@@ -78,6 +78,7 @@ public:
     uint16_t id() const { return static_cast<uint16_t>(index_ + 1); }
     bool alive() const { return alive_; }
     bool fallen() const { return fallen_; }
+    bool removed() const { return removed_; }   // taken out by a test (Simulation::remove_robot)
     double fell_at_s() const { return fell_at_s_; }
     // Where the robot is; for a fallen robot, where it fell.
     Pose pose() const;
@@ -115,6 +116,7 @@ private:
     BodyId body_ = kNoBody;
     bool alive_ = true;
     bool fallen_ = false;
+    bool removed_ = false;
     double fell_at_s_ = 0.0;
     hal_t hal_{};
     robot_t fw_{};
@@ -145,6 +147,14 @@ public:
     void add_observer(RunObserver *o) { observers_.push_back(o); }
     // Replace robot i's firmware by a script (tests).
     void set_script(int robot, ScriptFn fn);
+    // Take robot i out of the run, as if lifted off the facade: its body
+    // and its partners' grips on it go; not a fall (tests).
+    void remove_robot(int robot);
+    // Switch robot i's firmware to heuristic `id` now, through the
+    // firmware's own robot_select_heuristic (tests; a learning controller's
+    // decision point does the same). False if it has no firmware, is out
+    // of the run, or `id` is not implemented.
+    bool select_heuristic(int robot, bhv_id_t id);
 
     // One control tick: firmware, physics, cleaning, falling, schedule.
     void tick();
@@ -179,6 +189,7 @@ private:
     void refresh_poses();
     void rebuild_index();
     void check_falls();
+    void release_grips_on(SimRobot &r);
     void move_obstacles();
     void close_interval();
     void emit_pose_telemetry();
