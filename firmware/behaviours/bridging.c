@@ -28,8 +28,8 @@ bridging_config_t bridging_default_config(void)
         /* Rule 9: "dirt behind". Never-cleaned surface reads 1.0; one pass
          * leaves 0.851 (§3.2.1): above 0.9 the surface behind is mostly dirty. */
         .dirt_behind = 0.9f,
-        /* A head waits for the first member at most this long (two docking
-         * attempts), then gives up. */
+        /* A head waits for the first member at most this long in all (two
+         * docking attempts), then gives up. */
         .head_timeout_ms = 120000u,
         /* Long enough for the rest to finish assembling without it. */
         .backoff_ms = 60000u,
@@ -318,6 +318,7 @@ static void give_up(bridging_state_t *st, const bhv_ctx_t *ctx)
         hal_gripper_disconnect(ctx->hal);
     }
     st->gave_up++;
+    st->head_ms = 0u;
     st->partner_id = 0u;
     st->holding = false;
     enter(st, BRIDGING_BACKOFF, ctx->sense);
@@ -331,6 +332,8 @@ void bridging_enter(bridging_state_t *st, bridging_axis_t axis, const bhv_ctx_t 
     st->last_gap_ms = 0u;
     st->last_reverse_ms = ctx->sense->now_ms;
     st->lateral_m = 0.0f;
+    st->head_ms = 0u;
+    st->last_step_ms = ctx->sense->now_ms;
     st->rank = 1u;
     st->partner_id = 0u;
     st->holding = false;
@@ -367,6 +370,11 @@ static void step_free(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
         return;
     }
     if (g->end == NULL && g->self_is_head) { /* rule 4 */
+        if (st->head_ms >= cfg->head_timeout_ms) {
+            give_up(st, ctx); /* head too long, nobody docked */
+            roam(st, ctx, out);
+            return;
+        }
         if (st->fsm != BRIDGING_HEAD) {
             enter(st, BRIDGING_HEAD, s);
         }
@@ -481,7 +489,7 @@ static void step_line(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
                 enter(st, BRIDGING_SEARCH, s);
                 return;
             }
-            if ((uint32_t)(s->now_ms - st->since_ms) >= cfg->head_timeout_ms) {
+            if (st->head_ms >= cfg->head_timeout_ms) {
                 give_up(st, ctx);
                 return;
             }
@@ -548,6 +556,16 @@ void bridging_step(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out
     out->beacon = true; /* §5.4.2: heuristic and location, continuously */
     receive(st, ctx);
     const group_view_t g = look(st, ctx);
+    /* Time as a head nobody has docked to, across the head's flips to
+     * search and back while the others come and go (seen: a head at a
+     * wall, turning on the spot for 6 min as dockers gave up in turn). */
+    const uint32_t dt = (uint32_t)(ctx->sense->now_ms - st->last_step_ms);
+    st->last_step_ms = ctx->sense->now_ms;
+    if (g.behind_me || st->holding) {
+        st->head_ms = 0u;
+    } else if (st->fsm == BRIDGING_HEAD || st->fsm == BRIDGING_HEAD_READY) {
+        st->head_ms += dt;
+    }
     if (bridging_fsm_connected((int8_t)st->fsm)) {
         step_line(st, ctx, &g, out);
     } else {
@@ -570,4 +588,11 @@ bool bridging_locked(const bridging_state_t *st) { return fsm_crossing((int8_t)s
 bool bridging_roaming(const bridging_state_t *st)
 {
     return st->fsm == BRIDGING_SEARCH || st->fsm == BRIDGING_BACKOFF;
+}
+
+void bridging_blocked(bridging_state_t *st, const bhv_ctx_t *ctx)
+{
+    /* Wedged while roaming: Alg. 6 starts again turning hard, either way. */
+    const float w = ctx->drive->omega_max_radps;
+    st->roam.omega_radps = (hal_random_u32(ctx->hal) & 1u) != 0u ? w : -w;
 }

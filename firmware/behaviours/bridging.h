@@ -84,6 +84,8 @@ typedef struct bridging_state {
     uint32_t since_ms;           /* when fsm was entered */
     uint32_t last_gap_ms;        /* last gap seen (own sensor or a member's state) */
     uint32_t last_reverse_ms;
+    uint32_t last_step_ms;
+    uint32_t head_ms;            /* time as a head nobody has docked to yet */
     float lateral_m;             /* moving: the track's coordinate across the axis */
     uint8_t rank;                /* docking: places behind the line's end (rule 5) */
     uint16_t partner_id;         /* docking: the line's end we dock to (0: a robot not there yet) */
@@ -113,6 +115,9 @@ bool bridging_locked(const bridging_state_t *st);
 /* Alone on Alg. 6's straight runs (search or back-off): the dispatch's
  * edge escape applies. */
 bool bridging_roaming(const bridging_state_t *st);
+
+/* The dispatch's stall watch found the roaming robot wedged (heuristic.h). */
+void bridging_blocked(bridging_state_t *st, const struct bhv_ctx *ctx);
 
 /* The robot is part of a line (head ready, docked, moving or crossing). */
 bool bridging_fsm_connected(int8_t fsm);

@@ -84,9 +84,18 @@ bool bhv_implemented(bhv_id_t id)
     }
 }
 
+static bool is_bridging(bhv_id_t id) { return id == BHV_BRIDGING_H || id == BHV_BRIDGING_V; }
+
 static bool watches_progress(bhv_id_t id)
 {
     return id == BHV_CIRCLING || id == BHV_RASTER_H || id == BHV_RASTER_V || id == BHV_NEIGHBOURHOOD;
+}
+
+/* Bridging is watched only while it roams alone (search, back-off): a
+ * robot docking or in a line stands still for good reasons. */
+static bool watched(const bhv_state_t *st)
+{
+    return watches_progress(st->id) || (is_bridging(st->id) && bridging_roaming(&st->u.bridging));
 }
 
 static void progress_restart(bhv_progress_t *p, const sense_t *s)
@@ -110,6 +119,10 @@ static void progress_blocked(bhv_state_t *st, const bhv_ctx_t *ctx)
         break;
     case BHV_NEIGHBOURHOOD:
         neighbourhood_blocked(&st->u.neighbourhood, &ctx->cfg->neighbourhood, ctx->sense);
+        break;
+    case BHV_BRIDGING_H:
+    case BHV_BRIDGING_V:
+        bridging_blocked(&st->u.bridging, ctx);
         break;
     default:
         break;
@@ -213,7 +226,10 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
     out->beacon = st->id == BHV_FLOCKING; /* §4.3.5: teammates average our position */
     out->beacon_state = 0;
     out->send_control = false;
-    if (watches_progress(st->id) && progress_step(st, ctx, out)) {
+    if (is_bridging(st->id) && !bridging_roaming(&st->u.bridging)) {
+        progress_restart(&st->progress, ctx->sense); /* the window starts when it roams */
+    }
+    if (watched(st) && progress_step(st, ctx, out)) {
         /* Alg. 4 would scale the back-off by what touches the robot beside
          * and behind it, i.e. stop it in the wedge it is backing out of;
          * Alg. 5 still guards the back edge. */
@@ -250,20 +266,7 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
         out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
         break;
     }
-    const bool roaming_bridger = (st->id == BHV_BRIDGING_H || st->id == BHV_BRIDGING_V) &&
-                                 bridging_roaming(&st->u.bridging);
-    if (roaming_bridger) {
-        /* The edge escape below, without the on-the-spot rule (Alg. 6 turns
-         * while moving). */
-        const sense_t *s = ctx->sense;
-        if (s->gap[HAL_GAP_BACK] && !s->gap[HAL_GAP_FRONT] && out->cmd.v_mps < ctx->cfg->edge_escape_v_mps) {
-            const obstacle_t ahead = collision_avoidance_nearest(s->ir, true);
-            if (!ahead.seen || ahead.distance_m >= ctx->cfg->edge_escape_clear_m) {
-                out->cmd.v_mps = ctx->cfg->edge_escape_v_mps;
-            }
-        }
-    }
-    if (watches_progress(st->id)) {
+    if (watched(st)) {
         const sense_t *s = ctx->sense;
         if (s->gap[HAL_GAP_BACK] && !s->gap[HAL_GAP_FRONT] &&
             out->cmd.v_mps < ctx->cfg->edge_escape_v_mps) {
@@ -272,6 +275,8 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
                 out->cmd.v_mps = ctx->cfg->edge_escape_v_mps; /* off the edge behind */
             }
         }
+    }
+    if (watches_progress(st->id)) {
         /* Their turns to a new heading are on the spot (v = 0): a round body
          * turning in place sweeps no new ground, and Alg. 4's ω_multi
          * (K_ω = 10 /s, Table 4.2) would overpower the turn's Ω_max and hold

@@ -1,5 +1,6 @@
 // SIL: the heuristics of §4.3 — H4 Circling, H5/H6 Raster Scan, H7
-// Neighbourhood Search — through the real firmware on the simulator, with
+// Neighbourhood Search, and (in the every-preset watchdog) H0/H8 Bridging —
+// through the real firmware on the simulator, with
 // sensor noise on: the patterns they draw, what they clean, and that on
 // every preset they keep moving and never fall.
 #include <cstdio>
@@ -246,7 +247,7 @@ static void test_neighbourhood_search_cleans_more_than_exploring_on_patchy_dirt(
 
 static void test_every_heuristic_on_every_preset_keeps_moving_and_never_falls(void **)
 {
-    const char *heuristics[] = {"circling", "raster_h", "raster_v", "neighbourhood"};
+    const char *heuristics[] = {"circling", "raster_h", "raster_v", "neighbourhood", "bridging_h", "bridging_v"};
     const char *presets[] = {"empty", "obstacles", "gaps", "gaps_obstacles", "dynamic_obstacles"};
     constexpr double kRun_s = 1800.0;
     constexpr float kProgress_m = 0.3f;
@@ -258,6 +259,14 @@ static void test_every_heuristic_on_every_preset_keeps_moving_and_never_falls(vo
     // (a robot pushed over the edge by a neighbour while it turned at the
     // edge, 1 fall); Raster Scan (vertical) on dynamic obstacles, seed 6
     // (0.30 m in one window, on the limit).
+    // Bridging (H0, H8) over seeds 1, 3, 4, 5 on gaps and gaps_obstacles
+    // (16 runs of 30 min): one fall, H0 on gaps seed 5, a robot roaming
+    // after giving up a docking attempt (on the gaps preset a horizontal
+    // line never fits a 1.06 m surface; every docking attempt past the
+    // head meets the gap and is given up, test_bridging.cpp) and pushed over
+    // the edge in the corridor, as Exploring is. Bridging robots stand while
+    // docking (60 s at most) and as heads (120 s in all); the windows below
+    // are longer than both.
     constexpr uint64_t kSeed = 2;
     for (const char *h : heuristics) {
         for (const char *preset : presets) {
