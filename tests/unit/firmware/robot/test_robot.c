@@ -239,6 +239,61 @@ static void test_beacons_heard_fill_the_neighbour_table_and_bad_frames_are_count
     assert_int_equal(robot.neighbours.count, 0);
 }
 
+static void test_control_frames_reach_the_heuristic_and_bridging_beacons_carry_its_state(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    robot_config_t cfg = robot_default_config();
+    cfg.heuristic = BHV_BRIDGING_H;
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    const swarmhh_radio_control_t c = { .sender_id = 4, .start = 1, .control_state = BRIDGING_MOVE_BACK,
+                                        .direction = SWARMHH_RADIO_CONTROL_T_DIRECTION_BACKWARD,
+                                        .recipient = SWARMHH_RADIO_CONTROL_T_RECIPIENT_BROADCAST };
+    const proto_frame_header_t hdr = proto_frame_header_for(PROTO_TYPE_CONTROL, 4u, 1u);
+    uint8_t frame[PROTO_FRAME_MAX];
+    size_t len = 0u;
+    assert_int_equal(proto_frame_encode(&hdr, &c, frame, sizeof frame, &len), PROTO_FRAME_OK);
+    assert_true(hal_fake_push_rx(&fake, HAL_RADIO_CONTROL, frame, len));
+    robot_step(&robot);
+    assert_int_equal(robot.inbox.count, 1);
+    assert_int_equal(robot.inbox.msg[0].sender_id, 4);
+    assert_true(robot.inbox.msg[0].start);
+    assert_int_equal(robot.inbox.msg[0].direction, BHV_DIRECTION_BACKWARD);
+    assert_int_equal(robot.inbox.msg[0].recipient, BHV_RECIPIENT_BROADCAST);
+    /* The bridging robot beacons, with its FSM state (search, alone). */
+    assert_int_equal(fake.sent_count, 1);
+    proto_frame_header_t got;
+    proto_msg_t m;
+    assert_int_equal(proto_frame_decode(fake.sent[0].bytes, fake.sent[0].len, &got, &m), PROTO_FRAME_OK);
+    assert_int_equal(got.type, PROTO_TYPE_BEACON);
+    assert_int_equal(m.beacon.heuristic, BHV_BRIDGING_H);
+    assert_int_equal(m.beacon.state, BRIDGING_SEARCH);
+    /* Next tick the inbox holds only what came since. */
+    fake.now_ms = 50u;
+    robot_step(&robot);
+    assert_int_equal(robot.inbox.count, 0);
+}
+
+static void test_select_heuristic_switches_at_once_and_releases_the_gripper(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    robot_config_t cfg = robot_default_config();
+    cfg.heuristic = BHV_BRIDGING_V;
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    fake.gripper = HAL_GRIPPER_CONNECTED;
+    assert_true(robot_select_heuristic(&robot, BHV_EXPLORING));
+    assert_int_equal(robot.bhv.id, BHV_EXPLORING);
+    assert_int_equal(fake.gripper, HAL_GRIPPER_OPEN);
+    assert_int_equal(fake.led, HAL_LED_OFF);
+    assert_false(robot_select_heuristic(&robot, BHV_COUNT));
+    assert_int_equal(robot.bhv.id, BHV_EXPLORING);
+}
+
 static void test_flocking_robot_broadcasts_beacons_at_four_hertz(void **state)
 {
     (void)state;
@@ -297,6 +352,8 @@ int main(void)
         cmocka_unit_test(test_beacons_heard_fill_the_neighbour_table_and_bad_frames_are_counted),
         cmocka_unit_test(test_flocking_robot_broadcasts_beacons_at_four_hertz),
         cmocka_unit_test(test_exploring_robot_keeps_radio_silence),
+        cmocka_unit_test(test_control_frames_reach_the_heuristic_and_bridging_beacons_carry_its_state),
+        cmocka_unit_test(test_select_heuristic_switches_at_once_and_releases_the_gripper),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
