@@ -20,6 +20,7 @@ add_library(swarmhh_firmware STATIC
   behaviours/neighbourhood.c
   behaviours/docking.c
   behaviours/bridging.c
+  behaviours/sweeping.c
   robot/sense.c
   robot/neighbours.c
   robot/reward.c

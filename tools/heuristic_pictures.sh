@@ -9,7 +9,7 @@ out=docs/heuristics
 [ -x "$sim" ] || { echo "heuristic_pictures: build the release preset first ($sim missing)" >&2; exit 2; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-heuristics=(exploring flocking circling raster_h raster_v neighbourhood)
+heuristics=(bridging_h sweeping exploring flocking circling raster_h raster_v neighbourhood bridging_v)
 mkdir -p "$out"
 {
   echo "# What each heuristic does"

@@ -6,6 +6,7 @@
 
 #include "behaviours/collision_avoidance.h"
 #include "behaviours/heuristic.h"
+#include "behaviours/sweeping.h"
 #include "util/fw_math.h"
 #include "util/fw_random.h"
 
@@ -81,24 +82,34 @@ float bridging_line_heading_rad(bridging_axis_t axis)
 /* Rules 1–3 compare the coordinate along the axis. */
 static float along(bridging_axis_t axis, float x, float y) { return axis == BRIDGING_HORIZONTAL ? x : y; }
 
-/* a before b along the axis (ties by id, so every robot agrees). */
-static bool before(bridging_axis_t axis, float ax, float ay, uint16_t aid, float bx, float by, uint16_t bid)
+/* Distance from the head's end: the head has the least (rule 1, bridging:
+ * the least coordinate; a sweeping line travelling +axis: the greatest). */
+static float key(const bridging_state_t *st, float x, float y) { return -st->dir * along(st->axis, x, y); }
+
+/* a nearer the head than b (ties by id, so every robot agrees). */
+static bool before(const bridging_state_t *st, float ax, float ay, uint16_t aid, float bx, float by, uint16_t bid)
 {
-    const float ca = along(axis, ax, ay), cb = along(axis, bx, by);
+    const float ca = key(st, ax, ay), cb = key(st, bx, by);
     return ca < cb || (ca == cb && aid < bid);
 }
 
-static bhv_id_t my_id(const bridging_state_t *st)
+float bridging_heading_rad(const bridging_state_t *st)
 {
-    return st->axis == BRIDGING_HORIZONTAL ? BHV_BRIDGING_H : BHV_BRIDGING_V;
+    const float h = bridging_line_heading_rad(st->axis);
+    return st->dir < 0.0f ? h : fw_wrap_angle(h + FW_PI);
 }
+
+/* The FSM state in a beacon (sweeping lines add their direction, bit 6). */
+static int8_t fsm_of(const neighbour_t *n) { return (int8_t)(n->state & 0x3F); }
+
 
 /* A bridging neighbour of ours near enough to group with. */
 static bool groupmate(const bridging_state_t *st, const bhv_ctx_t *ctx, const neighbour_t *n)
 {
     const float dx = n->x_m - ctx->sense->position.x_m, dy = n->y_m - ctx->sense->position.y_m;
     const float r = ctx->cfg->bridging.group_radius_m;
-    return n->heuristic == (int8_t)my_id(st) && n->state != (int8_t)BRIDGING_BACKOFF &&
+    return n->heuristic == st->heuristic && fsm_of(n) != (int8_t)BRIDGING_BACKOFF &&
+           fsm_of(n) != (int8_t)BRIDGING_SPLIT &&
            dx * dx + dy * dy <= r * r;
 }
 
@@ -124,24 +135,13 @@ static bool ahead_is_mate(const bridging_state_t *st, const bhv_ctx_t *ctx)
         const neighbour_t *n = &ctx->neighbours->n[i];
         const float dx = n->x_m - ax, dy = n->y_m - ay;
         if (dx * dx + dy * dy <= tol * tol) {
-            return n->heuristic == (int8_t)my_id(st);
+            return n->heuristic == st->heuristic;
         }
     }
     return false;
 }
 
-/* What the robot sees of its group this tick. */
-typedef struct group_view {
-    uint8_t connected;           /* connected members heard (self excluded) */
-    uint8_t undocked;            /* undocked bridging robots heard (self excluded) */
-    bool crossing;               /* a connected member reports crossing */
-    int8_t moving_fsm;           /* a connected member's moving state, or -1 */
-    const neighbour_t *end;      /* connected member farthest along the axis */
-    const neighbour_t *head;     /* without a line: the undocked robot least along the axis */
-    bool self_is_head;
-    uint8_t rank;                /* our place behind the end (rule 5), 1 = next to it */
-    bool behind_me;              /* a connected member one spacing behind us */
-} group_view_t;
+typedef bridging_view_t group_view_t; /* bridging.h */
 
 static group_view_t look(const bridging_state_t *st, const bhv_ctx_t *ctx)
 {
@@ -149,31 +149,32 @@ static group_view_t look(const bridging_state_t *st, const bhv_ctx_t *ctx)
     const uint16_t me = hal_robot_id(ctx->hal);
     const float px = s->position.x_m, py = s->position.y_m;
     const float spacing = ctx->cfg->docking.d_dock_m;
-    group_view_t g = { 0u, 0u, false, -1, NULL, NULL, false, 1u, false };
+    group_view_t g = { 0u, 0u, false, -1, NULL, NULL, false, 1u, false, 0.0f };
     const neighbours_t *t = ctx->neighbours;
     for (uint8_t i = 0; i < t->count; ++i) {
         const neighbour_t *n = &t->n[i];
         if (!groupmate(st, ctx, n)) {
             continue;
         }
-        if (bridging_fsm_connected(n->state)) {
+        if (bridging_fsm_connected(fsm_of(n))) {
             g.connected++;
-            g.crossing = g.crossing || fsm_crossing(n->state);
-            if (fsm_moving(n->state)) {
-                g.moving_fsm = n->state;
+            g.crossing = g.crossing || fsm_crossing(fsm_of(n));
+            if (fsm_moving(fsm_of(n))) {
+                g.moving_fsm = fsm_of(n);
             }
-            if (g.end == NULL || before(st->axis, g.end->x_m, g.end->y_m, g.end->id, n->x_m, n->y_m, n->id)) {
+            g.dir = (n->state & 0x40) != 0 ? 1.0f : -1.0f;
+            if (g.end == NULL || before(st, g.end->x_m, g.end->y_m, g.end->id, n->x_m, n->y_m, n->id)) {
                 g.end = n;
             }
             /* Behind us: past us along the axis by about one spacing, on our line. */
-            const float d_along = along(st->axis, n->x_m, n->y_m) - along(st->axis, px, py);
+            const float d_along = key(st, n->x_m, n->y_m) - key(st, px, py);
             const float d_side = st->axis == BRIDGING_HORIZONTAL ? n->y_m - py : n->x_m - px;
             if (d_along > 0.5f * spacing && d_along < 1.5f * spacing && fw_absf(d_side) < 0.5f * spacing) {
                 g.behind_me = true;
             }
         } else {
             g.undocked++;
-            if (g.head == NULL || before(st->axis, n->x_m, n->y_m, n->id, g.head->x_m, g.head->y_m, g.head->id)) {
+            if (g.head == NULL || before(st, n->x_m, n->y_m, n->id, g.head->x_m, g.head->y_m, g.head->id)) {
                 g.head = n;
             }
         }
@@ -181,17 +182,17 @@ static group_view_t look(const bridging_state_t *st, const bhv_ctx_t *ctx)
     /* Without a line the head is the undocked robot least along the axis
      * (rule 1), which may be us. */
     if (g.end == NULL && g.undocked > 0u &&
-        (g.head == NULL || before(st->axis, px, py, me, g.head->x_m, g.head->y_m, g.head->id))) {
+        (g.head == NULL || before(st, px, py, me, g.head->x_m, g.head->y_m, g.head->id))) {
         g.self_is_head = true;
     }
     /* Rule 5: our rank among the undocked robots behind the line's end (or
      * behind the head, who is not ranked). */
     for (uint8_t i = 0; i < t->count; ++i) {
         const neighbour_t *n = &t->n[i];
-        if (!groupmate(st, ctx, n) || bridging_fsm_connected(n->state) || (g.end == NULL && n == g.head)) {
+        if (!groupmate(st, ctx, n) || bridging_fsm_connected(fsm_of(n)) || (g.end == NULL && n == g.head)) {
             continue;
         }
-        if (before(st->axis, n->x_m, n->y_m, n->id, px, py, me)) {
+        if (before(st, n->x_m, n->y_m, n->id, px, py, me)) {
             g.rank++;
         }
     }
@@ -207,6 +208,8 @@ static void enter(bridging_state_t *st, bridging_fsm_t fsm, const sense_t *s)
     st->fsm = fsm;
     st->since_ms = s->now_ms;
 }
+
+void bridging_set_fsm(bridging_state_t *st, bridging_fsm_t fsm, const sense_t *s) { enter(st, fsm, s); }
 
 static void send(bhv_output_t *out, const bhv_ctx_t *ctx, bool start, bridging_fsm_t state)
 {
@@ -290,10 +293,10 @@ static void aim(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *
 {
     const neighbour_t *ref = g->end != NULL ? g->end : g->head;
     const float spacing = ctx->cfg->docking.d_dock_m;
-    const float heading = bridging_line_heading_rad(st->axis);
+    const float heading = bridging_heading_rad(st);
     /* The robot ahead of us: rank − 1 spacings behind the reference, on its
      * line (rule 5: x_h + r_i · d_dock with the line's end for the head). */
-    const float k = (float)(g->rank - 1u) * spacing;
+    const float k = -st->dir * (float)(g->rank - 1u) * spacing;
     const float qx = st->axis == BRIDGING_HORIZONTAL ? ref->x_m + k : ref->x_m;
     const float qy = st->axis == BRIDGING_HORIZONTAL ? ref->y_m : ref->y_m + k;
     if (st->fsm != BRIDGING_DOCKING) {
@@ -306,6 +309,7 @@ static void aim(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *
         docking_retarget(&st->dock, qx, qy, heading);
     }
     st->rank = g->rank;
+    st->shift_pending = false; /* only a head moves over a lane */
     st->partner_id = g->rank == 1u ? ref->id : 0u;
     /* Only the first in rank may close in; the others hold at their
      * approach point until the line reaches them. */
@@ -326,7 +330,19 @@ static void give_up(bridging_state_t *st, const bhv_ctx_t *ctx)
 
 void bridging_enter(bridging_state_t *st, bridging_axis_t axis, const bhv_ctx_t *ctx)
 {
+    bridging_enter_line(st, axis, (int8_t)(axis == BRIDGING_HORIZONTAL ? BHV_BRIDGING_H : BHV_BRIDGING_V),
+                        -1.0f, false, ctx);
+}
+
+void bridging_enter_line(bridging_state_t *st, bridging_axis_t axis, int8_t heuristic, float dir, bool sweep,
+                         const bhv_ctx_t *ctx)
+{
     st->axis = axis;
+    st->heuristic = heuristic;
+    st->dir = dir;
+    st->sweep = sweep;
+    st->shift_pending = false;
+    st->splits = 0u;
     st->fsm = BRIDGING_SEARCH;
     st->since_ms = ctx->sense->now_ms;
     st->last_gap_ms = 0u;
@@ -350,6 +366,13 @@ static void step_free(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
 {
     const sense_t *s = ctx->sense;
     const bridging_config_t *cfg = &ctx->cfg->bridging;
+    if (st->fsm == BRIDGING_SPLIT) {
+        sweeping_split_step(st, ctx, out);
+        return;
+    }
+    if (st->sweep && g->dir != 0.0f && g->dir != st->dir && st->fsm != BRIDGING_HEAD) {
+        st->dir = g->dir; /* a sweeping line's way: its members' beacons */
+    }
     if (st->fsm == BRIDGING_BACKOFF) {
         if ((uint32_t)(s->now_ms - st->since_ms) >= cfg->backoff_ms) {
             enter(st, BRIDGING_SEARCH, s);
@@ -379,7 +402,10 @@ static void step_free(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
             enter(st, BRIDGING_HEAD, s);
         }
         hal_led_set(ctx->hal, HAL_LED_RED);
-        if (docking_turn_to(ctx->reach, ctx->drive, s, bridging_line_heading_rad(st->axis),
+        if (st->sweep && st->shift_pending && sweeping_shift_step(st, ctx, out)) {
+            return; /* a sweeping head moves over a lane first (Fig. 4.4(e)) */
+        }
+        if (docking_turn_to(ctx->reach, ctx->drive, s, bridging_heading_rad(st),
                             ctx->cfg->docking.align_tol_rad, &out->cmd)) {
             enter(st, BRIDGING_HEAD_READY, s);
             docking_signal(ctx->hal, true);
@@ -403,7 +429,9 @@ static void step_free(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
         st->holding = true;
         enter(st, BRIDGING_DOCKED, s);
         docking_signal(ctx->hal, true); /* rule 6 */
-        maybe_start(st, ctx, g, out);
+        if (!st->sweep) {
+            maybe_start(st, ctx, g, out);
+        }
         return;
     }
     if (ph == DOCKING_FAILED) {
@@ -446,6 +474,28 @@ static bool blocked_ahead(const bridging_state_t *st, const bhv_ctx_t *ctx, cons
     return false;
 }
 
+/* Every member steers for a point lookahead_m down the line where it was
+ * when the organism first moved (its lateral coordinate then): they steer
+ * alike, so the welds are not wrenched, and a line does not drift sideways
+ * off its surface (seen: 0.4 m in 3 min holding the heading alone, the
+ * members' headings differing by their docking errors). */
+body_twist_t bridging_track_twist(const bridging_state_t *st, const bhv_ctx_t *ctx, bool backward, float v_mps)
+{
+    const sense_t *s = ctx->sense;
+    /* Along the members' heading is along −dir · axis. */
+    const float travel = (backward ? 1.0f : -1.0f) * -st->dir;
+    const float la = along(st->axis, s->position.x_m, s->position.y_m) + travel * ctx->cfg->bridging.lookahead_m;
+    const float tx = st->axis == BRIDGING_HORIZONTAL ? la : st->lateral_m;
+    const float ty = st->axis == BRIDGING_HORIZONTAL ? st->lateral_m : la;
+    float want = atan2f(ty - s->position.y_m, tx - s->position.x_m);
+    if (backward) {
+        want = fw_wrap_angle(want + FW_PI);
+    }
+    const float err = fw_wrap_angle(want - s->heading_rad);
+    const body_twist_t turn = target_reaching_twist(ctx->reach, ctx->drive, 0.0f, 0.0f, err);
+    return (body_twist_t){ .v_mps = (backward ? -1.0f : 1.0f) * v_mps, .omega_radps = turn.omega_radps };
+}
+
 /* Connected states: head ready, docked, moving, crossing. */
 static void step_line(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g, bhv_output_t *out)
 {
@@ -479,7 +529,7 @@ static void step_line(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
     docking_signal(ctx->hal, true);
 
     if (st->fsm == BRIDGING_HEAD_READY || st->fsm == BRIDGING_DOCKED) {
-        if (g->moving_fsm >= 0 && (uint32_t)(s->now_ms - st->since_ms) >= cfg->adopt_after_ms) {
+        if (!st->sweep && g->moving_fsm >= 0 && (uint32_t)(s->now_ms - st->since_ms) >= cfg->adopt_after_ms) {
             /* A lost move signal: the members' beacons say they move. Not
              * sooner: a stop leaves beacons saying "moving" for a beacon
              * period, and following them undid the stop (seen). */
@@ -493,12 +543,16 @@ static void step_line(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
                 give_up(st, ctx);
                 return;
             }
-        } else {
+        } else if (!st->sweep) {
             maybe_start(st, ctx, g, out);
         }
-        if (!fsm_moving((int8_t)st->fsm)) {
+        if (!st->sweep && !fsm_moving((int8_t)st->fsm)) {
             return;
         }
+    }
+    if (st->sweep) {
+        sweeping_line_step(st, ctx, g, out); /* H1: the line moves by LED colours */
+        return;
     }
 
     /* Moving (conditions 7–11). */
@@ -531,24 +585,7 @@ static void step_line(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
         st->last_reverse_ms = s->now_ms;
         st->reversals++;
     }
-    const bool backward = fsm_backward((int8_t)st->fsm);
-    /* Every member steers for a point lookahead_m down the line where it
-     * was when the organism first moved (its lateral coordinate then): they
-     * steer alike, so the welds are not wrenched, and a line does not drift
-     * sideways off its surface (seen: 0.4 m in 3 min holding the heading
-     * alone, the members' headings differing by their docking errors). */
-    const float travel = backward ? 1.0f : -1.0f; /* along +axis when backwards */
-    const float la = along(st->axis, s->position.x_m, s->position.y_m) + travel * cfg->lookahead_m;
-    const float tx = st->axis == BRIDGING_HORIZONTAL ? la : st->lateral_m;
-    const float ty = st->axis == BRIDGING_HORIZONTAL ? st->lateral_m : la;
-    float want = atan2f(ty - s->position.y_m, tx - s->position.x_m);
-    if (backward) {
-        want = fw_wrap_angle(want + FW_PI);
-    }
-    const float err = fw_wrap_angle(want - s->heading_rad);
-    const body_twist_t turn = target_reaching_twist(ctx->reach, ctx->drive, 0.0f, 0.0f, err);
-    out->cmd = (body_twist_t){ .v_mps = (backward ? -1.0f : 1.0f) * cfg->move_v_mps,
-                               .omega_radps = turn.omega_radps };
+    out->cmd = bridging_track_twist(st, ctx, fsm_backward((int8_t)st->fsm), cfg->move_v_mps);
 }
 
 void bridging_step(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
@@ -574,7 +611,7 @@ void bridging_step(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out
         out->avoid_gaps = true;
         step_free(st, ctx, &g, out);
     }
-    out->beacon_state = (int8_t)st->fsm;
+    out->beacon_state = (int8_t)((int)st->fsm | (st->dir > 0.0f ? 0x40 : 0)); /* bit 6: a sweeping line's way */
 }
 
 void bridging_exit(bridging_state_t *st, const bhv_ctx_t *ctx)

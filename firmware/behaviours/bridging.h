@@ -34,6 +34,7 @@
 
 #include "behaviours/docking.h"
 #include "behaviours/exploring.h"
+#include "robot/neighbours.h"
 
 struct bhv_ctx;
 struct bhv_output;
@@ -57,6 +58,7 @@ typedef enum bridging_fsm {
     BRIDGING_CROSS_FWD,    /* condition 8: a member over a gap, non-stop, locked */
     BRIDGING_CROSS_BACK,
     BRIDGING_BACKOFF,      /* gave up waiting: roams, ignored by the others */
+    BRIDGING_SPLIT,        /* H1 only: the line comes apart (LED white), then re-forms */
     BRIDGING_FSM_COUNT
 } bridging_fsm_t;
 
@@ -80,6 +82,13 @@ typedef struct bridging_config {
 
 typedef struct bridging_state {
     bridging_axis_t axis;
+    int8_t heuristic;            /* the heuristic whose robots we group with (Table 7.1) */
+    float dir;                   /* −1: the head at the least coordinate, members facing −axis
+                                  * (bridging); +1: mirrored (a sweeping line's other way) */
+    bool sweep;                  /* H1: the line moves by LED colours (sweeping.c) */
+    bool shift_pending;          /* H1: as the next head, move over a lane first */
+    float shift_x_m, shift_y_m;  /* ... to here */
+    uint32_t splits;             /* H1: times the line came apart here */
     bridging_fsm_t fsm;
     uint32_t since_ms;           /* when fsm was entered */
     uint32_t last_gap_ms;        /* last gap seen (own sensor or a member's state) */
@@ -99,9 +108,38 @@ typedef struct bridging_state {
     uint32_t gave_up;
 } bridging_state_t;
 
+/* What a member sees of its group in one tick (from beacons). */
+typedef struct bridging_view {
+    uint8_t connected;           /* connected members heard (self excluded) */
+    uint8_t undocked;            /* undocked robots of the heuristic heard (self excluded) */
+    bool crossing;               /* a connected member reports crossing */
+    int8_t moving_fsm;           /* a connected member's moving state, or -1 */
+    const neighbour_t *end;      /* connected member farthest from the head */
+    const neighbour_t *head;     /* without a line: the undocked robot nearest the head's end */
+    bool self_is_head;
+    uint8_t rank;                /* our place behind the end (rule 5), 1 = next to it */
+    bool behind_me;              /* a connected member one spacing behind us */
+    float dir;                   /* a connected member's travel sign (sweeping), 0 none heard */
+} bridging_view_t;
+
 bridging_config_t bridging_default_config(void);
 
 void bridging_enter(bridging_state_t *st, bridging_axis_t axis, const struct bhv_ctx *ctx);
+
+/* The line machinery for any heuristic that assembles one (H0, H1, H8). */
+void bridging_enter_line(bridging_state_t *st, bridging_axis_t axis, int8_t heuristic, float dir,
+                         bool sweep, const struct bhv_ctx *ctx);
+
+/* Change state (records when, and a moving line's track). */
+void bridging_set_fsm(bridging_state_t *st, bridging_fsm_t fsm, const sense_t *s);
+
+/* A moving member's twist: v along (or against) its heading, steering for
+ * the line's track. */
+body_twist_t bridging_track_twist(const bridging_state_t *st, const struct bhv_ctx *ctx, bool backward,
+                                  float v_mps);
+
+/* The heading of this line's members [rad] (dir taken into account). */
+float bridging_heading_rad(const bridging_state_t *st);
 
 /* One tick: the command, avoidance flags, beacon state and any control
  * message to send go to *out. */

@@ -31,6 +31,7 @@ bhv_config_t bhv_default_config(void)
         .neighbourhood = neighbourhood_default_config(),
         .docking = docking_default_config(),
         .bridging = bridging_default_config(),
+        .sweeping = sweeping_default_config(),
         .progress = {
             /* Longer than the longest legitimate stand: a π turn on the spot
              * at Ω_max (4.8 s) and Eq. 3.3's slow last 0.1 rad; shorter than
@@ -71,6 +72,7 @@ bool bhv_implemented(bhv_id_t id)
 {
     switch (id) {
     case BHV_BRIDGING_H:
+    case BHV_SWEEPING:
     case BHV_BRIDGING_V:
     case BHV_EXPLORING:
     case BHV_FLOCKING:
@@ -84,7 +86,8 @@ bool bhv_implemented(bhv_id_t id)
     }
 }
 
-static bool is_bridging(bhv_id_t id) { return id == BHV_BRIDGING_H || id == BHV_BRIDGING_V; }
+/* The line heuristics: H0, H8 and H1 share the line machinery (bridging.h). */
+static bool is_bridging(bhv_id_t id) { return id == BHV_BRIDGING_H || id == BHV_BRIDGING_V || id == BHV_SWEEPING; }
 
 static bool watches_progress(bhv_id_t id)
 {
@@ -122,6 +125,7 @@ static void progress_blocked(bhv_state_t *st, const bhv_ctx_t *ctx)
         break;
     case BHV_BRIDGING_H:
     case BHV_BRIDGING_V:
+    case BHV_SWEEPING:
         bridging_blocked(&st->u.bridging, ctx);
         break;
     default:
@@ -213,6 +217,9 @@ bool bhv_enter(bhv_state_t *st, bhv_id_t id, const bhv_ctx_t *ctx)
     case BHV_BRIDGING_V:
         bridging_enter(&st->u.bridging, BRIDGING_VERTICAL, ctx);
         break;
+    case BHV_SWEEPING:
+        sweeping_enter(&st->u.bridging, ctx);
+        break;
     default: /* refused above */
         break;
     }
@@ -260,6 +267,7 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
         break;
     case BHV_BRIDGING_H:
     case BHV_BRIDGING_V:
+    case BHV_SWEEPING:
         bridging_step(&st->u.bridging, ctx, out); /* sets the flags too */
         break;
     default: /* not implemented: stand still (bhv_enter refuses these) */
@@ -290,6 +298,7 @@ void bhv_exit(bhv_state_t *st, const bhv_ctx_t *ctx)
     switch (st->id) {
     case BHV_BRIDGING_H:
     case BHV_BRIDGING_V:
+    case BHV_SWEEPING:
         bridging_exit(&st->u.bridging, ctx); /* gripper released, LED off */
         break;
     default:
@@ -306,6 +315,7 @@ bool bhv_locked(const bhv_state_t *st)
     switch (st->id) {
     case BHV_BRIDGING_H:
     case BHV_BRIDGING_V:
+    case BHV_SWEEPING: /* never crosses: its head comes apart at a gap */
         return bridging_locked(&st->u.bridging); /* §5.4.2 condition 8 */
     default:
         return false;

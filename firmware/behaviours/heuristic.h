@@ -14,6 +14,7 @@
 #include "behaviours/flocking.h"
 #include "behaviours/neighbourhood.h"
 #include "behaviours/raster_scan.h"
+#include "behaviours/sweeping.h"
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
 #include "robot/neighbours.h"
@@ -68,7 +69,8 @@ typedef struct bhv_config {
     raster_scan_config_t raster_scan;     /* H5 and H6 */
     neighbourhood_config_t neighbourhood;
     docking_config_t docking;             /* shared by H0, H1, H8 */
-    bridging_config_t bridging;           /* H0 and H8 */
+    bridging_config_t bridging;           /* H0 and H8, and H1's assembly */
+    sweeping_config_t sweeping;           /* H1 */
     bhv_progress_config_t progress;
     /* H4, H5, H6, H7: with the back gap sensor over a gap (and the front one
      * not) and nothing ahead nearer than edge_escape_clear_m, the robot is
@@ -90,7 +92,7 @@ typedef struct bhv_state {
         circling_state_t circling;
         raster_scan_state_t raster_scan; /* H5 and H6 */
         neighbourhood_state_t neighbourhood;
-        bridging_state_t bridging;       /* H0 and H8 */
+        bridging_state_t bridging;       /* H0, H8, and H1 (sweeping.h) */
     } u;
     bhv_progress_t progress;             /* the stall watch */
 } bhv_state_t;

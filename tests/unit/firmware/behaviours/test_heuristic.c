@@ -38,9 +38,12 @@ static void test_enter_refuses_unimplemented_and_keeps_state(void **state)
     const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
-    assert_false(bhv_enter(&st, BHV_SWEEPING, &ctx));
+    assert_false(bhv_enter(&st, BHV_COUNT, &ctx));
     assert_int_equal(st.id, BHV_EXPLORING);
-    assert_false(bhv_implemented(BHV_SWEEPING));
+    assert_false(bhv_implemented(BHV_COUNT));
+    for (unsigned i = 0; i < BHV_COUNT; ++i) {
+        assert_true(bhv_implemented((bhv_id_t)i)); /* Table 7.1's nine */
+    }
     assert_true(bhv_implemented(BHV_FLOCKING));
     assert_true(bhv_enter(&st, BHV_FLOCKING, &ctx));
     bhv_output_t out;

@@ -184,8 +184,10 @@ static void test_random_controller_refuses_a_set_with_unimplemented_heuristics(v
     hal_fake_init(&fake);
     robot_config_t cfg = robot_default_config();
     cfg.controller = ROBOT_CTRL_RANDOM;
-    cfg.set = bhv_set_table_7_1(); /* the bridging heuristics are not in this firmware yet */
+    cfg.set = bhv_set_table_7_1(); /* all nine are implemented */
     robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    cfg.set.ids[3] = BHV_COUNT; /* not a heuristic */
     assert_false(robot_init(&robot, &fake.hal, &cfg));
     cfg.set.count = 0u;
     assert_false(robot_init(&robot, &fake.hal, &cfg));
