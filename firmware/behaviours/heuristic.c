@@ -29,6 +29,9 @@ bhv_config_t bhv_default_config(void)
         .circling = circling_default_config(),
         .raster_scan = raster_scan_default_config(),
         .neighbourhood = neighbourhood_default_config(),
+        .docking = docking_default_config(),
+        .bridging = bridging_default_config(),
+        .sweeping = sweeping_default_config(),
         .progress = {
             /* Longer than the longest legitimate stand: a π turn on the spot
              * at Ω_max (4.8 s) and Eq. 3.3's slow last 0.1 rad; shorter than
@@ -68,6 +71,9 @@ bhv_id_t bhv_from_name(const char *name)
 bool bhv_implemented(bhv_id_t id)
 {
     switch (id) {
+    case BHV_BRIDGING_H:
+    case BHV_SWEEPING:
+    case BHV_BRIDGING_V:
     case BHV_EXPLORING:
     case BHV_FLOCKING:
     case BHV_CIRCLING:
@@ -80,10 +86,20 @@ bool bhv_implemented(bhv_id_t id)
     }
 }
 
+/* The line heuristics: H0, H8 and H1 share the line machinery (bridging.h). */
+static bool is_bridging(bhv_id_t id) { return id == BHV_BRIDGING_H || id == BHV_BRIDGING_V || id == BHV_SWEEPING; }
+
 static bool watches_progress(bhv_id_t id)
 {
     return id == BHV_EXPLORING || id == BHV_FLOCKING || id == BHV_CIRCLING || id == BHV_RASTER_H ||
            id == BHV_RASTER_V || id == BHV_NEIGHBOURHOOD;
+}
+
+/* Bridging is watched only while it roams alone (search, back-off): a
+ * robot docking or in a line stands still for good reasons. */
+static bool watched(const bhv_state_t *st)
+{
+    return watches_progress(st->id) || (is_bridging(st->id) && bridging_roaming(&st->u.bridging));
 }
 
 static void progress_restart(bhv_progress_t *p, const sense_t *s)
@@ -113,6 +129,11 @@ static void progress_blocked(bhv_state_t *st, const bhv_ctx_t *ctx)
         break;
     case BHV_NEIGHBOURHOOD:
         neighbourhood_blocked(&st->u.neighbourhood, &ctx->cfg->neighbourhood, ctx->sense);
+        break;
+    case BHV_BRIDGING_H:
+    case BHV_BRIDGING_V:
+    case BHV_SWEEPING:
+        bridging_blocked(&st->u.bridging, ctx);
         break;
     default:
         break;
@@ -197,6 +218,15 @@ bool bhv_enter(bhv_state_t *st, bhv_id_t id, const bhv_ctx_t *ctx)
     case BHV_NEIGHBOURHOOD:
         neighbourhood_enter(&st->u.neighbourhood, ctx->sense);
         break;
+    case BHV_BRIDGING_H:
+        bridging_enter(&st->u.bridging, BRIDGING_HORIZONTAL, ctx);
+        break;
+    case BHV_BRIDGING_V:
+        bridging_enter(&st->u.bridging, BRIDGING_VERTICAL, ctx);
+        break;
+    case BHV_SWEEPING:
+        sweeping_enter(&st->u.bridging, ctx);
+        break;
     default: /* refused above */
         break;
     }
@@ -208,7 +238,12 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
     out->avoid_collisions = true;
     out->avoid_gaps = true;
     out->beacon = st->id == BHV_FLOCKING; /* §4.3.5: teammates average our position */
-    if (watches_progress(st->id) && progress_step(st, ctx, out)) {
+    out->beacon_state = 0;
+    out->send_control = false;
+    if (is_bridging(st->id) && !bridging_roaming(&st->u.bridging)) {
+        progress_restart(&st->progress, ctx->sense); /* the window starts when it roams */
+    }
+    if (watched(st) && progress_step(st, ctx, out)) {
         /* Alg. 4 would scale the back-off by what touches the robot beside
          * and behind it, i.e. stop it in the wedge it is backing out of;
          * Alg. 5 still guards the back edge. */
@@ -237,11 +272,16 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
         out->cmd = neighbourhood_step(&st->u.neighbourhood, &ctx->cfg->neighbourhood,
                                       ctx->reach, ctx->drive, ctx->sense);
         break;
+    case BHV_BRIDGING_H:
+    case BHV_BRIDGING_V:
+    case BHV_SWEEPING:
+        bridging_step(&st->u.bridging, ctx, out); /* sets the flags too */
+        break;
     default: /* not implemented: stand still (bhv_enter refuses these) */
         out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
         break;
     }
-    if (watches_progress(st->id)) {
+    if (watched(st)) {
         const sense_t *s = ctx->sense;
         if (s->gap[HAL_GAP_BACK] && !s->gap[HAL_GAP_FRONT] &&
             out->cmd.v_mps < ctx->cfg->edge_escape_v_mps) {
@@ -250,6 +290,8 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
                 out->cmd.v_mps = ctx->cfg->edge_escape_v_mps; /* off the edge behind */
             }
         }
+    }
+    if (watches_progress(st->id)) {
         /* Their turns to a new heading are on the spot (v = 0): a round body
          * turning in place sweeps no new ground, and Alg. 4's ω_multi
          * (K_ω = 10 /s, Table 4.2) would overpower the turn's Ω_max and hold
@@ -260,16 +302,29 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
 
 void bhv_exit(bhv_state_t *st, const bhv_ctx_t *ctx)
 {
-    (void)st;
-    /* No heuristic may leave the robot attached to a partner (issue 4's
-     * docking heuristics rely on this). */
-    if (ctx->sense->gripper == HAL_GRIPPER_CONNECTED) {
-        hal_gripper_disconnect(ctx->hal);
+    switch (st->id) {
+    case BHV_BRIDGING_H:
+    case BHV_BRIDGING_V:
+    case BHV_SWEEPING:
+        bridging_exit(&st->u.bridging, ctx); /* gripper released, LED off */
+        break;
+    default:
+        /* No heuristic may leave the robot attached to a partner. */
+        if (ctx->sense->gripper == HAL_GRIPPER_CONNECTED) {
+            hal_gripper_disconnect(ctx->hal);
+        }
+        break;
     }
 }
 
 bool bhv_locked(const bhv_state_t *st)
 {
-    (void)st;
-    return false;
+    switch (st->id) {
+    case BHV_BRIDGING_H:
+    case BHV_BRIDGING_V:
+    case BHV_SWEEPING: /* never crosses: its head comes apart at a gap */
+        return bridging_locked(&st->u.bridging); /* §5.4.2 condition 8 */
+    default:
+        return false;
+    }
 }

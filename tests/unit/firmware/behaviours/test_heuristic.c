@@ -35,12 +35,15 @@ static void test_enter_refuses_unimplemented_and_keeps_state(void **state)
     sense_t s = { 0 };
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach };
+    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
-    assert_false(bhv_enter(&st, BHV_SWEEPING, &ctx));
+    assert_false(bhv_enter(&st, BHV_COUNT, &ctx));
     assert_int_equal(st.id, BHV_EXPLORING);
-    assert_false(bhv_implemented(BHV_SWEEPING));
+    assert_false(bhv_implemented(BHV_COUNT));
+    for (unsigned i = 0; i < BHV_COUNT; ++i) {
+        assert_true(bhv_implemented((bhv_id_t)i)); /* Table 7.1's nine */
+    }
     assert_true(bhv_implemented(BHV_FLOCKING));
     assert_true(bhv_enter(&st, BHV_FLOCKING, &ctx));
     bhv_output_t out;
@@ -59,7 +62,7 @@ static void test_step_routes_to_exploring_with_avoidance_on(void **state)
     for (unsigned i = 0; i < HAL_DIRT_COUNT; ++i) s.dirt[i] = 1.0f;
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach };
+    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
     bhv_output_t out;
@@ -82,7 +85,7 @@ static void test_exit_releases_the_gripper(void **state)
     s.gripper = HAL_GRIPPER_CONNECTED;
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach };
+    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
     bhv_exit(&st, &ctx);
@@ -105,6 +108,7 @@ typedef struct dispatch {
     bhv_ctx_t ctx;
     bhv_state_t st;
     bhv_output_t out;
+    bhv_inbox_t inbox;
 } dispatch_t;
 
 static void dispatch_setup(dispatch_t *d, bhv_id_t id)
@@ -117,7 +121,8 @@ static void dispatch_setup(dispatch_t *d, bhv_id_t id)
     for (unsigned i = 0; i < HAL_DIRT_COUNT; ++i) d->s.dirt[i] = 1.0f; /* Exploring runs straight */
     neighbours_init(&d->nbrs);
     d->reach = target_reaching_default_config();
-    d->ctx = (bhv_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg, &d->reach };
+    d->inbox = (bhv_inbox_t){ .count = 0u, .dropped = 0u };
+    d->ctx = (bhv_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg, &d->reach, &d->inbox };
     assert_true(bhv_enter(&d->st, id, &d->ctx));
 }
 
