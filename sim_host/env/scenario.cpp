@@ -19,6 +19,10 @@ const std::vector<std::string> &scenario_preset_names()
 // a 20 m × 20 m surface wherever obstacles are present (18 % covered, a
 // robot-wide passage between pillars). §3.3 allows this: the area is set per
 // experiment and always large enough that robots never run out of surface.
+// The gaps preset is 20 m × 20 m too: on 1.06 m surfaces no line of robots
+// along x (members 0.745 m apart) can form, so nothing could ever bridge a
+// gap and environment (c) would only test staying on one strip; 20 m leaves
+// five 3.46 m surfaces, as in gaps_obstacles.
 constexpr float kObstacleArena_m = 20.0f;
 
 Scenario scenario_preset(const std::string &name)
@@ -31,6 +35,7 @@ Scenario scenario_preset(const std::string &name)
         s.width_m = s.height_m = kObstacleArena_m;
     } else if (name == "gaps") {           // Fig. 4.13(c): 4 gaps, 5 surfaces
         s.gaps = 4;
+        s.width_m = s.height_m = kObstacleArena_m;
     } else if (name == "gaps_obstacles") { // Fig. 4.13(d): 4 gaps and 30 obstacles
         s.gaps = 4;
         s.obstacles = 30;

@@ -31,6 +31,17 @@ inline SimConfig quiet_config(const std::string &preset, int robots, double seco
     return c;
 }
 
+// The gaps preset on the thesis's 8 m × 8 m surface (the preset itself is
+// 20 m, docs/simulator.md): five 1.06 m surfaces with gaps at x = 1.064–1.734,
+// 2.798–3.468, 4.532–5.202 and 6.266–6.936, where the tests that place robots
+// by coordinates put them.
+inline SimConfig narrow_gaps_config(int robots, double seconds, uint64_t seed = 1)
+{
+    SimConfig c = quiet_config("gaps", robots, seconds, seed);
+    c.scenario.width_m = c.scenario.height_m = 8.0f;
+    return c;
+}
+
 inline void run_until(Simulation &s, double t_s)
 {
     while (s.time_s() < t_s - 1e-9) s.tick();

@@ -57,7 +57,7 @@ static void test_slow_pass_removes_more_per_pass_but_cleans_slower(void **)
 
 static void test_nothing_is_cleaned_over_a_gap_and_dirt_only_lies_on_surfaces(void **)
 {
-    SimConfig c = quiet_config("gaps", 1, 1.0);
+    SimConfig c = narrow_gaps_config(1, 1.0);
     Simulation s(c);
     const DirtField &d = s.dirt();
     assert_float_equal(d.density_at({1.4f, 4.0f}), 0.0f, 0.0f);  // inside the first gap

@@ -8,7 +8,7 @@ constexpr float kGapLo = 1.064f, kGapHi = 1.734f;
 
 static void test_lone_robot_with_gap_avoidance_off_falls_into_the_gap(void **)
 {
-    SimConfig c = quiet_config("gaps", 1, 30.0);
+    SimConfig c = narrow_gaps_config(1, 30.0);
     c.gap_avoidance = false;  // firmware Alg. 5 off; Exploring runs straight over dirt
     c.start_poses = {{{0.5f, 4.0f}, 0.0f}};
     Simulation s(c);
@@ -22,7 +22,7 @@ static void test_lone_robot_with_gap_avoidance_off_falls_into_the_gap(void **)
 
 static void test_lone_explorer_with_gap_avoidance_never_falls_in_an_hour(void **)
 {
-    SimConfig c = quiet_config("gaps", 1, 3600.0, 7);
+    SimConfig c = narrow_gaps_config(1, 3600.0, 7);
     c.noise = SensorNoise{};  // default noise on: the real case
     Simulation s(c);
     float max_x = 0.0f;
@@ -38,7 +38,7 @@ static void test_lone_explorer_with_gap_avoidance_never_falls_in_an_hour(void **
 static void test_a_lone_robot_never_crosses_a_gap(void **)
 {
     // Pushed at full speed across, it falls: it can never reach surface 2.
-    SimConfig c = quiet_config("gaps", 1, 10.0);
+    SimConfig c = narrow_gaps_config(1, 10.0);
     c.controller = "none";
     c.start_poses = {{{0.7f, 4.0f}, 0.0f}};
     Simulation s(c);
@@ -49,7 +49,7 @@ static void test_a_lone_robot_never_crosses_a_gap(void **)
 
 static void test_two_connected_robots_cross_a_gap_and_neither_falls(void **)
 {
-    SimConfig c = quiet_config("gaps", 2, 20.0);
+    SimConfig c = narrow_gaps_config(2, 20.0);
     c.controller = "none";
     // A train facing the gap: robot 0 behind, robot 1 0.72 m ahead (bodies
     // 12 cm apart, inside the gripper's reach).
@@ -87,7 +87,7 @@ static void test_two_connected_robots_cross_a_gap_and_neither_falls(void **)
 
 static void test_released_robot_over_the_gap_falls(void **)
 {
-    SimConfig c = quiet_config("gaps", 2, 20.0);
+    SimConfig c = narrow_gaps_config(2, 20.0);
     c.controller = "none";
     c.start_poses = {{{0.33f, 4.0f}, 0.0f}, {{1.05f, 4.0f}, 0.0f}};
     Simulation s(c);

@@ -94,7 +94,7 @@ static void test_latency_delays_delivery(void **)
 
 static void test_a_fallen_robot_receives_nothing_and_the_drop_is_counted(void **)
 {
-    SimConfig c = quiet_config("gaps", 2, 10.0);
+    SimConfig c = narrow_gaps_config(2, 10.0);
     c.controller = "none";
     c.start_poses = {{{0.4f, 2.0f}, 0.0f}, {{0.9f, 5.0f}, 0.0f}};
     Simulation s(c);

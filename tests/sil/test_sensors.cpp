@@ -28,7 +28,7 @@ static void test_ir_readings_rise_as_a_robot_approaches_a_wall(void **)
 
 static void test_gap_sensors_see_the_gap_before_the_centre_reaches_it(void **)
 {
-    SimConfig c = quiet_config("gaps", 1, 10.0);
+    SimConfig c = narrow_gaps_config(1, 10.0);
     c.controller = "none";
     // First gap spans x in [1.064, 1.734]; front sensor 0.25 m ahead.
     c.start_poses = {{{0.5f, 4.0f}, 0.0f}};

@@ -97,6 +97,7 @@ inline double num(const std::string &s) { return std::strtod(s.c_str(), nullptr)
 using sil::constant_wheels;
 using sil::kVmaxWheel;
 using sil::quiet_config;
+using sil::narrow_gaps_config;
 using sil::run_until;
 
 inline void assert_near(double a, double b, double tol)

@@ -61,7 +61,7 @@ void assert_px_near(Px a, Px b, int tol)
 // gaps) at V_max for 6 s, from y = 2 to about y = 5, its LED green.
 SimConfig straight_up_config(int robots = 1)
 {
-    SimConfig c = quiet_config("gaps", robots, 6.0);
+    SimConfig c = narrow_gaps_config(robots, 6.0);
     c.controller = "none";
     c.start_poses = {{{0.5f, 2.0f}, 1.5707964f}};
     if (robots == 2) c.start_poses.push_back({{0.5f, 7.3f}, 0.0f});  // faces the first gap (x from 1.064)

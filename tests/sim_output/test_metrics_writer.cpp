@@ -106,7 +106,7 @@ static void test_a_shorter_interval_reports_the_firmware_reward_of_each(void **)
 static void test_json_holds_config_layout_rows_totals_and_version(void **)
 {
     ScratchDir dir;
-    SimConfig c = quiet_config("gaps", 2, 50.0, 42);
+    SimConfig c = narrow_gaps_config(2, 50.0, 42);
     c.radio.loss_prob = 0.25f;
     Simulation sim(c);
     MetricsWriter w(dir.str());
@@ -152,7 +152,7 @@ static void test_json_holds_config_layout_rows_totals_and_version(void **)
 static void test_a_fall_is_recorded_with_robot_id_and_time(void **)
 {
     ScratchDir dir;
-    SimConfig c = quiet_config("gaps", 2, 45.0);
+    SimConfig c = narrow_gaps_config(2, 45.0);
     c.controller = "none";
     // Robot 1 (index 0) drives into the first gap (x in [1.064, 1.734]); robot 2 stands still.
     c.start_poses = {{{0.5f, 4.0f}, 0.0f}, {{0.5f, 2.0f}, 0.0f}};
