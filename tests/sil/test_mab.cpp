@@ -138,12 +138,54 @@ static void test_the_swarm_keeps_deciding_when_a_robot_fails(void **)
     }
 }
 
+// Chapter 4's point in one run: on the gaps preset no single robot can
+// leave its surface, and the learners, with Table 7.1's nine heuristics,
+// choose bridging and cross. With Roulette Wheel and voting (the chapter's
+// default), seeds 1–3, 2000 s, noise on, measured: 5765–7197 robot-seconds
+// of bridging, the first robot on surface 2 at 188–805 s, all five surfaces
+// reached, no falls. Asked: bridging chosen, a robot on a second surface,
+// nobody falls. (MAX-SUM, an argmax over summed scores, tried bridging in
+// its first interval on seed 1, scored the low reward of assembling and
+// never chose it again: bridging pays only after the crossing. The
+// campaigns in docs/ch4 measure how often that happens.)
+static void test_an_mab_swarm_on_gaps_bridges_to_a_second_surface(void **)
+{
+    for (const char *decide : {"vote"}) {
+        for (uint64_t seed = 1; seed <= 3; ++seed) {
+            SimConfig c = quiet_config("gaps", 5, 2000.0, seed);
+            c.noise = SensorNoise{};
+            c.controller = std::string("mab:rw:") + decide + ":9";
+            Simulation s(c);
+            int bridging_ticks = 0, farthest = 0;
+            double first_across_s = -1.0;
+            while (s.ticks() < s.total_ticks()) {
+                s.tick();
+                if (s.ticks() % 20 != 0) continue;  // every second
+                for (int i = 0; i < 5; ++i) {
+                    const int h = s.robot(i).mind().heuristic;
+                    bridging_ticks += h == BHV_BRIDGING_H || h == BHV_BRIDGING_V ? 1 : 0;
+                    const int k = s.layout().surface_index(s.robot(i).pose().p);
+                    if (k > farthest) farthest = k;
+                    if (k >= 1 && first_across_s < 0.0) first_across_s = s.time_s();
+                }
+            }
+            std::printf("%s seed %llu: %d robot-seconds bridging, first on surface 2 at %.0f s, farthest surface %d, "
+                        "%d falls\n", decide, static_cast<unsigned long long>(seed), bridging_ticks, first_across_s,
+                        farthest + 1, s.falls());
+            assert_true(bridging_ticks > 0);
+            assert_true(farthest >= 1);
+            assert_int_equal(s.falls(), 0);
+        }
+    }
+}
+
 int main()
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_five_robots_agree_after_every_decision),
         cmocka_unit_test(test_agreement_survives_twenty_percent_loss),
         cmocka_unit_test(test_the_swarm_keeps_deciding_when_a_robot_fails),
+        cmocka_unit_test(test_an_mab_swarm_on_gaps_bridges_to_a_second_surface),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
