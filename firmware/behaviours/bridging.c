@@ -29,9 +29,11 @@ bridging_config_t bridging_default_config(void)
         /* Rule 9: "dirt behind". Never-cleaned surface reads 1.0; one pass
          * leaves 0.851 (§3.2.1): above 0.9 the surface behind is mostly dirty. */
         .dirt_behind = 0.9f,
-        /* A head waits for the first member at most this long in all (two
-         * docking attempts), then gives up. */
-        .head_timeout_ms = 120000u,
+        /* A head waits for the first member at most this long in all (one
+         * and a half docking attempts), then gives up and roams: with the
+         * 20 s of a blocked approach (docking.c), no robot stands for two
+         * minutes on end (the watchdog's window, test_behaviours.cpp). */
+        .head_timeout_ms = 90000u,
         /* Long enough for the rest to finish assembling without it. */
         .backoff_ms = 60000u,
         /* Beacons every 250 ms (robot.c): four of them say "no gap" before a

@@ -30,6 +30,10 @@ docking_config_t docking_default_config(void)
         /* A 4 m approach at V_max takes 8 s; a partner waited for may take
          * its own attempt. 60 s bounds the wait for one that fell or left. */
         .timeout_ms = 60000u,
+        /* The approach point 5 cm nearer at least every 20 s (at the 0.15
+         * m/s of the last stretch that is 3 m), or the way is blocked. */
+        .progress_m = 0.05f,
+        .stuck_ms = 20000u,
     };
     return cfg;
 }
@@ -41,6 +45,8 @@ void docking_start(docking_t *d, const sense_t *s, float partner_x_m, float part
     d->start_ms = s->now_ms;
     d->waits = 0u;
     d->hold = false;
+    d->best_m = 1e9f;
+    d->best_ms = s->now_ms;
     docking_retarget(d, partner_x_m, partner_y_m, heading_rad);
 }
 
@@ -88,9 +94,21 @@ docking_phase_t docking_step(docking_t *d, const docking_config_t *cfg,
     const float back = cfg->d_dock_m + cfg->approach_extra_m;
     const float ax = d->partner_x_m - back * ux, ay = d->partner_y_m - back * uy;
     float bx, by;
+    if (d->phase != DOCKING_APPROACH) {
+        d->best_m = 1e9f; /* progress is measured afresh on the next approach */
+        d->best_ms = s->now_ms;
+    }
     if (d->phase == DOCKING_APPROACH) {
         to_body(s, ax - s->position.x_m, ay - s->position.y_m, &bx, &by);
-        if (sqrtf(bx * bx + by * by) >= cfg->approach_tol_m) {
+        const float dist = sqrtf(bx * bx + by * by);
+        if (dist < d->best_m - cfg->progress_m) {
+            d->best_m = dist;
+            d->best_ms = s->now_ms;
+        } else if ((uint32_t)(s->now_ms - d->best_ms) >= cfg->stuck_ms) {
+            d->phase = DOCKING_FAILED; /* blocked on the way (a pillar, a knot of robots) */
+            return d->phase;
+        }
+        if (dist >= cfg->approach_tol_m) {
             *cmd = target_reaching_point(reach, drive, bx, by); /* Eq. 3.3 */
             return d->phase;
         }

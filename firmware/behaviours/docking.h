@@ -7,8 +7,9 @@
  * heading, then creeps straight at the partner and closes the gripper the
  * moment the gripper camera sees the partner's LED green, and only then
  * (rule 7). A partner whose LED is not green is waited for, standing. Every
- * phase is bounded by one timeout: nobody waits forever for a partner that
- * fell, left or was removed.
+ * phase is bounded by one timeout, and an approach that stops getting
+ * nearer fails sooner: nobody waits forever for a partner that fell, left
+ * or was removed, or behind a pillar.
  *
  * LED: green means "docked, open for connection" (rule 6), red "not
  * docked", off "not assembling". */
@@ -31,6 +32,8 @@ typedef struct docking_config {
     float creep_v_mps;         /* the last stretch, straight at the partner */
     float creep_min_m;         /* closer than this to the partner without a connection: failed */
     uint32_t timeout_ms;       /* the whole attempt */
+    float progress_m;          /* approaching: this much nearer ... */
+    uint32_t stuck_ms;         /* ... at least this often, or failed */
 } docking_config_t;
 
 typedef enum docking_phase {
@@ -48,6 +51,8 @@ typedef struct docking {
     float partner_x_m, partner_y_m;  /* where the partner is (updated by the caller) */
     float heading_rad;               /* the docking heading: towards the partner */
     uint32_t waits;                  /* ticks spent standing before a non-green partner */
+    float best_m;                    /* nearest to the approach point so far */
+    uint32_t best_ms;                /* when it got that near */
     bool hold;                       /* the partner is not there yet: stand aligned at the
                                       * approach point instead of creeping (caller's choice) */
 } docking_t;

@@ -22,6 +22,9 @@ sweeping_config_t sweeping_default_config(void)
         .lane_m = 0.6f,
         /* 0.6 m sideways: a quarter turn, the run, a quarter turn back, ~6 s. */
         .shift_timeout_ms = 15000u,
+        /* Members hold the line's heading within a few hundredths of a
+         * radian; 0.3 rad off, the line is being turned. */
+        .max_turn_rad = 0.3f,
     };
     return cfg;
 }
@@ -63,16 +66,29 @@ void sweeping_line_step(bridging_state_t *st, const bhv_ctx_t *ctx, const bridgi
 {
     const sense_t *s = ctx->sense;
     out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
+    /* A line turned off its heading is being pushed round (seen: a pillar
+     * dragging along a line turned it 0.5 rad and walked it into a gap):
+     * every member sees it, and all come apart. */
+    if (st->fsm == BRIDGING_MOVE_FWD &&
+        fw_absf(fw_wrap_angle(bridging_heading_rad(st) - s->heading_rad)) > ctx->cfg->sweeping.max_turn_rad) {
+        split(st, ctx, out);
+        return;
+    }
     if (st->holding) {
-        /* A member copies the colour of the robot it holds, ahead of it. */
-        if (s->gripper_camera == HAL_LED_WHITE) {
+        /* A member copies the colour of the robot it holds, ahead of it:
+         * blue moves, green stands; white, or anything else (the robot ahead
+         * left the line), comes apart. */
+        if (s->gripper_camera == HAL_LED_BLUE) {
+            if (st->fsm != BRIDGING_MOVE_FWD) {
+                bridging_set_fsm(st, BRIDGING_MOVE_FWD, s);
+            }
+        } else if (s->gripper_camera == HAL_LED_GREEN) {
+            if (st->fsm == BRIDGING_MOVE_FWD) {
+                bridging_set_fsm(st, BRIDGING_DOCKED, s);
+            }
+        } else {
             split(st, ctx, out);
             return;
-        }
-        if (s->gripper_camera == HAL_LED_BLUE && st->fsm != BRIDGING_MOVE_FWD) {
-            bridging_set_fsm(st, BRIDGING_MOVE_FWD, s);
-        } else if (s->gripper_camera == HAL_LED_GREEN && st->fsm == BRIDGING_MOVE_FWD) {
-            bridging_set_fsm(st, BRIDGING_DOCKED, s);
         }
     } else {
         /* The head leads. */

@@ -41,6 +41,7 @@ typedef struct sweeping_config {
     uint32_t split_ms;           /* white shown this long before re-forming */
     float lane_m;                /* the new head moves this far sideways */
     uint32_t shift_timeout_ms;   /* ... or for at most this long */
+    float max_turn_rad;          /* a moving line this far off its heading comes apart */
 } sweeping_config_t;
 
 sweeping_config_t sweeping_default_config(void);

@@ -247,7 +247,7 @@ static void test_neighbourhood_search_cleans_more_than_exploring_on_patchy_dirt(
 
 static void test_every_heuristic_on_every_preset_keeps_moving_and_never_falls(void **)
 {
-    const char *heuristics[] = {"circling", "raster_h", "raster_v", "neighbourhood", "bridging_h", "bridging_v"};
+    const char *heuristics[] = {"circling", "raster_h", "raster_v", "neighbourhood", "bridging_h", "bridging_v", "sweeping"};
     const char *presets[] = {"empty", "obstacles", "gaps", "gaps_obstacles", "dynamic_obstacles"};
     constexpr double kRun_s = 1800.0;
     constexpr float kProgress_m = 0.3f;
@@ -259,14 +259,14 @@ static void test_every_heuristic_on_every_preset_keeps_moving_and_never_falls(vo
     // (a robot pushed over the edge by a neighbour while it turned at the
     // edge, 1 fall); Raster Scan (vertical) on dynamic obstacles, seed 6
     // (0.30 m in one window, on the limit).
-    // Bridging (H0, H8) over seeds 1, 3, 4, 5 on gaps and gaps_obstacles
-    // (16 runs of 30 min): one fall, H0 on gaps seed 5, a robot roaming
-    // after giving up a docking attempt (on the gaps preset a horizontal
-    // line never fits a 1.06 m surface; every docking attempt past the
-    // head meets the gap and is given up, test_bridging.cpp) and pushed over
-    // the edge in the corridor, as Exploring is. Bridging robots stand while
-    // docking (60 s at most) and as heads (120 s in all); the windows below
-    // are longer than both.
+    // The line heuristics (H0, H8 Bridging, H1 Sweeping) over seeds 1, 3, 5
+    // on gaps, gaps_obstacles and obstacles (27 runs of 30 min): no falls.
+    // On the gaps preset a horizontal line never fits a 1.06 m surface:
+    // every H0 docking attempt past the head meets the gap and is given up
+    // (test_bridging.cpp), and the robots roam at half speed between
+    // attempts. Line robots stand while docking (20 s without getting
+    // nearer, 60 s in all), as heads (90 s in all) and as members of a line
+    // waiting for the rest; each bound is under the 2 min window below.
     constexpr uint64_t kSeed = 2;
     for (const char *h : heuristics) {
         for (const char *preset : presets) {

@@ -277,17 +277,17 @@ static void test_a_head_nobody_docks_to_gives_up(void **state)
     mate(&f, 2u, 2.0f, 0.0f, BRIDGING_DOCKING);
     step(&f);
     assert_int_equal(fsm(&f), BRIDGING_HEAD_READY);
-    for (uint32_t t = 1000u; t <= 121000u; t += 1000u) {
+    for (uint32_t t = 1000u; t <= 91000u; t += 1000u) {
         f.s.now_ms = t;
         mate(&f, 2u, 2.0f, 0.0f, BRIDGING_DOCKING);
         step(&f);
     }
-    assert_int_equal(fsm(&f), BRIDGING_BACKOFF); /* head_timeout 120 s */
+    assert_int_equal(fsm(&f), BRIDGING_BACKOFF); /* head_timeout 90 s */
     /* Back-off 60 s, then search. (The fake robot never moves, so the
      * dispatch's stall watch backs it off for 1.5 s now and then, without
      * calling the heuristic: step past that.) The other robot has left. */
     f.nbrs.count = 0u;
-    for (uint32_t t = 122000u; t <= 121000u + 63000u; t += 500u) {
+    for (uint32_t t = 92000u; t <= 91000u + 63000u; t += 500u) {
         f.s.now_ms = t;
         step(&f);
     }
