@@ -448,14 +448,9 @@ static void step_free(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
     const bool near = docking_to_approach_m(&st->dock, &ctx->cfg->docking, s) <= cfg->free_approach_m;
     out->avoid_collisions = ph == DOCKING_APPROACH && !near;
     if (ph == DOCKING_APPROACH && near) {
-        /* Without Alg. 4, slowly, and never pushing: a robot pushed at an
-         * edge falls (seen, with the approach at V_max). */
-        out->cmd.v_mps = fw_clampf(out->cmd.v_mps, -cfg->near_v_mps, cfg->near_v_mps);
-        const obstacle_t ob = collision_avoidance_nearest(s->ir, out->cmd.v_mps >= 0.0f);
-        const float off = fw_absf(fw_wrap_angle(ob.bearing_rad - (out->cmd.v_mps >= 0.0f ? 0.0f : FW_PI)));
-        if (ob.seen && ob.distance_m < cfg->near_clear_m && off <= 2.0f * HAL_IR_SPACING_RAD + 1e-3f) {
-            out->cmd.v_mps = 0.0f;
-        }
+        /* Without Alg. 4, slowly, and never pushing (seen: robots pushed
+         * over an edge by an approach at V_max). */
+        out->cmd = docking_gentle(s, out->cmd, cfg->near_v_mps, cfg->near_clear_m);
     }
     out->avoid_gaps = true;
 }

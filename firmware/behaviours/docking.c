@@ -4,6 +4,7 @@
 
 #include <math.h>
 
+#include "behaviours/collision_avoidance.h"
 #include "util/fw_math.h"
 
 docking_config_t docking_default_config(void)
@@ -156,6 +157,18 @@ docking_phase_t docking_step(docking_t *d, const docking_config_t *cfg,
     *cmd = target_reaching_point(reach, drive, bx, by);
     cmd->v_mps = fw_clampf(cmd->v_mps, 0.0f, cfg->creep_v_mps);
     return d->phase;
+}
+
+body_twist_t docking_gentle(const sense_t *s, body_twist_t cmd, float v_cap_mps, float clear_m)
+{
+    cmd.v_mps = fw_clampf(cmd.v_mps, -v_cap_mps, v_cap_mps);
+    const bool forward = cmd.v_mps >= 0.0f;
+    const obstacle_t ob = collision_avoidance_nearest(s->ir, forward);
+    const float off = fw_absf(fw_wrap_angle(ob.bearing_rad - (forward ? 0.0f : FW_PI)));
+    if (ob.seen && ob.distance_m < clear_m && off <= 2.0f * HAL_IR_SPACING_RAD + 1e-3f) {
+        cmd.v_mps = 0.0f;
+    }
+    return cmd;
 }
 
 float docking_to_approach_m(const docking_t *d, const docking_config_t *cfg, const sense_t *s)

@@ -74,6 +74,13 @@ docking_phase_t docking_step(docking_t *d, const docking_config_t *cfg,
                              const diff_drive_config_t *drive, const hal_t *hal,
                              const sense_t *s, body_twist_t *cmd);
 
+/* Close to other robots without Alg. 4 (whose ω_multi would keep a robot
+ * from turning to a point beside a wall or a line): at most v_cap_mps, and
+ * stopped (still turning) by anything within clear_m ahead in the
+ * direction of travel (±60°) — slow, and never pushing: a robot pushed at
+ * an edge falls. */
+body_twist_t docking_gentle(const sense_t *s, body_twist_t cmd, float v_cap_mps, float clear_m);
+
 /* Distance [m] from the robot to the attempt's approach point. */
 float docking_to_approach_m(const docking_t *d, const docking_config_t *cfg, const sense_t *s);
 

@@ -146,8 +146,12 @@ bool sweeping_shift_step(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_
         st->shift_pending = false; /* there, or a gap or the time says no farther */
         return false;
     }
-    out->cmd = target_reaching_point(ctx->reach, ctx->drive, bx, by); /* Eq. 3.3 */
-    out->avoid_collisions = true;
+    /* Eq. 3.3, gently: the old line's members stand right beside us, and
+     * Alg. 4 among them held the head still (seen: no lane change after
+     * the first coming apart). */
+    out->cmd = docking_gentle(s, target_reaching_point(ctx->reach, ctx->drive, bx, by),
+                              ctx->cfg->bridging.near_v_mps, ctx->cfg->bridging.near_clear_m);
+    out->avoid_collisions = false;
     out->avoid_gaps = true;
     return true;
 }
