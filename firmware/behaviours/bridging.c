@@ -36,6 +36,10 @@ bridging_config_t bridging_default_config(void)
         .head_timeout_ms = 90000u,
         /* Long enough for the rest to finish assembling without it. */
         .backoff_ms = 60000u,
+        /* A member standing in a line this long gives up: the line waits
+         * for robots docking (60 s each at most, docking.c), so this is a
+         * fault's bound, under the watchdog's 2 min (test_behaviours.cpp). */
+        .stand_timeout_ms = 110000u,
         /* Beacons every 250 ms (robot.c): four of them say "no gap" before a
          * member leaves the crossing. */
         .cross_hold_ms = 1000u,
@@ -137,7 +141,7 @@ static bool ahead_is_mate(const bridging_state_t *st, const bhv_ctx_t *ctx)
         const neighbour_t *n = &ctx->neighbours->n[i];
         const float dx = n->x_m - ax, dy = n->y_m - ay;
         if (dx * dx + dy * dy <= tol * tol) {
-            return n->heuristic == st->heuristic;
+            return n->heuristic == st->heuristic && bridging_fsm_connected(fsm_of(n));
         }
     }
     return false;
@@ -521,6 +525,13 @@ static void step_line(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
     if (!st->holding && !g->behind_me && !fsm_crossing((int8_t)st->fsm) &&
         (fsm_moving((int8_t)st->fsm) || st->fsm == BRIDGING_DOCKED)) {
         enter(st, BRIDGING_SEARCH, s); /* a line of one */
+        return;
+    }
+    /* Standing in a line too long: whatever it waits for is not coming
+     * (every wait has an end). */
+    if ((st->fsm == BRIDGING_DOCKED || (st->fsm == BRIDGING_HEAD_READY && g->behind_me)) &&
+        (uint32_t)(s->now_ms - st->since_ms) >= cfg->stand_timeout_ms) {
+        give_up(st, ctx);
         return;
     }
     docking_signal(ctx->hal, true);

@@ -71,6 +71,7 @@ typedef struct bridging_config {
     float dirt_behind;           /* rule 9: dirt behind above this → move backwards */
     uint32_t head_timeout_ms;    /* a head nobody docks to gives up */
     uint32_t backoff_ms;         /* after giving up: roam this long */
+    uint32_t stand_timeout_ms;   /* standing in a line longer than this: give up */
     uint32_t adopt_after_ms;     /* standing this long, follow members whose beacons say they move */
     uint32_t cross_hold_ms;      /* crossing lasts this long after the last gap seen */
     float free_approach_m;       /* docking: no Alg. 4 this near the approach point */
