@@ -19,6 +19,7 @@ add_library(swarmhh_firmware STATIC
   behaviours/raster_scan.c
   behaviours/neighbourhood.c
   behaviours/docking.c
+  behaviours/line.c
   behaviours/bridging.c
   behaviours/sweeping.c
   robot/sense.c

@@ -1,24 +1,17 @@
-/* H0 and H8 Bridging (bridging.h): the FSM of Fig. 5.7 over the beacons of
- * nearby bridging robots, the docking primitive and control messages. */
+/* H0 and H8 Bridging (bridging.h): the organism's motion — the move signal
+ * as a control message, crossing gaps locked, reversing at obstacles —
+ * over the line machinery (line.c). */
 #include "behaviours/bridging.h"
 
 #include <math.h>
 
 #include "behaviours/collision_avoidance.h"
 #include "behaviours/heuristic.h"
-#include "behaviours/sweeping.h"
 #include "util/fw_math.h"
-#include "util/fw_random.h"
 
 bridging_config_t bridging_default_config(void)
 {
     bridging_config_t cfg = {
-        /* Not in the thesis ("nearby"): the IR range is 0.53 m and the radio's
-         * 200 m (Table 4.1); 4 m takes in a start area of five robots (its
-         * radius is 1.4 m) and leaves apart groups at opposite walls of the
-         * 8 m surface. */
-        .group_radius_m = 4.0f,
-        .expected_group = 0u, /* §5.4.2: the group size is not known */
         /* "a pre-defined fixed speed" (§5.4.2), not given: half V_max. */
         .move_v_mps = 0.25f,
         /* Ahead of the leading end: stopping from 0.25 m/s takes one tick
@@ -29,222 +22,44 @@ bridging_config_t bridging_default_config(void)
         /* Rule 9: "dirt behind". Never-cleaned surface reads 1.0; one pass
          * leaves 0.851 (§3.2.1): above 0.9 the surface behind is mostly dirty. */
         .dirt_behind = 0.9f,
-        /* A head waits for the first member at most this long in all (one
-         * and a half docking attempts), then gives up and roams: with the
-         * 20 s of a blocked approach (docking.c), no robot stands for two
-         * minutes on end (the watchdog's window, test_behaviours.cpp). */
-        .head_timeout_ms = 90000u,
-        /* Long enough for the rest to finish assembling without it. */
-        .backoff_ms = 60000u,
-        /* A member standing in a line this long gives up: the line waits
-         * for robots docking (60 s each at most, docking.c), so this is a
-         * fault's bound, under the watchdog's 2 min (test_behaviours.cpp). */
-        .stand_timeout_ms = 110000u,
         /* Beacons every 250 ms (robot.c): four of them say "no gap" before a
          * member leaves the crossing. */
         .cross_hold_ms = 1000u,
         /* Four beacon periods (robot.c: 250 ms) after a stop, members still
          * reporting a move missed it... or we missed the move. */
         .adopt_after_ms = 1000u,
-        /* Alg. 4 guards the approach until this near the approach point:
-         * two and a half body lengths, past the members already in line. */
-        .free_approach_m = 1.5f,
-        /* There, at most 0.15 m/s, and stopped by anything within 0.05 m
-         * ahead (±60°): it turns, and waits, but does not push. */
-        .near_v_mps = 0.15f,
-        .near_clear_m = 0.05f,
-        /* Steering for a point 1 m down the track: a gentle correction, the
-         * line's own length is 3 m for five robots. */
-        .lookahead_m = 1.0f,
-        /* Searching at half V_max: Alg. 6 at V_max in the gaps layout's
-         * 1.06 m corridors pushed robots over the edge (Exploring: 9 falls in
-         * 30 min, tests/sil/test_behaviours.cpp). */
-        .roam_v_mps = 0.25f,
     };
     return cfg;
 }
 
-bool bridging_fsm_connected(int8_t fsm)
-{
-    return fsm == BRIDGING_HEAD_READY || fsm == BRIDGING_DOCKED || fsm == BRIDGING_MOVE_FWD ||
-           fsm == BRIDGING_MOVE_BACK || fsm == BRIDGING_CROSS_FWD || fsm == BRIDGING_CROSS_BACK;
-}
-
-static bool fsm_moving(int8_t fsm)
-{
-    return fsm == BRIDGING_MOVE_FWD || fsm == BRIDGING_MOVE_BACK || fsm == BRIDGING_CROSS_FWD ||
-           fsm == BRIDGING_CROSS_BACK;
-}
-
-static bool fsm_crossing(int8_t fsm) { return fsm == BRIDGING_CROSS_FWD || fsm == BRIDGING_CROSS_BACK; }
-
-static bool fsm_backward(int8_t fsm) { return fsm == BRIDGING_MOVE_BACK || fsm == BRIDGING_CROSS_BACK; }
-
-float bridging_line_heading_rad(bridging_axis_t axis)
-{
-    return axis == BRIDGING_HORIZONTAL ? FW_PI : -0.5f * FW_PI; /* facing the head: −x or −y */
-}
-
-/* Rules 1–3 compare the coordinate along the axis. */
-static float along(bridging_axis_t axis, float x, float y) { return axis == BRIDGING_HORIZONTAL ? x : y; }
-
-/* Distance from the head's end: the head has the least (rule 1, bridging:
- * the least coordinate; a sweeping line travelling +axis: the greatest). */
-static float key(const bridging_state_t *st, float x, float y) { return -st->dir * along(st->axis, x, y); }
-
-/* a nearer the head than b (ties by id, so every robot agrees). */
-static bool before(const bridging_state_t *st, float ax, float ay, uint16_t aid, float bx, float by, uint16_t bid)
-{
-    const float ca = key(st, ax, ay), cb = key(st, bx, by);
-    return ca < cb || (ca == cb && aid < bid);
-}
-
-float bridging_heading_rad(const bridging_state_t *st)
-{
-    const float h = bridging_line_heading_rad(st->axis);
-    return st->dir < 0.0f ? h : fw_wrap_angle(h + FW_PI);
-}
-
-/* The FSM state in a beacon (sweeping lines add their direction, bit 6). */
-static int8_t fsm_of(const neighbour_t *n) { return (int8_t)(n->state & 0x3F); }
-
-
-/* A bridging neighbour of ours near enough to group with. */
-static bool groupmate(const bridging_state_t *st, const bhv_ctx_t *ctx, const neighbour_t *n)
-{
-    const float dx = n->x_m - ctx->sense->position.x_m, dy = n->y_m - ctx->sense->position.y_m;
-    const float r = ctx->cfg->bridging.group_radius_m;
-    return n->heuristic == st->heuristic && fsm_of(n) != (int8_t)BRIDGING_BACKOFF &&
-           fsm_of(n) != (int8_t)BRIDGING_SPLIT &&
-           dx * dx + dy * dy <= r * r;
-}
-
-static const neighbour_t *find(const neighbours_t *t, uint16_t id)
-{
-    for (uint8_t i = 0; i < t->count; ++i) {
-        if (t->n[i].id == id) {
-            return &t->n[i];
-        }
-    }
-    return NULL;
-}
-
-/* The robot one spacing ahead of us (the one we hold) still bridges, by
- * its beacon. */
-static bool ahead_is_mate(const bridging_state_t *st, const bhv_ctx_t *ctx)
-{
-    const sense_t *s = ctx->sense;
-    const float d = ctx->cfg->docking.d_dock_m;
-    const float ax = s->position.x_m + d * cosf(s->heading_rad), ay = s->position.y_m + d * sinf(s->heading_rad);
-    const float tol = 0.5f * d; /* beacons lag a period: 6 cm at 0.25 m/s */
-    for (uint8_t i = 0; i < ctx->neighbours->count; ++i) {
-        const neighbour_t *n = &ctx->neighbours->n[i];
-        const float dx = n->x_m - ax, dy = n->y_m - ay;
-        if (dx * dx + dy * dy <= tol * tol) {
-            return n->heuristic == st->heuristic && bridging_fsm_connected(fsm_of(n));
-        }
-    }
-    return false;
-}
-
-typedef bridging_view_t group_view_t; /* bridging.h */
-
-static group_view_t look(const bridging_state_t *st, const bhv_ctx_t *ctx)
-{
-    const sense_t *s = ctx->sense;
-    const uint16_t me = hal_robot_id(ctx->hal);
-    const float px = s->position.x_m, py = s->position.y_m;
-    const float spacing = ctx->cfg->docking.d_dock_m;
-    group_view_t g = { 0u, 0u, false, -1, NULL, NULL, false, 1u, false, 0.0f };
-    const neighbours_t *t = ctx->neighbours;
-    for (uint8_t i = 0; i < t->count; ++i) {
-        const neighbour_t *n = &t->n[i];
-        if (!groupmate(st, ctx, n)) {
-            continue;
-        }
-        if (bridging_fsm_connected(fsm_of(n))) {
-            g.connected++;
-            g.crossing = g.crossing || fsm_crossing(fsm_of(n));
-            if (fsm_moving(fsm_of(n))) {
-                g.moving_fsm = fsm_of(n);
-            }
-            g.dir = (n->state & 0x40) != 0 ? 1.0f : -1.0f;
-            if (g.end == NULL || before(st, g.end->x_m, g.end->y_m, g.end->id, n->x_m, n->y_m, n->id)) {
-                g.end = n;
-            }
-            /* Behind us: past us along the axis by about one spacing, on our line. */
-            const float d_along = key(st, n->x_m, n->y_m) - key(st, px, py);
-            const float d_side = st->axis == BRIDGING_HORIZONTAL ? n->y_m - py : n->x_m - px;
-            if (d_along > 0.5f * spacing && d_along < 1.5f * spacing && fw_absf(d_side) < 0.5f * spacing) {
-                g.behind_me = true;
-            }
-        } else {
-            g.undocked++;
-            if (g.head == NULL || before(st, n->x_m, n->y_m, n->id, g.head->x_m, g.head->y_m, g.head->id)) {
-                g.head = n;
-            }
-        }
-    }
-    /* Without a line the head is the undocked robot least along the axis
-     * (rule 1), which may be us. */
-    if (g.end == NULL && g.undocked > 0u &&
-        (g.head == NULL || before(st, px, py, me, g.head->x_m, g.head->y_m, g.head->id))) {
-        g.self_is_head = true;
-    }
-    /* Rule 5: our rank among the undocked robots behind the line's end (or
-     * behind the head, who is not ranked). */
-    for (uint8_t i = 0; i < t->count; ++i) {
-        const neighbour_t *n = &t->n[i];
-        if (!groupmate(st, ctx, n) || bridging_fsm_connected(fsm_of(n)) || (g.end == NULL && n == g.head)) {
-            continue;
-        }
-        if (before(st, n->x_m, n->y_m, n->id, px, py, me)) {
-            g.rank++;
-        }
-    }
-    return g;
-}
-
-static void enter(bridging_state_t *st, bridging_fsm_t fsm, const sense_t *s)
-{
-    if (fsm_moving((int8_t)fsm) && !fsm_moving((int8_t)st->fsm)) {
-        /* The line's track: our lateral coordinate as the organism sets off. */
-        st->lateral_m = st->axis == BRIDGING_HORIZONTAL ? s->position.y_m : s->position.x_m;
-    }
-    st->fsm = fsm;
-    st->since_ms = s->now_ms;
-}
-
-void bridging_set_fsm(bridging_state_t *st, bridging_fsm_t fsm, const sense_t *s) { enter(st, fsm, s); }
-
-static void send(bhv_output_t *out, const bhv_ctx_t *ctx, bool start, bridging_fsm_t state)
+static void send(bhv_output_t *out, const bhv_ctx_t *ctx, bool start, line_fsm_t state)
 {
     out->send_control = true;
     out->control = (bhv_control_msg_t){ .sender_id = hal_robot_id(ctx->hal),
                                         .start = start,
                                         .control_state = (int8_t)state,
-                                        .direction = fsm_backward((int8_t)state) ? BHV_DIRECTION_BACKWARD
+                                        .direction = line_fsm_backward((int8_t)state) ? BHV_DIRECTION_BACKWARD
                                                                                  : BHV_DIRECTION_FORWARD,
                                         .recipient = BHV_RECIPIENT_BROADCAST };
 }
 
 /* The move signal of a member to the organism: our state becomes `state`. */
-static void signal_move(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out, bridging_fsm_t state)
+static void signal_move(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out, line_fsm_t state)
 {
     send(out, ctx, true, state);
-    enter(st, state, ctx->sense);
+    line_set_fsm(st, state, ctx->sense);
     st->moves_sent++;
 }
 
 /* Condition 7 (rule 8), checked by the line's last member: every nearby
  * bridging robot connected — or, swarm-level (§4.3.2), the known group
  * size reached. Rule 9 picks the direction. */
-static void maybe_start(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g, bhv_output_t *out)
+static void maybe_start(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g, bhv_output_t *out)
 {
     const bridging_config_t *cfg = &ctx->cfg->bridging;
+    const uint8_t expected = ctx->cfg->line.expected_group;
     const bool tail = st->holding && !g->behind_me;
-    const bool complete = g->undocked == 0u ||
-                          (cfg->expected_group > 0u && (uint32_t)g->connected + 1u >= cfg->expected_group);
+    const bool complete = g->undocked == 0u || (expected > 0u && (uint32_t)g->connected + 1u >= expected);
     if (!tail || !complete) {
         return;
     }
@@ -255,214 +70,37 @@ static void maybe_start(bridging_state_t *st, const bhv_ctx_t *ctx, const group_
     } else {
         backward = (hal_random_u32(ctx->hal) & 1u) != 0u;
     }
-    signal_move(st, ctx, out, backward ? BRIDGING_MOVE_BACK : BRIDGING_MOVE_FWD);
+    signal_move(st, ctx, out, backward ? LINE_MOVE_BACK : LINE_MOVE_FWD);
 }
 
 /* Rule 10 and the organism's stop: control messages from groupmates. */
-static void receive(bridging_state_t *st, const bhv_ctx_t *ctx)
+void bridging_receive(line_state_t *st, const bhv_ctx_t *ctx)
 {
     const uint16_t me = hal_robot_id(ctx->hal);
     for (uint8_t i = 0; ctx->inbox != NULL && i < ctx->inbox->count; ++i) {
         const bhv_control_msg_t *m = &ctx->inbox->msg[i];
-        const neighbour_t *n = find(ctx->neighbours, m->sender_id);
-        if ((m->recipient != BHV_RECIPIENT_BROADCAST && m->recipient != me) || n == NULL ||
-            !groupmate(st, ctx, n) || !bridging_fsm_connected((int8_t)st->fsm)) {
+        if ((m->recipient != BHV_RECIPIENT_BROADCAST && m->recipient != me) ||
+            line_mate(st, ctx, m->sender_id) == NULL || !line_fsm_connected((int8_t)st->fsm)) {
             continue;
         }
         const bool back = m->direction == BHV_DIRECTION_BACKWARD;
         if (!m->start) {
             /* Stop to absorb a newcomer; never over a gap (condition 8). */
-            if (fsm_moving((int8_t)st->fsm) && !fsm_crossing((int8_t)st->fsm)) {
-                enter(st, st->holding ? BRIDGING_DOCKED : BRIDGING_HEAD_READY, ctx->sense);
+            if (line_fsm_moving((int8_t)st->fsm) && !line_fsm_crossing((int8_t)st->fsm)) {
+                line_set_fsm(st, st->holding ? LINE_DOCKED : LINE_HEAD_READY, ctx->sense);
             }
-        } else if (fsm_crossing((int8_t)st->fsm)) {
-            st->fsm = back ? BRIDGING_CROSS_BACK : BRIDGING_CROSS_FWD;
+        } else if (line_fsm_crossing((int8_t)st->fsm)) {
+            st->fsm = back ? LINE_CROSS_BACK : LINE_CROSS_FWD;
         } else {
-            enter(st, back ? BRIDGING_MOVE_BACK : BRIDGING_MOVE_FWD, ctx->sense); /* rule 10 */
+            line_set_fsm(st, back ? LINE_MOVE_BACK : LINE_MOVE_FWD, ctx->sense); /* rule 10 */
         }
     }
-}
-
-/* Alg. 6's straight runs with Alg. 4 and 5 (Fig. 5.7, conditions 1, 2). */
-static void roam(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
-{
-    exploring_config_t ecfg = ctx->cfg->exploring;
-    ecfg.v_exp_mps = ctx->cfg->bridging.roam_v_mps;
-    out->cmd = exploring_step(&st->roam, &ecfg, ctx->drive, ctx->hal, ctx->sense);
-    out->avoid_collisions = true;
-    out->avoid_gaps = true;
-    hal_led_set(ctx->hal, st->fsm == BRIDGING_BACKOFF ? HAL_LED_OFF : HAL_LED_RED);
-}
-
-/* Start (or re-aim) docking behind the line's end, or behind the head. */
-static void aim(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g)
-{
-    const neighbour_t *ref = g->end != NULL ? g->end : g->head;
-    const float spacing = ctx->cfg->docking.d_dock_m;
-    const float heading = bridging_heading_rad(st);
-    /* The robot ahead of us: rank − 1 spacings behind the reference, on its
-     * line (rule 5: x_h + r_i · d_dock with the line's end for the head). */
-    const float k = -st->dir * (float)(g->rank - 1u) * spacing;
-    const float qx = st->axis == BRIDGING_HORIZONTAL ? ref->x_m + k : ref->x_m;
-    const float qy = st->axis == BRIDGING_HORIZONTAL ? ref->y_m : ref->y_m + k;
-    if (st->fsm != BRIDGING_DOCKING) {
-        enter(st, BRIDGING_DOCKING, ctx->sense);
-        docking_start(&st->dock, ctx->sense, qx, qy, heading);
-    } else {
-        if (g->rank < st->rank) {
-            st->dock.start_ms = ctx->sense->now_ms; /* the line grew: a fresh wait */
-        }
-        docking_retarget(&st->dock, qx, qy, heading);
-    }
-    st->rank = g->rank;
-    st->shift_pending = false; /* only a head moves over a lane */
-    st->partner_id = g->rank == 1u ? ref->id : 0u;
-    /* Only the first in rank may close in; the others hold at their
-     * approach point until the line reaches them. */
-    st->dock.hold = g->rank != 1u;
-}
-
-static void give_up(bridging_state_t *st, const bhv_ctx_t *ctx)
-{
-    if (ctx->sense->gripper == HAL_GRIPPER_CONNECTED) {
-        hal_gripper_disconnect(ctx->hal);
-    }
-    st->gave_up++;
-    st->head_ms = 0u;
-    st->partner_id = 0u;
-    st->holding = false;
-    enter(st, BRIDGING_BACKOFF, ctx->sense);
-}
-
-void bridging_enter(bridging_state_t *st, bridging_axis_t axis, const bhv_ctx_t *ctx)
-{
-    bridging_enter_line(st, axis, (int8_t)(axis == BRIDGING_HORIZONTAL ? BHV_BRIDGING_H : BHV_BRIDGING_V),
-                        -1.0f, false, ctx);
-}
-
-void bridging_enter_line(bridging_state_t *st, bridging_axis_t axis, int8_t heuristic, float dir, bool sweep,
-                         const bhv_ctx_t *ctx)
-{
-    st->axis = axis;
-    st->heuristic = heuristic;
-    st->dir = dir;
-    st->sweep = sweep;
-    st->shift_pending = false;
-    st->splits = 0u;
-    st->fsm = BRIDGING_SEARCH;
-    st->since_ms = ctx->sense->now_ms;
-    st->last_gap_ms = 0u;
-    st->last_reverse_ms = ctx->sense->now_ms;
-    st->lateral_m = 0.0f;
-    st->head_ms = 0u;
-    st->last_step_ms = ctx->sense->now_ms;
-    st->rank = 1u;
-    st->partner_id = 0u;
-    st->holding = false;
-    docking_start(&st->dock, ctx->sense, 0.0f, 0.0f, 0.0f);
-    exploring_enter(&st->roam);
-    st->moves_sent = 0u;
-    st->reversals = 0u;
-    st->crossings = 0u;
-    st->gave_up = 0u;
-}
-
-/* Unconnected states: search, head, docking, backoff. */
-static void step_free(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g, bhv_output_t *out)
-{
-    const sense_t *s = ctx->sense;
-    const bridging_config_t *cfg = &ctx->cfg->bridging;
-    if (st->fsm == BRIDGING_SPLIT) {
-        sweeping_split_step(st, ctx, out);
-        return;
-    }
-    if (st->sweep && g->dir != 0.0f && g->dir != st->dir && st->fsm != BRIDGING_HEAD) {
-        st->dir = g->dir; /* a sweeping line's way: its members' beacons */
-    }
-    if (st->fsm == BRIDGING_BACKOFF) {
-        if ((uint32_t)(s->now_ms - st->since_ms) >= cfg->backoff_ms) {
-            enter(st, BRIDGING_SEARCH, s);
-        }
-        roam(st, ctx, out);
-        return;
-    }
-    if (g->end == NULL && g->undocked == 0u) { /* nobody to bridge with */
-        enter(st, BRIDGING_SEARCH, s);
-        roam(st, ctx, out);
-        return;
-    }
-    if (g->end != NULL && g->moving_fsm >= 0) { /* a line on the move: wait for it to stop */
-        if (st->fsm != BRIDGING_SEARCH) {
-            enter(st, BRIDGING_SEARCH, s);
-        }
-        roam(st, ctx, out);
-        return;
-    }
-    if (g->end == NULL && g->self_is_head) { /* rule 4 */
-        if (st->head_ms >= cfg->head_timeout_ms) {
-            give_up(st, ctx); /* head too long, nobody docked */
-            roam(st, ctx, out);
-            return;
-        }
-        if (st->fsm != BRIDGING_HEAD) {
-            enter(st, BRIDGING_HEAD, s);
-        }
-        hal_led_set(ctx->hal, HAL_LED_RED);
-        if (st->sweep && st->shift_pending && sweeping_shift_step(st, ctx, out)) {
-            return; /* a sweeping head moves over a lane first (Fig. 4.4(e)) */
-        }
-        if (docking_turn_to(ctx->reach, ctx->drive, s, bridging_heading_rad(st),
-                            ctx->cfg->docking.align_tol_rad, &out->cmd)) {
-            enter(st, BRIDGING_HEAD_READY, s);
-            docking_signal(ctx->hal, true);
-        }
-        return;
-    }
-    if (st->fsm == BRIDGING_DOCKING && (s->gap[HAL_GAP_FRONT] || s->gap[HAL_GAP_BACK])) {
-        /* The connection point lies over or beyond a gap: no robot on its
-         * own may go there (seen: horizontal lines on the gaps preset's
-         * 1.06 m surfaces put every member past the first behind a gap, and
-         * Eq. 3.3 pulled robots in against Alg. 5). */
-        give_up(st, ctx);
-        roam(st, ctx, out);
-        return;
-    }
-    aim(st, ctx, g);
-    docking_signal(ctx->hal, false);
-    const docking_phase_t ph = docking_step(&st->dock, &ctx->cfg->docking, ctx->reach, ctx->drive,
-                                            ctx->hal, s, &out->cmd);
-    if (ph == DOCKING_DONE) {
-        st->holding = true;
-        enter(st, BRIDGING_DOCKED, s);
-        docking_signal(ctx->hal, true); /* rule 6 */
-        if (!st->sweep) {
-            maybe_start(st, ctx, g, out);
-        }
-        return;
-    }
-    if (ph == DOCKING_FAILED) {
-        give_up(st, ctx);
-        roam(st, ctx, out);
-        return;
-    }
-    /* Alg. 4 and 5 on the way; the last metre, the turn and the creep are
-     * left to Eq. 3.3: Alg. 4's ω_multi (K_ω = 10 /s) would keep a robot
-     * beside a wall or its line from turning to a point beside it (seen:
-     * 45 s circling 0.13 m from the approach point). */
-    const bool near = docking_to_approach_m(&st->dock, &ctx->cfg->docking, s) <= cfg->free_approach_m;
-    out->avoid_collisions = ph == DOCKING_APPROACH && !near;
-    if (ph == DOCKING_APPROACH && near) {
-        /* Without Alg. 4, slowly, and never pushing (seen: robots pushed
-         * over an edge by an approach at V_max). */
-        out->cmd = docking_gentle(s, out->cmd, cfg->near_v_mps, cfg->near_clear_m);
-    }
-    out->avoid_gaps = true;
 }
 
 /* The leading end in the direction of travel sees an obstacle (cond. 10, 11). */
-static bool blocked_ahead(const bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g)
+static bool blocked_ahead(const line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g)
 {
-    const bool back = fsm_backward((int8_t)st->fsm);
+    const bool back = line_fsm_backward((int8_t)st->fsm);
     const bool leading = back ? !g->behind_me : ctx->sense->gripper == HAL_GRIPPER_OPEN;
     if (!leading) {
         return false;
@@ -475,92 +113,26 @@ static bool blocked_ahead(const bridging_state_t *st, const bhv_ctx_t *ctx, cons
     return false;
 }
 
-/* Every member steers for a point lookahead_m down the line where it was
- * when the organism first moved (its lateral coordinate then): they steer
- * alike, so the welds are not wrenched, and a line does not drift sideways
- * off its surface (seen: 0.4 m in 3 min holding the heading alone, the
- * members' headings differing by their docking errors). */
-body_twist_t bridging_track_twist(const bridging_state_t *st, const bhv_ctx_t *ctx, bool backward, float v_mps)
-{
-    const sense_t *s = ctx->sense;
-    /* Along the members' heading is along −dir · axis. */
-    const float travel = (backward ? 1.0f : -1.0f) * -st->dir;
-    const float la = along(st->axis, s->position.x_m, s->position.y_m) + travel * ctx->cfg->bridging.lookahead_m;
-    const float tx = st->axis == BRIDGING_HORIZONTAL ? la : st->lateral_m;
-    const float ty = st->axis == BRIDGING_HORIZONTAL ? st->lateral_m : la;
-    float want = atan2f(ty - s->position.y_m, tx - s->position.x_m);
-    if (backward) {
-        want = fw_wrap_angle(want + FW_PI);
-    }
-    const float err = fw_wrap_angle(want - s->heading_rad);
-    const body_twist_t turn = target_reaching_twist(ctx->reach, ctx->drive, 0.0f, 0.0f, err);
-    return (body_twist_t){ .v_mps = (backward ? -1.0f : 1.0f) * v_mps, .omega_radps = turn.omega_radps };
-}
-
-/* Connected states: head ready, docked, moving, crossing. */
-static void step_line(bridging_state_t *st, const bhv_ctx_t *ctx, const group_view_t *g, bhv_output_t *out)
+/* A connected H0/H8 member (the line machinery has done its part): the
+ * move signal (conditions 7, rule 8–10), crossing (8, 9), reversing (10,
+ * 11) and stopping for a newcomer. */
+void bridging_line_step(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g, bhv_output_t *out)
 {
     const sense_t *s = ctx->sense;
     const bridging_config_t *cfg = &ctx->cfg->bridging;
-    out->avoid_collisions = false; /* the IR sees our own members */
-    out->avoid_gaps = false;       /* a line crosses gaps */
-    out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
-
-    /* The robot we hold left the heuristic (its beacon says so, or stops)
-     * or the run (the gripper is found open): let go; we head what is
-     * behind us, or search again if nothing is. Over a gap we hold on
-     * whatever its beacon says: letting go there drops someone. */
-    if (st->holding && (s->gripper != HAL_GRIPPER_CONNECTED ||
-                        (!fsm_crossing((int8_t)st->fsm) && !ahead_is_mate(st, ctx)))) {
-        if (s->gripper == HAL_GRIPPER_CONNECTED) {
-            hal_gripper_disconnect(ctx->hal);
-        }
-        st->holding = false;
-        st->partner_id = 0u;
-        enter(st, g->behind_me ? BRIDGING_HEAD_READY : BRIDGING_SEARCH, s);
-        if (st->fsm == BRIDGING_SEARCH) {
-            return;
-        }
-    }
-    if (!st->holding && !g->behind_me && !fsm_crossing((int8_t)st->fsm) &&
-        (fsm_moving((int8_t)st->fsm) || st->fsm == BRIDGING_DOCKED)) {
-        enter(st, BRIDGING_SEARCH, s); /* a line of one */
-        return;
-    }
-    /* Standing in a line too long: whatever it waits for is not coming
-     * (every wait has an end). */
-    if ((st->fsm == BRIDGING_DOCKED || (st->fsm == BRIDGING_HEAD_READY && g->behind_me)) &&
-        (uint32_t)(s->now_ms - st->since_ms) >= cfg->stand_timeout_ms) {
-        give_up(st, ctx);
-        return;
-    }
     docking_signal(ctx->hal, true);
-
-    if (st->fsm == BRIDGING_HEAD_READY || st->fsm == BRIDGING_DOCKED) {
-        if (!st->sweep && g->moving_fsm >= 0 && (uint32_t)(s->now_ms - st->since_ms) >= cfg->adopt_after_ms) {
+    if (st->fsm == LINE_HEAD_READY || st->fsm == LINE_DOCKED) {
+        if (g->moving_fsm >= 0 && (uint32_t)(s->now_ms - st->since_ms) >= cfg->adopt_after_ms) {
             /* A lost move signal: the members' beacons say they move. Not
              * sooner: a stop leaves beacons saying "moving" for a beacon
              * period, and following them undid the stop (seen). */
-            enter(st, fsm_backward(g->moving_fsm) ? BRIDGING_MOVE_BACK : BRIDGING_MOVE_FWD, s);
-        } else if (!st->holding && !g->behind_me) { /* a head nobody has docked to yet */
-            if (g->undocked == 0u) {
-                enter(st, BRIDGING_SEARCH, s);
-                return;
-            }
-            if (st->head_ms >= cfg->head_timeout_ms) {
-                give_up(st, ctx);
-                return;
-            }
-        } else if (!st->sweep) {
+            line_set_fsm(st, line_fsm_backward(g->moving_fsm) ? LINE_MOVE_BACK : LINE_MOVE_FWD, s);
+        } else if (st->holding || g->behind_me) {
             maybe_start(st, ctx, g, out);
         }
-        if (!st->sweep && !fsm_moving((int8_t)st->fsm)) {
+        if (!line_fsm_moving((int8_t)st->fsm)) {
             return;
         }
-    }
-    if (st->sweep) {
-        sweeping_line_step(st, ctx, g, out); /* H1: the line moves by LED colours */
-        return;
     }
 
     /* Moving (conditions 7–11). */
@@ -568,76 +140,36 @@ static void step_line(bridging_state_t *st, const bhv_ctx_t *ctx, const group_vi
     if (over_gap || g->crossing) {
         st->last_gap_ms = s->now_ms;
     }
-    const bool back = fsm_backward((int8_t)st->fsm);
+    const bool back = line_fsm_backward((int8_t)st->fsm);
     const bool crossing_now = over_gap || g->crossing ||
-                              (fsm_crossing((int8_t)st->fsm) &&
+                              (line_fsm_crossing((int8_t)st->fsm) &&
                                (uint32_t)(s->now_ms - st->last_gap_ms) < cfg->cross_hold_ms);
-    if (crossing_now && !fsm_crossing((int8_t)st->fsm)) {
+    if (crossing_now && !line_fsm_crossing((int8_t)st->fsm)) {
         st->crossings++; /* condition 8 */
     }
-    st->fsm = crossing_now ? (back ? BRIDGING_CROSS_BACK : BRIDGING_CROSS_FWD)
-                           : (back ? BRIDGING_MOVE_BACK : BRIDGING_MOVE_FWD); /* 8, 9 */
+    st->fsm = crossing_now ? (back ? LINE_CROSS_BACK : LINE_CROSS_FWD)
+                           : (back ? LINE_MOVE_BACK : LINE_MOVE_FWD); /* 8, 9 */
     /* A newcomer to absorb: the tail stops the organism (not over a gap). */
     if (!crossing_now && g->undocked > 0u && g->end != NULL && !g->behind_me && g->moving_fsm >= 0 &&
-        cfg->expected_group == 0u) {
-        send(out, ctx, false, BRIDGING_DOCKED);
-        enter(st, BRIDGING_DOCKED, s);
+        ctx->cfg->line.expected_group == 0u) {
+        send(out, ctx, false, LINE_DOCKED);
+        line_set_fsm(st, LINE_DOCKED, s);
         return;
     }
     if (blocked_ahead(st, ctx, g) && (uint32_t)(s->now_ms - st->last_reverse_ms) >= cfg->reverse_hold_ms) {
-        const bool crossing = fsm_crossing((int8_t)st->fsm);
-        const bridging_fsm_t next = back ? (crossing ? BRIDGING_CROSS_FWD : BRIDGING_MOVE_FWD)
-                                         : (crossing ? BRIDGING_CROSS_BACK : BRIDGING_MOVE_BACK);
+        const bool crossing = line_fsm_crossing((int8_t)st->fsm);
+        const line_fsm_t next = back ? (crossing ? LINE_CROSS_FWD : LINE_MOVE_FWD)
+                                         : (crossing ? LINE_CROSS_BACK : LINE_MOVE_BACK);
         send(out, ctx, true, next); /* conditions 10, 11 */
         st->fsm = next;
         st->last_reverse_ms = s->now_ms;
         st->reversals++;
     }
-    out->cmd = bridging_track_twist(st, ctx, fsm_backward((int8_t)st->fsm), cfg->move_v_mps);
+    out->cmd = line_track_twist(st, ctx, line_fsm_backward((int8_t)st->fsm), cfg->move_v_mps);
 }
 
-void bridging_step(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
+void bridging_enter(line_state_t *st, line_axis_t axis, const bhv_ctx_t *ctx)
 {
-    out->beacon = true; /* §5.4.2: heuristic and location, continuously */
-    receive(st, ctx);
-    const group_view_t g = look(st, ctx);
-    /* Time as a head nobody has docked to, across the head's flips to
-     * search and back while the others come and go (seen: a head at a
-     * wall, turning on the spot for 6 min as dockers gave up in turn). */
-    const uint32_t dt = (uint32_t)(ctx->sense->now_ms - st->last_step_ms);
-    st->last_step_ms = ctx->sense->now_ms;
-    if (g.behind_me || st->holding) {
-        st->head_ms = 0u;
-    } else if (st->fsm == BRIDGING_HEAD || st->fsm == BRIDGING_HEAD_READY) {
-        st->head_ms += dt;
-    }
-    if (bridging_fsm_connected((int8_t)st->fsm)) {
-        step_line(st, ctx, &g, out);
-    } else {
-        out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
-        out->avoid_collisions = false;
-        out->avoid_gaps = true;
-        step_free(st, ctx, &g, out);
-    }
-    out->beacon_state = (int8_t)((int)st->fsm | (st->dir > 0.0f ? 0x40 : 0)); /* bit 6: a sweeping line's way */
-}
-
-void bridging_exit(bridging_state_t *st, const bhv_ctx_t *ctx)
-{
-    (void)st;
-    docking_release(ctx->hal, ctx->sense);
-}
-
-bool bridging_locked(const bridging_state_t *st) { return fsm_crossing((int8_t)st->fsm); }
-
-bool bridging_roaming(const bridging_state_t *st)
-{
-    return st->fsm == BRIDGING_SEARCH || st->fsm == BRIDGING_BACKOFF;
-}
-
-void bridging_blocked(bridging_state_t *st, const bhv_ctx_t *ctx)
-{
-    /* Wedged while roaming: Alg. 6 starts again turning hard, either way. */
-    const float w = ctx->drive->omega_max_radps;
-    st->roam.omega_radps = (hal_random_u32(ctx->hal) & 1u) != 0u ? w : -w;
+    line_enter(st, axis, (int8_t)(axis == LINE_ALONG_X ? BHV_BRIDGING_H : BHV_BRIDGING_V),
+                        -1.0f, false, ctx);
 }

@@ -30,6 +30,7 @@ bhv_config_t bhv_default_config(void)
         .raster_scan = raster_scan_default_config(),
         .neighbourhood = neighbourhood_default_config(),
         .docking = docking_default_config(),
+        .line = line_default_config(),
         .bridging = bridging_default_config(),
         .sweeping = sweeping_default_config(),
         .progress = {
@@ -86,7 +87,7 @@ bool bhv_implemented(bhv_id_t id)
     }
 }
 
-/* The line heuristics: H0, H8 and H1 share the line machinery (bridging.h). */
+/* The line heuristics: H0, H8 and H1 share the line machinery (line.h). */
 static bool is_bridging(bhv_id_t id) { return id == BHV_BRIDGING_H || id == BHV_BRIDGING_V || id == BHV_SWEEPING; }
 
 static bool watches_progress(bhv_id_t id)
@@ -98,7 +99,7 @@ static bool watches_progress(bhv_id_t id)
  * robot docking or in a line stands still for good reasons. */
 static bool watched(const bhv_state_t *st)
 {
-    return watches_progress(st->id) || (is_bridging(st->id) && bridging_roaming(&st->u.bridging));
+    return watches_progress(st->id) || (is_bridging(st->id) && line_roaming(&st->u.line));
 }
 
 static void progress_restart(bhv_progress_t *p, const sense_t *s)
@@ -126,7 +127,7 @@ static void progress_blocked(bhv_state_t *st, const bhv_ctx_t *ctx)
     case BHV_BRIDGING_H:
     case BHV_BRIDGING_V:
     case BHV_SWEEPING:
-        bridging_blocked(&st->u.bridging, ctx);
+        line_blocked(&st->u.line, ctx);
         break;
     default:
         break;
@@ -212,13 +213,13 @@ bool bhv_enter(bhv_state_t *st, bhv_id_t id, const bhv_ctx_t *ctx)
         neighbourhood_enter(&st->u.neighbourhood, ctx->sense);
         break;
     case BHV_BRIDGING_H:
-        bridging_enter(&st->u.bridging, BRIDGING_HORIZONTAL, ctx);
+        bridging_enter(&st->u.line, LINE_ALONG_X, ctx);
         break;
     case BHV_BRIDGING_V:
-        bridging_enter(&st->u.bridging, BRIDGING_VERTICAL, ctx);
+        bridging_enter(&st->u.line, LINE_ALONG_Y, ctx);
         break;
     case BHV_SWEEPING:
-        sweeping_enter(&st->u.bridging, ctx);
+        sweeping_enter(&st->u.line, ctx);
         break;
     default: /* refused above */
         break;
@@ -233,7 +234,7 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
     out->beacon = st->id == BHV_FLOCKING; /* §4.3.5: teammates average our position */
     out->beacon_state = 0;
     out->send_control = false;
-    if (is_bridging(st->id) && !bridging_roaming(&st->u.bridging)) {
+    if (is_bridging(st->id) && !line_roaming(&st->u.line)) {
         progress_restart(&st->progress, ctx->sense); /* the window starts when it roams */
     }
     if (watched(st) && progress_step(st, ctx, out)) {
@@ -268,7 +269,7 @@ void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
     case BHV_BRIDGING_H:
     case BHV_BRIDGING_V:
     case BHV_SWEEPING:
-        bridging_step(&st->u.bridging, ctx, out); /* sets the flags too */
+        line_step(&st->u.line, ctx, out); /* sets the flags too */
         break;
     default: /* not implemented: stand still (bhv_enter refuses these) */
         out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
@@ -299,7 +300,7 @@ void bhv_exit(bhv_state_t *st, const bhv_ctx_t *ctx)
     case BHV_BRIDGING_H:
     case BHV_BRIDGING_V:
     case BHV_SWEEPING:
-        bridging_exit(&st->u.bridging, ctx); /* gripper released, LED off */
+        line_exit(&st->u.line, ctx); /* gripper released, LED off */
         break;
     default:
         /* No heuristic may leave the robot attached to a partner. */
@@ -316,7 +317,7 @@ bool bhv_locked(const bhv_state_t *st)
     case BHV_BRIDGING_H:
     case BHV_BRIDGING_V:
     case BHV_SWEEPING: /* never crosses: its head comes apart at a gap */
-        return bridging_locked(&st->u.bridging); /* §5.4.2 condition 8 */
+        return line_locked(&st->u.line); /* §5.4.2 condition 8 */
     default:
         return false;
     }

@@ -8,6 +8,7 @@
 #include <stdbool.h>
 
 #include "behaviours/bridging.h"
+#include "behaviours/line.h"
 #include "behaviours/circling.h"
 #include "behaviours/docking.h"
 #include "behaviours/exploring.h"
@@ -69,7 +70,8 @@ typedef struct bhv_config {
     raster_scan_config_t raster_scan;     /* H5 and H6 */
     neighbourhood_config_t neighbourhood;
     docking_config_t docking;             /* shared by H0, H1, H8 */
-    bridging_config_t bridging;           /* H0 and H8, and H1's assembly */
+    line_config_t line;                   /* H0, H1, H8: assembling a line */
+    bridging_config_t bridging;           /* H0 and H8: the organism's motion */
     sweeping_config_t sweeping;           /* H1 */
     bhv_progress_config_t progress;
     /* H4, H5, H6, H7: with the back gap sensor over a gap (and the front one
@@ -92,7 +94,7 @@ typedef struct bhv_state {
         circling_state_t circling;
         raster_scan_state_t raster_scan; /* H5 and H6 */
         neighbourhood_state_t neighbourhood;
-        bridging_state_t bridging;       /* H0, H8, and H1 (sweeping.h) */
+        line_state_t line;           /* H0, H1, H8 (line.h) */
     } u;
     bhv_progress_t progress;             /* the stall watch */
 } bhv_state_t;

@@ -1,6 +1,6 @@
 /* H1 Sweeping (sweeping.h): the LED-coordinated motion of a sweeping line,
  * its coming apart and the new head's lane change; the assembly is the
- * line machinery's (bridging.c). */
+ * line machinery's (line.c). */
 #include "behaviours/sweeping.h"
 
 #include <math.h>
@@ -29,10 +29,10 @@ sweeping_config_t sweeping_default_config(void)
     return cfg;
 }
 
-void sweeping_enter(bridging_state_t *st, const bhv_ctx_t *ctx)
+void sweeping_enter(line_state_t *st, const bhv_ctx_t *ctx)
 {
     /* §5.4.1: a vertical line; first way down (−y), head at the least y. */
-    bridging_enter_line(st, BRIDGING_VERTICAL, (int8_t)BHV_SWEEPING, -1.0f, true, ctx);
+    line_enter(st, LINE_ALONG_Y, (int8_t)BHV_SWEEPING, -1.0f, true, ctx);
 }
 
 /* Obstacle or gap ahead of the head (Fig. 4.3 transitions 6, 7). */
@@ -48,7 +48,7 @@ static bool blocked(const bhv_ctx_t *ctx)
 }
 
 /* Transition 8: let go, show white; the line will re-form the other way. */
-static void split(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
+static void split(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
 {
     if (ctx->sense->gripper == HAL_GRIPPER_CONNECTED) {
         hal_gripper_disconnect(ctx->hal);
@@ -57,20 +57,20 @@ static void split(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
     st->dir = -st->dir;          /* transition 5 after re-forming */
     st->shift_pending = true;    /* if we head the new line */
     st->splits++;
-    bridging_set_fsm(st, BRIDGING_SPLIT, ctx->sense);
+    line_set_fsm(st, LINE_SPLIT, ctx->sense);
     hal_led_set(ctx->hal, HAL_LED_WHITE);
     out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
 }
 
-void sweeping_line_step(bridging_state_t *st, const bhv_ctx_t *ctx, const bridging_view_t *g, bhv_output_t *out)
+void sweeping_line_step(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g, bhv_output_t *out)
 {
     const sense_t *s = ctx->sense;
     out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
     /* A line turned off its heading is being pushed round (seen: a pillar
      * dragging along a line turned it 0.5 rad and walked it into a gap):
      * every member sees it, and all come apart. */
-    if (st->fsm == BRIDGING_MOVE_FWD &&
-        fw_absf(fw_wrap_angle(bridging_heading_rad(st) - s->heading_rad)) > ctx->cfg->sweeping.max_turn_rad) {
+    if (st->fsm == LINE_MOVE_FWD &&
+        fw_absf(fw_wrap_angle(line_heading_rad(st) - s->heading_rad)) > ctx->cfg->sweeping.max_turn_rad) {
         split(st, ctx, out);
         return;
     }
@@ -79,12 +79,12 @@ void sweeping_line_step(bridging_state_t *st, const bhv_ctx_t *ctx, const bridgi
          * blue moves, green stands; white, or anything else (the robot ahead
          * left the line), comes apart. */
         if (s->gripper_camera == HAL_LED_BLUE) {
-            if (st->fsm != BRIDGING_MOVE_FWD) {
-                bridging_set_fsm(st, BRIDGING_MOVE_FWD, s);
+            if (st->fsm != LINE_MOVE_FWD) {
+                line_set_fsm(st, LINE_MOVE_FWD, s);
             }
         } else if (s->gripper_camera == HAL_LED_GREEN) {
-            if (st->fsm == BRIDGING_MOVE_FWD) {
-                bridging_set_fsm(st, BRIDGING_DOCKED, s);
+            if (st->fsm == LINE_MOVE_FWD) {
+                line_set_fsm(st, LINE_DOCKED, s);
             }
         } else {
             split(st, ctx, out);
@@ -92,28 +92,28 @@ void sweeping_line_step(bridging_state_t *st, const bhv_ctx_t *ctx, const bridgi
         }
     } else {
         /* The head leads. */
-        const uint8_t expected = ctx->cfg->bridging.expected_group;
+        const uint8_t expected = ctx->cfg->line.expected_group;
         const bool complete = g->undocked == 0u || (expected > 0u && (uint32_t)g->connected + 1u >= expected);
-        if (st->fsm == BRIDGING_HEAD_READY && g->behind_me && complete) {
+        if (st->fsm == LINE_HEAD_READY && g->behind_me && complete) {
             if (blocked(ctx)) {
                 split(st, ctx, out); /* transitions 6, 7, then 5 */
                 return;
             }
-            bridging_set_fsm(st, BRIDGING_MOVE_FWD, s); /* transition 4 */
-        } else if (st->fsm == BRIDGING_MOVE_FWD && blocked(ctx)) {
+            line_set_fsm(st, LINE_MOVE_FWD, s); /* transition 4 */
+        } else if (st->fsm == LINE_MOVE_FWD && blocked(ctx)) {
             split(st, ctx, out);
             return;
         }
     }
-    if (st->fsm == BRIDGING_MOVE_FWD) {
+    if (st->fsm == LINE_MOVE_FWD) {
         hal_led_set(ctx->hal, HAL_LED_BLUE);
-        out->cmd = bridging_track_twist(st, ctx, false, ctx->cfg->sweeping.v_mps);
+        out->cmd = line_track_twist(st, ctx, false, ctx->cfg->sweeping.v_mps);
     } else {
         hal_led_set(ctx->hal, HAL_LED_GREEN);
     }
 }
 
-void sweeping_split_step(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
+void sweeping_split_step(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
 {
     out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
     out->avoid_collisions = false;
@@ -122,11 +122,11 @@ void sweeping_split_step(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_
         hal_led_set(ctx->hal, HAL_LED_WHITE);
         return;
     }
-    bridging_set_fsm(st, BRIDGING_SEARCH, ctx->sense);
+    line_set_fsm(st, LINE_SEARCH, ctx->sense);
     hal_led_set(ctx->hal, HAL_LED_RED);
 }
 
-bool sweeping_shift_step(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
+bool sweeping_shift_step(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
 {
     const sense_t *s = ctx->sense;
     const sweeping_config_t *cfg = &ctx->cfg->sweeping;
@@ -150,7 +150,7 @@ bool sweeping_shift_step(bridging_state_t *st, const bhv_ctx_t *ctx, bhv_output_
      * Alg. 4 among them held the head still (seen: no lane change after
      * the first coming apart). */
     out->cmd = docking_gentle(s, target_reaching_point(ctx->reach, ctx->drive, bx, by),
-                              ctx->cfg->bridging.near_v_mps, ctx->cfg->bridging.near_clear_m);
+                              ctx->cfg->line.near_v_mps, ctx->cfg->line.near_clear_m);
     out->avoid_collisions = false;
     out->avoid_gaps = true;
     return true;

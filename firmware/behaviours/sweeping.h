@@ -1,7 +1,7 @@
 /* H1 Sweeping (§4.3.1, Fig. 4.3, 4.4) in the dynamic form of §5.4.1.
  *
  * Sweeping robots assemble into a vertical line (§5.4.1) with the line
- * machinery bridging uses (bridging.h: head by coordinate, docking behind
+ * machinery bridging uses (line.h: head by coordinate, docking behind
  * the line's end, LED green once docked, connect only to green); the line
  * then moves as one along its axis and back, and comes apart at obstacles
  * and gaps to re-form the other way one lane over.
@@ -30,7 +30,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#include "behaviours/bridging.h"
+#include "behaviours/line.h"
 
 struct bhv_ctx;
 struct bhv_output;
@@ -46,16 +46,16 @@ typedef struct sweeping_config {
 
 sweeping_config_t sweeping_default_config(void);
 
-void sweeping_enter(bridging_state_t *st, const struct bhv_ctx *ctx);
+void sweeping_enter(line_state_t *st, const struct bhv_ctx *ctx);
 
-/* Called by the line machinery (bridging.c) for a connected sweeping robot. */
-void sweeping_line_step(bridging_state_t *st, const struct bhv_ctx *ctx, const bridging_view_t *g,
+/* Called by the line machinery (line.c) for a connected sweeping robot. */
+void sweeping_line_step(line_state_t *st, const struct bhv_ctx *ctx, const line_view_t *g,
                         struct bhv_output *out);
 
-/* BRIDGING_SPLIT: stand, white, then search again. */
-void sweeping_split_step(bridging_state_t *st, const struct bhv_ctx *ctx, struct bhv_output *out);
+/* LINE_SPLIT: stand, white, then search again. */
+void sweeping_split_step(line_state_t *st, const struct bhv_ctx *ctx, struct bhv_output *out);
 
 /* A new head's lane change; true while it lasts (out->cmd set). */
-bool sweeping_shift_step(bridging_state_t *st, const struct bhv_ctx *ctx, struct bhv_output *out);
+bool sweeping_shift_step(line_state_t *st, const struct bhv_ctx *ctx, struct bhv_output *out);
 
 #endif /* SWARMHH_FIRMWARE_BEHAVIOURS_SWEEPING_H */

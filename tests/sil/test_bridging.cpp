@@ -38,12 +38,12 @@ double run_until_organism(Simulation &s, int n, double t_max)
     return -1.0;
 }
 
-const bridging_state_t &bridging(const Simulation &s, int i) { return s.robot(i).firmware()->bhv.u.bridging; }
+const line_state_t &bridging(const Simulation &s, int i) { return s.robot(i).firmware()->bhv.u.line; }
 
 bool moving(const Simulation &s, int i)
 {
     const int f = bridging(s, i).fsm;
-    return f == BRIDGING_MOVE_FWD || f == BRIDGING_MOVE_BACK || f == BRIDGING_CROSS_FWD || f == BRIDGING_CROSS_BACK;
+    return f == LINE_MOVE_FWD || f == LINE_MOVE_BACK || f == LINE_CROSS_FWD || f == LINE_CROSS_BACK;
 }
 
 // The 20 m-wide variant of the gaps layout: the preset's 0.67 m gaps, two

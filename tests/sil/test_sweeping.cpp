@@ -38,7 +38,7 @@ float lane_x(const Simulation &s, int i)
     return sum / static_cast<float>(o.size());
 }
 
-const bridging_state_t &line(const Simulation &s, int i) { return s.robot(i).firmware()->bhv.u.bridging; }
+const line_state_t &line(const Simulation &s, int i) { return s.robot(i).firmware()->bhv.u.line; }
 
 uint32_t splits(const Simulation &s)
 {
@@ -84,7 +84,7 @@ static void test_the_line_forms_comes_apart_at_a_wall_and_reforms_the_other_way_
             s.tick();
             assert_int_equal(s.falls(), 0);
             int k = 0;
-            if (largest_organism(s, &k) >= 4 && line(s, k).fsm == BRIDGING_MOVE_FWD) reformed = s.time_s();
+            if (largest_organism(s, &k) >= 4 && line(s, k).fsm == LINE_MOVE_FWD) reformed = s.time_s();
         }
         std::printf("sweeping seed %llu: came apart at %.1f s, moving again the other way at %.1f s\n",
                     static_cast<unsigned long long>(seed), split_at, reformed);
@@ -121,7 +121,7 @@ static void test_the_line_comes_apart_at_a_pillar_and_reforms(void **)
             // Where the first robot to come apart stands: away from the walls
             // (2 m), it met a pillar.
             for (int i = 0; i < 5; ++i) {
-                if (line(s, i).fsm != BRIDGING_SPLIT) continue;
+                if (line(s, i).fsm != LINE_SPLIT) continue;
                 const Vec2 p = s.robot(i).pose().p;
                 const float w = s.layout().width_m;
                 if (p.x > 2.0f && p.y > 2.0f && p.x < w - 2.0f && p.y < w - 2.0f && !waiting) {

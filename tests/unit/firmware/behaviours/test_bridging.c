@@ -45,7 +45,7 @@ static void setup(fx_t *f, float x, float h)
     assert_true(bhv_enter(&f->st, BHV_BRIDGING_H, &f->ctx));
 }
 
-static void mate(fx_t *f, uint16_t id, float x, float y, bridging_fsm_t state)
+static void mate(fx_t *f, uint16_t id, float x, float y, line_fsm_t state)
 {
     const neighbour_t n = { .id = id, .heuristic = (int8_t)BHV_BRIDGING_H, .state = (int8_t)state,
                             .x_m = x, .y_m = y, .heading_rad = PI, .heard_ms = f->s.now_ms };
@@ -54,7 +54,7 @@ static void mate(fx_t *f, uint16_t id, float x, float y, bridging_fsm_t state)
 
 static void step(fx_t *f) { bhv_step(&f->st, &f->ctx, &f->out); }
 
-static bridging_fsm_t fsm(const fx_t *f) { return f->st.u.bridging.fsm; }
+static line_fsm_t fsm(const fx_t *f) { return f->st.u.line.fsm; }
 
 static void test_h0_and_h8_are_implemented_and_named(void **state)
 {
@@ -62,8 +62,8 @@ static void test_h0_and_h8_are_implemented_and_named(void **state)
     assert_true(bhv_implemented(BHV_BRIDGING_H));
     assert_true(bhv_implemented(BHV_BRIDGING_V));
     assert_int_equal(bhv_from_name("bridging_h"), BHV_BRIDGING_H);
-    assert_float_equal(bridging_line_heading_rad(BRIDGING_HORIZONTAL), PI, EPS);
-    assert_float_equal(bridging_line_heading_rad(BRIDGING_VERTICAL), -0.5f * PI, EPS);
+    assert_float_equal(line_axis_heading_rad(LINE_ALONG_X), PI, EPS);
+    assert_float_equal(line_axis_heading_rad(LINE_ALONG_Y), -0.5f * PI, EPS);
 }
 
 static void test_alone_it_searches_with_avoidance_and_beacons_its_state(void **state)
@@ -72,9 +72,9 @@ static void test_alone_it_searches_with_avoidance_and_beacons_its_state(void **s
     fx_t f;
     setup(&f, 1.0f, 0.0f);
     step(&f);
-    assert_int_equal(fsm(&f), BRIDGING_SEARCH);
+    assert_int_equal(fsm(&f), LINE_SEARCH);
     assert_true(f.out.beacon);
-    assert_int_equal(f.out.beacon_state, BRIDGING_SEARCH);
+    assert_int_equal(f.out.beacon_state, LINE_SEARCH);
     assert_true(f.out.avoid_collisions);
     assert_true(f.out.avoid_gaps);
     assert_false(f.out.send_control);
@@ -88,15 +88,15 @@ static void test_the_least_x_is_head_turns_to_face_minus_x_then_shows_green(void
     (void)state;
     fx_t f;
     setup(&f, 1.0f, 0.0f);
-    mate(&f, 2u, 2.0f, 0.0f, BRIDGING_SEARCH); /* rule 1: we have the least x */
+    mate(&f, 2u, 2.0f, 0.0f, LINE_SEARCH); /* rule 1: we have the least x */
     step(&f);
-    assert_int_equal(fsm(&f), BRIDGING_HEAD);
+    assert_int_equal(fsm(&f), LINE_HEAD);
     assert_float_equal(f.out.cmd.v_mps, 0.0f, EPS);
     assert_float_equal(fw_absf(f.out.cmd.omega_radps), 0.66f, EPS); /* rule 4: on the spot */
     assert_int_equal(f.fake.led, HAL_LED_RED);
     f.s.heading_rad = PI - 0.01f;
     step(&f);
-    assert_int_equal(fsm(&f), BRIDGING_HEAD_READY);
+    assert_int_equal(fsm(&f), LINE_HEAD_READY);
     assert_int_equal(f.fake.led, HAL_LED_GREEN); /* docked, open for connection */
 }
 
@@ -105,23 +105,23 @@ static void test_others_rank_behind_the_line_end_and_only_the_first_closes_in(vo
     (void)state;
     fx_t f;
     setup(&f, 3.0f, PI);
-    mate(&f, 7u, 1.0f, 0.0f, BRIDGING_HEAD_READY); /* the line's end */
+    mate(&f, 7u, 1.0f, 0.0f, LINE_HEAD_READY); /* the line's end */
     step(&f);
-    assert_int_equal(fsm(&f), BRIDGING_DOCKING);
-    assert_int_equal(f.st.u.bridging.rank, 1);
-    assert_int_equal(f.st.u.bridging.partner_id, 7);
+    assert_int_equal(fsm(&f), LINE_DOCKING);
+    assert_int_equal(f.st.u.line.rank, 1);
+    assert_int_equal(f.st.u.line.partner_id, 7);
     /* Rule 5: x_h + 1 · d_dock; the approach point 0.15 m farther. */
-    assert_float_equal(f.st.u.bridging.dock.partner_x_m, 1.0f, EPS);
-    assert_float_equal(docking_to_approach_m(&f.st.u.bridging.dock, &f.cfg.docking, &f.s), 1.105f, EPS);
+    assert_float_equal(f.st.u.line.dock.partner_x_m, 1.0f, EPS);
+    assert_float_equal(docking_to_approach_m(&f.st.u.line.dock, &f.cfg.docking, &f.s), 1.105f, EPS);
     /* Within 1.5 m of it: no Alg. 4, at most 0.15 m/s. */
     assert_false(f.out.avoid_collisions);
     assert_float_equal(f.out.cmd.v_mps, 0.15f, EPS);
     /* A second undocked robot nearer the end: we are second, and hold. */
-    mate(&f, 3u, 2.5f, 0.0f, BRIDGING_DOCKING);
+    mate(&f, 3u, 2.5f, 0.0f, LINE_DOCKING);
     step(&f);
-    assert_int_equal(f.st.u.bridging.rank, 2);
-    assert_true(f.st.u.bridging.dock.hold);
-    assert_float_equal(f.st.u.bridging.dock.partner_x_m, 1.745f, EPS); /* where rank 1 will be */
+    assert_int_equal(f.st.u.line.rank, 2);
+    assert_true(f.st.u.line.dock.hold);
+    assert_float_equal(f.st.u.line.dock.partner_x_m, 1.745f, EPS); /* where rank 1 will be */
 }
 
 static void test_a_docking_robot_that_meets_a_gap_gives_up(void **state)
@@ -129,14 +129,14 @@ static void test_a_docking_robot_that_meets_a_gap_gives_up(void **state)
     (void)state;
     fx_t f;
     setup(&f, 3.0f, PI);
-    mate(&f, 7u, 1.0f, 0.0f, BRIDGING_HEAD_READY);
+    mate(&f, 7u, 1.0f, 0.0f, LINE_HEAD_READY);
     step(&f);
-    assert_int_equal(fsm(&f), BRIDGING_DOCKING);
+    assert_int_equal(fsm(&f), LINE_DOCKING);
     f.s.gap[HAL_GAP_FRONT] = true;
     step(&f);
-    assert_int_equal(fsm(&f), BRIDGING_BACKOFF);
+    assert_int_equal(fsm(&f), LINE_BACKOFF);
     assert_true(f.out.avoid_gaps); /* Alg. 5 takes it away */
-    assert_int_equal(f.st.u.bridging.gave_up, 1);
+    assert_int_equal(f.st.u.line.gave_up, 1);
     assert_int_equal(f.fake.led, HAL_LED_OFF); /* ignored by the others meanwhile */
 }
 
@@ -144,7 +144,7 @@ static void test_a_docking_robot_that_meets_a_gap_gives_up(void **state)
 static void dock(fx_t *f)
 {
     f->s.position.x_m = 1.895f;
-    mate(f, 7u, 1.0f, 0.0f, BRIDGING_HEAD_READY);
+    mate(f, 7u, 1.0f, 0.0f, LINE_HEAD_READY);
     step(f); /* approach reached → align → creep */
     f->s.gripper_camera = HAL_LED_GREEN;
     step(f);
@@ -159,16 +159,18 @@ static void test_the_last_to_dock_sends_the_move_signal(void **state)
     f.s.dirt[HAL_DIRT_BACK] = 1.0f; /* rule 9: dirt behind → backwards */
     dock(&f);
     assert_int_equal(f.fake.connect_calls, 1);
-    assert_true(f.st.u.bridging.holding);
+    assert_true(f.st.u.line.holding);
     assert_int_equal(f.fake.led, HAL_LED_GREEN);
-    /* Condition 7: no undocked bridging robot heard. */
+    assert_int_equal(fsm(&f), LINE_DOCKED);
+    /* Condition 7, at the next tick: no undocked bridging robot heard. */
+    step(&f);
     assert_true(f.out.send_control);
     assert_true(f.out.control.start);
     assert_int_equal(f.out.control.direction, BHV_DIRECTION_BACKWARD);
-    assert_int_equal(f.out.control.control_state, BRIDGING_MOVE_BACK);
+    assert_int_equal(f.out.control.control_state, LINE_MOVE_BACK);
     assert_int_equal(f.out.control.recipient, BHV_RECIPIENT_BROADCAST);
-    assert_int_equal(fsm(&f), BRIDGING_MOVE_BACK);
-    assert_int_equal(f.st.u.bridging.moves_sent, 1);
+    assert_int_equal(fsm(&f), LINE_MOVE_BACK);
+    assert_int_equal(f.st.u.line.moves_sent, 1);
 }
 
 static void test_with_an_undocked_robot_near_the_line_waits(void **state)
@@ -176,15 +178,15 @@ static void test_with_an_undocked_robot_near_the_line_waits(void **state)
     (void)state;
     fx_t f;
     setup(&f, 3.0f, PI);
-    mate(&f, 9u, 4.0f, 1.0f, BRIDGING_SEARCH); /* not connected yet */
+    mate(&f, 9u, 4.0f, 1.0f, LINE_SEARCH); /* not connected yet */
     dock(&f);
-    assert_int_equal(fsm(&f), BRIDGING_DOCKED);
+    assert_int_equal(fsm(&f), LINE_DOCKED);
     assert_false(f.out.send_control);
     /* Swarm-level form (§4.3.2): two expected, two connected → move. */
-    f.cfg.bridging.expected_group = 2u;
+    f.cfg.line.expected_group = 2u;
     step(&f);
     assert_true(f.out.send_control);
-    assert_true(fsm(&f) == BRIDGING_MOVE_FWD || fsm(&f) == BRIDGING_MOVE_BACK);
+    assert_true(fsm(&f) == LINE_MOVE_FWD || fsm(&f) == LINE_MOVE_BACK);
 }
 
 static void test_a_member_starts_on_the_move_signal_and_is_locked_over_a_gap(void **state)
@@ -192,18 +194,18 @@ static void test_a_member_starts_on_the_move_signal_and_is_locked_over_a_gap(voi
     (void)state;
     fx_t f;
     setup(&f, 3.0f, PI);
-    mate(&f, 9u, 4.0f, 0.0f, BRIDGING_DOCKING); /* keeps us from sending the move ourselves */
+    mate(&f, 9u, 4.0f, 0.0f, LINE_DOCKING); /* keeps us from sending the move ourselves */
     dock(&f);
-    assert_int_equal(fsm(&f), BRIDGING_DOCKED);
+    assert_int_equal(fsm(&f), LINE_DOCKED);
     f.nbrs.count = 0u;
-    mate(&f, 7u, 1.0f, 0.0f, BRIDGING_HEAD_READY);
-    mate(&f, 9u, 2.64f, 0.0f, BRIDGING_DOCKED); /* docked behind us now */
-    f.inbox.msg[0] = (bhv_control_msg_t){ .sender_id = 9u, .start = true, .control_state = BRIDGING_MOVE_FWD,
+    mate(&f, 7u, 1.0f, 0.0f, LINE_HEAD_READY);
+    mate(&f, 9u, 2.64f, 0.0f, LINE_DOCKED); /* docked behind us now */
+    f.inbox.msg[0] = (bhv_control_msg_t){ .sender_id = 9u, .start = true, .control_state = LINE_MOVE_FWD,
                                           .direction = BHV_DIRECTION_FORWARD, .recipient = BHV_RECIPIENT_BROADCAST };
     f.inbox.count = 1u;
     step(&f);
     f.inbox.count = 0u;
-    assert_int_equal(fsm(&f), BRIDGING_MOVE_FWD); /* rule 10 */
+    assert_int_equal(fsm(&f), LINE_MOVE_FWD); /* rule 10 */
     assert_float_equal(f.out.cmd.v_mps, 0.25f, EPS);
     assert_false(f.out.avoid_collisions);
     assert_false(f.out.avoid_gaps);
@@ -211,16 +213,16 @@ static void test_a_member_starts_on_the_move_signal_and_is_locked_over_a_gap(voi
     f.s.gap[HAL_GAP_FRONT] = true; /* condition 8 */
     f.s.now_ms = 100u;
     step(&f);
-    assert_int_equal(fsm(&f), BRIDGING_CROSS_FWD);
+    assert_int_equal(fsm(&f), LINE_CROSS_FWD);
     assert_true(bhv_locked(&f.st));
-    assert_int_equal(f.out.beacon_state, BRIDGING_CROSS_FWD);
+    assert_int_equal(f.out.beacon_state, LINE_CROSS_FWD);
     f.s.gap[HAL_GAP_FRONT] = false;
     f.s.now_ms = 1099u; /* held for cross_hold (1 s) after the last gap */
     step(&f);
     assert_true(bhv_locked(&f.st));
     f.s.now_ms = 1100u; /* condition 9 */
     step(&f);
-    assert_int_equal(fsm(&f), BRIDGING_MOVE_FWD);
+    assert_int_equal(fsm(&f), LINE_MOVE_FWD);
     assert_false(bhv_locked(&f.st));
 }
 
@@ -229,27 +231,27 @@ static void test_the_leading_end_reverses_at_an_obstacle(void **state)
     (void)state;
     fx_t f;
     setup(&f, 1.0f, PI);
-    mate(&f, 2u, 2.0f, 0.0f, BRIDGING_SEARCH);
+    mate(&f, 2u, 2.0f, 0.0f, LINE_SEARCH);
     step(&f); /* head, already facing −x */
-    assert_int_equal(fsm(&f), BRIDGING_HEAD_READY);
+    assert_int_equal(fsm(&f), LINE_HEAD_READY);
     f.nbrs.count = 0u;
-    mate(&f, 2u, 1.745f, 0.0f, BRIDGING_MOVE_FWD); /* a member behind us, moving */
+    mate(&f, 2u, 1.745f, 0.0f, LINE_MOVE_FWD); /* a member behind us, moving */
     f.s.now_ms = 5000u;
-    f.inbox.msg[0] = (bhv_control_msg_t){ .sender_id = 2u, .start = true, .control_state = BRIDGING_MOVE_FWD,
+    f.inbox.msg[0] = (bhv_control_msg_t){ .sender_id = 2u, .start = true, .control_state = LINE_MOVE_FWD,
                                           .direction = BHV_DIRECTION_FORWARD, .recipient = BHV_RECIPIENT_BROADCAST };
     f.inbox.count = 1u;
     step(&f);
     f.inbox.count = 0u;
-    assert_int_equal(fsm(&f), BRIDGING_MOVE_FWD);
+    assert_int_equal(fsm(&f), LINE_MOVE_FWD);
     assert_false(f.out.send_control);
     f.s.ir[0] = 1.0f - 0.1f / HAL_IR_RANGE_M; /* 0.1 m straight ahead, under reverse_clear 0.2 m */
     f.s.now_ms = 8000u;
     step(&f);
-    assert_int_equal(fsm(&f), BRIDGING_MOVE_BACK); /* condition 10 */
+    assert_int_equal(fsm(&f), LINE_MOVE_BACK); /* condition 10 */
     assert_true(f.out.send_control);
     assert_int_equal(f.out.control.direction, BHV_DIRECTION_BACKWARD);
     assert_float_equal(f.out.cmd.v_mps, -0.25f, EPS);
-    assert_int_equal(f.st.u.bridging.reversals, 1);
+    assert_int_equal(f.st.u.line.reversals, 1);
 }
 
 static void test_a_partner_leaving_the_heuristic_is_let_go(void **state)
@@ -257,16 +259,16 @@ static void test_a_partner_leaving_the_heuristic_is_let_go(void **state)
     (void)state;
     fx_t f;
     setup(&f, 3.0f, PI);
-    mate(&f, 9u, 4.0f, 1.0f, BRIDGING_SEARCH);
+    mate(&f, 9u, 4.0f, 1.0f, LINE_SEARCH);
     dock(&f);
-    assert_int_equal(fsm(&f), BRIDGING_DOCKED);
+    assert_int_equal(fsm(&f), LINE_DOCKED);
     f.nbrs.count = 0u;
     const neighbour_t gone = { .id = 7u, .heuristic = (int8_t)BHV_EXPLORING, .state = 0, .x_m = 1.15f, .y_m = 0.0f };
     neighbours_heard(&f.nbrs, &gone, 0u);
     step(&f);
     assert_int_equal(f.fake.disconnect_calls, 1);
-    assert_false(f.st.u.bridging.holding);
-    assert_int_equal(fsm(&f), BRIDGING_SEARCH); /* nobody behind us: a line of one */
+    assert_false(f.st.u.line.holding);
+    assert_int_equal(fsm(&f), LINE_SEARCH); /* nobody behind us: a line of one */
 }
 
 static void test_a_head_nobody_docks_to_gives_up(void **state)
@@ -274,15 +276,15 @@ static void test_a_head_nobody_docks_to_gives_up(void **state)
     (void)state;
     fx_t f;
     setup(&f, 1.0f, PI);
-    mate(&f, 2u, 2.0f, 0.0f, BRIDGING_DOCKING);
+    mate(&f, 2u, 2.0f, 0.0f, LINE_DOCKING);
     step(&f);
-    assert_int_equal(fsm(&f), BRIDGING_HEAD_READY);
+    assert_int_equal(fsm(&f), LINE_HEAD_READY);
     for (uint32_t t = 1000u; t <= 91000u; t += 1000u) {
         f.s.now_ms = t;
-        mate(&f, 2u, 2.0f, 0.0f, BRIDGING_DOCKING);
+        mate(&f, 2u, 2.0f, 0.0f, LINE_DOCKING);
         step(&f);
     }
-    assert_int_equal(fsm(&f), BRIDGING_BACKOFF); /* head_timeout 90 s */
+    assert_int_equal(fsm(&f), LINE_BACKOFF); /* head_timeout 90 s */
     /* Back-off 60 s, then search. (The fake robot never moves, so the
      * dispatch's stall watch backs it off for 1.5 s now and then, without
      * calling the heuristic: step past that.) The other robot has left. */
@@ -291,7 +293,7 @@ static void test_a_head_nobody_docks_to_gives_up(void **state)
         f.s.now_ms = t;
         step(&f);
     }
-    assert_int_equal(fsm(&f), BRIDGING_SEARCH);
+    assert_int_equal(fsm(&f), LINE_SEARCH);
 }
 
 static void test_exit_releases_the_gripper_and_turns_the_led_off(void **state)
@@ -299,7 +301,7 @@ static void test_exit_releases_the_gripper_and_turns_the_led_off(void **state)
     (void)state;
     fx_t f;
     setup(&f, 3.0f, PI);
-    mate(&f, 9u, 4.0f, 1.0f, BRIDGING_SEARCH);
+    mate(&f, 9u, 4.0f, 1.0f, LINE_SEARCH);
     dock(&f);
     assert_int_equal(f.fake.gripper, HAL_GRIPPER_CONNECTED);
     bhv_exit(&f.st, &f.ctx);

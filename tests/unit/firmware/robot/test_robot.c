@@ -250,7 +250,7 @@ static void test_control_frames_reach_the_heuristic_and_bridging_beacons_carry_i
     cfg.heuristic = BHV_BRIDGING_H;
     robot_t robot;
     assert_true(robot_init(&robot, &fake.hal, &cfg));
-    const swarmhh_radio_control_t c = { .sender_id = 4, .start = 1, .control_state = BRIDGING_MOVE_BACK,
+    const swarmhh_radio_control_t c = { .sender_id = 4, .start = 1, .control_state = LINE_MOVE_BACK,
                                         .direction = SWARMHH_RADIO_CONTROL_T_DIRECTION_BACKWARD,
                                         .recipient = SWARMHH_RADIO_CONTROL_T_RECIPIENT_BROADCAST };
     const proto_frame_header_t hdr = proto_frame_header_for(PROTO_TYPE_CONTROL, 4u, 1u);
@@ -271,7 +271,7 @@ static void test_control_frames_reach_the_heuristic_and_bridging_beacons_carry_i
     assert_int_equal(proto_frame_decode(fake.sent[0].bytes, fake.sent[0].len, &got, &m), PROTO_FRAME_OK);
     assert_int_equal(got.type, PROTO_TYPE_BEACON);
     assert_int_equal(m.beacon.heuristic, BHV_BRIDGING_H);
-    assert_int_equal(m.beacon.state, BRIDGING_SEARCH);
+    assert_int_equal(m.beacon.state, LINE_SEARCH);
     /* Next tick the inbox holds only what came since. */
     fake.now_ms = 50u;
     robot_step(&robot);

@@ -1,0 +1,171 @@
+/* The line machinery of the self-assembling heuristics — H0/H8 Bridging
+ * (bridging.h) and H1 Sweeping (sweeping.h) — rules 1–7 of §5.4.2, which
+ * §4.3.1's sweeping shares ("the docking process is the same as the
+ * sweeping heuristic", §4.3.2).
+ *
+ * Robots of one heuristic broadcast their position and FSM state (the
+ * beacon's `state`) and group with those within group_radius_m. Without a
+ * line, the robot nearest the head's end along the axis (least coordinate
+ * for dir = −1, rule 1) is the head and turns on the spot to the line's
+ * heading (rule 4); every other robot finds its rank by comparing
+ * coordinates and docks at x_h + r_i · d_dock behind the line's end (rule
+ * 5) with the docking primitive (docking.h), facing the head, its gripper
+ * holding the robot ahead. Once docked it shows green (rule 6); it
+ * connects only to green (rule 7). Robots arriving at a line dock behind
+ * its end, wherever they came from.
+ *
+ * In this robot a gripper holds only a robot in front of it, so a line is
+ * a train along its own axis and moves only along that axis; what a
+ * connected line does is the heuristic's (bridging_line_step,
+ * sweeping_line_step). The machinery ends every wait: a docking attempt
+ * fails after 60 s or 20 s without getting nearer, a head nobody docks to
+ * gives up after 90 s, a member standing 110 s gives up; who gives up
+ * roams for backoff_ms, ignored by the others. A robot whose partner ahead
+ * leaves the heuristic, the line or the run lets go. */
+#ifndef SWARMHH_FIRMWARE_BEHAVIOURS_LINE_H
+#define SWARMHH_FIRMWARE_BEHAVIOURS_LINE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "behaviours/docking.h"
+#include "behaviours/exploring.h"
+#include "robot/neighbours.h"
+
+struct bhv_ctx;
+struct bhv_output;
+
+typedef enum line_axis {
+    LINE_ALONG_X = 0,  /* H0: the line lies along x */
+    LINE_ALONG_Y,      /* H8, H1: the line lies along y */
+    LINE_AXIS_COUNT
+} line_axis_t;
+
+/* The FSM of Fig. 5.7 (with H1's split); the values travel in
+ * beacon.state (bit 6: a sweeping line's direction) and
+ * control_t.control_state. */
+typedef enum line_fsm {
+    LINE_SEARCH = 0,   /* alone: straight runs, Alg. 4, Alg. 5 (conditions 1, 2) */
+    LINE_HEAD,         /* head: turning to the axis (rule 4) */
+    LINE_HEAD_READY,   /* head, oriented: docked, green */
+    LINE_DOCKING,      /* conditions 3–5: to the connection point, align, dock */
+    LINE_DOCKED,       /* condition 6: green, waiting for the move signal */
+    LINE_MOVE_FWD,     /* condition 7: moving along the members' heading */
+    LINE_MOVE_BACK,    /* ... or against it (H0, H8) */
+    LINE_CROSS_FWD,    /* condition 8: a member over a gap, non-stop, locked (H0, H8) */
+    LINE_CROSS_BACK,
+    LINE_BACKOFF,      /* gave up waiting: roams, ignored by the others */
+    LINE_SPLIT,        /* H1: the line comes apart (LED white), then re-forms */
+    LINE_FSM_COUNT
+} line_fsm_t;
+
+typedef struct line_config {
+    float group_radius_m;        /* "nearby" robots of the heuristic */
+    uint8_t expected_group;      /* 0: dynamic (§5.4); n: swarm-level (§4.3), the known group size */
+    uint32_t head_timeout_ms;    /* a head nobody docks to gives up */
+    uint32_t backoff_ms;         /* after giving up: roam this long */
+    uint32_t stand_timeout_ms;   /* standing in a line longer than this: give up */
+    float free_approach_m;       /* docking: no Alg. 4 this near the approach point */
+    float near_v_mps;            /* ... there, at most this fast */
+    float near_clear_m;          /* ... and stopped by anything this near ahead */
+    float roam_v_mps;            /* search and back-off: Alg. 6 at this speed */
+    float lookahead_m;           /* moving: steer for a point this far down the track */
+} line_config_t;
+
+typedef struct line_state {
+    line_axis_t axis;
+    int8_t heuristic;            /* the heuristic whose robots we group with (Table 7.1) */
+    float dir;                   /* −1: the head at the least coordinate, members facing −axis
+                                  * (bridging); +1: mirrored (a sweeping line's other way) */
+    bool sweep;                  /* H1: the line moves by LED colours (sweeping.c) */
+    bool shift_pending;          /* H1: as the next head, move over a lane first */
+    float shift_x_m, shift_y_m;  /* ... to here */
+    uint32_t splits;             /* H1: times the line came apart here */
+    line_fsm_t fsm;
+    uint32_t since_ms;           /* when fsm was entered */
+    uint32_t last_gap_ms;        /* last gap seen (own sensor or a member's state) */
+    uint32_t last_reverse_ms;
+    uint32_t last_step_ms;
+    uint32_t head_ms;            /* time as a head nobody has docked to yet */
+    float lateral_m;             /* moving: the track's coordinate across the axis */
+    uint8_t rank;                /* docking: places behind the line's end (rule 5) */
+    uint16_t partner_id;         /* docking: the line's end we dock to (0: a robot not there yet) */
+    bool holding;                /* our gripper holds the robot ahead (we docked) */
+    docking_t dock;
+    exploring_state_t roam;      /* SEARCH and BACKOFF run Alg. 6's straight runs */
+    /* Counters, for tests and telemetry. */
+    uint32_t moves_sent;
+    uint32_t reversals;
+    uint32_t crossings;
+    uint32_t gave_up;
+} line_state_t;
+
+/* What a member sees of its group in one tick (from beacons). */
+typedef struct line_view {
+    uint8_t connected;           /* connected members heard (self excluded) */
+    uint8_t undocked;            /* undocked robots of the heuristic heard (self excluded) */
+    bool crossing;               /* a connected member reports crossing */
+    int8_t moving_fsm;           /* a connected member's moving state, or -1 */
+    const neighbour_t *end;      /* connected member farthest from the head */
+    const neighbour_t *head;     /* without a line: the undocked robot nearest the head's end */
+    bool self_is_head;
+    uint8_t rank;                /* our place behind the end (rule 5), 1 = next to it */
+    bool behind_me;              /* a connected member one spacing behind us */
+    float dir;                   /* a connected member's travel sign (sweeping), 0 none heard */
+} line_view_t;
+
+line_config_t line_default_config(void);
+
+/* Start the machinery for `heuristic` (Table 7.1 id) with lines along
+ * `axis`, the head's end at dir; `sweep` picks H1's motion. */
+void line_enter(line_state_t *st, line_axis_t axis, int8_t heuristic, float dir, bool sweep,
+                const struct bhv_ctx *ctx);
+
+/* One tick: the command, avoidance flags, beacon state and any control
+ * message to send go to *out. */
+void line_step(line_state_t *st, const struct bhv_ctx *ctx, struct bhv_output *out);
+
+/* Let go and turn the LED off (every line heuristic's exit). */
+void line_exit(line_state_t *st, const struct bhv_ctx *ctx);
+
+/* Condition 8: a member of the organism is over a gap (H0, H8). */
+bool line_locked(const line_state_t *st);
+
+/* Alone on Alg. 6's straight runs (search or back-off): the dispatch's
+ * stall watch and edge escape apply. */
+bool line_roaming(const line_state_t *st);
+
+/* The dispatch's stall watch found the roaming robot wedged (heuristic.h). */
+void line_blocked(line_state_t *st, const struct bhv_ctx *ctx);
+
+/* Change state (records when, and a moving line's track). */
+void line_set_fsm(line_state_t *st, line_fsm_t fsm, const sense_t *s);
+
+/* A groupmate heard with this id (our heuristic, near, not backing off),
+ * or NULL. */
+const neighbour_t *line_mate(const line_state_t *st, const struct bhv_ctx *ctx, uint16_t id);
+
+/* A moving member's twist: v along (or against) its heading, steering for
+ * the line's track. */
+body_twist_t line_track_twist(const line_state_t *st, const struct bhv_ctx *ctx, bool backward,
+                              float v_mps);
+
+/* The heading of this line's members [rad] (dir taken into account). */
+float line_heading_rad(const line_state_t *st);
+
+/* The heading of a bridging line's members [rad]: facing the head, −axis. */
+float line_axis_heading_rad(line_axis_t axis);
+
+/* The robot is part of a line (head ready, docked, moving or crossing). */
+bool line_fsm_connected(int8_t fsm);
+
+static inline bool line_fsm_moving(int8_t fsm)
+{
+    return fsm == LINE_MOVE_FWD || fsm == LINE_MOVE_BACK || fsm == LINE_CROSS_FWD || fsm == LINE_CROSS_BACK;
+}
+
+static inline bool line_fsm_crossing(int8_t fsm) { return fsm == LINE_CROSS_FWD || fsm == LINE_CROSS_BACK; }
+
+static inline bool line_fsm_backward(int8_t fsm) { return fsm == LINE_MOVE_BACK || fsm == LINE_CROSS_BACK; }
+
+#endif /* SWARMHH_FIRMWARE_BEHAVIOURS_LINE_H */

@@ -1,0 +1,136 @@
+/* Tests for firmware/behaviours/line.c: the line machinery by itself —
+ * rules 1–7 of §5.4.2 through H0's dispatch are in test_bridging.c; here
+ * what every line heuristic shares, by hand through the fake HAL. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include "behaviours/heuristic.h"
+#include "behaviours/line.h"
+#include "hal_fake.h"
+
+#define EPS 1e-4f
+#define PI 3.14159265f
+
+typedef struct fx {
+    hal_fake_t fake;
+    bhv_config_t cfg;
+    diff_drive_config_t drive;
+    target_reaching_config_t reach;
+    neighbours_t nbrs;
+    sense_t s;
+    bhv_ctx_t ctx;
+    line_state_t st;
+    bhv_output_t out;
+} fx_t;
+
+static void setup(fx_t *f, line_axis_t axis, float dir)
+{
+    hal_fake_init(&f->fake);
+    f->fake.robot_id = 1u;
+    f->cfg = bhv_default_config();
+    f->drive = diff_drive_default_config();
+    f->reach = target_reaching_default_config();
+    neighbours_init(&f->nbrs);
+    f->s = (sense_t){ 0 };
+    f->s.position = (hal_position_t){ 2.0f, 2.0f };
+    f->ctx = (bhv_ctx_t){ &f->fake.hal, &f->s, &f->nbrs, &f->drive, &f->cfg, &f->reach, NULL };
+    line_enter(&f->st, axis, (int8_t)BHV_SWEEPING, dir, true, &f->ctx);
+}
+
+static void mate(fx_t *f, uint16_t id, float x, float y, int state, int8_t heuristic)
+{
+    const neighbour_t n = { .id = id, .heuristic = heuristic, .state = (int8_t)state,
+                            .x_m = x, .y_m = y, .heading_rad = 0.0f, .heard_ms = 0u };
+    neighbours_heard(&f->nbrs, &n, 0u);
+}
+
+static void test_defaults_and_headings(void **state)
+{
+    (void)state;
+    const line_config_t c = line_default_config();
+    assert_int_equal(c.expected_group, 0); /* §5.4: the group size is unknown */
+    assert_true(c.head_timeout_ms < 120000u && c.stand_timeout_ms < 120000u); /* under the watchdog */
+    assert_float_equal(line_axis_heading_rad(LINE_ALONG_X), PI, EPS);
+    fx_t f;
+    setup(&f, LINE_ALONG_Y, 1.0f); /* mirrored: members face +y */
+    assert_float_equal(line_heading_rad(&f.st), 0.5f * PI, EPS);
+}
+
+static void test_mirrored_the_head_has_the_greatest_coordinate_and_ranks_count_down(void **state)
+{
+    (void)state;
+    fx_t f;
+    setup(&f, LINE_ALONG_Y, 1.0f);
+    /* The line's end (its head) up there, its beacon saying "the way up"
+     * (bit 6): we adopt its way. */
+    mate(&f, 2u, 2.0f, 5.0f, LINE_HEAD_READY | 0x40, (int8_t)BHV_SWEEPING);
+    mate(&f, 3u, 2.0f, 3.0f, LINE_SEARCH, (int8_t)BHV_SWEEPING);     /* nearer the head than us */
+    f.s.heading_rad = 0.5f * PI;
+    line_step(&f.st, &f.ctx, &f.out);
+    assert_int_equal(f.st.fsm, LINE_DOCKING);
+    assert_int_equal(f.st.rank, 2);
+    /* Rank 2 docks behind where rank 1 will be: 5 − 0.745. */
+    assert_float_equal(f.st.dock.partner_y_m, 5.0f - 0.745f, EPS);
+    assert_float_equal(f.st.dock.heading_rad, 0.5f * PI, EPS);
+    assert_int_equal(f.out.beacon_state, LINE_DOCKING | 0x40); /* bit 6: the way up */
+}
+
+static void test_other_heuristics_and_backing_off_robots_are_not_groupmates(void **state)
+{
+    (void)state;
+    fx_t f;
+    setup(&f, LINE_ALONG_Y, -1.0f);
+    mate(&f, 2u, 2.0f, 3.0f, LINE_SEARCH, (int8_t)BHV_BRIDGING_V);
+    mate(&f, 3u, 2.0f, 3.5f, LINE_BACKOFF, (int8_t)BHV_SWEEPING);
+    mate(&f, 4u, 2.0f, 9.0f, LINE_SEARCH, (int8_t)BHV_SWEEPING); /* 7 m off: beyond group_radius 4 m */
+    line_step(&f.st, &f.ctx, &f.out);
+    assert_int_equal(f.st.fsm, LINE_SEARCH);
+    assert_null(line_mate(&f.st, &f.ctx, 2u));
+    assert_null(line_mate(&f.st, &f.ctx, 3u));
+    assert_null(line_mate(&f.st, &f.ctx, 4u));
+    mate(&f, 5u, 2.0f, 3.0f, LINE_SEARCH, (int8_t)BHV_SWEEPING);
+    assert_non_null(line_mate(&f.st, &f.ctx, 5u));
+}
+
+static void test_the_track_steers_back_to_the_line(void **state)
+{
+    (void)state;
+    fx_t f;
+    setup(&f, LINE_ALONG_Y, -1.0f); /* members face −y */
+    f.s.heading_rad = -0.5f * PI;
+    line_set_fsm(&f.st, LINE_MOVE_FWD, &f.s); /* the track: x = 2 */
+    assert_float_equal(f.st.lateral_m, 2.0f, EPS);
+    f.s.position.x_m = 2.1f; /* drifted 0.1 m to +x: steer back to −x, i.e. turn right (ω < 0) */
+    const body_twist_t t = line_track_twist(&f.st, &f.ctx, false, 0.25f);
+    assert_float_equal(t.v_mps, 0.25f, EPS);
+    assert_true(t.omega_radps < 0.0f);
+    /* atan2(0.1, 1) = 0.0997 rad of error; Eq. 3.3: 6 · 0.0997. */
+    assert_float_equal(t.omega_radps, -6.0f * 0.0996687f, 1e-3f);
+}
+
+static void test_exit_lets_go_and_turns_the_led_off(void **state)
+{
+    (void)state;
+    fx_t f;
+    setup(&f, LINE_ALONG_X, -1.0f);
+    f.s.gripper = HAL_GRIPPER_CONNECTED;
+    f.fake.gripper = HAL_GRIPPER_CONNECTED;
+    hal_led_set(&f.fake.hal, HAL_LED_GREEN);
+    line_exit(&f.st, &f.ctx);
+    assert_int_equal(f.fake.gripper, HAL_GRIPPER_OPEN);
+    assert_int_equal(f.fake.led, HAL_LED_OFF);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_defaults_and_headings),
+        cmocka_unit_test(test_mirrored_the_head_has_the_greatest_coordinate_and_ranks_count_down),
+        cmocka_unit_test(test_other_heuristics_and_backing_off_robots_are_not_groupmates),
+        cmocka_unit_test(test_the_track_steers_back_to_the_line),
+        cmocka_unit_test(test_exit_lets_go_and_turns_the_led_off),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
