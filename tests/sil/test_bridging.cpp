@@ -38,23 +38,24 @@ double run_until_organism(Simulation &s, int n, double t_max)
     return -1.0;
 }
 
-const bridging_state_t &bridging(const Simulation &s, int i) { return s.robot(i).firmware()->bhv.u.bridging; }
+const line_state_t &bridging(const Simulation &s, int i) { return s.robot(i).firmware()->bhv.u.line; }
 
 bool moving(const Simulation &s, int i)
 {
     const int f = bridging(s, i).fsm;
-    return f == BRIDGING_MOVE_FWD || f == BRIDGING_MOVE_BACK || f == BRIDGING_CROSS_FWD || f == BRIDGING_CROSS_BACK;
+    return f == LINE_MOVE_FWD || f == LINE_MOVE_BACK || f == LINE_CROSS_FWD || f == LINE_CROSS_BACK;
 }
 
-// The 20 m-wide variant of the gaps layout: the preset's 0.67 m gaps, two
-// of them, surfaces 6.2 m wide. A horizontal line of five is 3.6 m long
+// The gaps layout with two gaps instead of four: the preset's 20 m and
+// 0.67 m gaps, surfaces 6.2 m wide. A horizontal line of five is 3.6 m long
 // (four spacings of ~0.745 m and a body); the preset's own surfaces are
-// 1.06 m wide and hold no more than one robot of such a line (measured:
-// every docking attempt past the head meets the gap and is given up).
+// 3.46 m wide and hold a line of four (test below), and on the thesis's
+// 8 m they would be 1.06 m wide and hold no more than one robot of such a
+// line (measured: every docking attempt past the head met the gap and was
+// given up).
 SimConfig wide_gaps(double seconds, uint64_t seed)
 {
     SimConfig c = noisy_config("gaps", 5, seconds, seed);
-    c.scenario.width_m = 20.0f;
     c.scenario.gaps = 2;
     c.controller = "fixed:bridging_h";
     return c;
@@ -62,8 +63,8 @@ SimConfig wide_gaps(double seconds, uint64_t seed)
 
 }  // namespace
 
-// H8 on the gaps preset: the vertical line fits the 1.06 m-wide first
-// surface (8 m long) and runs up and down it, reversing at the walls.
+// H8 on the gaps preset: the vertical line fits the 3.46 m-wide first
+// surface (20 m long) and runs up and down it, reversing at the walls.
 static void test_bridging_v_assembles_five_into_one_line_on_the_gaps_preset(void **)
 {
     for (uint64_t seed = 1; seed <= 3; ++seed) {
@@ -87,7 +88,7 @@ static void test_bridging_v_assembles_five_into_one_line_on_the_gaps_preset(void
         }
         for (int i = 0; i < 5; ++i) reversals += static_cast<int>(bridging(s, i).reversals);
         assert_int_equal(largest_organism(s), 5);
-        assert_true(farthest > 2.0f);   // 200 s at 0.25 m/s along a 8 m strip
+        assert_true(farthest > 2.0f);   // 200 s at 0.25 m/s along a 20 m strip
         assert_true(reversals >= 2);    // conditions 10, 11 at both walls
         // On its surface all the while (the track does not drift into the gap).
         for (int i = 0; i < 5; ++i) assert_int_equal(s.layout().surface_index(s.robot(i).pose().p), 0);
@@ -122,6 +123,37 @@ static void test_bridging_h_line_crosses_gaps_and_none_falls(void **)
         assert_true(all_across);         // every member crossed the first gap
         assert_true(locked_seen);        // condition 8 reached the telemetry
         assert_int_equal(largest_organism(s), 5);
+    }
+}
+
+// H0 on the gaps preset itself (20 m, 4 gaps, 3.46 m surfaces): a line of
+// five does not fit on one surface, so the robots form the longest lines
+// that do — measured over seeds 1–3: 4 + 1 (twice) and 3 + 2 within 120 s
+// — and those lines cross every gap to the far surface and back. Asked: a
+// line of at least three within 180 s, a robot on the fifth surface within
+// 600 s, nobody falls.
+static void test_bridging_h_on_the_gaps_preset_crosses_to_the_far_surface(void **)
+{
+    for (uint64_t seed = 1; seed <= 3; ++seed) {
+        SimConfig c = noisy_config("gaps", 5, 600.0, seed);
+        c.controller = "fixed:bridging_h";
+        Simulation s(c);
+        size_t longest = 0;
+        double line3_s = -1.0, far_s = -1.0;
+        while (s.ticks() < s.total_ticks()) {
+            s.tick();
+            assert_int_equal(s.falls(), 0);
+            if (s.ticks() % 20 != 0) continue;  // every second
+            for (int i = 0; i < 5; ++i) {
+                longest = std::max(longest, s.organism_of(i).size());
+                if (far_s < 0.0 && s.layout().surface_index(s.robot(i).pose().p) == 4) far_s = s.time_s();
+            }
+            if (line3_s < 0.0 && longest >= 3) line3_s = s.time_s();
+        }
+        std::printf("bridging_h on gaps, seed %llu: longest line %zu, a line of 3 at %.0f s, surface 5 at %.0f s\n",
+                    static_cast<unsigned long long>(seed), longest, line3_s, far_s);
+        assert_true(line3_s > 0.0 && line3_s <= 180.0);
+        assert_true(far_s > 0.0);
     }
 }
 
@@ -251,6 +283,7 @@ int main()
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bridging_v_assembles_five_into_one_line_on_the_gaps_preset),
         cmocka_unit_test(test_bridging_h_line_crosses_gaps_and_none_falls),
+        cmocka_unit_test(test_bridging_h_on_the_gaps_preset_crosses_to_the_far_surface),
         cmocka_unit_test(test_switched_away_they_all_disconnect),
         cmocka_unit_test(test_a_late_bridging_robot_is_absorbed),
         cmocka_unit_test(test_removing_a_robot_mid_assembly_does_not_stall_the_others),
