@@ -18,6 +18,7 @@ bridging_config_t bridging_default_config(void)
          * (1.25 cm) and the move signal one radio hop; 0.2 m leaves the rest
          * for the members to follow. */
         .reverse_clear_m = 0.2f,
+        .start_clear_m = 0.4f,    /* not in the thesis: a body's radius and more behind the tail */
         .reverse_hold_ms = 2000u,
         /* Rule 9: "dirt behind". Never-cleaned surface reads 1.0; one pass
          * leaves 0.851 (§3.2.1): above 0.9 the surface behind is mostly dirty. */
@@ -54,6 +55,15 @@ static void signal_move(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *ou
 /* Condition 7 (rule 8), checked by the line's last member: every nearby
  * bridging robot connected — or, swarm-level (§4.3.2), the known group
  * size reached. Rule 9 picks the direction. */
+/* Something within `clear_m` of this robot in the way of travel (forward,
+ * or backward when `back`), within two sensor spacings (±60°) of it. */
+static bool obstacle_in_way(const bhv_ctx_t *ctx, bool back, float clear_m)
+{
+    const obstacle_t ob = collision_avoidance_nearest(ctx->sense->ir, !back);
+    return ob.seen && ob.distance_m < clear_m &&
+           fw_absf(fw_wrap_angle(ob.bearing_rad - (back ? FW_PI : 0.0f))) <= 2.0f * HAL_IR_SPACING_RAD + 1e-3f;
+}
+
 static void maybe_start(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g, bhv_output_t *out)
 {
     const bridging_config_t *cfg = &ctx->cfg->bridging;
@@ -69,6 +79,13 @@ static void maybe_start(line_state_t *st, const bhv_ctx_t *ctx, const line_view_
         backward = true;
     } else {
         backward = (hal_random_u32(ctx->hal) & 1u) != 0u;
+    }
+    /* Never set off backwards into something right behind the tail (it
+     * leads that way): a line started backwards into a robot standing at a
+     * gap's edge pushed it in before the reversal hold let the line turn
+     * back (seen, gaps preset, seed 2). */
+    if (backward && obstacle_in_way(ctx, true, cfg->start_clear_m)) {
+        backward = false;
     }
     signal_move(st, ctx, out, backward ? LINE_MOVE_BACK : LINE_MOVE_FWD);
 }
@@ -105,12 +122,12 @@ static bool blocked_ahead(const line_state_t *st, const bhv_ctx_t *ctx, const li
     if (!leading) {
         return false;
     }
-    const obstacle_t ob = collision_avoidance_nearest(ctx->sense->ir, !back);
-    if (ob.seen && ob.distance_m < ctx->cfg->bridging.reverse_clear_m &&
-        fw_absf(fw_wrap_angle(ob.bearing_rad - (back ? FW_PI : 0.0f))) <= HAL_IR_SPACING_RAD + 1e-3f) {
-        return true;
-    }
-    return false;
+    /* Two sensor spacings either side of the way ahead (±60°): a robot
+     * touching the leading end at 40–50° off the line's axis, standing at a
+     * gap's edge, was pushed into the gap by a line that looked only ±30°
+     * (seen, gaps preset, seed 2). The line's own members lie at 0° and
+     * 180°, never ahead of the leading end. */
+    return obstacle_in_way(ctx, back, ctx->cfg->bridging.reverse_clear_m);
 }
 
 /* A connected H0/H8 member (the line machinery has done its part): the
@@ -136,12 +153,14 @@ void bridging_line_step(line_state_t *st, const bhv_ctx_t *ctx, const line_view_
     }
 
     /* Moving (conditions 7–11). */
-    const bool over_gap = s->gap[HAL_GAP_FRONT] || s->gap[HAL_GAP_BACK];
-    if (over_gap || g->crossing) {
+    /* Conditions 8, 9: a gap under this robot or under a member (their gap
+     * sensors' readings, beacon bit 7), held cross_hold_ms past the last. */
+    const bool over_gap = s->gap[HAL_GAP_FRONT] || s->gap[HAL_GAP_BACK] || g->gap_seen;
+    if (over_gap) {
         st->last_gap_ms = s->now_ms;
     }
     const bool back = line_fsm_backward((int8_t)st->fsm);
-    const bool crossing_now = over_gap || g->crossing ||
+    const bool crossing_now = over_gap ||
                               (line_fsm_crossing((int8_t)st->fsm) &&
                                (uint32_t)(s->now_ms - st->last_gap_ms) < cfg->cross_hold_ms);
     if (crossing_now && !line_fsm_crossing((int8_t)st->fsm)) {

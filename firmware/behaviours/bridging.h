@@ -34,6 +34,7 @@ struct bhv_output;
 typedef struct bridging_config {
     float move_v_mps;            /* the organism's fixed speed */
     float reverse_clear_m;       /* an obstacle nearer ahead of the leading end (cond. 10, 11) */
+    float start_clear_m;         /* the tail sets off backwards only with nothing this near behind */
     uint32_t reverse_hold_ms;    /* no second reversal sooner */
     float dirt_behind;           /* rule 9: dirt behind above this → move backwards */
     uint32_t adopt_after_ms;     /* standing this long, follow members whose beacons say they move */

@@ -80,7 +80,8 @@ float line_heading_rad(const line_state_t *st)
     return st->dir < 0.0f ? h : fw_wrap_angle(h + FW_PI);
 }
 
-/* The FSM state in a beacon (sweeping lines add their direction, bit 6). */
+/* The FSM state in a beacon (sweeping lines add their direction, bit 6;
+ * bit 7: the sender's gap sensor sees a gap now). */
 static int8_t fsm_of(const neighbour_t *n) { return (int8_t)(n->state & 0x3F); }
 
 /* A neighbour running our heuristic, near enough to group with. */
@@ -135,7 +136,7 @@ static line_view_t look(const line_state_t *st, const bhv_ctx_t *ctx)
     const uint16_t me = hal_robot_id(ctx->hal);
     const float px = s->position.x_m, py = s->position.y_m;
     const float spacing = ctx->cfg->docking.d_dock_m;
-    line_view_t g = { 0u, 0u, false, -1, NULL, NULL, false, 1u, false, 0.0f };
+    line_view_t g = { 0u, 0u, false, false, -1, NULL, NULL, false, 1u, false, 0.0f };
     const neighbours_t *t = ctx->neighbours;
     for (uint8_t i = 0; i < t->count; ++i) {
         const neighbour_t *n = &t->n[i];
@@ -145,6 +146,7 @@ static line_view_t look(const line_state_t *st, const bhv_ctx_t *ctx)
         if (line_fsm_connected(fsm_of(n))) {
             g.connected++;
             g.crossing = g.crossing || line_fsm_crossing(fsm_of(n));
+            g.gap_seen = g.gap_seen || (n->state & 0x80) != 0;
             if (line_fsm_moving(fsm_of(n))) {
                 g.moving_fsm = fsm_of(n);
             }
@@ -466,7 +468,12 @@ void line_step(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
         out->avoid_gaps = true;
         step_free(st, ctx, &g, out);
     }
-    out->beacon_state = (int8_t)((int)st->fsm | (st->dir > 0.0f ? 0x40 : 0)); /* bit 6: a sweeping line's way */
+    /* Bit 6: a sweeping line's way; bit 7: my gap sensor sees a gap now —
+     * a member's own reading, never its crossing state, so crossing ends
+     * when nobody sees a gap (members quoting each other's CROSS kept a
+     * line locked for good). */
+    const bool gap_now = ctx->sense->gap[HAL_GAP_FRONT] || ctx->sense->gap[HAL_GAP_BACK];
+    out->beacon_state = (int8_t)(uint8_t)((unsigned)st->fsm | (st->dir > 0.0f ? 0x40u : 0u) | (gap_now ? 0x80u : 0u));
 }
 
 void line_exit(line_state_t *st, const bhv_ctx_t *ctx)

@@ -105,6 +105,7 @@ typedef struct line_view {
     uint8_t connected;           /* connected members heard (self excluded) */
     uint8_t undocked;            /* undocked robots of the heuristic heard (self excluded) */
     bool crossing;               /* a connected member reports crossing */
+    bool gap_seen;               /* a connected member's gap sensor sees a gap now (beacon bit 7) */
     int8_t moving_fsm;           /* a connected member's moving state, or -1 */
     const neighbour_t *end;      /* connected member farthest from the head */
     const neighbour_t *head;     /* without a line: the undocked robot nearest the head's end */

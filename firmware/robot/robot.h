@@ -64,6 +64,11 @@ typedef struct robot {
     body_twist_t last_cmd;              /* body twist commanded at the last tick */
     reward_interval_t last_interval;    /* the last finished interval */
     ctrl_mab_t mab;                     /* ROBOT_CTRL_MAB's learner and decision */
+    /* What the heuristic running now has earned in this interval: Σ L·D
+     * [m] when it started (0 if it ran the whole interval) and when. */
+    float credit_start_ld_m;
+    uint32_t credit_start_ms;
+    bool locked_reported;               /* the lock as last reported in telemetry */
 } robot_t;
 
 /* Thesis defaults for every part of the robot; runs H2 Exploring; the set

@@ -48,8 +48,10 @@ struct SimConfig {
     std::vector<Pose> start_poses;
     // Robots that fail mid-run (§4.5's robustness runs: 1 of 5 fails): at
     // at_s robot `robot_id` (1-based) stops for good. Its firmware no longer
-    // runs, its motors stop and its radio falls silent; its body stays
-    // where it is, an obstacle to the others, and it cleans no more.
+    // runs, its motors stop, its radio falls silent (frames to it are
+    // dropped as to a robot gone), its gripper opens and its LED goes dark;
+    // its body stays where it is, an obstacle to the others, and it cleans
+    // no more.
     struct Failure {
         int robot_id = 1;
         double at_s = 0.0;

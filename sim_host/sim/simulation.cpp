@@ -577,7 +577,7 @@ void Simulation::tick()
     std::vector<Vec2> pos(robots_.size());
     std::vector<bool> alive(robots_.size());
     for (size_t i = 0; i < robots_.size(); ++i) {
-        alive[i] = robots_[i]->alive_;
+        alive[i] = robots_[i]->alive_ && !robots_[i]->failed_;  // a failed robot hears nothing
         if (alive[i]) pos[i] = robots_[i]->pose().p;
     }
     radio_.deliver(now_us_, pos, alive);
@@ -588,6 +588,11 @@ void Simulation::tick()
         if (!r.failed_ && static_cast<double>(now_us_) >= f.at_s * 1e6) {
             r.failed_ = true;
             r.left_ = r.right_ = 0.0f;
+            // Power lost: its gripper lets go and its LED goes dark (a
+            // green LED would still invite docking); robots holding it
+            // let go when its beacons stop.
+            if (r.gripped_ >= 0) r.hal_gripper_disconnect();
+            r.hal_led_set(HAL_LED_OFF);
         }
     }
     rebuild_index();

@@ -173,6 +173,23 @@ static void test_the_last_to_dock_sends_the_move_signal(void **state)
     assert_int_equal(f.st.u.line.moves_sent, 1);
 }
 
+static void test_the_tail_never_sets_off_backwards_into_something_behind(void **state)
+{
+    (void)state;
+    fx_t f;
+    setup(&f, 3.0f, PI);
+    f.s.dirt[HAL_DIRT_BACK] = 1.0f; /* rule 9 would say backwards */
+    dock(&f);
+    assert_int_equal(fsm(&f), LINE_DOCKED);
+    /* A robot 0.1 m behind, 30° off the axis (sensor 5 of 12, CCW from
+     * the front: 150°), nearer than start_clear 0.4 m. */
+    f.s.ir[5] = 1.0f - 0.1f / HAL_IR_RANGE_M;
+    step(&f);
+    assert_true(f.out.send_control);
+    assert_int_equal(f.out.control.direction, BHV_DIRECTION_FORWARD);
+    assert_int_equal(fsm(&f), LINE_MOVE_FWD);
+}
+
 static void test_with_an_undocked_robot_near_the_line_waits(void **state)
 {
     (void)state;
@@ -215,7 +232,8 @@ static void test_a_member_starts_on_the_move_signal_and_is_locked_over_a_gap(voi
     step(&f);
     assert_int_equal(fsm(&f), LINE_CROSS_FWD);
     assert_true(bhv_locked(&f.st));
-    assert_int_equal(f.out.beacon_state, LINE_CROSS_FWD);
+    assert_int_equal(f.out.beacon_state & 0x3F, LINE_CROSS_FWD);
+    assert_true((f.out.beacon_state & 0x80) != 0); /* bit 7: my gap sensor sees a gap */
     f.s.gap[HAL_GAP_FRONT] = false;
     f.s.now_ms = 1099u; /* held for cross_hold (1 s) after the last gap */
     step(&f);
@@ -224,6 +242,28 @@ static void test_a_member_starts_on_the_move_signal_and_is_locked_over_a_gap(voi
     step(&f);
     assert_int_equal(fsm(&f), LINE_MOVE_FWD);
     assert_false(bhv_locked(&f.st));
+
+    /* A member that says it is crossing but sees no gap does not lock us
+     * (members quoting each other's CROSS state kept lines locked for
+     * good); one whose gap sensor sees a gap (bit 7) does, for cross_hold
+     * after its last such beacon. */
+    f.s.now_ms = 1200u;
+    mate(&f, 9u, 2.64f, 0.0f, LINE_CROSS_FWD);
+    step(&f);
+    assert_int_equal(fsm(&f), LINE_MOVE_FWD);
+    assert_false(bhv_locked(&f.st));
+    f.s.now_ms = 1300u;
+    mate(&f, 9u, 2.64f, 0.0f, (line_fsm_t)(LINE_CROSS_FWD | 0x80));
+    step(&f);
+    assert_true(bhv_locked(&f.st));
+    f.s.now_ms = 1400u;
+    mate(&f, 9u, 2.64f, 0.0f, LINE_CROSS_FWD);
+    step(&f);
+    assert_true(bhv_locked(&f.st)); /* held */
+    f.s.now_ms = 2300u;
+    mate(&f, 9u, 2.64f, 0.0f, LINE_CROSS_FWD);
+    step(&f);
+    assert_false(bhv_locked(&f.st)); /* 1 s after the last gap reading: condition 9 */
 }
 
 static void test_the_leading_end_reverses_at_an_obstacle(void **state)
@@ -319,6 +359,7 @@ int main(void)
         cmocka_unit_test(test_others_rank_behind_the_line_end_and_only_the_first_closes_in),
         cmocka_unit_test(test_a_docking_robot_that_meets_a_gap_gives_up),
         cmocka_unit_test(test_the_last_to_dock_sends_the_move_signal),
+        cmocka_unit_test(test_the_tail_never_sets_off_backwards_into_something_behind),
         cmocka_unit_test(test_with_an_undocked_robot_near_the_line_waits),
         cmocka_unit_test(test_a_member_starts_on_the_move_signal_and_is_locked_over_a_gap),
         cmocka_unit_test(test_the_leading_end_reverses_at_an_obstacle),
