@@ -141,9 +141,9 @@ static void test_the_swarm_keeps_deciding_when_a_robot_fails(void **)
 // Chapter 4's point in one run: on the gaps preset no single robot can
 // leave its surface, and the learners, with Table 7.1's nine heuristics,
 // choose bridging and cross. With Roulette Wheel and voting (the chapter's
-// default), seeds 1–3, 2000 s, noise on, measured: 5765–7197 robot-seconds
-// of bridging, the first robot on surface 2 at 188–805 s, all five surfaces
-// reached, no falls. Asked: bridging chosen, a robot on a second surface,
+// default), seeds 1–3, 2000 s, noise on, measured: 2006–2673 robot-seconds
+// of bridging (of 10 000), the first robot on surface 2 at 165–478 s, the
+// farthest surface reached 5, 2 and 3, no falls. Asked: bridging chosen, a robot on a second surface,
 // nobody falls. (MAX-SUM, an argmax over summed scores, tried bridging in
 // its first interval on seed 1, scored the low reward of assembling and
 // never chose it again: bridging pays only after the crossing. The
