@@ -110,7 +110,8 @@ int run(int argc, char **argv)
     app.add_option("--controller", cfg.controller,
                    "fixed:NAME (one heuristic forever, e.g. fixed:exploring), random[:SET] (a random heuristic of "
                    "SET = 9, 8, 5 or a comma list of names every interval), mab[:OPT...] (bandit learner with a group "
-                   "decision; OPT: sr|gr|rw selection, vote|maxsum|maxmin decision, a SET; defaults rw, vote, 9; "
+                   "decision; OPT: sr|gr|rw selection, vote|maxsum|maxmin decision, a SET, gamma=G (Eq. 4.1's UCB "
+                   "weight); defaults rw, vote, 9, gamma 0.9; "
                    "e.g. mab:gr:maxsum:5), or none (no firmware)");
     app.add_option("--seconds", cfg.seconds, "Simulated time to run [s]")->check(kPositive);
     app.add_option("--seed", cfg.seed, "Seed: a run is a pure function of its flags and seed")->check(kUnsigned);

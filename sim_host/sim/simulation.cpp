@@ -2,6 +2,7 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <stdexcept>
 
@@ -47,15 +48,17 @@ bool set_implemented(const bhv_set_t &set, const std::string &who, std::string &
 }
 
 // mab[:OPT[:OPT...]]: each OPT is a selection (sr, gr, rw: §4.2.4), a
-// decision (vote, maxsum, maxmin: §4.2.4, §4.4) or a heuristic set (9, 8, 5
-// or a comma list of names); each kind at most once. Defaults: rw, vote, 9.
+// decision (vote, maxsum, maxmin: §4.2.4, §4.4), a heuristic set (9, 8, 5
+// or a comma list of names) or gamma=G (Eq. 4.1's UCB weight γ, for
+// sensitivity runs; Table 4.2: 0.9); each kind at most once. Defaults: rw,
+// vote, 9, Table 4.2.
 bool mab_config(const std::string &ctl, robot_config_t &rc, std::string &why)
 {
     rc.controller = ROBOT_CTRL_MAB;
     rc.set = bhv_set_table_7_1();
     rc.mab.decision.select = HH_SELECT_RW;
     rc.mab.decision.decide = HH_DECIDE_VOTE;
-    bool have_select = false, have_decide = false, have_set = false;
+    bool have_select = false, have_decide = false, have_set = false, have_gamma = false;
     size_t at = 3;  // after "mab"
     while (at < ctl.size()) {
         const size_t from = at + 1;  // skip ':'
@@ -74,11 +77,20 @@ bool mab_config(const std::string &ctl, robot_config_t &rc, std::string &why)
         } else if (opt == "vote" || opt == "maxsum" || opt == "maxmin") {
             if (!once(have_decide, "decision method")) return false;
             rc.mab.decision.decide = opt == "vote" ? HH_DECIDE_VOTE : opt == "maxsum" ? HH_DECIDE_MAXSUM : HH_DECIDE_MAXMIN;
+        } else if (opt.rfind("gamma=", 0) == 0) {
+            if (!once(have_gamma, "gamma")) return false;
+            char *end = nullptr;
+            const float g = std::strtof(opt.c_str() + 6, &end);
+            if (end == opt.c_str() + 6 || *end != '\0' || !(g >= 0.0f && g <= 10.0f)) {
+                why = "mab: '" + opt + "': gamma must be a number in [0, 10]";
+                return false;
+            }
+            rc.mab.bandit.gamma = g;
         } else {
             if (!once(have_set, "heuristic set")) return false;
             if (opt.empty() || !bhv_set_parse(opt.c_str(), &rc.set)) {
-                why = "mab: '" + opt + "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin) or a "
-                      "heuristic set (9, 8, 5 or a comma list of names)";
+                why = "mab: '" + opt + "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
+                      "heuristic set (9, 8, 5 or a comma list of names) or gamma=G";
                 return false;
             }
         }

@@ -145,6 +145,15 @@ static void test_an_invalid_configuration_is_explained_and_exits_2(void **)
 {
     expect_usage_error({"--robots", "0"}, "robots");
     expect_usage_error({"--controller", "fixed:dancing"}, "dancing");
+    expect_usage_error({"--controller", "mab:xx"}, "'xx' is not a selection");
+    expect_usage_error({"--controller", "mab:rw:gr"}, "two selection methods");
+    expect_usage_error({"--controller", "mab:vote:maxsum"}, "two decision methods");
+    expect_usage_error({"--controller", "mab:9:5"}, "two heuristic sets");
+    expect_usage_error({"--controller", "mab:gamma=-1"}, "gamma must be");
+    expect_usage_error({"--controller", "mab:gamma=x"}, "gamma must be");
+    expect_usage_error({"--fail", "0@10"}, "--fail");
+    expect_usage_error({"--fail", "6@10"}, "failures: robot 6");
+    expect_usage_error({"--fail", "2@x"}, "--fail");
     expect_usage_error({"--physics", "ode"}, "ode");
     expect_usage_error({"--scenario", "gaps", "--width", "3"}, "gaps");  // four gaps cannot fit in 3 m
 }
