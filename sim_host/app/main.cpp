@@ -187,9 +187,11 @@ int run(int argc, char **argv)
         }
         if (ok) {
             fl.at_s = std::strtod(f.c_str() + at + 1, &end);
-            ok = end != f.c_str() + at + 1 && *end == '\0' && fl.at_s >= 0.0 && fl.at_s <= cfg.seconds;
+            // A time after the run's end is allowed (the robot never fails):
+            // campaign validation runs every condition for 0.05 s.
+            ok = end != f.c_str() + at + 1 && *end == '\0' && std::isfinite(fl.at_s) && fl.at_s >= 0.0;
         }
-        if (!ok) return fail_usage("--fail: '" + f + "' is not ROBOT@SECONDS with 1 <= ROBOT and 0 <= SECONDS <= --seconds");
+        if (!ok) return fail_usage("--fail: '" + f + "' is not ROBOT@SECONDS with 1 <= ROBOT and 0 <= SECONDS");
         cfg.failures.push_back(fl);
     }
     for (double t : o.snapshots_s) {
