@@ -21,6 +21,6 @@ timeout 60 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none -
   -semihosting-config enable=on,target=native -kernel "$image"
 
 echo "=== run: a 600 s simulator demo into runs/demo"
-build/release/sim_host/swarmhh-sim --scenario gaps --robots 5 --controller fixed:exploring \
+build/release/sim_host/swarmhh-sim --scenario gaps --robots 5 --controller mab:rw:vote:9 \
   --seconds 600 --seed 1 --snapshot 120,300 --trajectories --out runs/demo
 ls -l runs/demo
