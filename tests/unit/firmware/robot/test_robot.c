@@ -4,6 +4,7 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include <math.h>
 #include <string.h>
 
 #include "hal_fake.h"
@@ -341,6 +342,52 @@ static void test_exploring_robot_keeps_radio_silence(void **state)
     assert_int_equal(fake.sent_count, 0);
 }
 
+static void test_mab_credits_a_heuristic_only_with_its_own_part_of_the_interval(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    make_dirty(&fake);
+    robot_config_t cfg = robot_default_config();
+    cfg.controller = ROBOT_CTRL_MAB;
+    cfg.mab.decision.select = HH_SELECT_GR; /* the scores below decide */
+    cfg.reward.interval_ms = 10000u;
+    assert_true(bhv_set_parse("exploring,neighbourhood", &cfg.set));
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    if (robot.bhv.id != BHV_EXPLORING) {
+        assert_true(robot_select_heuristic(&robot, BHV_EXPLORING));
+    }
+    hh_bandit_set_score(&robot.mab.bandit, 1u, 5.0f); /* Greedy will pick Neighbourhood Search */
+    /* The robot covers dirty ground at 0.5 m/s (f = V_max: 1.0 once
+     * normalised) except while it runs Exploring in the second interval:
+     * from the decision point (10 s) to the lone decision's end it stands. */
+    uint32_t switched_ms = 0u;
+    for (unsigned t = 1; t <= 400u; ++t) { /* 20 s: two intervals */
+        fake.now_ms = t * cfg.control_period_ms;
+        const bool second = fake.now_ms > 10000u;
+        if (!second || robot.bhv.id == BHV_NEIGHBOURHOOD) {
+            fake.position.x_m += 0.025f;
+        }
+        robot_step(&robot);
+        if (switched_ms == 0u && robot.bhv.id == BHV_NEIGHBOURHOOD) {
+            switched_ms = fake.now_ms;
+        }
+    }
+    assert_true(switched_ms > 10000u && switched_ms <= 10500u); /* one 256 ms reply window, alone */
+    assert_int_equal(hh_bandit_uses(&robot.mab.bandit, 1u), 1u);
+    /* Neighbourhood Search is credited with f over its own ~9.7 s (1.0),
+     * not over the whole interval (~0.97): ĥ = 0.29·(α f + β f^ij + γ M)
+     * + 0.71·5, with f^ij = f (its first time after Exploring) and
+     * M = √(2 ln 2 / 1). */
+    const float m = sqrtf(2.0f * logf(2.0f));
+    const float want = 0.29f * (0.99f * 1.0f + 0.01f * 1.0f + 0.9f * m) + 0.71f * 5.0f;
+    assert_float_equal(hh_bandit_score(&robot.mab.bandit, 1u), want, 2e-3f);
+    const float whole_f = (float)(20000u - switched_ms) / 10000.0f;
+    const float whole = 0.29f * (whole_f + 0.9f * m) + 0.71f * 5.0f;
+    assert_true(fabsf(hh_bandit_score(&robot.mab.bandit, 1u) - whole) > 5e-3f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -359,6 +406,7 @@ int main(void)
         cmocka_unit_test(test_exploring_robot_keeps_radio_silence),
         cmocka_unit_test(test_control_frames_reach_the_heuristic_and_bridging_beacons_carry_its_state),
         cmocka_unit_test(test_select_heuristic_switches_at_once_and_releases_the_gripper),
+        cmocka_unit_test(test_mab_credits_a_heuristic_only_with_its_own_part_of_the_interval),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
