@@ -23,6 +23,7 @@ hh_bandit_config_t hh_bandit_default_config(void)
         .gamma = 0.9f,  /* Table 4.2 */
         .initial_score = 1.0f,
         .initial_jitter = 0.0f, /* §4.4.2: no prior knowledge, equal scores */
+        .ucb_every_arm = false, /* the reading in hh_bandit.h */
     };
 }
 
@@ -54,6 +55,8 @@ void hh_bandit_init(hh_bandit_t *b, const hh_bandit_config_t *cfg, uint8_t k,
     }
     b->k = k;
     b->previous = HH_BANDIT_NO_ARM;
+    b->ucb_every_arm = cfg->ucb_every_arm;
+    b->gamma = cfg->gamma;
     for (uint8_t i = 0; i < HH_BANDIT_ARMS_MAX; ++i) {
         float s = 0.0f;
         if (i < k) {
@@ -110,8 +113,9 @@ void hh_bandit_update(hh_bandit_t *b, const hh_bandit_config_t *cfg, uint8_t use
         f_pair = b->pair_mean[used][j];
     }
 
-    /* Eq. 4.1: h = α f + β f^ij + γ M (Σ collapsed: f is the interval's value). */
-    const float h = cfg->alpha * f + cfg->beta * f_pair + cfg->gamma * m;
+    /* Eq. 4.1: h = α f + β f^ij + γ M (Σ collapsed: f is the interval's
+     * value); under ucb_every_arm M is added at selection instead. */
+    const float h = cfg->alpha * f + cfg->beta * f_pair + (b->ucb_every_arm ? 0.0f : cfg->gamma * m);
     /* Eq. 4.3: ĥ_t = θ h_t + (1 - θ) ĥ_{t-1}. */
     b->score[used] = cfg->theta * h + (1.0f - cfg->theta) * b->score[used];
     b->previous = used;
@@ -122,9 +126,12 @@ void hh_bandit_update(hh_bandit_t *b, const hh_bandit_config_t *cfg, uint8_t use
 static uint8_t hh_bandit_greedy(const hh_bandit_t *b)
 {
     uint8_t best = 0u;
+    float best_v = hh_bandit_value(b, 0u);
     for (uint8_t i = 1; i < b->k; ++i) {
-        if (b->score[i] > b->score[best] || isnan(b->score[best])) {
+        const float v = hh_bandit_value(b, i);
+        if (v > best_v || isnan(best_v)) {
             best = i;
+            best_v = v;
         }
     }
     return best;
@@ -139,7 +146,7 @@ static uint8_t hh_bandit_roulette(const hh_bandit_t *b, uint32_t random_word)
     float total = 0.0f;
     uint8_t last_positive = 0u;
     for (uint8_t i = 0; i < b->k; ++i) {
-        const float s = b->score[i];
+        const float s = hh_bandit_value(b, i);
         w[i] = (isfinite(s) && s > 0.0f) ? s : 0.0f;
         if (w[i] > 0.0f) {
             last_positive = i;
@@ -171,6 +178,27 @@ uint8_t hh_bandit_select(const hh_bandit_t *b, hh_select_t sel, uint32_t random_
     case HH_SELECT_COUNT:
     default:
         return hh_random_select(random_word, b->k); /* §4.2.4 Simple Random */
+    }
+}
+
+float hh_bandit_value(const hh_bandit_t *b, uint8_t i)
+{
+    if (i >= b->k) {
+        return 0.0f;
+    }
+    if (!b->ucb_every_arm) {
+        return b->score[i];
+    }
+    if (b->uses[i] == 0u) {
+        return HH_BANDIT_UNTRIED_VALUE; /* UCB1: every heuristic once first */
+    }
+    return b->score[i] + b->gamma * hh_bandit_ucb(b, i); /* Eq. 4.2 for every arm, now */
+}
+
+void hh_bandit_values(const hh_bandit_t *b, float out[HH_BANDIT_ARMS_MAX])
+{
+    for (uint8_t i = 0; i < HH_BANDIT_ARMS_MAX; ++i) {
+        out[i] = hh_bandit_value(b, i);
     }
 }
 

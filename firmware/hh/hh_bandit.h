@@ -34,6 +34,7 @@
 
 #define HH_BANDIT_ARMS_MAX 16u   /* heuristic_score_t.SCORES_MAX */
 #define HH_BANDIT_NO_ARM 0xFFu   /* "no previous heuristic" */
+#define HH_BANDIT_UNTRIED_VALUE 1.0e6f /* ucb_every_arm: an untried heuristic's value */
 
 /* Local selection method H_c = SelectHeuristic(Ĥ) (§4.2.4). */
 typedef enum hh_select {
@@ -50,6 +51,13 @@ typedef struct hh_bandit_config {
     float gamma;          /* Eq. 4.1 weight of the UCB term M */
     float initial_score;  /* ĥ_0^i, reward unit (§4.4.2: the same for all) */
     float initial_jitter; /* ĥ_0^i += U[-j, +j] (§4.2.1 "random values"); 0: off */
+    /* Where Eq. 4.2's M enters. false (the default reading, above): into
+     * the stored score of the heuristic that ran. true: the stored score is
+     * θ(α f + β f^ij) + (1-θ) ĥ_prev, and every heuristic's γ·M_i is added
+     * when selecting and when a score row is shared (standard UCB1: "unexplored
+     * heuristics are given more weight", §4.2.4); an untried heuristic counts
+     * HH_BANDIT_UNTRIED_VALUE, so it is tried first. */
+    bool ucb_every_arm;
 } hh_bandit_config_t;
 
 typedef struct hh_bandit {
@@ -59,6 +67,8 @@ typedef struct hh_bandit {
     uint32_t uses[HH_BANDIT_ARMS_MAX];                     /* n_i, Eq. 4.2 */
     float pair_mean[HH_BANDIT_ARMS_MAX][HH_BANDIT_ARMS_MAX]; /* f^ij: [i][j] */
     uint32_t pair_uses[HH_BANDIT_ARMS_MAX][HH_BANDIT_ARMS_MAX];
+    bool ucb_every_arm;                                    /* cfg's, at init */
+    float gamma;                                           /* cfg's γ, at init */
 } hh_bandit_t;
 
 /* Table 4.2 values; initial_score 1.0, initial_jitter 0 (see the .c). */
@@ -79,6 +89,13 @@ uint8_t hh_bandit_select(const hh_bandit_t *b, hh_select_t sel, uint32_t random_
 
 /* Eq. 4.2 for arm i with the current counts; 0 when n_i = 0 (never used). */
 float hh_bandit_ucb(const hh_bandit_t *b, uint8_t i);
+
+/* What selection and score sharing see of heuristic i: its score, plus
+ * γ·M_i under ucb_every_arm (HH_BANDIT_UNTRIED_VALUE if never used). */
+float hh_bandit_value(const hh_bandit_t *b, uint8_t i);
+
+/* All k values: the row a robot shares in MAX-SUM / MAX-MIN (§4.4.2). */
+void hh_bandit_values(const hh_bandit_t *b, float out[HH_BANDIT_ARMS_MAX]);
 
 /* Accessors. Out-of-range indices read 0. */
 float hh_bandit_score(const hh_bandit_t *b, uint8_t i);

@@ -91,8 +91,10 @@ static hh_msg_t hh_msg(const hh_decision_t *d, hh_msg_kind_t kind)
 
 static void hh_push_row(const hh_bandit_t *b, hh_msg_t *m)
 {
+    float row[HH_BANDIT_ARMS_MAX];
+    hh_bandit_values(b, row); /* the scores, with M under ucb_every_arm */
     m->count = hh_bandit_count(b);
-    memcpy(m->scores, hh_bandit_scores(b), (size_t)m->count * sizeof m->scores[0]);
+    memcpy(m->scores, row, (size_t)m->count * sizeof m->scores[0]);
 }
 
 /* PROPOSE(H_c, weight) or SCORE_REQUEST(own row). */
@@ -144,7 +146,9 @@ static void hh_begin_round(hh_decision_t *d, const hh_bandit_t *b, uint32_t now_
     d->reassert_due = false;
     d->deadline_ms = now_ms + d->cfg.reply_window_ms;
     if (!hh_voting(d)) { /* Eq. 4.7 / 4.8 run over the requester's row too */
-        hh_record_row(d, d->self_id, hh_bandit_scores(b), hh_bandit_count(b));
+        float row[HH_BANDIT_ARMS_MAX];
+        hh_bandit_values(b, row);
+        hh_record_row(d, d->self_id, row, hh_bandit_count(b));
     }
 }
 

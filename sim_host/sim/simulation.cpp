@@ -49,16 +49,18 @@ bool set_implemented(const bhv_set_t &set, const std::string &who, std::string &
 
 // mab[:OPT[:OPT...]]: each OPT is a selection (sr, gr, rw: §4.2.4), a
 // decision (vote, maxsum, maxmin: §4.2.4, §4.4), a heuristic set (9, 8, 5
-// or a comma list of names) or gamma=G (Eq. 4.1's UCB weight γ, for
-// sensitivity runs; Table 4.2: 0.9); each kind at most once. Defaults: rw,
-// vote, 9, Table 4.2.
+// or a comma list of names), gamma=G (Eq. 4.1's UCB weight γ, for
+// sensitivity runs; Table 4.2: 0.9) or ucb=ran|all (where Eq. 4.2's M
+// enters: the score of the heuristic that ran, or every heuristic's at
+// selection; hh_bandit.h); each kind at most once. Defaults: rw, vote, 9,
+// Table 4.2, ucb=ran.
 bool mab_config(const std::string &ctl, robot_config_t &rc, std::string &why)
 {
     rc.controller = ROBOT_CTRL_MAB;
     rc.set = bhv_set_table_7_1();
     rc.mab.decision.select = HH_SELECT_RW;
     rc.mab.decision.decide = HH_DECIDE_VOTE;
-    bool have_select = false, have_decide = false, have_set = false, have_gamma = false;
+    bool have_select = false, have_decide = false, have_set = false, have_gamma = false, have_ucb = false;
     size_t at = 3;  // after "mab"
     while (at < ctl.size()) {
         const size_t from = at + 1;  // skip ':'
@@ -77,6 +79,9 @@ bool mab_config(const std::string &ctl, robot_config_t &rc, std::string &why)
         } else if (opt == "vote" || opt == "maxsum" || opt == "maxmin") {
             if (!once(have_decide, "decision method")) return false;
             rc.mab.decision.decide = opt == "vote" ? HH_DECIDE_VOTE : opt == "maxsum" ? HH_DECIDE_MAXSUM : HH_DECIDE_MAXMIN;
+        } else if (opt == "ucb=all" || opt == "ucb=ran") {
+            if (!once(have_ucb, "ucb reading")) return false;
+            rc.mab.bandit.ucb_every_arm = opt == "ucb=all";
         } else if (opt.rfind("gamma=", 0) == 0) {
             if (!once(have_gamma, "gamma")) return false;
             char *end = nullptr;
@@ -90,7 +95,7 @@ bool mab_config(const std::string &ctl, robot_config_t &rc, std::string &why)
             if (!once(have_set, "heuristic set")) return false;
             if (opt.empty() || !bhv_set_parse(opt.c_str(), &rc.set)) {
                 why = "mab: '" + opt + "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                      "heuristic set (9, 8, 5 or a comma list of names) or gamma=G";
+                      "heuristic set (9, 8, 5 or a comma list of names), gamma=G or ucb=ran|all";
                 return false;
             }
         }

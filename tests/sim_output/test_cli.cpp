@@ -151,6 +151,8 @@ static void test_an_invalid_configuration_is_explained_and_exits_2(void **)
     expect_usage_error({"--controller", "mab:9:5"}, "two heuristic sets");
     expect_usage_error({"--controller", "mab:gamma=-1"}, "gamma must be");
     expect_usage_error({"--controller", "mab:gamma=x"}, "gamma must be");
+    expect_usage_error({"--controller", "mab:ucb=all:ucb=ran"}, "two ucb readings");
+    expect_usage_error({"--controller", "mab:ucb=some"}, "ucb=ran|all");
     expect_usage_error({"--fail", "0@10"}, "--fail");
     expect_usage_error({"--fail", "6@10"}, "failures: robot 6");
     expect_usage_error({"--fail", "2@x"}, "--fail");

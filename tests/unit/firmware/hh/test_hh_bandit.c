@@ -282,6 +282,45 @@ static void test_learner_solves_a_gaussian_four_armed_bandit(void **state)
     assert_true(rw >= 0.32);
 }
 
+static void test_every_arm_ucb_tries_each_heuristic_first_and_adds_m_at_selection(void **state)
+{
+    (void)state;
+    hh_bandit_config_t cfg = hh_bandit_default_config();
+    cfg.ucb_every_arm = true;
+    hh_bandit_t b;
+    hh_bandit_init(&b, &cfg, 3u, 0u);
+    /* Untried arms go first, in index order under GR. */
+    assert_int_equal(hh_bandit_select(&b, HH_SELECT_GR, 0u), 0u);
+    hh_bandit_update(&b, &cfg, 0u, 0.5f);
+    /* Stored score without M: ĥ0 = .29·(.99·.5) + .71·1 = 0.85355 — the
+     * same as the default reading's first update, where M = 0. */
+    assert_float_equal(hh_bandit_score(&b, 0u), 0.85355f, 1e-5f);
+    assert_float_equal(hh_bandit_value(&b, 1u), HH_BANDIT_UNTRIED_VALUE, 0.0f);
+    assert_int_equal(hh_bandit_select(&b, HH_SELECT_GR, 0u), 1u);
+    hh_bandit_update(&b, &cfg, 1u, 0.2f);
+    /* Arm 1 after arm 0: f^10 = .2; ĥ1 = .29·(.99·.2 + .01·.2) + .71 =
+     * 0.768. Its value adds γ·√(2 ln 2 / 1) = 0.9·1.17741 = 1.05967. */
+    assert_float_equal(hh_bandit_score(&b, 1u), 0.768f, 1e-5f);
+    assert_float_equal(hh_bandit_value(&b, 1u), 0.768f + 1.05967f, 1e-4f);
+    assert_float_equal(hh_bandit_value(&b, 0u), 0.85355f + 1.05967f, 1e-4f);
+    assert_int_equal(hh_bandit_select(&b, HH_SELECT_GR, 0u), 2u); /* still untried */
+    hh_bandit_update(&b, &cfg, 2u, 0.1f);
+    /* All tried: GR takes the best value, arm 0 (its M equals arm 1's). */
+    assert_int_equal(hh_bandit_select(&b, HH_SELECT_GR, 0u), 0u);
+    float row[HH_BANDIT_ARMS_MAX];
+    hh_bandit_values(&b, row);
+    for (uint8_t i = 0; i < 3u; ++i) {
+        assert_float_equal(row[i], hh_bandit_value(&b, i), 0.0f);
+    }
+    /* The default reading's values are its scores. */
+    hh_bandit_config_t d = hh_bandit_default_config();
+    hh_bandit_t c;
+    hh_bandit_init(&c, &d, 3u, 0u);
+    hh_bandit_update(&c, &d, 1u, 0.5f);
+    assert_float_equal(hh_bandit_value(&c, 1u), hh_bandit_score(&c, 1u), 0.0f);
+    assert_float_equal(hh_bandit_value(&c, 0u), 1.0f, 0.0f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -295,6 +334,7 @@ int main(void)
         cmocka_unit_test(test_rw_without_positive_scores_is_uniform),
         cmocka_unit_test(test_sr_is_uniform_whatever_the_scores),
         cmocka_unit_test(test_learner_solves_a_gaussian_four_armed_bandit),
+        cmocka_unit_test(test_every_arm_ucb_tries_each_heuristic_first_and_adds_m_at_selection),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
