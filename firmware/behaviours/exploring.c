@@ -108,10 +108,10 @@ body_twist_t exploring_step(exploring_state_t *st, const exploring_config_t *cfg
         st->gap_seen_ms = s->now_ms;
     }
     if (st->turning) { /* after a stall: on the spot to the new heading */
-        const float error = fw_wrap_angle(st->target_heading_rad - s->heading_rad);
-        const bool timed_out = (uint32_t)(s->now_ms - st->turn_start_ms) >= cfg->turn_timeout_ms;
-        if (fw_absf(error) > cfg->turn_tolerance_rad && !timed_out) {
-            return target_reaching_twist(reach, drive, 0.0f, 0.0f, error);
+        body_twist_t turn;
+        if (target_reaching_turn(reach, drive, s->heading_rad, st->target_heading_rad, cfg->turn_tolerance_rad,
+                                 s->now_ms, st->turn_start_ms, cfg->turn_timeout_ms, &turn)) {
+            return turn;
         }
         st->turning = false;
         st->omega_radps = 0.0f;

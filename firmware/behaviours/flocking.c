@@ -81,10 +81,10 @@ body_twist_t flocking_step(flocking_state_t *st, const flocking_config_t *cfg,
 {
     const float px = s->position.x_m, py = s->position.y_m;
     if (st->turning) { /* after a stall: on the spot to the new heading */
-        const float error = fw_wrap_angle(st->turn_heading_rad - s->heading_rad);
-        const bool timed_out = (uint32_t)(s->now_ms - st->turn_start_ms) >= cfg->turn_timeout_ms;
-        if (fw_absf(error) > cfg->turn_tolerance_rad && !timed_out) {
-            return target_reaching_twist(reach, drive, 0.0f, 0.0f, error);
+        body_twist_t turn;
+        if (target_reaching_turn(reach, drive, s->heading_rad, st->turn_heading_rad, cfg->turn_tolerance_rad,
+                                 s->now_ms, st->turn_start_ms, cfg->turn_timeout_ms, &turn)) {
+            return turn;
         }
         st->turning = false;
         st->running = true;

@@ -162,10 +162,10 @@ body_twist_t neighbourhood_step(neighbourhood_state_t *st, const neighbourhood_c
         start_window(st, s->now_ms);
     }
     if (st->phase == NEIGHBOURHOOD_TURN) {
-        const float error = fw_wrap_angle(st->target_heading_rad - s->heading_rad);
-        const bool timed_out = (uint32_t)(s->now_ms - st->turn_start_ms) >= cfg->turn_timeout_ms;
-        if (fw_absf(error) > cfg->turn_tolerance_rad && !timed_out) {
-            return target_reaching_twist(reach, drive, 0.0f, 0.0f, error);
+        body_twist_t turn;
+        if (target_reaching_turn(reach, drive, s->heading_rad, st->target_heading_rad, cfg->turn_tolerance_rad,
+                                 s->now_ms, st->turn_start_ms, cfg->turn_timeout_ms, &turn)) {
+            return turn;
         }
         st->phase = NEIGHBOURHOOD_MOVE; /* facing d_i: drive on, a new window */
         start_window(st, s->now_ms);

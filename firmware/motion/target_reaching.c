@@ -60,3 +60,16 @@ bool target_reached(const target_reaching_config_t *cfg, float x_m, float y_m,
     return sqrtf(x_m * x_m + y_m * y_m) < cfg->d_threshold_m &&
            fw_absf(theta_target_rad) < cfg->theta_threshold_rad;
 }
+
+bool target_reaching_turn(const target_reaching_config_t *cfg, const diff_drive_config_t *drive,
+                          float heading_rad, float target_heading_rad, float tolerance_rad,
+                          uint32_t now_ms, uint32_t start_ms, uint32_t timeout_ms, body_twist_t *cmd)
+{
+    const float error = fw_wrap_angle(target_heading_rad - heading_rad);
+    const bool timed_out = (uint32_t)(now_ms - start_ms) >= timeout_ms; /* wrap-safe */
+    if (fw_absf(error) <= tolerance_rad || timed_out) {
+        return false;
+    }
+    *cmd = target_reaching_twist(cfg, drive, 0.0f, 0.0f, error);
+    return true;
+}

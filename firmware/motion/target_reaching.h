@@ -4,6 +4,7 @@
 #define SWARMHH_FIRMWARE_MOTION_TARGET_REACHING_H
 
 #include <stdbool.h>
+#include <stdint.h>
 
 #include "motion/kinematics.h"
 
@@ -28,6 +29,14 @@ body_twist_t target_reaching_twist(const target_reaching_config_t *cfg,
 body_twist_t target_reaching_point(const target_reaching_config_t *cfg,
                                    const diff_drive_config_t *drive,
                                    float x_m, float y_m);
+
+/* An on-the-spot turn to `target_heading_rad` (Eq. 3.3 with no distance to
+ * go), begun at start_ms: while the heading is more than tolerance_rad off
+ * and timeout_ms has not passed, returns true with the twist in *cmd; then
+ * false (the turn is over). Every on-the-spot turn of the heuristics. */
+bool target_reaching_turn(const target_reaching_config_t *cfg, const diff_drive_config_t *drive,
+                          float heading_rad, float target_heading_rad, float tolerance_rad,
+                          uint32_t now_ms, uint32_t start_ms, uint32_t timeout_ms, body_twist_t *cmd);
 
 /* True when both the distance and heading errors are under their thresholds. */
 bool target_reached(const target_reaching_config_t *cfg, float x_m, float y_m,

@@ -85,9 +85,35 @@ static void test_target_behind_reverses_up_to_v_max(void **state)
     assert_float_equal(target_reaching_twist(&cfg, &drive, -1.0f, 0.0f, 0.0f).v_mps, -0.5f, EPS);
 }
 
+static void test_turn_on_the_spot_until_within_tolerance_or_timed_out(void **state)
+{
+    (void)state;
+    const target_reaching_config_t cfg = target_reaching_default_config();
+    const diff_drive_config_t drive = diff_drive_default_config();
+    body_twist_t cmd = { .v_mps = 9.0f, .omega_radps = 9.0f };
+    /* 1 rad to go, CCW: Eq. 3.3 with no distance, Ω_max (6 × 1 > 0.66). */
+    assert_true(target_reaching_turn(&cfg, &drive, 0.0f, 1.0f, 0.05f, 1000u, 0u, 8000u, &cmd));
+    assert_float_equal(cmd.v_mps, 0.0f, 1e-6f);
+    assert_float_equal(cmd.omega_radps, 0.66f, 1e-6f);
+    /* Across ±π the short way: 3.0 → −3.0 is 0.283 rad CCW, and back CW. */
+    assert_true(target_reaching_turn(&cfg, &drive, 3.0f, -3.0f, 0.05f, 1000u, 0u, 8000u, &cmd));
+    assert_true(cmd.omega_radps > 0.0f);
+    assert_true(target_reaching_turn(&cfg, &drive, -3.0f, 3.0f, 0.05f, 1000u, 0u, 8000u, &cmd));
+    assert_true(cmd.omega_radps < 0.0f);
+    /* Within tolerance: over, *cmd untouched. */
+    cmd = (body_twist_t){ .v_mps = 9.0f, .omega_radps = 9.0f };
+    assert_false(target_reaching_turn(&cfg, &drive, 0.0f, 0.04f, 0.05f, 1000u, 0u, 8000u, &cmd));
+    assert_float_equal(cmd.v_mps, 9.0f, 0.0f);
+    /* Timed out (also across the clock's wrap). */
+    assert_false(target_reaching_turn(&cfg, &drive, 0.0f, 1.0f, 0.05f, 8000u, 0u, 8000u, &cmd));
+    assert_true(target_reaching_turn(&cfg, &drive, 0.0f, 1.0f, 0.05f, 100u, 0xFFFFFF00u, 8000u, &cmd));
+    assert_false(target_reaching_turn(&cfg, &drive, 0.0f, 1.0f, 0.05f, 8000u, 0xFFFFFF00u, 8000u, &cmd));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_turn_on_the_spot_until_within_tolerance_or_timed_out),
         cmocka_unit_test(test_default_config_is_table_3_1),
         cmocka_unit_test(test_far_target_ahead_gives_v_max_and_no_turn),
         cmocka_unit_test(test_near_target_slows_in_proportion),
