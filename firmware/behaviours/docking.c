@@ -139,10 +139,15 @@ docking_phase_t docking_step(docking_t *d, const docking_config_t *cfg,
         return d->phase;
     }
     if (s->gripper_camera == HAL_LED_GREEN) {
-        if (s->gripper == HAL_GRIPPER_CONNECTED || hal_gripper_connect(hal) == HAL_OK) {
-            d->phase = DOCKING_DONE;
-            return d->phase;
+        /* Connect and count ourselves docked: the gripper sees green at
+         * its latch, and a refusal (the robot ahead holds us, face to face)
+         * shows in the next snapshot as an open gripper, which the line
+         * machinery treats as a partner lost. */
+        if (s->gripper != HAL_GRIPPER_CONNECTED) {
+            (void)hal_gripper_connect(hal);
         }
+        d->phase = DOCKING_DONE;
+        return d->phase;
     }
     const float dist = sqrtf(bx * bx + by * by);
     if (s->gripper_camera != HAL_LED_OFF) {

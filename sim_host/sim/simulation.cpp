@@ -246,16 +246,11 @@ hal_led_t SimRobot::hal_gripper_camera()
 
 void SimRobot::hal_led_set(hal_led_t colour)
 {
-    if (colour >= HAL_LED_COUNT || colour == led_) return;
+    // Other robots' gripper cameras see the colour at once; the telemetry
+    // reports the colour each robot shows at the end of a tick
+    // (Simulation::emit_led_changes), not the order of the firmware's writes.
+    if (colour >= HAL_LED_COUNT) return;
     led_ = colour;
-    swarmhh_telemetry_robot_led_t m{};
-    m.time_ms = static_cast<int64_t>(sim_.now_us_ / 1000);
-    m.robot_id = static_cast<int16_t>(id());
-    m.colour = static_cast<int8_t>(colour);
-    uint8_t buf[PROTO_PAYLOAD_MAX];
-    size_t len = 0;
-    if (proto_payload_encode(PROTO_TYPE_ROBOT_LED, &m, buf, sizeof buf, &len) == PROTO_FRAME_OK)
-        sim_.emit(-1, PROTO_TYPE_ROBOT_LED, buf, len);
 }
 
 hal_status_t SimRobot::hal_radio_send(hal_radio_channel_t channel, const uint8_t *frame, size_t len)
@@ -548,6 +543,22 @@ void Simulation::emit_pose_telemetry()
     }
 }
 
+void Simulation::emit_led_changes()
+{
+    for (const auto &r : robots_) {
+        if (r->led_ == r->led_reported_) continue;
+        r->led_reported_ = r->led_;
+        swarmhh_telemetry_robot_led_t m{};
+        m.time_ms = static_cast<int64_t>(now_us_ / 1000);
+        m.robot_id = static_cast<int16_t>(r->id());
+        m.colour = static_cast<int8_t>(r->led_);
+        uint8_t buf[PROTO_PAYLOAD_MAX];
+        size_t len = 0;
+        if (proto_payload_encode(PROTO_TYPE_ROBOT_LED, &m, buf, sizeof buf, &len) == PROTO_FRAME_OK)
+            emit(-1, PROTO_TYPE_ROBOT_LED, buf, len);
+    }
+}
+
 void Simulation::close_interval()
 {
     row_ = IntervalRow{};
@@ -619,6 +630,7 @@ void Simulation::tick()
         if (r->script_) r->script_(&r->hal_, tick_);
         else if (r->has_fw_) robot_step(&r->fw_);
     }
+    emit_led_changes();
     if (pending_row_) {  // the firmware has now reported the closed interval
         for (size_t i = 0; i < robots_.size(); ++i) {
             const RobotMind &m = robots_[i]->mind_;
@@ -681,6 +693,7 @@ void Simulation::finish()
         for (auto &r : robots_) {
             if (r->alive_ && r->has_fw_ && !r->script_) robot_step(&r->fw_);
         }
+        emit_led_changes();
         for (size_t i = 0; i < robots_.size(); ++i) {
             const RobotMind &m = robots_[i]->mind_;
             row_.robots[i].reward = m.last_interval == row_.interval ? m.last_reward : 0.0f;

@@ -133,6 +133,7 @@ private:
     Rng sensor_rng_;
     Rng fw_rng_;
     hal_led_t led_ = HAL_LED_OFF;
+    hal_led_t led_reported_ = HAL_LED_OFF;  // as last written to the telemetry
     int gripped_ = -1;
     JointId joint_ = kNoJoint;
     float left_ = 0.0f, right_ = 0.0f;
@@ -201,6 +202,7 @@ private:
     void move_obstacles();
     void close_interval();
     void emit_pose_telemetry();
+    void emit_led_changes();  // the LED colours that changed this tick, in robot order
     void emit(int robot, uint8_t type_id, const uint8_t *payload, size_t len);
 
     SimConfig cfg_;

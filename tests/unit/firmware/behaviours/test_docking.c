@@ -90,15 +90,20 @@ static void test_it_connects_only_to_green(void **state)
     assert_int_equal(f.fake.gripper, HAL_GRIPPER_CONNECTED);
 }
 
-static void test_a_failed_connect_is_retried_and_held_partners_are_waited_for(void **state)
+/* Docking ends with the connect command: a refusal is not retried here but
+ * shows in the next snapshot as an open gripper (the line machinery lets go,
+ * test_line.c). Held partners are waited for. */
+static void test_a_refused_connect_still_ends_docking_and_held_partners_are_waited_for(void **state)
 {
     (void)state;
     fx_t f;
     setup(&f, 0.895f, PI);
     f.fake.connect_result = HAL_ERR_NOT_ALIGNED;
     f.s.gripper_camera = HAL_LED_GREEN;
-    assert_int_equal(step(&f), DOCKING_CREEP);
+    assert_int_equal(step(&f), DOCKING_DONE);
     assert_int_equal(f.fake.connect_calls, 1);
+    assert_int_equal(f.fake.gripper, HAL_GRIPPER_OPEN);
+    setup(&f, 0.895f, PI);
     f.d.hold = true; /* the robot ahead is not there yet */
     f.s.gripper_camera = HAL_LED_OFF;
     assert_int_equal(step(&f), DOCKING_CREEP);
@@ -163,7 +168,7 @@ int main(void)
         cmocka_unit_test(test_far_off_it_drives_to_the_approach_point_at_v_max),
         cmocka_unit_test(test_at_the_approach_point_it_turns_on_the_spot),
         cmocka_unit_test(test_it_connects_only_to_green),
-        cmocka_unit_test(test_a_failed_connect_is_retried_and_held_partners_are_waited_for),
+        cmocka_unit_test(test_a_refused_connect_still_ends_docking_and_held_partners_are_waited_for),
         cmocka_unit_test(test_off_the_docking_line_it_approaches_again),
         cmocka_unit_test(test_at_the_partner_without_a_connection_it_fails),
         cmocka_unit_test(test_every_attempt_times_out),
