@@ -1,5 +1,6 @@
 # The firmware: one library, the same sources for host and Cortex-M4.
-# Sub-folders are the layers of DESIGN.md: robot/ (the tick), behaviours/
+# Sub-folders are the layers of DESIGN.md: robot/ (the tick), perception/ (the
+# sense snapshot and neighbour table, read by every layer above), behaviours/
 # (heuristics and shared avoidance), motion/ (kinematics, target reaching),
 # util/ (maths, HAL-backed random), hh/ (domain-free learners and group decisions).
 add_subdirectory(hh)
@@ -22,8 +23,8 @@ add_library(swarmhh_firmware STATIC
   behaviours/line.c
   behaviours/bridging.c
   behaviours/sweeping.c
-  robot/sense.c
-  robot/neighbours.c
+  perception/sense.c
+  perception/neighbours.c
   robot/reward.c
   robot/telemetry.c
   robot/group_radio.c

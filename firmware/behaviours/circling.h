@@ -8,7 +8,7 @@
 
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
-#include "robot/sense.h"
+#include "perception/sense.h"
 #include "swarmhh/hal/hal.h"
 
 typedef struct circling_config {

@@ -21,7 +21,7 @@
 
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
-#include "robot/sense.h"
+#include "perception/sense.h"
 #include "swarmhh/hal/hal.h"
 
 typedef struct docking_config {

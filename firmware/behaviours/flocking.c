@@ -3,7 +3,7 @@
  * The three rules become one target position per step (the thesis's
  * equations for x', z'; our y is the thesis's z):
  *   - cohesion: x̄ is the mean position of the teammates heard nearby (their
- *     beacons, robot/neighbours.h) that are flocking too;
+ *     beacons, perception/neighbours.h) that are flocking too;
  *   - alignment: Ō is their mean orientation, taken as the circular mean
  *     atan2(Σ sin o_i, Σ cos o_i), since the arithmetic mean of angles
  *     breaks across ±π; the target sits S ahead of x̄ along Ō;

@@ -9,8 +9,8 @@
 
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
-#include "robot/neighbours.h"
-#include "robot/sense.h"
+#include "perception/neighbours.h"
+#include "perception/sense.h"
 #include "swarmhh/hal/hal.h"
 
 typedef struct flocking_config {

@@ -18,8 +18,8 @@
 #include "behaviours/sweeping.h"
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
-#include "robot/neighbours.h"
-#include "robot/sense.h"
+#include "perception/neighbours.h"
+#include "perception/sense.h"
 #include "swarmhh/hal/hal.h"
 
 /* Table 7.1 numbering. */

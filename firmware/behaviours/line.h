@@ -30,7 +30,7 @@
 
 #include "behaviours/docking.h"
 #include "behaviours/exploring.h"
-#include "robot/neighbours.h"
+#include "perception/neighbours.h"
 
 struct bhv_ctx;
 struct bhv_output;

@@ -9,7 +9,7 @@
 
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
-#include "robot/sense.h"
+#include "perception/sense.h"
 #include "swarmhh/hal/hal.h"
 
 /* The visited map (Alg. 8's M_i): RASTER_SCAN_MAP_SIDE² cells, one bit

@@ -8,7 +8,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#include "robot/sense.h"
+#include "perception/sense.h"
 
 typedef struct reward_config {
     uint32_t interval_ms;        /* T, Table 4.2: 40 s */

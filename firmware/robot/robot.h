@@ -16,9 +16,9 @@
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
 #include "robot/controller_mab.h"
-#include "robot/neighbours.h"
+#include "perception/neighbours.h"
 #include "robot/reward.h"
-#include "robot/sense.h"
+#include "perception/sense.h"
 #include "swarmhh/hal/hal.h"
 
 /* Who picks the heuristic (DESIGN.md's controller table). */

@@ -1,5 +1,5 @@
 /* The neighbour table. */
-#include "robot/neighbours.h"
+#include "perception/neighbours.h"
 
 void neighbours_init(neighbours_t *t)
 {

@@ -1,8 +1,8 @@
 /* What a robot knows of its neighbours: the latest beacon from each robot
  * it has heard recently, in a fixed-size table (no heap). Flocking averages
  * over it (§4.3.5); the Q-learners' state counts it (Table 5.1). */
-#ifndef SWARMHH_FIRMWARE_ROBOT_NEIGHBOURS_H
-#define SWARMHH_FIRMWARE_ROBOT_NEIGHBOURS_H
+#ifndef SWARMHH_FIRMWARE_PERCEPTION_NEIGHBOURS_H
+#define SWARMHH_FIRMWARE_PERCEPTION_NEIGHBOURS_H
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -34,4 +34,4 @@ void neighbours_heard(neighbours_t *t, const neighbour_t *beacon, uint32_t now_m
 /* Forget entries older than max_age_ms (wrap-safe). */
 void neighbours_expire(neighbours_t *t, uint32_t now_ms, uint32_t max_age_ms);
 
-#endif /* SWARMHH_FIRMWARE_ROBOT_NEIGHBOURS_H */
+#endif /* SWARMHH_FIRMWARE_PERCEPTION_NEIGHBOURS_H */

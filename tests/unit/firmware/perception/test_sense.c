@@ -1,11 +1,11 @@
-/* Tests for firmware/robot/sense.c: the snapshot holds what the HAL reads. */
+/* Tests for firmware/perception/sense.c: the snapshot holds what the HAL reads. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
 #include <cmocka.h>
 
 #include "hal_fake.h"
-#include "robot/sense.h"
+#include "perception/sense.h"
 
 static void test_snapshot_copies_every_sensor(void **state)
 {

@@ -1,5 +1,5 @@
 /* Reading the sensor snapshot from the HAL. */
-#include "robot/sense.h"
+#include "perception/sense.h"
 
 void sense_read(const hal_t *hal, sense_t *out)
 {

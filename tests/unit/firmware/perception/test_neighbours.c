@@ -1,10 +1,10 @@
-/* Tests for firmware/robot/neighbours.c. */
+/* Tests for firmware/perception/neighbours.c. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
 #include <cmocka.h>
 
-#include "robot/neighbours.h"
+#include "perception/neighbours.h"
 
 static neighbour_t beacon(uint16_t id, float x)
 {

@@ -1,8 +1,8 @@
 /* The sensor snapshot: everything a robot reads from its HAL at the start
  * of a control tick, in one struct, so behaviours are pure functions of it
  * (DESIGN.md invariant 2). */
-#ifndef SWARMHH_FIRMWARE_ROBOT_SENSE_H
-#define SWARMHH_FIRMWARE_ROBOT_SENSE_H
+#ifndef SWARMHH_FIRMWARE_PERCEPTION_SENSE_H
+#define SWARMHH_FIRMWARE_PERCEPTION_SENSE_H
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -26,4 +26,4 @@ void sense_read(const hal_t *hal, sense_t *out);
 /* Sum of the four dirt cameras, in [0, 4] ("total detected dirt", Alg. 6). */
 float sense_total_dirt(const sense_t *s);
 
-#endif /* SWARMHH_FIRMWARE_ROBOT_SENSE_H */
+#endif /* SWARMHH_FIRMWARE_PERCEPTION_SENSE_H */
