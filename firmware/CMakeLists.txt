@@ -13,6 +13,7 @@ add_library(swarmhh_firmware STATIC
   behaviours/collision_avoidance.c
   behaviours/gap_avoidance.c
   behaviours/heuristic.c
+  behaviours/stall_watch.c
   behaviours/heuristic_set.c
   behaviours/exploring.c
   behaviours/flocking.c

@@ -6,12 +6,14 @@
 #include <math.h>
 
 #include "behaviours/collision_avoidance.h"
-#include "behaviours/heuristic.h"
+#include "perception/ir.h"
 #include "util/fw_math.h"
+#include "util/fw_random.h"
 
 bridging_config_t bridging_default_config(void)
 {
     bridging_config_t cfg = {
+        .line = line_default_config(),
         /* "a pre-defined fixed speed" (§5.4.2), not given: half V_max. */
         .move_v_mps = 0.25f,
         /* Ahead of the leading end: stopping from 0.25 m/s takes one tick
@@ -36,7 +38,7 @@ bridging_config_t bridging_default_config(void)
 static void send(bhv_output_t *out, const bhv_ctx_t *ctx, bool start, line_fsm_t state)
 {
     out->send_control = true;
-    out->control = (bhv_control_msg_t){ .sender_id = hal_robot_id(ctx->hal),
+    out->control = (bhv_control_msg_t){ .sender_id = ctx->robot_id,
                                         .start = start,
                                         .control_state = (int8_t)state,
                                         .direction = line_fsm_backward((int8_t)state) ? BHV_DIRECTION_BACKWARD
@@ -52,25 +54,23 @@ static void signal_move(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *ou
     st->moves_sent++;
 }
 
-/* Condition 7 (rule 8), checked by the line's last member: every nearby
- * bridging robot connected — or, swarm-level (§4.3.2), the known group
- * size reached. Rule 9 picks the direction. */
 /* Something within `clear_m` of this robot in the way of travel (forward,
  * or backward when `back`), within two sensor spacings (±60°) of it. */
 static bool obstacle_in_way(const bhv_ctx_t *ctx, bool back, float clear_m)
 {
     const obstacle_t ob = collision_avoidance_nearest(ctx->sense->ir, !back);
     return ob.seen && ob.distance_m < clear_m &&
-           fw_absf(fw_wrap_angle(ob.bearing_rad - (back ? FW_PI : 0.0f))) <= 2.0f * HAL_IR_SPACING_RAD + 1e-3f;
+           fw_absf(fw_wrap_angle(ob.bearing_rad - (back ? FW_PI : 0.0f))) <= 2.0f * HAL_IR_SPACING_RAD + IR_SECTOR_EPS_RAD;
 }
 
-static void maybe_start(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g, bhv_output_t *out)
+/* Condition 7 (rule 8), checked by the line's last member: every nearby
+ * bridging robot connected — or, swarm-level (§4.3.2), the known group
+ * size reached. Rule 9 picks the direction. */
+static void maybe_start(line_state_t *st, const bridging_config_t *cfg, const bhv_ctx_t *ctx, const line_view_t *g,
+                        bhv_output_t *out)
 {
-    const bridging_config_t *cfg = &ctx->cfg->bridging;
-    const uint8_t expected = ctx->cfg->line.expected_group;
     const bool tail = st->holding && !g->behind_me;
-    const bool complete = g->undocked == 0u || (expected > 0u && (uint32_t)g->connected + 1u >= expected);
-    if (!tail || !complete) {
+    if (!tail || !line_group_complete(&cfg->line, g)) {
         return;
     }
     /* Rule 9: dirt behind → backwards; otherwise a random direction. */
@@ -78,7 +78,7 @@ static void maybe_start(line_state_t *st, const bhv_ctx_t *ctx, const line_view_
     if (ctx->sense->dirt[HAL_DIRT_BACK] > cfg->dirt_behind) {
         backward = true;
     } else {
-        backward = (hal_random_u32(ctx->hal) & 1u) != 0u;
+        backward = (fw_random_u32(ctx->rng) & 1u) != 0u;
     }
     /* Never set off backwards into something right behind the tail (it
      * leads that way): a line started backwards into a robot standing at a
@@ -91,13 +91,13 @@ static void maybe_start(line_state_t *st, const bhv_ctx_t *ctx, const line_view_
 }
 
 /* Rule 10 and the organism's stop: control messages from groupmates. */
-void bridging_receive(line_state_t *st, const bhv_ctx_t *ctx)
+static void receive(line_state_t *st, const bridging_config_t *cfg, const bhv_ctx_t *ctx)
 {
-    const uint16_t me = hal_robot_id(ctx->hal);
+    const uint16_t me = ctx->robot_id;
     for (uint8_t i = 0; ctx->inbox != NULL && i < ctx->inbox->count; ++i) {
         const bhv_control_msg_t *m = &ctx->inbox->msg[i];
         if ((m->recipient != BHV_RECIPIENT_BROADCAST && m->recipient != me) ||
-            line_mate(st, ctx, m->sender_id) == NULL || !line_fsm_connected((int8_t)st->fsm)) {
+            line_mate(st, &cfg->line, ctx, m->sender_id) == NULL || !line_fsm_connected((int8_t)st->fsm)) {
             continue;
         }
         const bool back = m->direction == BHV_DIRECTION_BACKWARD;
@@ -107,7 +107,7 @@ void bridging_receive(line_state_t *st, const bhv_ctx_t *ctx)
                 line_set_fsm(st, st->holding ? LINE_DOCKED : LINE_HEAD_READY, ctx->sense);
             }
         } else if (line_fsm_crossing((int8_t)st->fsm)) {
-            st->fsm = back ? LINE_CROSS_BACK : LINE_CROSS_FWD;
+            line_set_motion(st, back ? LINE_CROSS_BACK : LINE_CROSS_FWD); /* the crossing goes on */
         } else {
             line_set_fsm(st, back ? LINE_MOVE_BACK : LINE_MOVE_FWD, ctx->sense); /* rule 10 */
         }
@@ -115,7 +115,8 @@ void bridging_receive(line_state_t *st, const bhv_ctx_t *ctx)
 }
 
 /* The leading end in the direction of travel sees an obstacle (cond. 10, 11). */
-static bool blocked_ahead(const line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g)
+static bool blocked_ahead(const line_state_t *st, const bridging_config_t *cfg, const bhv_ctx_t *ctx,
+                          const line_view_t *g)
 {
     const bool back = line_fsm_backward((int8_t)st->fsm);
     const bool leading = back ? !g->behind_me : ctx->sense->gripper == HAL_GRIPPER_OPEN;
@@ -127,17 +128,17 @@ static bool blocked_ahead(const line_state_t *st, const bhv_ctx_t *ctx, const li
      * gap's edge, was pushed into the gap by a line that looked only ±30°
      * (seen, gaps preset, seed 2). The line's own members lie at 0° and
      * 180°, never ahead of the leading end. */
-    return obstacle_in_way(ctx, back, ctx->cfg->bridging.reverse_clear_m);
+    return obstacle_in_way(ctx, back, cfg->reverse_clear_m);
 }
 
 /* A connected H0/H8 member (the line machinery has done its part): the
  * move signal (conditions 7, rule 8–10), crossing (8, 9), reversing (10,
  * 11) and stopping for a newcomer. */
-void bridging_line_step(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g, bhv_output_t *out)
+static void line_motion(line_state_t *st, const bridging_config_t *cfg, const bhv_ctx_t *ctx, const line_view_t *g,
+                        bhv_output_t *out)
 {
     const sense_t *s = ctx->sense;
-    const bridging_config_t *cfg = &ctx->cfg->bridging;
-    docking_signal(ctx->hal, true);
+    docking_signal(out, true);
     if (st->fsm == LINE_HEAD_READY || st->fsm == LINE_DOCKED) {
         if (g->moving_fsm >= 0 && (uint32_t)(s->now_ms - st->since_ms) >= cfg->adopt_after_ms) {
             /* A lost move signal: the members' beacons say they move. Not
@@ -145,7 +146,7 @@ void bridging_line_step(line_state_t *st, const bhv_ctx_t *ctx, const line_view_
              * period, and following them undid the stop (seen). */
             line_set_fsm(st, line_fsm_backward(g->moving_fsm) ? LINE_MOVE_BACK : LINE_MOVE_FWD, s);
         } else if (st->holding || g->behind_me) {
-            maybe_start(st, ctx, g, out);
+            maybe_start(st, cfg, ctx, g, out);
         }
         if (!line_fsm_moving((int8_t)st->fsm)) {
             return;
@@ -166,29 +167,87 @@ void bridging_line_step(line_state_t *st, const bhv_ctx_t *ctx, const line_view_
     if (crossing_now && !line_fsm_crossing((int8_t)st->fsm)) {
         st->crossings++; /* condition 8 */
     }
-    st->fsm = crossing_now ? (back ? LINE_CROSS_BACK : LINE_CROSS_FWD)
-                           : (back ? LINE_MOVE_BACK : LINE_MOVE_FWD); /* 8, 9 */
+    line_set_motion(st, crossing_now ? (back ? LINE_CROSS_BACK : LINE_CROSS_FWD)
+                                     : (back ? LINE_MOVE_BACK : LINE_MOVE_FWD)); /* 8, 9 */
     /* A newcomer to absorb: the tail stops the organism (not over a gap). */
     if (!crossing_now && g->undocked > 0u && g->end != NULL && !g->behind_me && g->moving_fsm >= 0 &&
-        ctx->cfg->line.expected_group == 0u) {
+        cfg->line.expected_group == 0u) {
         send(out, ctx, false, LINE_DOCKED);
         line_set_fsm(st, LINE_DOCKED, s);
         return;
     }
-    if (blocked_ahead(st, ctx, g) && (uint32_t)(s->now_ms - st->last_reverse_ms) >= cfg->reverse_hold_ms) {
+    if (blocked_ahead(st, cfg, ctx, g) && (uint32_t)(s->now_ms - st->last_reverse_ms) >= cfg->reverse_hold_ms) {
         const bool crossing = line_fsm_crossing((int8_t)st->fsm);
         const line_fsm_t next = back ? (crossing ? LINE_CROSS_FWD : LINE_MOVE_FWD)
                                          : (crossing ? LINE_CROSS_BACK : LINE_MOVE_BACK);
         send(out, ctx, true, next); /* conditions 10, 11 */
-        st->fsm = next;
+        line_set_motion(st, next);
         st->last_reverse_ms = s->now_ms;
         st->reversals++;
     }
-    out->cmd = line_track_twist(st, ctx, line_fsm_backward((int8_t)st->fsm), cfg->move_v_mps);
+    out->cmd = line_track_twist(st, &cfg->line, ctx, line_fsm_backward((int8_t)st->fsm), cfg->move_v_mps);
 }
 
-void bridging_enter(line_state_t *st, line_axis_t axis, const bhv_ctx_t *ctx)
+void bridging_enter(bridging_state_t *st, line_axis_t axis, const bhv_ctx_t *ctx)
 {
-    line_enter(st, axis, (int8_t)(axis == LINE_ALONG_X ? BHV_BRIDGING_H : BHV_BRIDGING_V),
-                        -1.0f, false, ctx);
+    line_enter(st, axis, -1.0f, ctx);
 }
+
+void bridging_step(bridging_state_t *st, const bridging_config_t *cfg, const bhv_ctx_t *ctx, bhv_output_t *out)
+{
+    receive(st, cfg, ctx); /* the organism's move and stop signals */
+    const line_view_t g = line_begin(st, &cfg->line, ctx, out);
+    if (line_fsm_connected((int8_t)st->fsm)) {
+        if (line_connected_step(st, &cfg->line, ctx, &g, out)) {
+            line_motion(st, cfg, ctx, &g, out);
+        }
+    } else if (line_free_step(st, &cfg->line, ctx, &g, out) == LINE_FREE_HEAD) {
+        line_head_turn(st, &cfg->line, ctx, out);
+    }
+    line_end(st, ctx, out);
+}
+
+/* The registry's view (bhv.h). */
+static void enter_h(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    (void)cfg;
+    bridging_enter(st, LINE_ALONG_X, ctx);
+}
+
+static void enter_v(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    (void)cfg;
+    bridging_enter(st, LINE_ALONG_Y, ctx);
+}
+
+static void step(void *st, const void *cfg, const bhv_ctx_t *ctx, bhv_output_t *out) { bridging_step(st, cfg, ctx, out); }
+
+static void leave(void *st, const void *cfg, const bhv_ctx_t *ctx, bhv_output_t *out)
+{
+    (void)cfg;
+    line_exit(st, ctx, out); /* gripper released, LED off */
+}
+
+static bool locked(const void *st) { return line_locked(st); /* §5.4.2 condition 8 */ }
+static bool roaming(const void *st) { return line_roaming(st); }
+
+static void blocked(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    (void)cfg;
+    line_blocked(st, ctx);
+}
+
+const bhv_ops_t bhv_bridging_h_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_SELF_ASSEMBLING,
+                                       .enter = enter_h,
+                                       .step = step,
+                                       .exit = leave,
+                                       .locked = locked,
+                                       .roaming = roaming,
+                                       .blocked = blocked };
+const bhv_ops_t bhv_bridging_v_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_SELF_ASSEMBLING,
+                                       .enter = enter_v,
+                                       .step = step,
+                                       .exit = leave,
+                                       .locked = locked,
+                                       .roaming = roaming,
+                                       .blocked = blocked };

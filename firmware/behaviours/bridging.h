@@ -26,12 +26,11 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "behaviours/bhv.h"
 #include "behaviours/line.h"
 
-struct bhv_ctx;
-struct bhv_output;
-
 typedef struct bridging_config {
+    line_config_t line;          /* assembling the line (line.h) */
     float move_v_mps;            /* the organism's fixed speed */
     float reverse_clear_m;       /* an obstacle nearer ahead of the leading end (cond. 10, 11) */
     float start_clear_m;         /* the tail sets off backwards only with nothing this near behind */
@@ -41,17 +40,21 @@ typedef struct bridging_config {
     uint32_t cross_hold_ms;      /* crossing lasts this long after the last gap seen */
 } bridging_config_t;
 
+/* H0 and H8 run the line machinery's state. */
+typedef line_state_t bridging_state_t;
+
 bridging_config_t bridging_default_config(void);
 
-/* Start H0 (LINE_ALONG_X) or H8 (LINE_ALONG_Y). */
-void bridging_enter(line_state_t *st, line_axis_t axis, const struct bhv_ctx *ctx);
+/* Start bridging with lines along `axis` (H0: x, H8: y), the head at the
+ * least coordinate. */
+void bridging_enter(bridging_state_t *st, line_axis_t axis, const bhv_ctx_t *ctx);
 
-/* Called by the line machinery: the control messages of this tick (rule
- * 10, the organism's stop) ... */
-void bridging_receive(line_state_t *st, const struct bhv_ctx *ctx);
+/* One tick: the organism's move and stop signals received, the line
+ * machinery, and a connected member's motion (conditions 7–11). */
+void bridging_step(bridging_state_t *st, const bridging_config_t *cfg, const bhv_ctx_t *ctx, bhv_output_t *out);
 
-/* ... and a connected member's tick. */
-void bridging_line_step(line_state_t *st, const struct bhv_ctx *ctx, const line_view_t *g,
-                        struct bhv_output *out);
+/* H0 (lines along x) and H8 (along y) for the registry (heuristic.h). */
+extern const bhv_ops_t bhv_bridging_h_ops;
+extern const bhv_ops_t bhv_bridging_v_ops;
 
 #endif /* SWARMHH_FIRMWARE_BEHAVIOURS_BRIDGING_H */

@@ -75,12 +75,12 @@ void circling_enter(circling_state_t *st, const circling_config_t *cfg, const se
     start_spiral(st, cfg, s->now_ms);
 }
 
-void circling_blocked(circling_state_t *st, const diff_drive_config_t *drive, const hal_t *hal,
+void circling_blocked(circling_state_t *st, const diff_drive_config_t *drive, const fw_rng_t *rng,
                       const sense_t *s)
 {
     st->phase = CIRCLING_TURN;
     st->target_heading_rad =
-        fw_wrap_angle(s->heading_rad + FW_PI + fw_random_range(hal, -FW_HALF_PI, FW_HALF_PI));
+        fw_wrap_angle(s->heading_rad + FW_PI + fw_random_range(rng, -FW_HALF_PI, FW_HALF_PI));
     st->phase_start_ms = s->now_ms;
     st->last_ms = s->now_ms;
     st->v_vt_mps = drive->v_max_mps; /* the run after the turn is straight, at V_max */
@@ -89,7 +89,7 @@ void circling_blocked(circling_state_t *st, const diff_drive_config_t *drive, co
 
 body_twist_t circling_step(circling_state_t *st, const circling_config_t *cfg,
                            const target_reaching_config_t *reach,
-                           const diff_drive_config_t *drive, const hal_t *hal, const sense_t *s)
+                           const diff_drive_config_t *drive, const fw_rng_t *rng, const sense_t *s)
 {
     const float dt_s = (float)(uint32_t)(s->now_ms - st->last_ms) * CIRCLING_MS_TO_S;
     st->last_ms = s->now_ms;
@@ -118,7 +118,7 @@ body_twist_t circling_step(circling_state_t *st, const circling_config_t *cfg,
             /* ω has reached 0: the spiral is over; the straight line goes
              * in a random direction. */
             st->phase = CIRCLING_TURN;
-            st->target_heading_rad = fw_random_range(hal, -FW_PI, FW_PI);
+            st->target_heading_rad = fw_random_range(rng, -FW_PI, FW_PI);
             st->phase_start_ms = s->now_ms;
         }
     }
@@ -139,3 +139,25 @@ body_twist_t circling_step(circling_state_t *st, const circling_config_t *cfg,
     };
     return cmd;
 }
+
+/* The registry's view (bhv.h). */
+static void ops_enter(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    circling_enter(st, cfg, ctx->sense);
+}
+
+static void ops_step(void *st, const void *cfg, const bhv_ctx_t *ctx, bhv_output_t *out)
+{
+    out->cmd = circling_step(st, cfg, ctx->reach, ctx->drive, ctx->rng, ctx->sense);
+}
+
+static void ops_blocked(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    (void)cfg;
+    circling_blocked(st, ctx->drive, ctx->rng, ctx->sense);
+}
+
+const bhv_ops_t bhv_circling_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_TURNS_ON_SPOT,
+    .enter = ops_enter,
+    .step = ops_step,
+    .blocked = ops_blocked };

@@ -9,7 +9,9 @@
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
 #include "perception/sense.h"
+#include "behaviours/bhv.h"
 #include "swarmhh/hal/hal.h"
+#include "util/fw_random.h"
 
 typedef struct circling_config {
     float v0_mps;              /* Alg. 7 line 2: v_0 */
@@ -49,13 +51,16 @@ void circling_enter(circling_state_t *st, const circling_config_t *cfg, const se
 /* The robot has made no progress (the dispatch's stall watch, after its
  * back-off): give the spiral up for a turn away, a random heading within
  * ±π/2 of straight back, and a straight run from there. */
-void circling_blocked(circling_state_t *st, const diff_drive_config_t *drive, const hal_t *hal,
+void circling_blocked(circling_state_t *st, const diff_drive_config_t *drive, const fw_rng_t *rng,
                       const sense_t *s);
 
 /* One control step: the body twist to command (before avoidance). Draws
- * the straight run's heading through `hal`. */
+ * the straight run's heading through `rng`. */
 body_twist_t circling_step(circling_state_t *st, const circling_config_t *cfg,
                            const target_reaching_config_t *reach,
-                           const diff_drive_config_t *drive, const hal_t *hal, const sense_t *s);
+                           const diff_drive_config_t *drive, const fw_rng_t *rng, const sense_t *s);
+
+/* H4 Circling for the registry (heuristic.h). */
+extern const bhv_ops_t bhv_circling_ops;
 
 #endif /* SWARMHH_FIRMWARE_BEHAVIOURS_CIRCLING_H */

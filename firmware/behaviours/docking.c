@@ -23,8 +23,8 @@ docking_config_t docking_default_config(void)
          * ±0.15 m) with room for the creep's own correction. */
         .approach_tol_m = 0.05f,
         .align_tol_rad = 0.05f,
-        /* 1 mm per 20 Hz tick... 2.5 mm: the weld closes within a few mm of
-         * full reach. */
+        /* 2.5 mm per 20 Hz tick: the weld closes within a few mm of full
+         * reach. */
         .creep_v_mps = 0.05f,
         /* Bodies 5 cm from touching: the gripper's minimum (hal_sim). */
         .creep_min_m = 0.6f,
@@ -80,8 +80,8 @@ bool docking_turn_to(const target_reaching_config_t *reach, const diff_drive_con
 
 docking_phase_t docking_step(docking_t *d, const docking_config_t *cfg,
                              const target_reaching_config_t *reach,
-                             const diff_drive_config_t *drive, const hal_t *hal,
-                             const sense_t *s, body_twist_t *cmd)
+                             const diff_drive_config_t *drive, const sense_t *s,
+                             body_twist_t *cmd, bhv_gripper_cmd_t *gripper)
 {
     *cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
     if (d->phase == DOCKING_DONE || d->phase == DOCKING_FAILED) {
@@ -144,7 +144,7 @@ docking_phase_t docking_step(docking_t *d, const docking_config_t *cfg,
          * shows in the next snapshot as an open gripper, which the line
          * machinery treats as a partner lost. */
         if (s->gripper != HAL_GRIPPER_CONNECTED) {
-            (void)hal_gripper_connect(hal);
+            *gripper = BHV_GRIPPER_CONNECT;
         }
         d->phase = DOCKING_DONE;
         return d->phase;
@@ -184,15 +184,15 @@ float docking_to_approach_m(const docking_t *d, const docking_config_t *cfg, con
     return sqrtf(dx * dx + dy * dy);
 }
 
-void docking_signal(const hal_t *hal, bool docked)
+void docking_signal(bhv_output_t *out, bool docked)
 {
-    hal_led_set(hal, docked ? HAL_LED_GREEN : HAL_LED_RED); /* §5.4.2 rule 6 */
+    bhv_out_led(out, docked ? HAL_LED_GREEN : HAL_LED_RED); /* §5.4.2 rule 6 */
 }
 
-void docking_release(const hal_t *hal, const sense_t *s)
+void docking_release(bhv_output_t *out, const sense_t *s)
 {
     if (s->gripper == HAL_GRIPPER_CONNECTED) {
-        hal_gripper_disconnect(hal);
+        out->gripper = BHV_GRIPPER_RELEASE;
     }
-    hal_led_set(hal, HAL_LED_OFF);
+    bhv_out_led(out, HAL_LED_OFF);
 }

@@ -21,6 +21,7 @@
 
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
+#include "behaviours/bhv.h"
 #include "perception/sense.h"
 #include "swarmhh/hal/hal.h"
 
@@ -67,12 +68,14 @@ void docking_start(docking_t *d, const sense_t *s, float partner_x_m, float part
  * turning); the phase is kept. */
 void docking_retarget(docking_t *d, float partner_x_m, float partner_y_m, float heading_rad);
 
-/* One tick: the twist to command; connects the gripper through the HAL when
- * the camera sees green while creeping. Returns the phase after the tick. */
+/* One tick: the twist to command; *gripper = BHV_GRIPPER_CONNECT when the
+ * camera sees green while creeping (then the phase is DOCKING_DONE: a
+ * refused connect shows in the next snapshot as an open gripper). Returns
+ * the phase after the tick. */
 docking_phase_t docking_step(docking_t *d, const docking_config_t *cfg,
                              const target_reaching_config_t *reach,
-                             const diff_drive_config_t *drive, const hal_t *hal,
-                             const sense_t *s, body_twist_t *cmd);
+                             const diff_drive_config_t *drive, const sense_t *s,
+                             body_twist_t *cmd, bhv_gripper_cmd_t *gripper);
 
 /* Close to other robots without Alg. 4 (whose ω_multi would keep a robot
  * from turning to a point beside a wall or a line): at most v_cap_mps, and
@@ -86,11 +89,11 @@ float docking_to_approach_m(const docking_t *d, const docking_config_t *cfg, con
 
 /* The handshake colour: green once docked (open for connection), red while
  * not (§5.4.2 rule 6). */
-void docking_signal(const hal_t *hal, bool docked);
+void docking_signal(bhv_output_t *out, bool docked);
 
 /* Let go of any partner and turn the LED off (every assembling heuristic's
  * exit). */
-void docking_release(const hal_t *hal, const sense_t *s);
+void docking_release(bhv_output_t *out, const sense_t *s);
 
 /* Turn on the spot towards heading_rad with Eq. 3.3; true once within
  * tol_rad (then the twist is zero). */

@@ -77,14 +77,14 @@ static bool ir_blocked(const sense_t *s, float bearing_rad, float clear_m)
     return false;
 }
 
-void exploring_blocked(exploring_state_t *st, const exploring_config_t *cfg, const hal_t *hal,
+void exploring_blocked(exploring_state_t *st, const exploring_config_t *cfg, const fw_rng_t *rng,
                        const sense_t *s)
 {
     const bool gap_recent =
         st->gap_seen && (uint32_t)(s->now_ms - st->gap_seen_ms) <= cfg->gap_memory_ms;
     float heading = s->heading_rad + FW_PI;
     for (uint8_t k = 0; k < cfg->turn_draws; ++k) {
-        heading = fw_wrap_angle(s->heading_rad + FW_PI + fw_random_range(hal, -FW_HALF_PI, FW_HALF_PI));
+        heading = fw_wrap_angle(s->heading_rad + FW_PI + fw_random_range(rng, -FW_HALF_PI, FW_HALF_PI));
         const bool towards_gap =
             gap_recent && fw_absf(fw_wrap_angle(heading - st->gap_heading_rad)) < FW_HALF_PI;
         if (!towards_gap &&
@@ -100,7 +100,7 @@ void exploring_blocked(exploring_state_t *st, const exploring_config_t *cfg, con
 
 body_twist_t exploring_step(exploring_state_t *st, const exploring_config_t *cfg,
                             const target_reaching_config_t *reach,
-                            const diff_drive_config_t *drive, const hal_t *hal, const sense_t *s)
+                            const diff_drive_config_t *drive, const fw_rng_t *rng, const sense_t *s)
 {
     if (s->gap[HAL_GAP_FRONT]) { /* remembered for exploring_blocked */
         st->gap_seen = true;
@@ -117,7 +117,7 @@ body_twist_t exploring_step(exploring_state_t *st, const exploring_config_t *cfg
         st->omega_radps = 0.0f;
     }
     if (sense_total_dirt(s) < cfg->t_dirt) { /* line 4 */
-        const float noise = fw_random_range(hal, cfg->noise_lo_radps, cfg->noise_hi_radps);
+        const float noise = fw_random_range(rng, cfg->noise_lo_radps, cfg->noise_hi_radps);
         st->omega_radps = fw_clampf(st->omega_radps + noise, -drive->omega_max_radps,
                                     drive->omega_max_radps); /* line 5 */
     } else {
@@ -126,3 +126,26 @@ body_twist_t exploring_step(exploring_state_t *st, const exploring_config_t *cfg
     const body_twist_t cmd = { .v_mps = cfg->v_exp_mps, .omega_radps = st->omega_radps }; /* line 2 */
     return cmd;
 }
+
+/* The registry's view (bhv.h). */
+static void ops_enter(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    (void)cfg;
+    (void)ctx;
+    exploring_enter(st);
+}
+
+static void ops_step(void *st, const void *cfg, const bhv_ctx_t *ctx, bhv_output_t *out)
+{
+    out->cmd = exploring_step(st, cfg, ctx->reach, ctx->drive, ctx->rng, ctx->sense);
+}
+
+static void ops_blocked(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    exploring_blocked(st, cfg, ctx->rng, ctx->sense);
+}
+
+const bhv_ops_t bhv_exploring_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_TURNS_ON_SPOT,
+    .enter = ops_enter,
+    .step = ops_step,
+    .blocked = ops_blocked };

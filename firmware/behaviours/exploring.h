@@ -9,7 +9,9 @@
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
 #include "perception/sense.h"
+#include "behaviours/bhv.h"
 #include "swarmhh/hal/hal.h"
+#include "util/fw_random.h"
 
 typedef struct exploring_config {
     float v_exp_mps;        /* Alg. 6 line 2: v_exp */
@@ -42,12 +44,15 @@ void exploring_enter(exploring_state_t *st);
  * headings are drawn; the first that no IR sensor sees blocked and that is
  * not within π/2 of a gap seen ahead in the last gap_memory_ms is taken,
  * else the last drawn. */
-void exploring_blocked(exploring_state_t *st, const exploring_config_t *cfg, const hal_t *hal,
+void exploring_blocked(exploring_state_t *st, const exploring_config_t *cfg, const fw_rng_t *rng,
                        const sense_t *s);
 
 /* One tick of Alg. 6: the body twist to command (before avoidance). */
 body_twist_t exploring_step(exploring_state_t *st, const exploring_config_t *cfg,
                             const target_reaching_config_t *reach,
-                            const diff_drive_config_t *drive, const hal_t *hal, const sense_t *s);
+                            const diff_drive_config_t *drive, const fw_rng_t *rng, const sense_t *s);
+
+/* H2 Exploring for the registry (heuristic.h). */
+extern const bhv_ops_t bhv_exploring_ops;
 
 #endif /* SWARMHH_FIRMWARE_BEHAVIOURS_EXPLORING_H */

@@ -66,12 +66,12 @@ void flocking_enter(flocking_state_t *st)
     st->turn_start_ms = 0u;
 }
 
-void flocking_blocked(flocking_state_t *st, const hal_t *hal, const sense_t *s)
+void flocking_blocked(flocking_state_t *st, const fw_rng_t *rng, const sense_t *s)
 {
     st->turning = true;
     st->running = false;
     st->turn_heading_rad =
-        fw_wrap_angle(s->heading_rad + FW_PI + fw_random_range(hal, -FW_HALF_PI, FW_HALF_PI));
+        fw_wrap_angle(s->heading_rad + FW_PI + fw_random_range(rng, -FW_HALF_PI, FW_HALF_PI));
     st->turn_start_ms = s->now_ms;
 }
 
@@ -135,3 +135,27 @@ body_twist_t flocking_step(flocking_state_t *st, const flocking_config_t *cfg,
     const float dx = tx - px, dy = ty - py;
     return target_reaching_point(reach, drive, c * dx + sn * dy, -sn * dx + c * dy);
 }
+
+/* The registry's view (bhv.h). */
+static void ops_enter(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    (void)cfg;
+    (void)ctx;
+    flocking_enter(st);
+}
+
+static void ops_step(void *st, const void *cfg, const bhv_ctx_t *ctx, bhv_output_t *out)
+{
+    out->cmd = flocking_step(st, cfg, ctx->reach, ctx->drive, ctx->sense, ctx->neighbours, ctx->heuristic);
+}
+
+static void ops_blocked(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    (void)cfg;
+    flocking_blocked(st, ctx->rng, ctx->sense);
+}
+
+const bhv_ops_t bhv_flocking_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_TURNS_ON_SPOT | BHV_FLAG_BEACON,
+    .enter = ops_enter,
+    .step = ops_step,
+    .blocked = ops_blocked };

@@ -11,7 +11,9 @@
 #include "motion/target_reaching.h"
 #include "perception/neighbours.h"
 #include "perception/sense.h"
+#include "behaviours/bhv.h"
 #include "swarmhh/hal/hal.h"
+#include "util/fw_random.h"
 
 typedef struct flocking_config {
     float s_x;               /* S_x, Table 4.2: 0.5 */
@@ -39,12 +41,15 @@ void flocking_enter(flocking_state_t *st);
  * back-off): turn on the spot to a heading drawn within ±π/2 of straight
  * back, run straight for run_ms, then flock on. Teammates average the new
  * heading into Ō meanwhile. */
-void flocking_blocked(flocking_state_t *st, const hal_t *hal, const sense_t *s);
+void flocking_blocked(flocking_state_t *st, const fw_rng_t *rng, const sense_t *s);
 
 /* One step. `flocking_id` is the heuristic number teammates report in their
  * beacons while flocking; `self_id` is left out of the averages. */
 body_twist_t flocking_step(flocking_state_t *st, const flocking_config_t *cfg,
                            const target_reaching_config_t *reach, const diff_drive_config_t *drive,
                            const sense_t *s, const neighbours_t *nbrs, int8_t flocking_id);
+
+/* H3 Flocking for the registry (heuristic.h). */
+extern const bhv_ops_t bhv_flocking_ops;
 
 #endif /* SWARMHH_FIRMWARE_BEHAVIOURS_FLOCKING_H */

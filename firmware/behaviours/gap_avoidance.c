@@ -38,9 +38,9 @@ void gap_avoidance_init(gap_avoidance_t *ga)
 }
 
 static void start_turn(gap_avoidance_t *ga, const gap_avoidance_config_t *cfg,
-                       const hal_t *hal, const gap_sensing_t *sense)
+                       const fw_rng_t *rng, const gap_sensing_t *sense)
 {
-    const float theta_g = fw_random_range(hal, cfg->turn_min_rad, cfg->turn_max_rad); /* line 6 */
+    const float theta_g = fw_random_range(rng, cfg->turn_min_rad, cfg->turn_max_rad); /* line 6 */
     ga->phase = GAP_AVOIDANCE_TURNING;
     ga->target_heading_rad = fw_wrap_angle(sense->heading_rad + theta_g);
     ga->turn_started_ms = sense->now_ms;
@@ -49,7 +49,7 @@ static void start_turn(gap_avoidance_t *ga, const gap_avoidance_config_t *cfg,
 
 bool gap_avoidance_step(gap_avoidance_t *ga, const gap_avoidance_config_t *cfg,
                         const target_reaching_config_t *reach,
-                        const diff_drive_config_t *drive, const hal_t *hal,
+                        const diff_drive_config_t *drive, const fw_rng_t *rng,
                         const gap_sensing_t *sense, body_twist_t cmd,
                         body_twist_t *out)
 {
@@ -59,7 +59,7 @@ bool gap_avoidance_step(gap_avoidance_t *ga, const gap_avoidance_config_t *cfg,
             *out = cmd;
             return false;
         }
-        start_turn(ga, cfg, hal, sense);
+        start_turn(ga, cfg, rng, sense);
     }
 
     float error = fw_wrap_angle(ga->target_heading_rad - sense->heading_rad);
@@ -70,7 +70,7 @@ bool gap_avoidance_step(gap_avoidance_t *ga, const gap_avoidance_config_t *cfg,
             *out = cmd;
             return false;
         }
-        start_turn(ga, cfg, hal, sense); /* lines 5–8: still facing the gap */
+        start_turn(ga, cfg, rng, sense); /* lines 5–8: still facing the gap */
         error = fw_wrap_angle(ga->target_heading_rad - sense->heading_rad);
     }
 

@@ -10,6 +10,7 @@
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
 #include "swarmhh/hal/hal.h"
+#include "util/fw_random.h"
 
 typedef struct gap_avoidance_config {
     float turn_min_rad;          /* Alg. 5 line 6: π/2 */
@@ -43,11 +44,11 @@ gap_avoidance_config_t gap_avoidance_default_config(void);
 void gap_avoidance_init(gap_avoidance_t *ga);
 
 /* One tick. `cmd` is what the behaviour wants; the result is what the robot
- * should do. Draws random angles through `hal` (the only randomness).
+ * should do. Draws random angles through `rng` (the only randomness).
  * Returns true while gap avoidance owns the motors. */
 bool gap_avoidance_step(gap_avoidance_t *ga, const gap_avoidance_config_t *cfg,
                         const target_reaching_config_t *reach,
-                        const diff_drive_config_t *drive, const hal_t *hal,
+                        const diff_drive_config_t *drive, const fw_rng_t *rng,
                         const gap_sensing_t *sense, body_twist_t cmd,
                         body_twist_t *out);
 

@@ -1,174 +1,106 @@
-/* The heuristic interface: every behaviour of the repository is a step
- * function over its own state and the sensor snapshot (DESIGN.md invariant
- * 2), with enter and exit hooks. Numbering follows Table 7.1 (the
- * 9-heuristic repository); the hyper-heuristic layer sees only indices. */
+/* The heuristic repository: one list (BHV_REPOSITORY) yields the id enum,
+ * the names, each heuristic's configuration and state, and the const ops
+ * table the robot dispatches through (bhv.h). Numbering follows Table 7.1
+ * (the 9-heuristic repository); the hyper-heuristic layer sees only
+ * indices. The stall watch and edge escape (stall_watch.h) run here around
+ * the heuristics that ask for them.
+ *
+ * Adding a heuristic: its own file pair (a state type, a config type and
+ * its default-config function, and a `const bhv_ops_t`), its #include and
+ * one line below, and its tests (firmware/README.md). */
 #ifndef SWARMHH_FIRMWARE_BEHAVIOURS_HEURISTIC_H
 #define SWARMHH_FIRMWARE_BEHAVIOURS_HEURISTIC_H
 
 #include <stdbool.h>
 
+#include "behaviours/bhv.h"
 #include "behaviours/bridging.h"
-#include "behaviours/line.h"
 #include "behaviours/circling.h"
-#include "behaviours/docking.h"
 #include "behaviours/exploring.h"
 #include "behaviours/flocking.h"
 #include "behaviours/neighbourhood.h"
 #include "behaviours/raster_scan.h"
+#include "behaviours/stall_watch.h"
 #include "behaviours/sweeping.h"
-#include "motion/kinematics.h"
-#include "motion/target_reaching.h"
-#include "perception/neighbours.h"
-#include "perception/sense.h"
-#include "swarmhh/hal/hal.h"
 
-/* Table 7.1 numbering. */
+/* X(ID, name, config type, default config, state type, ops), in Table 7.1's
+ * order: the position is the id. */
+#define BHV_REPOSITORY(X)                                                                                  \
+    X(BRIDGING_H, bridging_h, bridging_config_t, bridging_default_config, bridging_state_t,              \
+      bhv_bridging_h_ops)                                                                                  \
+    X(SWEEPING, sweeping, sweeping_config_t, sweeping_default_config, sweeping_state_t, bhv_sweeping_ops) \
+    X(EXPLORING, exploring, exploring_config_t, exploring_default_config, exploring_state_t,             \
+      bhv_exploring_ops)                                                                                   \
+    X(FLOCKING, flocking, flocking_config_t, flocking_default_config, flocking_state_t, bhv_flocking_ops) \
+    X(CIRCLING, circling, circling_config_t, circling_default_config, circling_state_t, bhv_circling_ops) \
+    X(RASTER_H, raster_h, raster_scan_config_t, raster_scan_default_config, raster_scan_state_t,         \
+      bhv_raster_h_ops)                                                                                    \
+    X(RASTER_V, raster_v, raster_scan_config_t, raster_scan_default_config, raster_scan_state_t,         \
+      bhv_raster_v_ops)                                                                                    \
+    X(NEIGHBOURHOOD, neighbourhood, neighbourhood_config_t, neighbourhood_default_config,                 \
+      neighbourhood_state_t, bhv_neighbourhood_ops)                                                        \
+    X(BRIDGING_V, bridging_v, bridging_config_t, bridging_default_config, bridging_state_t,              \
+      bhv_bridging_v_ops)                                                                                  \
+    BHV_REPOSITORY_TEST_EXTRA(X)
+
+/* A unit-test build may register more (tests/unit/firmware/behaviours). */
+#ifndef BHV_REPOSITORY_TEST_EXTRA
+#define BHV_REPOSITORY_TEST_EXTRA(X)
+#endif
+
+#define BHV_X_ENUM(ID, name, cfg_t, cfg_default, state_t, ops) BHV_##ID,
 typedef enum bhv_id {
-    BHV_BRIDGING_H = 0,   /* H0 */
-    BHV_SWEEPING,         /* H1 */
-    BHV_EXPLORING,        /* H2 */
-    BHV_FLOCKING,         /* H3 */
-    BHV_CIRCLING,         /* H4 */
-    BHV_RASTER_H,         /* H5 */
-    BHV_RASTER_V,         /* H6 */
-    BHV_NEIGHBOURHOOD,    /* H7 */
-    BHV_BRIDGING_V,       /* H8 */
+    BHV_REPOSITORY(BHV_X_ENUM)
     BHV_COUNT
 } bhv_id_t;
+#undef BHV_X_ENUM
 
-/* The stall watch: a robot whose heuristic keeps it within min_progress of
- * one spot for window_ms is wedged (in a corner, between a pillar and a
- * wall, in a knot of robots) where neither its turns nor Alg. 4 get it
- * out; it backs off and its heuristic is told to choose anew. Near a gap
- * (a gap sensor saw one in the window) or with something straight behind
- * it does not back off: the back gap sensor looks straight behind only,
- * and reversing at a slant carried robots to the edge in simulation; the
- * heuristic just chooses anew.
- * Watches H2–H7. */
-typedef struct bhv_progress_config {
-    uint32_t window_ms;          /* no progress for this long is a stall */
-    float min_progress_m;        /* progress: this far from where the window began */
-    uint32_t backoff_ms;         /* reversing this long ... */
-    float backoff_v_mps;         /* ... at this speed (Alg. 5 looks behind) ... */
-    float backoff_clear_m;       /* ... unless or until something is this near straight behind */
-} bhv_progress_config_t;
-
-typedef struct bhv_progress {
-    hal_position_t anchor;       /* where the window began */
-    uint32_t anchor_ms;
-    bool backing;
-    uint32_t backing_start_ms;
-    bool gap_seen;               /* a gap sensor saw a gap in this window */
-    uint32_t stalls;             /* stalls since enter (for tests) */
-} bhv_progress_t;
-
-/* Configuration of every heuristic, each from its default-config function. */
+/* Configuration of every heuristic (a member per heuristic, by name), and
+ * of the stall watch. */
+#define BHV_X_CONFIG(ID, name, cfg_t, cfg_default, state_t, ops) cfg_t name;
 typedef struct bhv_config {
-    exploring_config_t exploring;
-    flocking_config_t flocking;
-    circling_config_t circling;
-    raster_scan_config_t raster_scan;     /* H5 and H6 */
-    neighbourhood_config_t neighbourhood;
-    docking_config_t docking;             /* shared by H0, H1, H8 */
-    line_config_t line;                   /* H0, H1, H8: assembling a line */
-    bridging_config_t bridging;           /* H0 and H8: the organism's motion */
-    sweeping_config_t sweeping;           /* H1 */
-    bhv_progress_config_t progress;
-    /* H2–H7: with the back gap sensor over a gap (and the front one
-     * not) and nothing ahead nearer than edge_escape_clear_m, the robot is
-     * not let stand or turn on the spot but drives forward at least
-     * edge_escape_v_mps, off the edge. Robots in the gaps layout's 1.06 m
-     * strips jostle, and one spinning at an edge was pushed in. With
-     * something ahead the escape would only push into it (seen: a robot
-     * between a pillar and an edge, see-sawing for minutes). */
-    float edge_escape_v_mps;
-    float edge_escape_clear_m;
+    BHV_REPOSITORY(BHV_X_CONFIG)
+    stall_watch_config_t stall;
 } bhv_config_t;
+#undef BHV_X_CONFIG
 
 /* The running heuristic's own state; one at a time. */
+#define BHV_X_STATE(ID, name, cfg_t, cfg_default, state_t, ops) state_t name;
 typedef struct bhv_state {
     bhv_id_t id;
     union {
-        exploring_state_t exploring;
-        flocking_state_t flocking;
-        circling_state_t circling;
-        raster_scan_state_t raster_scan; /* H5 and H6 */
-        neighbourhood_state_t neighbourhood;
-        line_state_t line;           /* H0, H1, H8 (line.h) */
+        BHV_REPOSITORY(BHV_X_STATE)
     } u;
-    bhv_progress_t progress;             /* the stall watch */
+    stall_watch_t stall;                 /* the stall watch */
 } bhv_state_t;
-
-/* A control message (Table 3.2, proto/radio/control_t.lcm) as the
- * heuristics see it; robot.c encodes and decodes the frames. */
-typedef struct bhv_control_msg {
-    uint16_t sender_id;      /* hal_robot_id of the sender */
-    bool start;              /* true: move as an organism; false: stop */
-    int8_t control_state;    /* the sender's FSM state (the behaviour's values) */
-    int8_t direction;        /* BHV_DIRECTION_* */
-    uint16_t recipient;      /* a robot id, or BHV_RECIPIENT_BROADCAST */
-} bhv_control_msg_t;
-
-#define BHV_DIRECTION_FORWARD 0      /* control_t.DIRECTION_FORWARD */
-#define BHV_DIRECTION_BACKWARD 1     /* control_t.DIRECTION_BACKWARD */
-#define BHV_RECIPIENT_BROADCAST 0xFFFFu
-#define BHV_INBOX_MAX 8u
-
-/* The control messages received since the last tick, oldest first; more
- * than BHV_INBOX_MAX in one tick are dropped and counted. */
-typedef struct bhv_inbox {
-    bhv_control_msg_t msg[BHV_INBOX_MAX];
-    uint8_t count;
-    uint32_t dropped;
-} bhv_inbox_t;
-
-/* What a heuristic asks of the robot this tick. */
-typedef struct bhv_output {
-    body_twist_t cmd;
-    bool avoid_collisions;   /* run Alg. 4 over cmd */
-    bool avoid_gaps;         /* run Alg. 5 over cmd */
-    bool beacon;             /* broadcast our position (teammates need it) */
-    int8_t beacon_state;     /* the beacon's behaviour-specific state */
-    bool send_control;       /* broadcast `control` on the control channel now */
-    bhv_control_msg_t control;
-} bhv_output_t;
-
-/* What every heuristic call gets: the HAL (for randomness and the gripper),
- * this tick's snapshot, the neighbours heard recently, the drive limits,
- * the heuristics' configuration, the robot's Eq. 3.3 gains (Table 3.1)
- * for their go-to-point and on-the-spot turns, and the control messages
- * received (the organism heuristics' move and stop signals). */
-typedef struct bhv_ctx {
-    const hal_t *hal;
-    const sense_t *sense;
-    const neighbours_t *neighbours;
-    const diff_drive_config_t *drive;
-    const bhv_config_t *cfg;
-    const target_reaching_config_t *reach;
-    const bhv_inbox_t *inbox;            /* control messages for this tick */
-} bhv_ctx_t;
+#undef BHV_X_STATE
 
 bhv_config_t bhv_default_config(void);
 
 /* The heuristic's name ("exploring"), or NULL for an id out of range. */
 const char *bhv_name(bhv_id_t id);
 
-/* The id named `name`, or BHV_COUNT if none is. */
+/* The id named `name`, or BHV_COUNT if none is (or name is NULL). */
 bhv_id_t bhv_from_name(const char *name);
 
-/* Whether this firmware has the heuristic yet (the repository grows one
- * file per heuristic under behaviours/). */
+/* The heuristic's ops table, or NULL for an id out of range. */
+const bhv_ops_t *bhv_ops_of(bhv_id_t id);
+
+/* Whether the repository has heuristic `id`. */
 bool bhv_implemented(bhv_id_t id);
 
-/* Start heuristic `id`; returns false (state untouched) if it is not
- * implemented. */
-bool bhv_enter(bhv_state_t *st, bhv_id_t id, const bhv_ctx_t *ctx);
+/* The ctx a heuristic call gets: `base` with the running heuristic's id. */
+bhv_ctx_t bhv_ctx_for(const bhv_state_t *st, const bhv_ctx_t *base);
 
-/* One tick of the running heuristic. */
-void bhv_step(bhv_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out);
+/* Start heuristic `id`; returns false (state untouched) if there is none. */
+bool bhv_enter(bhv_state_t *st, bhv_id_t id, const bhv_config_t *cfg, const bhv_ctx_t *ctx);
 
-/* Leave the running heuristic, releasing what it holds (e.g. the gripper). */
-void bhv_exit(bhv_state_t *st, const bhv_ctx_t *ctx);
+/* One tick of the running heuristic: *out is filled whole. */
+void bhv_step(bhv_state_t *st, const bhv_config_t *cfg, const bhv_ctx_t *ctx, bhv_output_t *out);
+
+/* Leave the running heuristic: *out (filled whole) releases what it holds
+ * (the gripper, the LED); the robot applies it before the next enter. */
+void bhv_exit(bhv_state_t *st, const bhv_config_t *cfg, const bhv_ctx_t *ctx, bhv_output_t *out);
 
 /* True while the heuristic must not be switched away from (an organism
  * over a gap, §5.4.2). */

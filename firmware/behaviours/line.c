@@ -5,9 +5,6 @@
 
 #include <math.h>
 
-#include "behaviours/bridging.h"
-#include "behaviours/heuristic.h"
-#include "behaviours/sweeping.h"
 #include "util/fw_math.h"
 #include "util/fw_random.h"
 
@@ -41,11 +38,13 @@ line_config_t line_default_config(void)
         /* Steering for a point 1 m down the track: a gentle correction, the
          * line's own length is 3 m for five robots. */
         .lookahead_m = 1.0f,
-        /* Searching at half V_max: Alg. 6 at V_max in the gaps layout's
-         * 1.06 m corridors pushed robots over the edge (Exploring: 9 falls in
-         * 30 min, tests/sil/test_behaviours.cpp). */
-        .roam_v_mps = 0.25f,
+        .docking = docking_default_config(),
+        .roam = exploring_default_config(),
     };
+    /* Searching at half V_max: Alg. 6 at V_max in the gaps layout's
+     * 1.06 m corridors pushed robots over the edge (Exploring: 9 falls in
+     * 30 min, tests/sil/test_behaviours.cpp). */
+    cfg.roam.v_exp_mps = 0.25f;
     return cfg;
 }
 
@@ -80,15 +79,26 @@ float line_heading_rad(const line_state_t *st)
     return st->dir < 0.0f ? h : fw_wrap_angle(h + FW_PI);
 }
 
-/* The FSM state in a beacon (sweeping lines add their direction, bit 6;
- * bit 7: the sender's gap sensor sees a gap now). */
-static int8_t fsm_of(const neighbour_t *n) { return (int8_t)(n->state & 0x3F); }
+int8_t line_beacon_state(line_fsm_t fsm, bool dir_positive, bool gap_now)
+{
+    const unsigned byte = ((unsigned)fsm & LINE_BEACON_FSM_MASK) | (dir_positive ? LINE_BEACON_DIR_BIT : 0u) |
+                          (gap_now ? LINE_BEACON_GAP_BIT : 0u);
+    return byte > 127u ? (int8_t)((int)byte - 256) : (int8_t)byte;
+}
+
+/* The FSM state in a neighbour's beacon. */
+static int8_t fsm_of(const neighbour_t *n) { return line_beacon_fsm(n->state); }
+
+bool line_group_complete(const line_config_t *cfg, const line_view_t *g)
+{
+    return g->undocked == 0u || (cfg->expected_group > 0u && (uint32_t)g->connected + 1u >= cfg->expected_group);
+}
 
 /* A neighbour running our heuristic, near enough to group with. */
-static bool groupmate(const line_state_t *st, const bhv_ctx_t *ctx, const neighbour_t *n)
+static bool groupmate(const line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx, const neighbour_t *n)
 {
     const float dx = n->x_m - ctx->sense->position.x_m, dy = n->y_m - ctx->sense->position.y_m;
-    const float r = ctx->cfg->line.group_radius_m;
+    const float r = cfg->group_radius_m;
     return n->heuristic == st->heuristic && fsm_of(n) != (int8_t)LINE_BACKOFF &&
            fsm_of(n) != (int8_t)LINE_SPLIT &&
            dx * dx + dy * dy <= r * r;
@@ -104,18 +114,19 @@ static const neighbour_t *find(const neighbours_t *t, uint16_t id)
     return NULL;
 }
 
-const neighbour_t *line_mate(const line_state_t *st, const bhv_ctx_t *ctx, uint16_t id)
+const neighbour_t *line_mate(const line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx,
+                             uint16_t id)
 {
     const neighbour_t *n = find(ctx->neighbours, id);
-    return n != NULL && groupmate(st, ctx, n) ? n : NULL;
+    return n != NULL && groupmate(st, cfg, ctx, n) ? n : NULL;
 }
 
 /* The robot one spacing ahead of us (the one we hold) still bridges, by
  * its beacon. */
-static bool ahead_is_mate(const line_state_t *st, const bhv_ctx_t *ctx)
+static bool ahead_is_mate(const line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx)
 {
     const sense_t *s = ctx->sense;
-    const float d = ctx->cfg->docking.d_dock_m;
+    const float d = cfg->docking.d_dock_m;
     const float ax = s->position.x_m + d * cosf(s->heading_rad), ay = s->position.y_m + d * sinf(s->heading_rad);
     const float tol = 0.5f * d; /* beacons lag a period: 6 cm at 0.25 m/s */
     for (uint8_t i = 0; i < ctx->neighbours->count; ++i) {
@@ -128,29 +139,27 @@ static bool ahead_is_mate(const line_state_t *st, const bhv_ctx_t *ctx)
     return false;
 }
 
-typedef line_view_t line_view_t;
-
-static line_view_t look(const line_state_t *st, const bhv_ctx_t *ctx)
+static line_view_t look(const line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx)
 {
     const sense_t *s = ctx->sense;
-    const uint16_t me = hal_robot_id(ctx->hal);
+    const uint16_t me = ctx->robot_id;
     const float px = s->position.x_m, py = s->position.y_m;
-    const float spacing = ctx->cfg->docking.d_dock_m;
+    const float spacing = cfg->docking.d_dock_m;
     line_view_t g = { 0u, 0u, false, false, -1, NULL, NULL, false, 1u, false, 0.0f };
     const neighbours_t *t = ctx->neighbours;
     for (uint8_t i = 0; i < t->count; ++i) {
         const neighbour_t *n = &t->n[i];
-        if (!groupmate(st, ctx, n)) {
+        if (!groupmate(st, cfg, ctx, n)) {
             continue;
         }
         if (line_fsm_connected(fsm_of(n))) {
             g.connected++;
             g.crossing = g.crossing || line_fsm_crossing(fsm_of(n));
-            g.gap_seen = g.gap_seen || (n->state & 0x80) != 0;
+            g.gap_seen = g.gap_seen || line_beacon_gap(n->state);
             if (line_fsm_moving(fsm_of(n))) {
                 g.moving_fsm = fsm_of(n);
             }
-            g.dir = (n->state & 0x40) != 0 ? 1.0f : -1.0f;
+            g.dir = line_beacon_dir_positive(n->state) ? 1.0f : -1.0f;
             if (g.end == NULL || before(st, g.end->x_m, g.end->y_m, g.end->id, n->x_m, n->y_m, n->id)) {
                 g.end = n;
             }
@@ -177,7 +186,7 @@ static line_view_t look(const line_state_t *st, const bhv_ctx_t *ctx)
      * behind the head, who is not ranked). */
     for (uint8_t i = 0; i < t->count; ++i) {
         const neighbour_t *n = &t->n[i];
-        if (!groupmate(st, ctx, n) || line_fsm_connected(fsm_of(n)) || (g.end == NULL && n == g.head)) {
+        if (!groupmate(st, cfg, ctx, n) || line_fsm_connected(fsm_of(n)) || (g.end == NULL && n == g.head)) {
             continue;
         }
         if (before(st, n->x_m, n->y_m, n->id, px, py, me)) {
@@ -199,22 +208,22 @@ static void enter(line_state_t *st, line_fsm_t fsm, const sense_t *s)
 
 void line_set_fsm(line_state_t *st, line_fsm_t fsm, const sense_t *s) { enter(st, fsm, s); }
 
+void line_set_motion(line_state_t *st, line_fsm_t moving) { st->fsm = moving; }
+
 /* Alg. 6's straight runs with Alg. 4 and 5 (Fig. 5.7, conditions 1, 2). */
-static void roam(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
+static void roam(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx, bhv_output_t *out)
 {
-    exploring_config_t ecfg = ctx->cfg->exploring;
-    ecfg.v_exp_mps = ctx->cfg->line.roam_v_mps;
-    out->cmd = exploring_step(&st->roam, &ecfg, ctx->reach, ctx->drive, ctx->hal, ctx->sense);
+    out->cmd = exploring_step(&st->roam, &cfg->roam, ctx->reach, ctx->drive, ctx->rng, ctx->sense);
     out->avoid_collisions = true;
     out->avoid_gaps = true;
-    hal_led_set(ctx->hal, st->fsm == LINE_BACKOFF ? HAL_LED_OFF : HAL_LED_RED);
+    bhv_out_led(out, st->fsm == LINE_BACKOFF ? HAL_LED_OFF : HAL_LED_RED);
 }
 
 /* Start (or re-aim) docking behind the line's end, or behind the head. */
-static void aim(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g)
+static void aim(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx, const line_view_t *g)
 {
     const neighbour_t *ref = g->end != NULL ? g->end : g->head;
-    const float spacing = ctx->cfg->docking.d_dock_m;
+    const float spacing = cfg->docking.d_dock_m;
     const float heading = line_heading_rad(st);
     /* The robot ahead of us: rank − 1 spacings behind the reference, on its
      * line (rule 5: x_h + r_i · d_dock with the line's end for the head). */
@@ -231,17 +240,16 @@ static void aim(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g)
         docking_retarget(&st->dock, qx, qy, heading);
     }
     st->rank = g->rank;
-    st->shift_pending = false; /* only a head moves over a lane */
     st->partner_id = g->rank == 1u ? ref->id : 0u;
     /* Only the first in rank may close in; the others hold at their
      * approach point until the line reaches them. */
     st->dock.hold = g->rank != 1u;
 }
 
-static void give_up(line_state_t *st, const bhv_ctx_t *ctx)
+static void give_up(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
 {
     if (ctx->sense->gripper == HAL_GRIPPER_CONNECTED) {
-        hal_gripper_disconnect(ctx->hal);
+        out->gripper = BHV_GRIPPER_RELEASE;
     }
     st->gave_up++;
     st->head_ms = 0u;
@@ -250,15 +258,11 @@ static void give_up(line_state_t *st, const bhv_ctx_t *ctx)
     enter(st, LINE_BACKOFF, ctx->sense);
 }
 
-void line_enter(line_state_t *st, line_axis_t axis, int8_t heuristic, float dir, bool sweep,
-                         const bhv_ctx_t *ctx)
+void line_enter(line_state_t *st, line_axis_t axis, float dir, const bhv_ctx_t *ctx)
 {
     st->axis = axis;
-    st->heuristic = heuristic;
+    st->heuristic = ctx->heuristic;
     st->dir = dir;
-    st->sweep = sweep;
-    st->shift_pending = false;
-    st->splits = 0u;
     st->fsm = LINE_SEARCH;
     st->since_ms = ctx->sense->now_ms;
     st->last_gap_ms = 0u;
@@ -277,86 +281,73 @@ void line_enter(line_state_t *st, line_axis_t axis, int8_t heuristic, float dir,
     st->gave_up = 0u;
 }
 
-/* Unconnected states: search, head, docking, backoff. */
-static void step_free(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g, bhv_output_t *out)
+line_free_result_t line_free_step(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx,
+                                  const line_view_t *g, bhv_output_t *out)
 {
     const sense_t *s = ctx->sense;
-    const line_config_t *cfg = &ctx->cfg->line;
-    if (st->fsm == LINE_SPLIT) {
-        sweeping_split_step(st, ctx, out);
-        return;
-    }
-    if (st->sweep && g->dir != 0.0f && g->dir != st->dir && st->fsm != LINE_HEAD) {
-        st->dir = g->dir; /* a sweeping line's way: its members' beacons */
-    }
+    out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
+    out->avoid_collisions = false;
+    out->avoid_gaps = true;
     if (st->fsm == LINE_BACKOFF) {
         if ((uint32_t)(s->now_ms - st->since_ms) >= cfg->backoff_ms) {
             enter(st, LINE_SEARCH, s);
         }
-        roam(st, ctx, out);
-        return;
+        roam(st, cfg, ctx, out);
+        return LINE_FREE_DONE;
     }
     if (g->end == NULL && g->undocked == 0u) { /* nobody to line up with */
         enter(st, LINE_SEARCH, s);
-        roam(st, ctx, out);
-        return;
+        roam(st, cfg, ctx, out);
+        return LINE_FREE_DONE;
     }
     if (g->end != NULL && g->moving_fsm >= 0) { /* a line on the move: wait for it to stop */
         if (st->fsm != LINE_SEARCH) {
             enter(st, LINE_SEARCH, s);
         }
-        roam(st, ctx, out);
-        return;
+        roam(st, cfg, ctx, out);
+        return LINE_FREE_DONE;
     }
     if (g->end == NULL && g->self_is_head) { /* rule 4 */
         if (st->head_ms >= cfg->head_timeout_ms) {
-            give_up(st, ctx); /* head too long, nobody docked */
-            roam(st, ctx, out);
-            return;
+            give_up(st, ctx, out); /* head too long, nobody docked */
+            roam(st, cfg, ctx, out);
+            return LINE_FREE_DONE;
         }
         if (st->fsm != LINE_HEAD) {
             enter(st, LINE_HEAD, s);
         }
-        hal_led_set(ctx->hal, HAL_LED_RED);
-        if (st->sweep && st->shift_pending && sweeping_shift_step(st, ctx, out)) {
-            return; /* a sweeping head moves over a lane first (Fig. 4.4(e)) */
-        }
-        if (docking_turn_to(ctx->reach, ctx->drive, s, line_heading_rad(st),
-                            ctx->cfg->docking.align_tol_rad, &out->cmd)) {
-            enter(st, LINE_HEAD_READY, s);
-            docking_signal(ctx->hal, true);
-        }
-        return;
+        bhv_out_led(out, HAL_LED_RED);
+        return LINE_FREE_HEAD;
     }
     if (st->fsm == LINE_DOCKING && (s->gap[HAL_GAP_FRONT] || s->gap[HAL_GAP_BACK])) {
         /* The connection point lies over or beyond a gap: no robot on its
          * own may go there (seen: horizontal lines on the gaps preset's
          * 1.06 m surfaces put every member past the first behind a gap, and
          * Eq. 3.3 pulled robots in against Alg. 5). */
-        give_up(st, ctx);
-        roam(st, ctx, out);
-        return;
+        give_up(st, ctx, out);
+        roam(st, cfg, ctx, out);
+        return LINE_FREE_DONE;
     }
-    aim(st, ctx, g);
-    docking_signal(ctx->hal, false);
-    const docking_phase_t ph = docking_step(&st->dock, &ctx->cfg->docking, ctx->reach, ctx->drive,
-                                            ctx->hal, s, &out->cmd);
+    aim(st, cfg, ctx, g);
+    docking_signal(out, false);
+    const docking_phase_t ph = docking_step(&st->dock, &cfg->docking, ctx->reach, ctx->drive, s, &out->cmd,
+                                            &out->gripper);
     if (ph == DOCKING_DONE) {
         st->holding = true;
         enter(st, LINE_DOCKED, s);
-        docking_signal(ctx->hal, true); /* rule 6 */
-        return;
+        docking_signal(out, true); /* rule 6 */
+        return LINE_FREE_DOCKING;
     }
     if (ph == DOCKING_FAILED) {
-        give_up(st, ctx);
-        roam(st, ctx, out);
-        return;
+        give_up(st, ctx, out);
+        roam(st, cfg, ctx, out);
+        return LINE_FREE_DOCKING;
     }
     /* Alg. 4 and 5 on the way; the last metre, the turn and the creep are
      * left to Eq. 3.3: Alg. 4's ω_multi (K_ω = 10 /s) would keep a robot
      * beside a wall or its line from turning to a point beside it (seen:
      * 45 s circling 0.13 m from the approach point). */
-    const bool near = docking_to_approach_m(&st->dock, &ctx->cfg->docking, s) <= cfg->free_approach_m;
+    const bool near = docking_to_approach_m(&st->dock, &cfg->docking, s) <= cfg->free_approach_m;
     out->avoid_collisions = ph == DOCKING_APPROACH && !near;
     if (ph == DOCKING_APPROACH && near) {
         /* Without Alg. 4, slowly, and never pushing (seen: robots pushed
@@ -364,6 +355,16 @@ static void step_free(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t 
         out->cmd = docking_gentle(s, out->cmd, cfg->near_v_mps, cfg->near_clear_m);
     }
     out->avoid_gaps = true;
+    return LINE_FREE_DOCKING;
+}
+
+void line_head_turn(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx, bhv_output_t *out)
+{
+    const sense_t *s = ctx->sense;
+    if (docking_turn_to(ctx->reach, ctx->drive, s, line_heading_rad(st), cfg->docking.align_tol_rad, &out->cmd)) {
+        enter(st, LINE_HEAD_READY, s);
+        docking_signal(out, true);
+    }
 }
 
 /* Every member steers for a point lookahead_m down the line where it was
@@ -371,12 +372,13 @@ static void step_free(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t 
  * alike, so the welds are not wrenched, and a line does not drift sideways
  * off its surface (seen: 0.4 m in 3 min holding the heading alone, the
  * members' headings differing by their docking errors). */
-body_twist_t line_track_twist(const line_state_t *st, const bhv_ctx_t *ctx, bool backward, float v_mps)
+body_twist_t line_track_twist(const line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx,
+                              bool backward, float v_mps)
 {
     const sense_t *s = ctx->sense;
     /* Along the members' heading is along −dir · axis. */
     const float travel = (backward ? 1.0f : -1.0f) * -st->dir;
-    const float la = along(st->axis, s->position.x_m, s->position.y_m) + travel * ctx->cfg->line.lookahead_m;
+    const float la = along(st->axis, s->position.x_m, s->position.y_m) + travel * cfg->lookahead_m;
     const float tx = st->axis == LINE_ALONG_X ? la : st->lateral_m;
     const float ty = st->axis == LINE_ALONG_X ? st->lateral_m : la;
     float want = atan2f(ty - s->position.y_m, tx - s->position.x_m);
@@ -389,11 +391,11 @@ body_twist_t line_track_twist(const line_state_t *st, const bhv_ctx_t *ctx, bool
 }
 
 /* Connected states: what every line does — let go of a partner that left,
- * end waits that last too long — then the heuristic's own motion. */
-static void step_line(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t *g, bhv_output_t *out)
+ * end waits that last too long; then the heuristic's own motion follows. */
+bool line_connected_step(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx,
+                         const line_view_t *g, bhv_output_t *out)
 {
     const sense_t *s = ctx->sense;
-    const line_config_t *cfg = &ctx->cfg->line;
     out->avoid_collisions = false; /* the IR sees our own members */
     out->avoid_gaps = false;       /* a line crosses gaps, or comes apart at them */
     out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
@@ -403,53 +405,46 @@ static void step_line(line_state_t *st, const bhv_ctx_t *ctx, const line_view_t 
      * what is behind us, or search again if nothing is. Over a gap we hold
      * on whatever its beacon says: letting go there drops someone. */
     if (st->holding && (s->gripper != HAL_GRIPPER_CONNECTED ||
-                        (!line_fsm_crossing((int8_t)st->fsm) && !ahead_is_mate(st, ctx)))) {
+                        (!line_fsm_crossing((int8_t)st->fsm) && !ahead_is_mate(st, cfg, ctx)))) {
         if (s->gripper == HAL_GRIPPER_CONNECTED) {
-            hal_gripper_disconnect(ctx->hal);
+            out->gripper = BHV_GRIPPER_RELEASE;
         }
         st->holding = false;
         st->partner_id = 0u;
         enter(st, g->behind_me ? LINE_HEAD_READY : LINE_SEARCH, s);
         if (st->fsm == LINE_SEARCH) {
-            return;
+            return false;
         }
     }
     if (!st->holding && !g->behind_me && !line_fsm_crossing((int8_t)st->fsm) &&
         (line_fsm_moving((int8_t)st->fsm) || st->fsm == LINE_DOCKED)) {
         enter(st, LINE_SEARCH, s); /* a line of one */
-        return;
+        return false;
     }
     /* Standing in a line too long: whatever it waits for is not coming
      * (every wait has an end). */
     if ((st->fsm == LINE_DOCKED || (st->fsm == LINE_HEAD_READY && g->behind_me)) &&
         (uint32_t)(s->now_ms - st->since_ms) >= cfg->stand_timeout_ms) {
-        give_up(st, ctx);
-        return;
+        give_up(st, ctx, out);
+        return false;
     }
     if (st->fsm == LINE_HEAD_READY && !st->holding && !g->behind_me) { /* a head nobody has docked to yet */
         if (g->undocked == 0u) {
             enter(st, LINE_SEARCH, s);
-            return;
+            return false;
         }
         if (st->head_ms >= cfg->head_timeout_ms) {
-            give_up(st, ctx);
-            return;
+            give_up(st, ctx, out);
+            return false;
         }
     }
-    if (st->sweep) {
-        sweeping_line_step(st, ctx, g, out); /* H1: the line moves by LED colours */
-    } else {
-        bridging_line_step(st, ctx, g, out); /* H0, H8: control messages, gaps */
-    }
+    return true;
 }
 
-void line_step(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
+line_view_t line_begin(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx, bhv_output_t *out)
 {
     out->beacon = true; /* §5.4.2: heuristic and location, continuously */
-    if (!st->sweep) {
-        bridging_receive(st, ctx); /* the organism's move and stop signals */
-    }
-    const line_view_t g = look(st, ctx);
+    const line_view_t g = look(st, cfg, ctx);
     /* Time as a head nobody has docked to, across the head's flips to
      * search and back while the others come and go (seen: a head at a
      * wall, turning on the spot for 6 min as dockers gave up in turn). */
@@ -460,26 +455,21 @@ void line_step(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
     } else if (st->fsm == LINE_HEAD || st->fsm == LINE_HEAD_READY) {
         st->head_ms += dt;
     }
-    if (line_fsm_connected((int8_t)st->fsm)) {
-        step_line(st, ctx, &g, out);
-    } else {
-        out->cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
-        out->avoid_collisions = false;
-        out->avoid_gaps = true;
-        step_free(st, ctx, &g, out);
-    }
-    /* Bit 6: a sweeping line's way; bit 7: my gap sensor sees a gap now —
-     * a member's own reading, never its crossing state, so crossing ends
-     * when nobody sees a gap (members quoting each other's CROSS kept a
-     * line locked for good). */
-    const bool gap_now = ctx->sense->gap[HAL_GAP_FRONT] || ctx->sense->gap[HAL_GAP_BACK];
-    out->beacon_state = (int8_t)(uint8_t)((unsigned)st->fsm | (st->dir > 0.0f ? 0x40u : 0u) | (gap_now ? 0x80u : 0u));
+    return g;
 }
 
-void line_exit(line_state_t *st, const bhv_ctx_t *ctx)
+void line_end(const line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
+{
+    /* My gap sensor sees a gap now: a member's own reading, never its
+     * crossing state, so crossing ends when nobody sees a gap. */
+    const bool gap_now = ctx->sense->gap[HAL_GAP_FRONT] || ctx->sense->gap[HAL_GAP_BACK];
+    out->beacon_state = line_beacon_state(st->fsm, st->dir > 0.0f, gap_now);
+}
+
+void line_exit(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
 {
     (void)st;
-    docking_release(ctx->hal, ctx->sense);
+    docking_release(out, ctx->sense);
 }
 
 bool line_locked(const line_state_t *st) { return line_fsm_crossing((int8_t)st->fsm); }
@@ -493,5 +483,5 @@ void line_blocked(line_state_t *st, const bhv_ctx_t *ctx)
 {
     /* Wedged while roaming: Alg. 6 starts again turning hard, either way. */
     const float w = ctx->drive->omega_max_radps;
-    st->roam.omega_radps = (hal_random_u32(ctx->hal) & 1u) != 0u ? w : -w;
+    st->roam.omega_radps = (fw_random_u32(ctx->rng) & 1u) != 0u ? w : -w;
 }

@@ -16,8 +16,19 @@
  *
  * In this robot a gripper holds only a robot in front of it, so a line is
  * a train along its own axis and moves only along that axis; what a
- * connected line does is the heuristic's (bridging_line_step,
- * sweeping_line_step). The machinery ends every wait: a docking attempt
+ * connected line does is the heuristic's own. The heuristics call this
+ * library, never the reverse; one tick of a line heuristic is
+ *
+ *   g = line_begin(...);                      the group as the beacons show it
+ *   if (line_fsm_connected(st->fsm)) {
+ *       if (line_connected_step(...)) ...     the rules of every line, then
+ *                                             the heuristic's own motion
+ *   } else if (line_free_step(...) == LINE_FREE_HEAD) {
+ *       line_head_turn(...);                  rule 4 (a heuristic may act first)
+ *   }
+ *   line_end(...);                            the beacon's state
+ *
+ * The machinery ends every wait: a docking attempt
  * fails after 60 s or 20 s without getting nearer, a head nobody docks to
  * gives up after 90 s, a member standing 110 s gives up; who gives up
  * roams for backoff_ms, ignored by the others. A robot whose partner ahead
@@ -28,12 +39,10 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "behaviours/bhv.h"
 #include "behaviours/docking.h"
 #include "behaviours/exploring.h"
 #include "perception/neighbours.h"
-
-struct bhv_ctx;
-struct bhv_output;
 
 typedef enum line_axis {
     LINE_ALONG_X = 0,  /* H0: the line lies along x */
@@ -42,8 +51,7 @@ typedef enum line_axis {
 } line_axis_t;
 
 /* The FSM of Fig. 5.7 (with H1's split); the values travel in
- * beacon.state (bit 6: a sweeping line's direction) and
- * control_t.control_state. */
+ * beacon.state (line_beacon_state) and control_t.control_state. */
 typedef enum line_fsm {
     LINE_SEARCH = 0,   /* alone: straight runs, Alg. 4, Alg. 5 (conditions 1, 2) */
     LINE_HEAD,         /* head: turning to the axis (rule 4) */
@@ -68,8 +76,9 @@ typedef struct line_config {
     float free_approach_m;       /* docking: no Alg. 4 this near the approach point */
     float near_v_mps;            /* ... there, at most this fast */
     float near_clear_m;          /* ... and stopped by anything this near ahead */
-    float roam_v_mps;            /* search and back-off: Alg. 6 at this speed */
     float lookahead_m;           /* moving: steer for a point this far down the track */
+    docking_config_t docking;    /* the docking primitive's */
+    exploring_config_t roam;     /* search and back-off: Alg. 6's straight runs */
 } line_config_t;
 
 typedef struct line_state {
@@ -77,10 +86,6 @@ typedef struct line_state {
     int8_t heuristic;            /* the heuristic whose robots we group with (Table 7.1) */
     float dir;                   /* −1: the head at the least coordinate, members facing −axis
                                   * (bridging); +1: mirrored (a sweeping line's other way) */
-    bool sweep;                  /* H1: the line moves by LED colours (sweeping.c) */
-    bool shift_pending;          /* H1: as the next head, move over a lane first */
-    float shift_x_m, shift_y_m;  /* ... to here */
-    uint32_t splits;             /* H1: times the line came apart here */
     line_fsm_t fsm;
     uint32_t since_ms;           /* when fsm was entered */
     uint32_t last_gap_ms;        /* last gap seen (own sensor or a member's state) */
@@ -115,47 +120,99 @@ typedef struct line_view {
     float dir;                   /* a connected member's travel sign (sweeping), 0 none heard */
 } line_view_t;
 
+/* The beacon's state byte: the FSM state in the low six bits, a sweeping
+ * line's way (dir > 0) in bit 6, and bit 7 while the sender's own gap
+ * sensor sees a gap (never its crossing state: members quoting each
+ * other's CROSS kept a line locked for good). */
+#define LINE_BEACON_FSM_MASK 0x3Fu
+#define LINE_BEACON_DIR_BIT 0x40u
+#define LINE_BEACON_GAP_BIT 0x80u
+
+/* Encode (beacon.state is an int8_t on the radio: the byte's two's
+ * complement reading, converted without implementation-defined casts). */
+int8_t line_beacon_state(line_fsm_t fsm, bool dir_positive, bool gap_now);
+static inline uint8_t line_beacon_byte(int8_t state) { return (uint8_t)state; /* modular: defined */ }
+static inline int8_t line_beacon_fsm(int8_t state) { return (int8_t)(line_beacon_byte(state) & LINE_BEACON_FSM_MASK); }
+static inline bool line_beacon_dir_positive(int8_t state) { return (line_beacon_byte(state) & LINE_BEACON_DIR_BIT) != 0u; }
+static inline bool line_beacon_gap(int8_t state) { return (line_beacon_byte(state) & LINE_BEACON_GAP_BIT) != 0u; }
+
 line_config_t line_default_config(void);
 
-/* Start the machinery for `heuristic` (Table 7.1 id) with lines along
- * `axis`, the head's end at dir; `sweep` picks H1's motion. */
-void line_enter(line_state_t *st, line_axis_t axis, int8_t heuristic, float dir, bool sweep,
-                const struct bhv_ctx *ctx);
+/* Start the machinery for the running heuristic (ctx->heuristic) with lines
+ * along `axis`, the head's end at dir. */
+void line_enter(line_state_t *st, line_axis_t axis, float dir, const bhv_ctx_t *ctx);
 
-/* One tick: the command, avoidance flags, beacon state and any control
- * message to send go to *out. */
-void line_step(line_state_t *st, const struct bhv_ctx *ctx, struct bhv_output *out);
+/* A tick begins: the beacon goes out (§5.4.2: heuristic and location,
+ * continuously), the group is read from the beacons, a head's waiting time
+ * is counted. */
+line_view_t line_begin(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx, bhv_output_t *out);
+
+/* What line_free_step leaves to its caller. */
+typedef enum line_free_result {
+    LINE_FREE_DONE = 0,    /* the tick is decided (search, back-off, giving up) */
+    LINE_FREE_HEAD,        /* we are the head, turning to the line's heading: call line_head_turn */
+    LINE_FREE_DOCKING,     /* we dock (or just docked, or gave up docking) behind the line */
+    LINE_FREE_RESULT_COUNT
+} line_free_result_t;
+
+/* One tick of an unconnected robot (search, head, docking, back-off). */
+line_free_result_t line_free_step(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx,
+                                  const line_view_t *g, bhv_output_t *out);
+
+/* Rule 4: the head turns on the spot to the line's heading; once there it
+ * is ready, green. */
+void line_head_turn(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx, bhv_output_t *out);
+
+/* One tick of a connected robot: what every line does (let go of a partner
+ * that left, end waits that last too long). True if the robot is still in
+ * the line and its heuristic's own motion follows; out->cmd is zero and
+ * Alg. 4 and 5 are off until it sets them. */
+bool line_connected_step(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx,
+                         const line_view_t *g, bhv_output_t *out);
+
+/* A tick ends: the beacon's state. */
+void line_end(const line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out);
 
 /* Let go and turn the LED off (every line heuristic's exit). */
-void line_exit(line_state_t *st, const struct bhv_ctx *ctx);
+void line_exit(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out);
 
 /* Condition 8: a member of the organism is over a gap (H0, H8). */
 bool line_locked(const line_state_t *st);
 
-/* Alone on Alg. 6's straight runs (search or back-off): the dispatch's
- * stall watch and edge escape apply. */
+/* Alone on Alg. 6's straight runs (search or back-off): the stall watch
+ * and edge escape apply. */
 bool line_roaming(const line_state_t *st);
 
-/* The dispatch's stall watch found the roaming robot wedged (heuristic.h). */
-void line_blocked(line_state_t *st, const struct bhv_ctx *ctx);
+/* The stall watch found the roaming robot wedged (stall_watch.h). */
+void line_blocked(line_state_t *st, const bhv_ctx_t *ctx);
 
 /* Change state (records when, and a moving line's track). */
 void line_set_fsm(line_state_t *st, line_fsm_t fsm, const sense_t *s);
 
+/* Change between the moving states (MOVE / CROSS, forward / back) of an
+ * organism already on the move: the same move goes on, so the time it
+ * started and its track are kept (line_set_fsm would restart both). */
+void line_set_motion(line_state_t *st, line_fsm_t moving);
+
 /* A groupmate heard with this id (our heuristic, near, not backing off),
  * or NULL. */
-const neighbour_t *line_mate(const line_state_t *st, const struct bhv_ctx *ctx, uint16_t id);
+const neighbour_t *line_mate(const line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx,
+                             uint16_t id);
 
 /* A moving member's twist: v along (or against) its heading, steering for
  * the line's track. */
-body_twist_t line_track_twist(const line_state_t *st, const struct bhv_ctx *ctx, bool backward,
-                              float v_mps);
+body_twist_t line_track_twist(const line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx,
+                              bool backward, float v_mps);
 
 /* The heading of this line's members [rad] (dir taken into account). */
 float line_heading_rad(const line_state_t *st);
 
 /* The heading of a bridging line's members [rad]: facing the head, −axis. */
 float line_axis_heading_rad(line_axis_t axis);
+
+/* The group is complete: nobody undocked is near, or (swarm-level, §4.3.2)
+ * the known group size is reached. */
+bool line_group_complete(const line_config_t *cfg, const line_view_t *g);
 
 /* The robot is part of a line (head ready, docked, moving or crossing). */
 bool line_fsm_connected(int8_t fsm);

@@ -194,3 +194,25 @@ body_twist_t neighbourhood_step(neighbourhood_state_t *st, const neighbourhood_c
     const body_twist_t cmd = { .v_mps = cfg->v_mps, .omega_radps = 0.0f }; /* line 6 */
     return cmd;
 }
+
+/* The registry's view (bhv.h). */
+static void ops_enter(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    (void)cfg;
+    neighbourhood_enter(st, ctx->sense);
+}
+
+static void ops_step(void *st, const void *cfg, const bhv_ctx_t *ctx, bhv_output_t *out)
+{
+    out->cmd = neighbourhood_step(st, cfg, ctx->reach, ctx->drive, ctx->sense);
+}
+
+static void ops_blocked(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    neighbourhood_blocked(st, cfg, ctx->sense);
+}
+
+const bhv_ops_t bhv_neighbourhood_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_TURNS_ON_SPOT,
+    .enter = ops_enter,
+    .step = ops_step,
+    .blocked = ops_blocked };

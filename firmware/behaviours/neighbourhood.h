@@ -9,6 +9,7 @@
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
 #include "perception/sense.h"
+#include "behaviours/bhv.h"
 #include "swarmhh/hal/hal.h"
 
 typedef struct neighbourhood_config {
@@ -57,5 +58,8 @@ void neighbourhood_blocked(neighbourhood_state_t *st, const neighbourhood_config
 body_twist_t neighbourhood_step(neighbourhood_state_t *st, const neighbourhood_config_t *cfg,
                                 const target_reaching_config_t *reach,
                                 const diff_drive_config_t *drive, const sense_t *s);
+
+/* H7 Neighbourhood Search for the registry (heuristic.h). */
+extern const bhv_ops_t bhv_neighbourhood_ops;
 
 #endif /* SWARMHH_FIRMWARE_BEHAVIOURS_NEIGHBOURHOOD_H */

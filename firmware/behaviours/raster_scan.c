@@ -215,7 +215,7 @@ static void start_move(raster_scan_state_t *st, raster_scan_dir_t d, bool random
 }
 
 /* Lines 6–14: pick the next move from the robot's cell. */
-static void decide(raster_scan_state_t *st, const raster_scan_config_t *cfg, const hal_t *hal,
+static void decide(raster_scan_state_t *st, const raster_scan_config_t *cfg, const fw_rng_t *rng,
                    const sense_t *s)
 {
     for (unsigned k = 0; k < RASTER_SCAN_DIR_COUNT; ++k) { /* lines 6–9 */
@@ -254,7 +254,7 @@ static void decide(raster_scan_state_t *st, const raster_scan_config_t *cfg, con
     if (n == 0u) {
         return; /* boxed in: wait */
     }
-    unsigned pick = (unsigned)(fw_random_unit(hal) * (float)n);
+    unsigned pick = (unsigned)(fw_random_unit(rng) * (float)n);
     if (pick >= n) {
         pick = n - 1u;
     }
@@ -288,7 +288,7 @@ void raster_scan_blocked(raster_scan_state_t *st)
 
 body_twist_t raster_scan_step(raster_scan_state_t *st, const raster_scan_config_t *cfg,
                               const target_reaching_config_t *reach,
-                              const diff_drive_config_t *drive, const hal_t *hal, const sense_t *s)
+                              const diff_drive_config_t *drive, const fw_rng_t *rng, const sense_t *s)
 {
     raster_scan_cell_of(st, cfg, s->position, &st->cell_x, &st->cell_y);
     raster_scan_mark(st, st->cell_x, st->cell_y); /* line 5 */
@@ -312,7 +312,7 @@ body_twist_t raster_scan_step(raster_scan_state_t *st, const raster_scan_config_
         }
     }
     if (!st->moving) {
-        decide(st, cfg, hal, s);
+        decide(st, cfg, rng, s);
     }
     if (!st->moving) {
         const body_twist_t wait = { .v_mps = 0.0f, .omega_radps = 0.0f };
@@ -332,3 +332,37 @@ body_twist_t raster_scan_step(raster_scan_state_t *st, const raster_scan_config_
     }
     return cmd;
 }
+
+/* The registry's view (bhv.h). */
+static void ops_enter_h(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    (void)cfg;
+    raster_scan_enter(st, RASTER_SCAN_HORIZONTAL, ctx->sense);
+}
+
+static void ops_step(void *st, const void *cfg, const bhv_ctx_t *ctx, bhv_output_t *out)
+{
+    out->cmd = raster_scan_step(st, cfg, ctx->reach, ctx->drive, ctx->rng, ctx->sense);
+}
+
+static void ops_blocked(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    (void)cfg;
+    (void)ctx;
+    raster_scan_blocked(st);
+}
+
+static void ops_enter_v(void *st, const void *cfg, const bhv_ctx_t *ctx)
+{
+    (void)cfg;
+    raster_scan_enter(st, RASTER_SCAN_VERTICAL, ctx->sense);
+}
+
+const bhv_ops_t bhv_raster_h_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_TURNS_ON_SPOT,
+    .enter = ops_enter_h,
+    .step = ops_step,
+    .blocked = ops_blocked };
+const bhv_ops_t bhv_raster_v_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_TURNS_ON_SPOT,
+    .enter = ops_enter_v,
+    .step = ops_step,
+    .blocked = ops_blocked };

@@ -10,7 +10,9 @@
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
 #include "perception/sense.h"
+#include "behaviours/bhv.h"
 #include "swarmhh/hal/hal.h"
+#include "util/fw_random.h"
 
 /* The visited map (Alg. 8's M_i): RASTER_SCAN_MAP_SIDE² cells, one bit
  * each, centred on where the heuristic was entered. */
@@ -84,9 +86,13 @@ raster_scan_dir_t raster_scan_order(raster_scan_axis_t axis, unsigned k);
 void raster_scan_blocked(raster_scan_state_t *st);
 
 /* One control step: the body twist to command (before avoidance). Draws
- * line 11's random direction through `hal`. */
+ * line 11's random direction through `rng`. */
 body_twist_t raster_scan_step(raster_scan_state_t *st, const raster_scan_config_t *cfg,
                               const target_reaching_config_t *reach,
-                              const diff_drive_config_t *drive, const hal_t *hal, const sense_t *s);
+                              const diff_drive_config_t *drive, const fw_rng_t *rng, const sense_t *s);
+
+/* H5 and H6 Raster Scan for the registry (heuristic.h). */
+extern const bhv_ops_t bhv_raster_h_ops;
+extern const bhv_ops_t bhv_raster_v_ops;
 
 #endif /* SWARMHH_FIRMWARE_BEHAVIOURS_RASTER_SCAN_H */

@@ -30,12 +30,11 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "behaviours/bhv.h"
 #include "behaviours/line.h"
 
-struct bhv_ctx;
-struct bhv_output;
-
 typedef struct sweeping_config {
+    line_config_t line;          /* assembling the line (line.h) */
     float v_mps;                 /* the line's speed */
     float clear_m;               /* an obstacle this near ahead of the head: come apart */
     uint32_t split_ms;           /* white shown this long before re-forming */
@@ -44,18 +43,24 @@ typedef struct sweeping_config {
     float max_turn_rad;          /* a moving line this far off its heading comes apart */
 } sweeping_config_t;
 
+/* The line machinery's state and what only a sweeping line needs. */
+typedef struct sweeping_state {
+    line_state_t line;
+    bool shift_pending;          /* as the next head, move over a lane first */
+    float shift_x_m, shift_y_m;  /* ... to here */
+    uint32_t splits;             /* times the line came apart here */
+} sweeping_state_t;
+
 sweeping_config_t sweeping_default_config(void);
 
-void sweeping_enter(line_state_t *st, const struct bhv_ctx *ctx);
+/* §5.4.1: a vertical line; first way down (−y), head at the least y. */
+void sweeping_enter(sweeping_state_t *st, const bhv_ctx_t *ctx);
 
-/* Called by the line machinery (line.c) for a connected sweeping robot. */
-void sweeping_line_step(line_state_t *st, const struct bhv_ctx *ctx, const line_view_t *g,
-                        struct bhv_output *out);
+/* One tick: the line machinery, a connected member's LED-led motion, the
+ * line's coming apart (LINE_SPLIT) and the new head's lane change. */
+void sweeping_step(sweeping_state_t *st, const sweeping_config_t *cfg, const bhv_ctx_t *ctx, bhv_output_t *out);
 
-/* LINE_SPLIT: stand, white, then search again. */
-void sweeping_split_step(line_state_t *st, const struct bhv_ctx *ctx, struct bhv_output *out);
-
-/* A new head's lane change; true while it lasts (out->cmd set). */
-bool sweeping_shift_step(line_state_t *st, const struct bhv_ctx *ctx, struct bhv_output *out);
+/* H1 for the registry (heuristic.h). */
+extern const bhv_ops_t bhv_sweeping_ops;
 
 #endif /* SWARMHH_FIRMWARE_BEHAVIOURS_SWEEPING_H */

@@ -34,14 +34,39 @@ robot_config_t robot_default_config(void)
 
 static bhv_ctx_t make_ctx(const robot_t *robot, const sense_t *s)
 {
-    const bhv_ctx_t ctx = { .hal = robot->hal,
-                            .sense = s,
+    const bhv_ctx_t ctx = { .sense = s,
                             .neighbours = &robot->neighbours,
                             .drive = &robot->cfg.drive,
-                            .cfg = &robot->cfg.bhv,
                             .reach = &robot->cfg.reach,
-                            .inbox = &robot->inbox };
+                            .inbox = &robot->inbox,
+                            .rng = &robot->rng,
+                            .robot_id = hal_robot_id(robot->hal),
+                            .heuristic = -1 }; /* set per call by the registry */
     return ctx;
+}
+
+/* The gripper and LED a behaviour asked for (bhv.h): the one place they
+ * reach the HAL. A refused connect shows in the next snapshot. */
+static void apply_actuators(robot_t *robot, const bhv_output_t *out)
+{
+    if (out->gripper == BHV_GRIPPER_CONNECT) {
+        if (hal_gripper_connect(robot->hal) != HAL_OK) {
+            robot->gripper_refused++;
+        }
+    } else if (out->gripper == BHV_GRIPPER_RELEASE) {
+        hal_gripper_disconnect(robot->hal);
+    }
+    if (out->led_set) {
+        hal_led_set(robot->hal, out->led);
+    }
+}
+
+/* Leave the running heuristic and apply what it releases. */
+static void exit_heuristic(robot_t *robot, const bhv_ctx_t *ctx)
+{
+    bhv_output_t out;
+    bhv_exit(&robot->bhv, &robot->cfg.bhv, ctx, &out);
+    apply_actuators(robot, &out);
 }
 
 /* Everything waiting on the control channel: beacons go to the neighbour
@@ -161,8 +186,8 @@ static void switch_to(robot_t *robot, bhv_id_t next, const bhv_ctx_t *ctx, uint3
     if (next == robot->bhv.id) {
         return;
     }
-    bhv_exit(&robot->bhv, ctx);
-    (void)bhv_enter(&robot->bhv, next, ctx); /* implemented: checked at init */
+    exit_heuristic(robot, ctx);
+    (void)bhv_enter(&robot->bhv, next, &robot->cfg.bhv, ctx); /* implemented: checked at init */
     robot->credit_start_ld_m = robot->reward.sum_ld_m;
     robot->credit_start_ms = now_ms;
     robot->locked_reported = bhv_locked(&robot->bhv);
@@ -189,7 +214,9 @@ static float credited_f_mps(const robot_t *robot, const reward_interval_t *done)
 bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
 {
     robot->hal = hal;
+    robot->rng = fw_rng_from_hal(hal);
     robot->cfg = *cfg;
+    robot->gripper_refused = 0u;
     gap_avoidance_init(&robot->gap);
     neighbours_init(&robot->neighbours);
     robot->inbox.count = 0u;
@@ -214,7 +241,7 @@ bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
     const bhv_ctx_t ctx = make_ctx(robot, &s);
     const bhv_id_t first = cfg->controller == ROBOT_CTRL_MAB ? ctrl_mab_init(&robot->mab, &cfg->mab, hal, &cfg->set)
                                                             : choose(robot);
-    if (!bhv_enter(&robot->bhv, first, &ctx)) {
+    if (!bhv_enter(&robot->bhv, first, &robot->cfg.bhv, &ctx)) {
         return false;
     }
     telemetry_heuristic(hal, s.now_ms, robot->bhv.id, bhv_locked(&robot->bhv));
@@ -239,7 +266,8 @@ void robot_step(robot_t *robot)
         }
     }
     bhv_output_t out;
-    bhv_step(&robot->bhv, &ctx, &out);
+    bhv_step(&robot->bhv, &cfg->bhv, &ctx, &out);
+    apply_actuators(robot, &out);
     if (out.send_control) {
         send_control(robot, &out.control);
     }
@@ -256,7 +284,7 @@ void robot_step(robot_t *robot)
             .heading_rad = s.heading_rad,
             .now_ms = s.now_ms,
         };
-        turning_off_gap = gap_avoidance_step(&robot->gap, &cfg->gap, &cfg->reach, &cfg->drive, hal,
+        turning_off_gap = gap_avoidance_step(&robot->gap, &cfg->gap, &cfg->reach, &cfg->drive, &robot->rng,
                                              &gs, out.cmd, &cmd);
     }
     /* An on-the-spot gap turn is not disturbed by collision avoidance. */
@@ -304,8 +332,8 @@ bool robot_select_heuristic(robot_t *robot, bhv_id_t id)
     sense_t s;
     sense_read(robot->hal, &s);
     const bhv_ctx_t ctx = make_ctx(robot, &s);
-    bhv_exit(&robot->bhv, &ctx);
-    (void)bhv_enter(&robot->bhv, id, &ctx);
+    exit_heuristic(robot, &ctx);
+    (void)bhv_enter(&robot->bhv, id, &robot->cfg.bhv, &ctx);
     robot->cfg.heuristic = id;
     robot->locked_reported = bhv_locked(&robot->bhv);
     telemetry_heuristic(robot->hal, s.now_ms, robot->bhv.id, robot->locked_reported);

@@ -20,6 +20,7 @@
 #include "robot/reward.h"
 #include "perception/sense.h"
 #include "swarmhh/hal/hal.h"
+#include "util/fw_random.h"
 
 /* Who picks the heuristic (DESIGN.md's controller table). */
 typedef enum robot_controller {
@@ -50,6 +51,7 @@ typedef struct robot_config {
 /* Everything one robot's firmware knows, in one struct. */
 typedef struct robot {
     const hal_t *hal;
+    fw_rng_t rng;                       /* the HAL's random source, for behaviours */
     robot_config_t cfg;
     bhv_state_t bhv;
     gap_avoidance_t gap;
@@ -60,6 +62,7 @@ typedef struct robot {
     uint32_t last_beacon_ms;
     bool beacon_sent;                   /* a beacon has gone out since init */
     uint32_t rx_rejected;               /* frames the codec refused */
+    uint32_t gripper_refused;           /* connects the HAL refused */
     uint32_t ticks;                     /* control ticks run since robot_init */
     body_twist_t last_cmd;              /* body twist commanded at the last tick */
     reward_interval_t last_interval;    /* the last finished interval */

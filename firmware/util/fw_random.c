@@ -1,17 +1,25 @@
-/* Uniform floats from the HAL's 32-bit random words. */
+/* Uniform floats from a random source of 32-bit words (the HAL's). */
 #include "util/fw_random.h"
 
 #include <stdint.h>
 
 #define FW_RANDOM_MANTISSA_SCALE (1.0f / 16777216.0f) /* 2^-24 */
 
-float fw_random_unit(const hal_t *hal)
+static uint32_t hal_next_u32(void *ctx) { return hal_random_u32((const hal_t *)ctx); }
+
+fw_rng_t fw_rng_from_hal(const hal_t *hal)
 {
-    const uint32_t word = hal_random_u32(hal);
+    const fw_rng_t rng = { .next_u32 = hal_next_u32, .ctx = (void *)(uintptr_t)hal };
+    return rng;
+}
+
+float fw_random_unit(const fw_rng_t *rng)
+{
+    const uint32_t word = fw_random_u32(rng);
     return (float)(word >> 8) * FW_RANDOM_MANTISSA_SCALE;
 }
 
-float fw_random_range(const hal_t *hal, float lo, float hi)
+float fw_random_range(const fw_rng_t *rng, float lo, float hi)
 {
-    return lo + (hi - lo) * fw_random_unit(hal);
+    return lo + (hi - lo) * fw_random_unit(rng);
 }
