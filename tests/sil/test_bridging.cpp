@@ -38,7 +38,12 @@ double run_until_organism(Simulation &s, int n, double t_max)
     return -1.0;
 }
 
-const line_state_t &bridging(const Simulation &s, int i) { return s.robot(i).firmware()->bhv.u.line; }
+// H0 and H8 share one state type (bridging_state_t, the line machinery's).
+const line_state_t &bridging(const Simulation &s, int i)
+{
+    const bhv_state_t &b = s.robot(i).firmware()->bhv;
+    return b.id == BHV_BRIDGING_V ? b.u.bridging_v : b.u.bridging_h;
+}
 
 bool moving(const Simulation &s, int i)
 {
@@ -174,7 +179,12 @@ static void test_switched_away_they_all_disconnect(void **)
     }
     assert_true(middle >= 0);
     // Not while over a gap (a learning controller would not switch then).
-    while (s.robot(middle).mind().locked || [&] { for (int i = 0; i < 5; ++i) if (s.layout().over_gap(s.robot(i).pose().p)) return true; return false; }()) s.tick();
+    // Bounded: a line crosses a 0.67 m gap in seconds; 120 s means it is stuck.
+    const double wait_until_s = s.time_s() + 120.0;
+    while (s.robot(middle).mind().locked || [&] { for (int i = 0; i < 5; ++i) if (s.layout().over_gap(s.robot(i).pose().p)) return true; return false; }()) {
+        assert_true(s.time_s() < wait_until_s);
+        s.tick();
+    }
     assert_true(s.select_heuristic(middle, BHV_EXPLORING));
     run_until(s, s.time_s() + 1.5);
     for (int i = 0; i < 5; ++i) assert_true(s.robot(i).gripping() != middle);

@@ -38,12 +38,12 @@ float lane_x(const Simulation &s, int i)
     return sum / static_cast<float>(o.size());
 }
 
-const line_state_t &line(const Simulation &s, int i) { return s.robot(i).firmware()->bhv.u.line; }
+const line_state_t &line(const Simulation &s, int i) { return s.robot(i).firmware()->bhv.u.sweeping.line; }
 
 uint32_t splits(const Simulation &s)
 {
     uint32_t n = 0;
-    for (int i = 0; i < s.robot_count(); ++i) n += line(s, i).splits;
+    for (int i = 0; i < s.robot_count(); ++i) n += s.robot(i).firmware()->bhv.u.sweeping.splits;
     return n;
 }
 

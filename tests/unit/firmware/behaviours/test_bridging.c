@@ -7,6 +7,7 @@
 #include <cmocka.h>
 
 #include "behaviours/bridging.h"
+#include "bhv_test.h"
 #include "behaviours/heuristic.h"
 #include "hal_fake.h"
 #include "util/fw_math.h"
@@ -22,7 +23,7 @@ typedef struct fx {
     neighbours_t nbrs;
     bhv_inbox_t inbox;
     sense_t s;
-    bhv_ctx_t ctx;
+    bhv_test_ctx_t ctx;
     bhv_state_t st;
     bhv_output_t out;
 } fx_t;
@@ -41,8 +42,8 @@ static void setup(fx_t *f, float x, float h)
     f->s = (sense_t){ 0 };
     f->s.position = (hal_position_t){ x, 0.0f };
     f->s.heading_rad = h;
-    f->ctx = (bhv_ctx_t){ &f->fake.hal, &f->s, &f->nbrs, &f->drive, &f->cfg, &f->reach, &f->inbox };
-    assert_true(bhv_enter(&f->st, BHV_BRIDGING_H, &f->ctx));
+    f->ctx = (bhv_test_ctx_t){ &f->fake.hal, &f->s, &f->nbrs, &f->drive, &f->cfg, &f->reach, &f->inbox };
+    assert_true(bhv_test_enter(&f->st, BHV_BRIDGING_H, &f->ctx));
 }
 
 static void mate(fx_t *f, uint16_t id, float x, float y, line_fsm_t state)
@@ -52,9 +53,9 @@ static void mate(fx_t *f, uint16_t id, float x, float y, line_fsm_t state)
     neighbours_heard(&f->nbrs, &n, f->s.now_ms);
 }
 
-static void step(fx_t *f) { bhv_step(&f->st, &f->ctx, &f->out); }
+static void step(fx_t *f) { bhv_test_step(&f->st, &f->ctx, &f->out); }
 
-static line_fsm_t fsm(const fx_t *f) { return f->st.u.line.fsm; }
+static line_fsm_t fsm(const fx_t *f) { return f->st.u.bridging_h.fsm; }
 
 static void test_h0_and_h8_are_implemented_and_named(void **state)
 {
@@ -108,20 +109,20 @@ static void test_others_rank_behind_the_line_end_and_only_the_first_closes_in(vo
     mate(&f, 7u, 1.0f, 0.0f, LINE_HEAD_READY); /* the line's end */
     step(&f);
     assert_int_equal(fsm(&f), LINE_DOCKING);
-    assert_int_equal(f.st.u.line.rank, 1);
-    assert_int_equal(f.st.u.line.partner_id, 7);
+    assert_int_equal(f.st.u.bridging_h.rank, 1);
+    assert_int_equal(f.st.u.bridging_h.partner_id, 7);
     /* Rule 5: x_h + 1 · d_dock; the approach point 0.15 m farther. */
-    assert_float_equal(f.st.u.line.dock.partner_x_m, 1.0f, EPS);
-    assert_float_equal(docking_to_approach_m(&f.st.u.line.dock, &f.cfg.docking, &f.s), 1.105f, EPS);
+    assert_float_equal(f.st.u.bridging_h.dock.partner_x_m, 1.0f, EPS);
+    assert_float_equal(docking_to_approach_m(&f.st.u.bridging_h.dock, &f.cfg.bridging_h.line.docking, &f.s), 1.105f, EPS);
     /* Within 1.5 m of it: no Alg. 4, at most 0.15 m/s. */
     assert_false(f.out.avoid_collisions);
     assert_float_equal(f.out.cmd.v_mps, 0.15f, EPS);
     /* A second undocked robot nearer the end: we are second, and hold. */
     mate(&f, 3u, 2.5f, 0.0f, LINE_DOCKING);
     step(&f);
-    assert_int_equal(f.st.u.line.rank, 2);
-    assert_true(f.st.u.line.dock.hold);
-    assert_float_equal(f.st.u.line.dock.partner_x_m, 1.745f, EPS); /* where rank 1 will be */
+    assert_int_equal(f.st.u.bridging_h.rank, 2);
+    assert_true(f.st.u.bridging_h.dock.hold);
+    assert_float_equal(f.st.u.bridging_h.dock.partner_x_m, 1.745f, EPS); /* where rank 1 will be */
 }
 
 static void test_a_docking_robot_that_meets_a_gap_gives_up(void **state)
@@ -136,7 +137,7 @@ static void test_a_docking_robot_that_meets_a_gap_gives_up(void **state)
     step(&f);
     assert_int_equal(fsm(&f), LINE_BACKOFF);
     assert_true(f.out.avoid_gaps); /* Alg. 5 takes it away */
-    assert_int_equal(f.st.u.line.gave_up, 1);
+    assert_int_equal(f.st.u.bridging_h.gave_up, 1);
     assert_int_equal(f.fake.led, HAL_LED_OFF); /* ignored by the others meanwhile */
 }
 
@@ -159,7 +160,7 @@ static void test_the_last_to_dock_sends_the_move_signal(void **state)
     f.s.dirt[HAL_DIRT_BACK] = 1.0f; /* rule 9: dirt behind → backwards */
     dock(&f);
     assert_int_equal(f.fake.connect_calls, 1);
-    assert_true(f.st.u.line.holding);
+    assert_true(f.st.u.bridging_h.holding);
     assert_int_equal(f.fake.led, HAL_LED_GREEN);
     assert_int_equal(fsm(&f), LINE_DOCKED);
     /* Condition 7, at the next tick: no undocked bridging robot heard. */
@@ -170,7 +171,7 @@ static void test_the_last_to_dock_sends_the_move_signal(void **state)
     assert_int_equal(f.out.control.control_state, LINE_MOVE_BACK);
     assert_int_equal(f.out.control.recipient, BHV_RECIPIENT_BROADCAST);
     assert_int_equal(fsm(&f), LINE_MOVE_BACK);
-    assert_int_equal(f.st.u.line.moves_sent, 1);
+    assert_int_equal(f.st.u.bridging_h.moves_sent, 1);
 }
 
 static void test_the_tail_never_sets_off_backwards_into_something_behind(void **state)
@@ -200,7 +201,7 @@ static void test_with_an_undocked_robot_near_the_line_waits(void **state)
     assert_int_equal(fsm(&f), LINE_DOCKED);
     assert_false(f.out.send_control);
     /* Swarm-level form (§4.3.2): two expected, two connected → move. */
-    f.cfg.line.expected_group = 2u;
+    f.cfg.bridging_h.line.expected_group = 2u;
     step(&f);
     assert_true(f.out.send_control);
     assert_true(fsm(&f) == LINE_MOVE_FWD || fsm(&f) == LINE_MOVE_BACK);
@@ -291,7 +292,7 @@ static void test_the_leading_end_reverses_at_an_obstacle(void **state)
     assert_true(f.out.send_control);
     assert_int_equal(f.out.control.direction, BHV_DIRECTION_BACKWARD);
     assert_float_equal(f.out.cmd.v_mps, -0.25f, EPS);
-    assert_int_equal(f.st.u.line.reversals, 1);
+    assert_int_equal(f.st.u.bridging_h.reversals, 1);
 }
 
 static void test_a_partner_leaving_the_heuristic_is_let_go(void **state)
@@ -307,7 +308,7 @@ static void test_a_partner_leaving_the_heuristic_is_let_go(void **state)
     neighbours_heard(&f.nbrs, &gone, 0u);
     step(&f);
     assert_int_equal(f.fake.disconnect_calls, 1);
-    assert_false(f.st.u.line.holding);
+    assert_false(f.st.u.bridging_h.holding);
     assert_int_equal(fsm(&f), LINE_SEARCH); /* nobody behind us: a line of one */
 }
 
@@ -344,7 +345,7 @@ static void test_exit_releases_the_gripper_and_turns_the_led_off(void **state)
     mate(&f, 9u, 4.0f, 1.0f, LINE_SEARCH);
     dock(&f);
     assert_int_equal(f.fake.gripper, HAL_GRIPPER_CONNECTED);
-    bhv_exit(&f.st, &f.ctx);
+    bhv_test_exit(&f.st, &f.ctx);
     assert_int_equal(f.fake.gripper, HAL_GRIPPER_OPEN);
     assert_int_equal(f.fake.disconnect_calls, 1);
     assert_int_equal(f.fake.led, HAL_LED_OFF);

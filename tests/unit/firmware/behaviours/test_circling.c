@@ -7,6 +7,7 @@
 #include <cmocka.h>
 
 #include "behaviours/circling.h"
+#include "bhv_test.h"
 #include "behaviours/heuristic.h"
 #include "hal_fake.h"
 #include "util/fw_math.h"
@@ -35,7 +36,7 @@ static void setup(fixture_t *f)
 static body_twist_t step_at(fixture_t *f, uint32_t now_ms)
 {
     f->s.now_ms = now_ms;
-    return circling_step(&f->st, &f->cfg, &f->reach, &f->drive, &f->fake.hal, &f->s);
+    return circling_step(&f->st, &f->cfg, &f->reach, &f->drive, bhv_test_rng(&f->fake.hal), &f->s);
 }
 
 static void test_default_first_loop_has_the_body_radius_and_both_ramps_end_at_30_s(void **state)
@@ -185,7 +186,7 @@ static void test_blocked_gives_the_spiral_up_for_a_turn_away_and_a_straight_run(
     const uint32_t word = 0x80000000u; /* unit 0.5 → 0 of [−π/2, π/2): straight back */
     hal_fake_script_random(&f.fake, &word, 1u);
     f.s.heading_rad = 0.5f;
-    circling_blocked(&f.st, &f.drive, &f.fake.hal, &f.s);
+    circling_blocked(&f.st, &f.drive, bhv_test_rng(&f.fake.hal), &f.s);
     assert_int_equal(f.st.phase, CIRCLING_TURN);
     assert_float_equal(f.st.target_heading_rad, 0.5f + FW_PI - FW_TWO_PI, EPS);
     f.s.heading_rad = f.st.target_heading_rad;
@@ -204,7 +205,7 @@ typedef struct dispatch {
     sense_t s;
     neighbours_t nbrs;
     target_reaching_config_t reach;
-    bhv_ctx_t ctx;
+    bhv_test_ctx_t ctx;
     bhv_state_t st;
     bhv_output_t out;
 } dispatch_t;
@@ -218,14 +219,14 @@ static void dispatch_setup(dispatch_t *d)
     d->s.position = (hal_position_t){ 2.0f, 3.0f };
     neighbours_init(&d->nbrs);
     d->reach = target_reaching_default_config();
-    d->ctx = (bhv_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg, &d->reach, NULL };
-    assert_true(bhv_enter(&d->st, BHV_CIRCLING, &d->ctx));
+    d->ctx = (bhv_test_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg, &d->reach, NULL };
+    assert_true(bhv_test_enter(&d->st, BHV_CIRCLING, &d->ctx));
 }
 
 static void dispatch_step(dispatch_t *d)
 {
     d->s.now_ms += TICK_MS;
-    bhv_step(&d->st, &d->ctx, &d->out);
+    bhv_test_step(&d->st, &d->ctx, &d->out);
 }
 
 static void test_dispatch_turns_on_the_spot_without_collision_avoidance(void **state)
@@ -235,7 +236,7 @@ static void test_dispatch_turns_on_the_spot_without_collision_avoidance(void **s
     dispatch_setup(&d);
     dispatch_step(&d);
     assert_true(d.out.avoid_collisions); /* the spiral drives: Alg. 4 on */
-    circling_blocked(&d.st.u.circling, &d.drive, &d.fake.hal, &d.s);
+    circling_blocked(&d.st.u.circling, &d.drive, bhv_test_rng(&d.fake.hal), &d.s);
     dispatch_step(&d);
     assert_float_equal(d.out.cmd.v_mps, 0.0f, 0.0f);
     assert_true(d.out.cmd.omega_radps != 0.0f);
@@ -248,17 +249,17 @@ static void test_dispatch_stall_watch_backs_off_then_the_spiral_turns_away(void 
     (void)state;
     dispatch_t d;
     dispatch_setup(&d); /* the robot never moves: wedged */
-    const unsigned window = d.cfg.progress.window_ms / TICK_MS;
+    const unsigned window = d.cfg.stall.window_ms / TICK_MS;
     for (unsigned k = 1; k < window; ++k) {
         dispatch_step(&d);
         assert_true(d.out.cmd.v_mps > 0.0f);
     }
     dispatch_step(&d); /* 8 s without 0.1 m of progress */
-    assert_int_equal(d.st.progress.stalls, 1);
+    assert_int_equal(d.st.stall.stalls, 1);
     assert_float_equal(d.out.cmd.v_mps, -0.25f, EPS);
     assert_float_equal(d.out.cmd.omega_radps, 0.0f, 0.0f);
     assert_false(d.out.avoid_collisions); /* Alg. 4 would hold it in the wedge */
-    const unsigned backoff = d.cfg.progress.backoff_ms / TICK_MS;
+    const unsigned backoff = d.cfg.stall.backoff_ms / TICK_MS;
     for (unsigned k = 1; k < backoff; ++k) {
         dispatch_step(&d);
         assert_float_equal(d.out.cmd.v_mps, -0.25f, EPS);
@@ -266,7 +267,7 @@ static void test_dispatch_stall_watch_backs_off_then_the_spiral_turns_away(void 
     dispatch_step(&d); /* backed off: Circling chooses anew */
     assert_int_equal(d.st.u.circling.phase, CIRCLING_TURN);
     assert_float_equal(d.out.cmd.v_mps, 0.0f, 0.0f);
-    assert_int_equal(d.st.progress.stalls, 1);
+    assert_int_equal(d.st.stall.stalls, 1);
 }
 
 static void test_dispatch_stall_watch_resets_on_progress(void **state)
@@ -274,7 +275,7 @@ static void test_dispatch_stall_watch_resets_on_progress(void **state)
     (void)state;
     dispatch_t d;
     dispatch_setup(&d);
-    const unsigned window = d.cfg.progress.window_ms / TICK_MS;
+    const unsigned window = d.cfg.stall.window_ms / TICK_MS;
     for (unsigned k = 1; k < window; ++k) {
         dispatch_step(&d);
     }
@@ -283,7 +284,7 @@ static void test_dispatch_stall_watch_resets_on_progress(void **state)
         dispatch_step(&d);
         assert_true(d.out.cmd.v_mps > 0.0f);
     }
-    assert_int_equal(d.st.progress.stalls, 0);
+    assert_int_equal(d.st.stall.stalls, 0);
 }
 
 static void test_dispatch_stall_watch_does_not_reverse_near_a_gap_or_into_something(void **state)
@@ -294,12 +295,12 @@ static void test_dispatch_stall_watch_does_not_reverse_near_a_gap_or_into_someth
     d.s.gap[HAL_GAP_FRONT] = true; /* once, in the window */
     dispatch_step(&d);
     d.s.gap[HAL_GAP_FRONT] = false;
-    const unsigned window = d.cfg.progress.window_ms / TICK_MS;
+    const unsigned window = d.cfg.stall.window_ms / TICK_MS;
     for (unsigned k = 1; k < window; ++k) {
         dispatch_step(&d);
     }
-    assert_int_equal(d.st.progress.stalls, 1);
-    assert_false(d.st.progress.backing);
+    assert_int_equal(d.st.stall.stalls, 1);
+    assert_false(d.st.stall.backing);
     assert_true(d.out.cmd.v_mps >= 0.0f);
     assert_int_equal(d.st.u.circling.phase, CIRCLING_TURN); /* chose anew at once */
 
@@ -308,8 +309,8 @@ static void test_dispatch_stall_watch_does_not_reverse_near_a_gap_or_into_someth
     for (unsigned k = 0; k < window; ++k) {
         dispatch_step(&d);
     }
-    assert_int_equal(d.st.progress.stalls, 1);
-    assert_false(d.st.progress.backing);
+    assert_int_equal(d.st.stall.stalls, 1);
+    assert_false(d.st.stall.backing);
     assert_true(d.out.cmd.v_mps >= 0.0f);
 }
 
@@ -318,10 +319,10 @@ static void test_dispatch_drives_off_an_edge_behind_instead_of_turning_on_it(voi
     (void)state;
     dispatch_t d;
     dispatch_setup(&d);
-    circling_blocked(&d.st.u.circling, &d.drive, &d.fake.hal, &d.s); /* a turn on the spot */
+    circling_blocked(&d.st.u.circling, &d.drive, bhv_test_rng(&d.fake.hal), &d.s); /* a turn on the spot */
     d.s.gap[HAL_GAP_BACK] = true;
     dispatch_step(&d);
-    assert_float_equal(d.out.cmd.v_mps, d.cfg.edge_escape_v_mps, EPS);
+    assert_float_equal(d.out.cmd.v_mps, d.cfg.stall.edge_escape_v_mps, EPS);
     assert_true(d.out.cmd.omega_radps != 0.0f);
     assert_true(d.out.avoid_collisions);
     d.s.ir[0] = 0.6f; /* something 0.21 m ahead: no pushing into it */
@@ -339,13 +340,13 @@ static void test_dispatch_runs_circling_with_avoidance_on(void **state)
     sense_t s = { 0 };
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach, NULL };
+    const bhv_test_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     assert_true(bhv_implemented(BHV_CIRCLING));
-    assert_true(bhv_enter(&st, BHV_CIRCLING, &ctx));
+    assert_true(bhv_test_enter(&st, BHV_CIRCLING, &ctx));
     s.now_ms = TICK_MS;
     bhv_output_t out;
-    bhv_step(&st, &ctx, &out);
+    bhv_test_step(&st, &ctx, &out);
     assert_float_equal(out.cmd.v_mps, 0.2005f, EPS);
     assert_float_equal(out.cmd.omega_radps, 0.6589f, EPS);
     assert_true(out.avoid_collisions);

@@ -6,6 +6,7 @@
 #include <cmocka.h>
 
 #include "behaviours/docking.h"
+#include "bhv_test.h"
 #include "hal_fake.h"
 
 #define EPS 1e-4f
@@ -35,9 +36,14 @@ static void setup(fx_t *f, float x, float heading)
     docking_start(&f->d, &f->s, 0.0f, 0.0f, PI);
 }
 
+/* One docking tick; the gripper command is applied to the fake HAL as the
+ * robot would. */
 static docking_phase_t step(fx_t *f)
 {
-    return docking_step(&f->d, &f->cfg, &f->reach, &f->drive, &f->fake.hal, &f->s, &f->cmd);
+    bhv_output_t out = { .gripper = BHV_GRIPPER_KEEP };
+    const docking_phase_t ph = docking_step(&f->d, &f->cfg, &f->reach, &f->drive, &f->s, &f->cmd, &out.gripper);
+    bhv_test_apply(&f->fake.hal, &out);
+    return ph;
 }
 
 static void test_default_spacing_is_inside_the_gripper_reach_and_wider_than_a_gap(void **state)
@@ -145,20 +151,24 @@ static void test_every_attempt_times_out(void **state)
 static void test_handshake_colours_and_release(void **state)
 {
     (void)state;
-    hal_fake_t fake;
-    hal_fake_init(&fake);
-    docking_signal(&fake.hal, false);
-    assert_int_equal(fake.led, HAL_LED_RED);
-    docking_signal(&fake.hal, true);
-    assert_int_equal(fake.led, HAL_LED_GREEN); /* §5.4.2 rule 6 */
+    bhv_output_t out = { .led_set = false, .gripper = BHV_GRIPPER_KEEP };
+    docking_signal(&out, false);
+    assert_true(out.led_set);
+    assert_int_equal(out.led, HAL_LED_RED);
+    docking_signal(&out, true);
+    assert_int_equal(out.led, HAL_LED_GREEN); /* §5.4.2 rule 6 */
     sense_t s = { 0 };
     s.gripper = HAL_GRIPPER_CONNECTED;
-    docking_release(&fake.hal, &s);
-    assert_int_equal(fake.disconnect_calls, 1);
-    assert_int_equal(fake.led, HAL_LED_OFF);
+    out = (bhv_output_t){ .led_set = false, .gripper = BHV_GRIPPER_KEEP };
+    docking_release(&out, &s);
+    assert_int_equal(out.gripper, BHV_GRIPPER_RELEASE);
+    assert_true(out.led_set);
+    assert_int_equal(out.led, HAL_LED_OFF);
     s.gripper = HAL_GRIPPER_OPEN;
-    docking_release(&fake.hal, &s);
-    assert_int_equal(fake.disconnect_calls, 1); /* nothing held, nothing released */
+    out = (bhv_output_t){ .led_set = false, .gripper = BHV_GRIPPER_KEEP };
+    docking_release(&out, &s);
+    assert_int_equal(out.gripper, BHV_GRIPPER_KEEP); /* nothing held, nothing released */
+    assert_int_equal(out.led, HAL_LED_OFF);
 }
 
 int main(void)

@@ -5,6 +5,7 @@
 #include <cmocka.h>
 
 #include "behaviours/exploring.h"
+#include "bhv_test.h"
 #include "hal_fake.h"
 #include "util/fw_math.h"
 
@@ -40,7 +41,7 @@ static void test_over_dirt_it_runs_straight_and_draws_nothing(void **state)
     exploring_enter(&st);
     st.omega_radps = 0.3f;
     const sense_t s = dirt_all(1.0f); /* total 4 ≥ T_dirt */
-    const body_twist_t t = exploring_step(&st, &cfg, &reach, &drive, &f.hal, &s);
+    const body_twist_t t = exploring_step(&st, &cfg, &reach, &drive, bhv_test_rng(&f.hal), &s);
     assert_float_equal(t.v_mps, 0.5f, EPS);
     assert_float_equal(t.omega_radps, 0.0f, EPS); /* line 7 resets ω */
     assert_int_equal(f.random_calls, 0);
@@ -60,10 +61,10 @@ static void test_over_clean_surface_noise_accumulates_into_omega(void **state)
     exploring_state_t st;
     exploring_enter(&st);
     const sense_t s = dirt_all(0.5f); /* total 2 < T_dirt */
-    assert_float_equal(exploring_step(&st, &cfg, &reach, &drive, &f.hal, &s).omega_radps, 0.45f, EPS);
-    assert_float_equal(exploring_step(&st, &cfg, &reach, &drive, &f.hal, &s).omega_radps, 0.35f, EPS);
+    assert_float_equal(exploring_step(&st, &cfg, &reach, &drive, bhv_test_rng(&f.hal), &s).omega_radps, 0.45f, EPS);
+    assert_float_equal(exploring_step(&st, &cfg, &reach, &drive, bhv_test_rng(&f.hal), &s).omega_radps, 0.35f, EPS);
     /* 0.35 + 0.45 = 0.8, held at Ω_max */
-    assert_float_equal(exploring_step(&st, &cfg, &reach, &drive, &f.hal, &s).omega_radps, 0.66f, EPS);
+    assert_float_equal(exploring_step(&st, &cfg, &reach, &drive, bhv_test_rng(&f.hal), &s).omega_radps, 0.66f, EPS);
 }
 
 /* unit u of fw_random_range(−π/2, π/2): u = word / 2^32 */
@@ -87,17 +88,17 @@ static void test_blocked_turns_on_the_spot_straight_back_then_walks_on(void **st
     s.now_ms = 1000u;
     const uint32_t word = UNIT_HALF;
     hal_fake_script_random(&f, &word, 1u);
-    exploring_blocked(&st, &cfg, &f.hal, &s);
+    exploring_blocked(&st, &cfg, bhv_test_rng(&f.hal), &s);
     assert_int_equal(f.random_calls, 1); /* the first draw was free */
     assert_true(st.turning);
     assert_float_equal(st.target_heading_rad, 0.5f + FW_PI - FW_TWO_PI, EPS);
     s.now_ms += 50u;
-    const body_twist_t turn = exploring_step(&st, &cfg, &reach, &drive, &f.hal, &s);
+    const body_twist_t turn = exploring_step(&st, &cfg, &reach, &drive, bhv_test_rng(&f.hal), &s);
     assert_float_equal(turn.v_mps, 0.0f, 0.0f); /* on the spot */
     assert_true(fw_absf(turn.omega_radps) > 0.5f);
     s.heading_rad = st.target_heading_rad; /* turned */
     s.now_ms += 50u;
-    const body_twist_t walk = exploring_step(&st, &cfg, &reach, &drive, &f.hal, &s);
+    const body_twist_t walk = exploring_step(&st, &cfg, &reach, &drive, bhv_test_rng(&f.hal), &s);
     assert_false(st.turning);
     assert_float_equal(walk.v_mps, cfg.v_exp_mps, EPS); /* Alg. 6 again, ω reset */
     assert_float_equal(walk.omega_radps, 0.0f, 0.0f);
@@ -114,11 +115,11 @@ static void test_blocked_turn_is_cut_short_at_its_timeout(void **state)
     exploring_state_t st;
     exploring_enter(&st);
     sense_t s = dirt_all(1.0f);
-    exploring_blocked(&st, &cfg, &f.hal, &s);
+    exploring_blocked(&st, &cfg, bhv_test_rng(&f.hal), &s);
     s.now_ms = cfg.turn_timeout_ms - 50u; /* held: the heading never changes */
-    assert_float_equal(exploring_step(&st, &cfg, &reach, &drive, &f.hal, &s).v_mps, 0.0f, 0.0f);
+    assert_float_equal(exploring_step(&st, &cfg, &reach, &drive, bhv_test_rng(&f.hal), &s).v_mps, 0.0f, 0.0f);
     s.now_ms = cfg.turn_timeout_ms;
-    assert_float_equal(exploring_step(&st, &cfg, &reach, &drive, &f.hal, &s).v_mps, cfg.v_exp_mps, EPS);
+    assert_float_equal(exploring_step(&st, &cfg, &reach, &drive, bhv_test_rng(&f.hal), &s).v_mps, cfg.v_exp_mps, EPS);
     assert_false(st.turning);
 }
 
@@ -134,7 +135,7 @@ static void test_blocked_redraws_a_heading_ir_sees_blocked(void **state)
     s.ir[6] = 0.9f; /* 5 cm straight behind */
     const uint32_t words[2] = { UNIT_HALF, UNIT_QUARTER };
     hal_fake_script_random(&f, words, 2u);
-    exploring_blocked(&st, &cfg, &f.hal, &s);
+    exploring_blocked(&st, &cfg, bhv_test_rng(&f.hal), &s);
     assert_int_equal(f.random_calls, 2);
     assert_float_equal(st.target_heading_rad, FW_PI - FW_HALF_PI / 2.0f, EPS); /* back, −π/4 */
 }
@@ -151,20 +152,20 @@ static void test_blocked_rules_out_headings_towards_a_gap_seen_in_the_window(voi
     exploring_enter(&st);
     sense_t s = dirt_all(1.0f);
     s.gap[HAL_GAP_FRONT] = true; /* facing heading 0: the gap lies that way */
-    exploring_step(&st, &cfg, &reach, &drive, &f.hal, &s);
+    exploring_step(&st, &cfg, &reach, &drive, bhv_test_rng(&f.hal), &s);
     s.gap[HAL_GAP_FRONT] = false;
     s.heading_rad = FW_HALF_PI; /* Alg. 5 turned it; then it stalled */
     s.now_ms = cfg.gap_memory_ms;
     const uint32_t words[2] = { UNIT_TOP, UNIT_QUARTER };
     hal_fake_script_random(&f, words, 2u);
-    exploring_blocked(&st, &cfg, &f.hal, &s);
+    exploring_blocked(&st, &cfg, bhv_test_rng(&f.hal), &s);
     assert_int_equal(f.random_calls, 2); /* ≈ heading 0, back into the gap: drawn again */
     assert_float_equal(st.target_heading_rad, -3.0f * FW_PI / 4.0f, EPS);
 
     s.now_ms = cfg.gap_memory_ms + 1u; /* seen too long ago: no longer ruled out */
     hal_fake_script_random(&f, words, 1u);
     const unsigned before = f.random_calls;
-    exploring_blocked(&st, &cfg, &f.hal, &s);
+    exploring_blocked(&st, &cfg, bhv_test_rng(&f.hal), &s);
     assert_int_equal(f.random_calls, before + 1u);
     assert_true(fw_absf(st.target_heading_rad) < 0.1f);
 }

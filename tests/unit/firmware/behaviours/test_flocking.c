@@ -5,6 +5,7 @@
 #include <cmocka.h>
 
 #include "behaviours/flocking.h"
+#include "bhv_test.h"
 #include "behaviours/heuristic.h"
 #include "hal_fake.h"
 
@@ -115,7 +116,7 @@ static void test_blocked_turns_away_runs_straight_then_flocks_again(void **state
     f.s.position = (hal_position_t){ 1.0f, 2.0f };
     f.s.heading_rad = 0.0f;
     f.s.now_ms = 1000u;
-    flocking_blocked(&f.st, &fake.hal, &f.s);
+    flocking_blocked(&f.st, bhv_test_rng(&fake.hal), &f.s);
     assert_true(f.st.turning);
     assert_float_equal(fabsf(f.st.turn_heading_rad), 3.14159265f, EPS);
     f.s.now_ms += 50u;

@@ -6,6 +6,7 @@
 #include <cmocka.h>
 
 #include "behaviours/gap_avoidance.h"
+#include "bhv_test.h"
 #include "hal_fake.h"
 #include "util/fw_math.h"
 
@@ -35,7 +36,7 @@ static int setup(void **state)
 static bool step(bool front, bool back, float heading, uint32_t now_ms, body_twist_t cmd, body_twist_t *out)
 {
     const gap_sensing_t s = { .gap_front = front, .gap_back = back, .heading_rad = heading, .now_ms = now_ms };
-    return gap_avoidance_step(&fx.ga, &fx.cfg, &fx.reach, &fx.drive, &fx.fake.hal, &s, cmd, out);
+    return gap_avoidance_step(&fx.ga, &fx.cfg, &fx.reach, &fx.drive, bhv_test_rng(&fx.fake.hal), &s, cmd, out);
 }
 
 static const body_twist_t forward = { 0.5f, 0.1f };

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "behaviours/heuristic.h"
+#include "bhv_test.h"
 #include "hal_fake.h"
 
 static void test_names_follow_table_7_1_numbering(void **state)
@@ -35,19 +36,19 @@ static void test_enter_refuses_unimplemented_and_keeps_state(void **state)
     sense_t s = { 0 };
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
+    const bhv_test_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
-    assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
-    assert_false(bhv_enter(&st, BHV_COUNT, &ctx));
+    assert_true(bhv_test_enter(&st, BHV_EXPLORING, &ctx));
+    assert_false(bhv_test_enter(&st, BHV_COUNT, &ctx));
     assert_int_equal(st.id, BHV_EXPLORING);
     assert_false(bhv_implemented(BHV_COUNT));
     for (unsigned i = 0; i < BHV_COUNT; ++i) {
         assert_true(bhv_implemented((bhv_id_t)i)); /* Table 7.1's nine */
     }
     assert_true(bhv_implemented(BHV_FLOCKING));
-    assert_true(bhv_enter(&st, BHV_FLOCKING, &ctx));
+    assert_true(bhv_test_enter(&st, BHV_FLOCKING, &ctx));
     bhv_output_t out;
-    bhv_step(&st, &ctx, &out);
+    bhv_test_step(&st, &ctx, &out);
     assert_true(out.beacon); /* teammates need our position */
 }
 
@@ -62,11 +63,11 @@ static void test_step_routes_to_exploring_with_avoidance_on(void **state)
     for (unsigned i = 0; i < HAL_DIRT_COUNT; ++i) s.dirt[i] = 1.0f;
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
+    const bhv_test_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
-    assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
+    assert_true(bhv_test_enter(&st, BHV_EXPLORING, &ctx));
     bhv_output_t out;
-    bhv_step(&st, &ctx, &out);
+    bhv_test_step(&st, &ctx, &out);
     assert_float_equal(out.cmd.v_mps, cfg.exploring.v_exp_mps, 0.0f);
     assert_true(out.avoid_collisions);
     assert_true(out.avoid_gaps);
@@ -85,10 +86,10 @@ static void test_exit_releases_the_gripper(void **state)
     s.gripper = HAL_GRIPPER_CONNECTED;
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
+    const bhv_test_ctx_t ctx = { &f.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
-    assert_true(bhv_enter(&st, BHV_EXPLORING, &ctx));
-    bhv_exit(&st, &ctx);
+    assert_true(bhv_test_enter(&st, BHV_EXPLORING, &ctx));
+    bhv_test_exit(&st, &ctx);
     assert_int_equal(f.disconnect_calls, 1);
     assert_int_equal(f.gripper, HAL_GRIPPER_OPEN);
 }
@@ -105,7 +106,7 @@ typedef struct dispatch {
     sense_t s;
     neighbours_t nbrs;
     target_reaching_config_t reach;
-    bhv_ctx_t ctx;
+    bhv_test_ctx_t ctx;
     bhv_state_t st;
     bhv_output_t out;
     bhv_inbox_t inbox;
@@ -122,30 +123,30 @@ static void dispatch_setup(dispatch_t *d, bhv_id_t id)
     neighbours_init(&d->nbrs);
     d->reach = target_reaching_default_config();
     d->inbox = (bhv_inbox_t){ .count = 0u, .dropped = 0u };
-    d->ctx = (bhv_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg, &d->reach, &d->inbox };
-    assert_true(bhv_enter(&d->st, id, &d->ctx));
+    d->ctx = (bhv_test_ctx_t){ &d->fake.hal, &d->s, &d->nbrs, &d->drive, &d->cfg, &d->reach, &d->inbox };
+    assert_true(bhv_test_enter(&d->st, id, &d->ctx));
 }
 
 static void dispatch_step(dispatch_t *d)
 {
     d->s.now_ms += TICK_MS;
-    bhv_step(&d->st, &d->ctx, &d->out);
+    bhv_test_step(&d->st, &d->ctx, &d->out);
 }
 
 /* The robot never moves (wedged): after the window it backs off, then the
  * heuristic turns on the spot, without Alg. 4. */
 static void stall_and_back_off(dispatch_t *d)
 {
-    const unsigned window = d->cfg.progress.window_ms / TICK_MS;
+    const unsigned window = d->cfg.stall.window_ms / TICK_MS;
     for (unsigned k = 1; k < window; ++k) {
         dispatch_step(d);
         assert_true(d->out.cmd.v_mps > 0.0f);
     }
     dispatch_step(d);
-    assert_int_equal(d->st.progress.stalls, 1);
-    assert_float_equal(d->out.cmd.v_mps, -d->cfg.progress.backoff_v_mps, EPS);
+    assert_int_equal(d->st.stall.stalls, 1);
+    assert_float_equal(d->out.cmd.v_mps, -d->cfg.stall.backoff_v_mps, EPS);
     assert_false(d->out.avoid_collisions);
-    const unsigned backoff = d->cfg.progress.backoff_ms / TICK_MS;
+    const unsigned backoff = d->cfg.stall.backoff_ms / TICK_MS;
     for (unsigned k = 0; k < backoff; ++k) {
         dispatch_step(d);
     }
@@ -187,7 +188,7 @@ static void test_stall_watch_turns_flocking_away_then_runs_it_straight(void **st
     assert_true(d.st.u.flocking.running);
     dispatch_step(&d); /* run over: flocking again (alone: straight ahead) */
     assert_false(d.st.u.flocking.running);
-    assert_int_equal(d.st.progress.stalls, 1);
+    assert_int_equal(d.st.stall.stalls, 1);
 }
 
 static void test_edge_escape_drives_exploring_off_an_edge_behind_while_it_turns(void **state)
@@ -195,10 +196,10 @@ static void test_edge_escape_drives_exploring_off_an_edge_behind_while_it_turns(
     (void)state;
     dispatch_t d;
     dispatch_setup(&d, BHV_EXPLORING);
-    exploring_blocked(&d.st.u.exploring, &d.cfg.exploring, &d.fake.hal, &d.s);
+    exploring_blocked(&d.st.u.exploring, &d.cfg.exploring, bhv_test_rng(&d.fake.hal), &d.s);
     d.s.gap[HAL_GAP_BACK] = true;
     dispatch_step(&d);
-    assert_float_equal(d.out.cmd.v_mps, d.cfg.edge_escape_v_mps, EPS);
+    assert_float_equal(d.out.cmd.v_mps, d.cfg.stall.edge_escape_v_mps, EPS);
     assert_true(d.out.cmd.omega_radps != 0.0f);
     assert_true(d.out.avoid_collisions);
 }

@@ -7,6 +7,7 @@
 #include <cmocka.h>
 
 #include "behaviours/heuristic.h"
+#include "bhv_test.h"
 #include "behaviours/line.h"
 #include "hal_fake.h"
 
@@ -20,7 +21,7 @@ typedef struct fx {
     target_reaching_config_t reach;
     neighbours_t nbrs;
     sense_t s;
-    bhv_ctx_t ctx;
+    bhv_test_ctx_t ctx;
     line_state_t st;
     bhv_output_t out;
 } fx_t;
@@ -35,8 +36,32 @@ static void setup(fx_t *f, line_axis_t axis, float dir)
     neighbours_init(&f->nbrs);
     f->s = (sense_t){ 0 };
     f->s.position = (hal_position_t){ 2.0f, 2.0f };
-    f->ctx = (bhv_ctx_t){ &f->fake.hal, &f->s, &f->nbrs, &f->drive, &f->cfg, &f->reach, NULL };
-    line_enter(&f->st, axis, (int8_t)BHV_SWEEPING, dir, true, &f->ctx);
+    f->ctx = (bhv_test_ctx_t){ &f->fake.hal, &f->s, &f->nbrs, &f->drive, &f->cfg, &f->reach, NULL };
+    const bhv_ctx_t c = bhv_test_ctx(&f->ctx, BHV_SWEEPING);
+    line_enter(&f->st, axis, dir, &c);
+}
+
+static const line_config_t *lcfg(const fx_t *f) { return &f->cfg.sweeping.line; }
+
+/* One tick of the machinery as a line heuristic runs it (line.h). */
+static void tick(fx_t *f)
+{
+    const bhv_ctx_t c = bhv_test_ctx(&f->ctx, BHV_SWEEPING);
+    f->out = (bhv_output_t){ .gripper = BHV_GRIPPER_KEEP };
+    const line_view_t g = line_begin(&f->st, lcfg(f), &c, &f->out);
+    if (line_fsm_connected((int8_t)f->st.fsm)) {
+        (void)line_connected_step(&f->st, lcfg(f), &c, &g, &f->out);
+    } else if (line_free_step(&f->st, lcfg(f), &c, &g, &f->out) == LINE_FREE_HEAD) {
+        line_head_turn(&f->st, lcfg(f), &c, &f->out);
+    }
+    line_end(&f->st, &c, &f->out);
+    bhv_test_apply(&f->fake.hal, &f->out);
+}
+
+static const neighbour_t *mate_of(fx_t *f, uint16_t id)
+{
+    const bhv_ctx_t c = bhv_test_ctx(&f->ctx, BHV_SWEEPING);
+    return line_mate(&f->st, lcfg(f), &c, id);
 }
 
 static void mate(fx_t *f, uint16_t id, float x, float y, int state, int8_t heuristic)
@@ -65,16 +90,16 @@ static void test_mirrored_the_head_has_the_greatest_coordinate_and_ranks_count_d
     setup(&f, LINE_ALONG_Y, 1.0f);
     /* The line's end (its head) up there, its beacon saying "the way up"
      * (bit 6): we adopt its way. */
-    mate(&f, 2u, 2.0f, 5.0f, LINE_HEAD_READY | 0x40, (int8_t)BHV_SWEEPING);
+    mate(&f, 2u, 2.0f, 5.0f, LINE_HEAD_READY | LINE_BEACON_DIR_BIT, (int8_t)BHV_SWEEPING);
     mate(&f, 3u, 2.0f, 3.0f, LINE_SEARCH, (int8_t)BHV_SWEEPING);     /* nearer the head than us */
     f.s.heading_rad = 0.5f * PI;
-    line_step(&f.st, &f.ctx, &f.out);
+    tick(&f);
     assert_int_equal(f.st.fsm, LINE_DOCKING);
     assert_int_equal(f.st.rank, 2);
     /* Rank 2 docks behind where rank 1 will be: 5 − 0.745. */
     assert_float_equal(f.st.dock.partner_y_m, 5.0f - 0.745f, EPS);
     assert_float_equal(f.st.dock.heading_rad, 0.5f * PI, EPS);
-    assert_int_equal(f.out.beacon_state, LINE_DOCKING | 0x40); /* bit 6: the way up */
+    assert_int_equal(f.out.beacon_state, LINE_DOCKING | LINE_BEACON_DIR_BIT); /* the way up */
 }
 
 static void test_other_heuristics_and_backing_off_robots_are_not_groupmates(void **state)
@@ -85,13 +110,13 @@ static void test_other_heuristics_and_backing_off_robots_are_not_groupmates(void
     mate(&f, 2u, 2.0f, 3.0f, LINE_SEARCH, (int8_t)BHV_BRIDGING_V);
     mate(&f, 3u, 2.0f, 3.5f, LINE_BACKOFF, (int8_t)BHV_SWEEPING);
     mate(&f, 4u, 2.0f, 9.0f, LINE_SEARCH, (int8_t)BHV_SWEEPING); /* 7 m off: beyond group_radius 4 m */
-    line_step(&f.st, &f.ctx, &f.out);
+    tick(&f);
     assert_int_equal(f.st.fsm, LINE_SEARCH);
-    assert_null(line_mate(&f.st, &f.ctx, 2u));
-    assert_null(line_mate(&f.st, &f.ctx, 3u));
-    assert_null(line_mate(&f.st, &f.ctx, 4u));
+    assert_null(mate_of(&f, 2u));
+    assert_null(mate_of(&f, 3u));
+    assert_null(mate_of(&f, 4u));
     mate(&f, 5u, 2.0f, 3.0f, LINE_SEARCH, (int8_t)BHV_SWEEPING);
-    assert_non_null(line_mate(&f.st, &f.ctx, 5u));
+    assert_non_null(mate_of(&f, 5u));
 }
 
 static void test_the_track_steers_back_to_the_line(void **state)
@@ -103,7 +128,8 @@ static void test_the_track_steers_back_to_the_line(void **state)
     line_set_fsm(&f.st, LINE_MOVE_FWD, &f.s); /* the track: x = 2 */
     assert_float_equal(f.st.lateral_m, 2.0f, EPS);
     f.s.position.x_m = 2.1f; /* drifted 0.1 m to +x: steer back to −x, i.e. turn right (ω < 0) */
-    const body_twist_t t = line_track_twist(&f.st, &f.ctx, false, 0.25f);
+    const bhv_ctx_t c = bhv_test_ctx(&f.ctx, BHV_SWEEPING);
+    const body_twist_t t = line_track_twist(&f.st, lcfg(&f), &c, false, 0.25f);
     assert_float_equal(t.v_mps, 0.25f, EPS);
     assert_true(t.omega_radps < 0.0f);
     /* atan2(0.1, 1) = 0.0997 rad of error; Eq. 3.3: 6 · 0.0997. */
@@ -118,15 +144,38 @@ static void test_exit_lets_go_and_turns_the_led_off(void **state)
     f.s.gripper = HAL_GRIPPER_CONNECTED;
     f.fake.gripper = HAL_GRIPPER_CONNECTED;
     hal_led_set(&f.fake.hal, HAL_LED_GREEN);
-    line_exit(&f.st, &f.ctx);
+    const bhv_ctx_t c = bhv_test_ctx(&f.ctx, BHV_SWEEPING);
+    bhv_output_t out = { .gripper = BHV_GRIPPER_KEEP };
+    line_exit(&f.st, &c, &out);
+    bhv_test_apply(&f.fake.hal, &out);
     assert_int_equal(f.fake.gripper, HAL_GRIPPER_OPEN);
     assert_int_equal(f.fake.led, HAL_LED_OFF);
+}
+
+/* The beacon's state byte: the FSM in six bits, the way in bit 6, the gap
+ * sensor in bit 7; a byte with bit 7 set travels as a negative int8_t. */
+static void test_beacon_state_encodes_and_decodes_every_bit(void **state)
+{
+    (void)state;
+    for (unsigned fsm = 0; fsm < LINE_FSM_COUNT; ++fsm) {
+        for (unsigned bits = 0; bits < 4u; ++bits) {
+            const bool dir = (bits & 1u) != 0u, gap = (bits & 2u) != 0u;
+            const int8_t b = line_beacon_state((line_fsm_t)fsm, dir, gap);
+            assert_int_equal(line_beacon_fsm(b), (int)fsm);
+            assert_int_equal(line_beacon_dir_positive(b), dir);
+            assert_int_equal(line_beacon_gap(b), gap);
+            assert_int_equal(b < 0, gap); /* bit 7: the sign */
+            assert_int_equal(line_beacon_byte(b), fsm | (dir ? LINE_BEACON_DIR_BIT : 0u) | (gap ? LINE_BEACON_GAP_BIT : 0u));
+        }
+    }
+    assert_int_equal(line_beacon_state(LINE_CROSS_FWD, true, true), (int8_t)-57); /* 0xC7 = 199 = 256 − 57 */
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_defaults_and_headings),
+        cmocka_unit_test(test_beacon_state_encodes_and_decodes_every_bit),
         cmocka_unit_test(test_mirrored_the_head_has_the_greatest_coordinate_and_ranks_count_down),
         cmocka_unit_test(test_other_heuristics_and_backing_off_robots_are_not_groupmates),
         cmocka_unit_test(test_the_track_steers_back_to_the_line),

@@ -7,6 +7,7 @@
 #include <cmocka.h>
 
 #include "behaviours/heuristic.h"
+#include "bhv_test.h"
 #include "behaviours/neighbourhood.h"
 #include "hal_fake.h"
 #include "util/fw_math.h"
@@ -232,13 +233,13 @@ static void test_dispatch_runs_neighbourhood_search(void **state)
     sense_t s = { 0 };
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach, NULL };
+    const bhv_test_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     assert_true(bhv_implemented(BHV_NEIGHBOURHOOD));
-    assert_true(bhv_enter(&st, BHV_NEIGHBOURHOOD, &ctx));
+    assert_true(bhv_test_enter(&st, BHV_NEIGHBOURHOOD, &ctx));
     s.now_ms = TICK_MS;
     bhv_output_t out;
-    bhv_step(&st, &ctx, &out);
+    bhv_test_step(&st, &ctx, &out);
     assert_float_equal(out.cmd.v_mps, cfg.neighbourhood.v_mps, EPS);
     assert_float_equal(out.cmd.omega_radps, 0.0f, 0.0f);
     assert_true(out.avoid_collisions);

@@ -7,6 +7,7 @@
 #include <cmocka.h>
 
 #include "behaviours/heuristic.h"
+#include "bhv_test.h"
 #include "behaviours/raster_scan.h"
 #include "hal_fake.h"
 #include "util/fw_math.h"
@@ -39,7 +40,7 @@ static void setup(fixture_t *f, raster_scan_axis_t axis)
 static body_twist_t step(fixture_t *f)
 {
     f->s.now_ms += TICK_MS;
-    return raster_scan_step(&f->st, &f->cfg, &f->reach, &f->drive, &f->fake.hal, &f->s);
+    return raster_scan_step(&f->st, &f->cfg, &f->reach, &f->drive, bhv_test_rng(&f->fake.hal), &f->s);
 }
 
 /* Put the robot on the centre of cell (cx, cy). */
@@ -403,20 +404,20 @@ static void test_dispatch_runs_both_raster_scans(void **state)
     sense_t s = { 0 };
     const neighbours_t none = { .count = 0u, .replaced = 0u };
     const target_reaching_config_t reach = target_reaching_default_config();
-    const bhv_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach, NULL };
+    const bhv_test_ctx_t ctx = { &fake.hal, &s, &none, &drive, &cfg, &reach, NULL };
     bhv_state_t st;
     bhv_output_t out;
     assert_true(bhv_implemented(BHV_RASTER_H));
     assert_true(bhv_implemented(BHV_RASTER_V));
-    assert_true(bhv_enter(&st, BHV_RASTER_H, &ctx));
-    bhv_step(&st, &ctx, &out);
-    assert_int_equal(st.u.raster_scan.dir, RASTER_SCAN_EAST);
+    assert_true(bhv_test_enter(&st, BHV_RASTER_H, &ctx));
+    bhv_test_step(&st, &ctx, &out);
+    assert_int_equal(st.u.raster_h.dir, RASTER_SCAN_EAST);
     assert_float_equal(out.cmd.v_mps, 0.5f, EPS);
     assert_true(out.avoid_collisions);
     assert_true(out.avoid_gaps);
-    assert_true(bhv_enter(&st, BHV_RASTER_V, &ctx));
-    bhv_step(&st, &ctx, &out);
-    assert_int_equal(st.u.raster_scan.dir, RASTER_SCAN_NORTH);
+    assert_true(bhv_test_enter(&st, BHV_RASTER_V, &ctx));
+    bhv_test_step(&st, &ctx, &out);
+    assert_int_equal(st.u.raster_v.dir, RASTER_SCAN_NORTH);
     assert_float_equal(out.cmd.v_mps, 0.0f, EPS);
 }
 

@@ -7,6 +7,7 @@
 #include <cmocka.h>
 
 #include "behaviours/heuristic.h"
+#include "bhv_test.h"
 #include "behaviours/sweeping.h"
 #include "hal_fake.h"
 #include "util/fw_math.h"
@@ -22,7 +23,7 @@ typedef struct fx {
     neighbours_t nbrs;
     bhv_inbox_t inbox;
     sense_t s;
-    bhv_ctx_t ctx;
+    bhv_test_ctx_t ctx;
     bhv_state_t st;
     bhv_output_t out;
 } fx_t;
@@ -40,8 +41,8 @@ static void setup(fx_t *f, float y)
     f->s = (sense_t){ 0 };
     f->s.position = (hal_position_t){ 4.0f, y };
     f->s.heading_rad = -0.5f * PI;
-    f->ctx = (bhv_ctx_t){ &f->fake.hal, &f->s, &f->nbrs, &f->drive, &f->cfg, &f->reach, &f->inbox };
-    assert_true(bhv_enter(&f->st, BHV_SWEEPING, &f->ctx));
+    f->ctx = (bhv_test_ctx_t){ &f->fake.hal, &f->s, &f->nbrs, &f->drive, &f->cfg, &f->reach, &f->inbox };
+    assert_true(bhv_test_enter(&f->st, BHV_SWEEPING, &f->ctx));
 }
 
 static void mate(fx_t *f, uint16_t id, float x, float y, line_fsm_t state)
@@ -51,9 +52,10 @@ static void mate(fx_t *f, uint16_t id, float x, float y, line_fsm_t state)
     neighbours_heard(&f->nbrs, &n, f->s.now_ms);
 }
 
-static void step(fx_t *f) { bhv_step(&f->st, &f->ctx, &f->out); }
+static void step(fx_t *f) { bhv_test_step(&f->st, &f->ctx, &f->out); }
 
-static line_state_t *line(fx_t *f) { return &f->st.u.line; }
+static line_state_t *line(fx_t *f) { return &f->st.u.sweeping.line; }
+static sweeping_state_t *sw(fx_t *f) { return &f->st.u.sweeping; }
 
 /* We head a line of two: we stand at y, a docked member 0.745 m behind (up). */
 static void head_of_two(fx_t *f, float y)
@@ -83,7 +85,6 @@ static void test_sweeping_makes_a_vertical_line_heading_down(void **state)
     fx_t f;
     setup(&f, 4.0f);
     assert_int_equal(line(&f)->axis, LINE_ALONG_Y); /* §5.4.1: a vertical line */
-    assert_true(line(&f)->sweep);
     assert_int_equal(line(&f)->heuristic, BHV_SWEEPING);
     assert_float_equal(line_heading_rad(line(&f)), -0.5f * PI, EPS);
     const sweeping_config_t c = sweeping_default_config();
@@ -128,8 +129,8 @@ static void test_the_head_comes_apart_at_an_obstacle_and_turns_the_line_round(vo
     assert_int_equal(line(&f)->fsm, LINE_SPLIT); /* transitions 6, 8 */
     assert_int_equal(f.fake.led, HAL_LED_WHITE);
     assert_float_equal(line(&f)->dir, 1.0f, EPS); /* the next line goes up */
-    assert_true(line(&f)->shift_pending);
-    assert_int_equal(line(&f)->splits, 1);
+    assert_true(sw(&f)->shift_pending);
+    assert_int_equal(sw(&f)->splits, 1);
     f.s.now_ms = 999u; /* white for split_ms (1 s), standing */
     step(&f);
     assert_int_equal(line(&f)->fsm, LINE_SPLIT);
@@ -219,9 +220,9 @@ static void test_the_new_head_moves_a_lane_over_to_the_dirtier_side(void **state
     f.s.now_ms = 1050u;
     step(&f);
     assert_int_equal(line(&f)->fsm, LINE_HEAD);
-    assert_float_equal(line(&f)->shift_x_m, 4.6f, EPS);
-    assert_float_equal(line(&f)->shift_y_m, 4.0f, 1e-3f);
-    assert_true(line(&f)->shift_pending);
+    assert_float_equal(sw(&f)->shift_x_m, 4.6f, EPS);
+    assert_float_equal(sw(&f)->shift_y_m, 4.0f, 1e-3f);
+    assert_true(sw(&f)->shift_pending);
     /* The target is 90° to our left: Eq. 3.3 turns towards it. */
     assert_true(f.out.cmd.omega_radps > 0.0f);
     assert_false(f.out.avoid_collisions);
@@ -230,7 +231,7 @@ static void test_the_new_head_moves_a_lane_over_to_the_dirtier_side(void **state
     f.s.position = (hal_position_t){ 4.6f, 4.0f };
     f.s.now_ms = 5000u;
     step(&f);
-    assert_false(line(&f)->shift_pending);
+    assert_false(sw(&f)->shift_pending);
     assert_float_equal(line_heading_rad(line(&f)), 0.5f * PI, EPS);
 }
 
