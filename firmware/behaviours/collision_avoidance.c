@@ -1,6 +1,6 @@
 /* Collision avoidance, Alg. 4 with the multipliers of §4.3.
  *
- * Two readings of the thesis are made explicit here:
+ * Three readings of the thesis are made explicit here:
  *
  * 1. θ_obs sign. §4.3 gives ω_multi = K_ω(π/2 − θ_obs) for 0 < θ_obs < π and
  *    K_ω(−π/2 − θ_obs) otherwise. With CCW-positive ω this steers away from
@@ -25,6 +25,7 @@
  *
  * Avoidance acts while the nearest obstacle is closer than R_avoid. */
 #include "behaviours/collision_avoidance.h"
+#include "perception/ir.h"
 
 #include <math.h>
 
@@ -56,7 +57,7 @@ static obstacle_t nearest_within(const float proximity[HAL_IR_COUNT], bool behin
         if (p > best) { /* line 6: arg-min distance is arg-max proximity */
             best = p;
             ob.seen = true;
-            ob.distance_m = (1.0f - p) * HAL_IR_RANGE_M;
+            ob.distance_m = ir_distance_m(p);
             ob.bearing_rad = bearing;
         }
     }
@@ -66,7 +67,7 @@ static obstacle_t nearest_within(const float proximity[HAL_IR_COUNT], bool behin
 obstacle_t collision_avoidance_nearest(const float proximity[HAL_IR_COUNT], bool forward)
 {
     /* beside or behind the direction of travel is left out (reading 3) */
-    return nearest_within(proximity, !forward, FW_HALF_PI - 1e-3f);
+    return nearest_within(proximity, !forward, FW_HALF_PI - IR_SECTOR_EPS_RAD);
 }
 
 obstacle_t collision_avoidance_nearest_any(const float proximity[HAL_IR_COUNT])

@@ -1,6 +1,7 @@
 /* Docking and the LED handshake (docking.h): approach with Eq. 3.3, align,
  * creep, connect only to green (§5.4.2 rules 5–7). */
 #include "behaviours/docking.h"
+#include "perception/ir.h"
 
 #include <math.h>
 
@@ -170,7 +171,7 @@ body_twist_t docking_gentle(const sense_t *s, body_twist_t cmd, float v_cap_mps,
     const bool forward = cmd.v_mps >= 0.0f;
     const obstacle_t ob = collision_avoidance_nearest(s->ir, forward);
     const float off = fw_absf(fw_wrap_angle(ob.bearing_rad - (forward ? 0.0f : FW_PI)));
-    if (ob.seen && ob.distance_m < clear_m && off <= 2.0f * HAL_IR_SPACING_RAD + 1e-3f) {
+    if (ob.seen && ob.distance_m < clear_m && off <= 2.0f * HAL_IR_SPACING_RAD + IR_SECTOR_EPS_RAD) {
         cmd.v_mps = 0.0f;
     }
     return cmd;

@@ -20,6 +20,7 @@
  * spot, until it was pushed in (seen: 100 stalls in 24 minutes, then a
  * fall). */
 #include "behaviours/exploring.h"
+#include "perception/ir.h"
 
 #include "util/fw_math.h"
 #include "util/fw_random.h"
@@ -69,8 +70,8 @@ static bool ir_blocked(const sense_t *s, float bearing_rad, float clear_m)
 {
     for (unsigned i = 0; i < HAL_IR_COUNT; ++i) {
         const float off = fw_absf(fw_wrap_angle(hal_ir_bearing_rad(i) - bearing_rad));
-        if (off <= HAL_IR_SPACING_RAD + 1e-3f &&
-            (1.0f - fw_clampf(s->ir[i], 0.0f, 1.0f)) * HAL_IR_RANGE_M < clear_m) {
+        if (off <= HAL_IR_SPACING_RAD + IR_SECTOR_EPS_RAD &&
+            ir_distance_m(s->ir[i]) < clear_m) {
             return true;
         }
     }

@@ -22,6 +22,12 @@
 #include "behaviours/raster_scan.h"
 #include "behaviours/stall_watch.h"
 #include "behaviours/sweeping.h"
+/* A unit-test build may register more heuristics: BHV_REPOSITORY_TEST_INCLUDE
+ * names their header, BHV_REPOSITORY_TEST_EXTRA(X) their lines (see
+ * tests/unit/firmware/behaviours/CMakeLists.txt). */
+#ifdef BHV_REPOSITORY_TEST_INCLUDE
+#include BHV_REPOSITORY_TEST_INCLUDE
+#endif
 
 /* X(ID, name, config type, default config, state type, ops), in Table 7.1's
  * order: the position is the id. */
@@ -43,7 +49,6 @@
       bhv_bridging_v_ops)                                                                                  \
     BHV_REPOSITORY_TEST_EXTRA(X)
 
-/* A unit-test build may register more (tests/unit/firmware/behaviours). */
 #ifndef BHV_REPOSITORY_TEST_EXTRA
 #define BHV_REPOSITORY_TEST_EXTRA(X)
 #endif

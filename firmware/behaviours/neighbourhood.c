@@ -31,6 +31,7 @@
  *   to the dirtiest free one of its back, left and right: see
  *   neighbourhood_blocked. */
 #include "behaviours/neighbourhood.h"
+#include "perception/ir.h"
 
 #include "util/fw_math.h"
 
@@ -106,8 +107,8 @@ static bool camera_blocked(const sense_t *s, hal_dirt_camera_t cam, float clear_
     const float bearing = neighbourhood_camera_bearing_rad(cam);
     for (unsigned i = 0; i < HAL_IR_COUNT; ++i) {
         const float off = fw_absf(fw_wrap_angle(hal_ir_bearing_rad(i) - bearing));
-        if (off <= HAL_IR_SPACING_RAD + 1e-3f &&
-            (1.0f - fw_clampf(s->ir[i], 0.0f, 1.0f)) * HAL_IR_RANGE_M < clear_m) {
+        if (off <= HAL_IR_SPACING_RAD + IR_SECTOR_EPS_RAD &&
+            ir_distance_m(s->ir[i]) < clear_m) {
             return true;
         }
     }

@@ -44,6 +44,7 @@
  *   entered; cells outside it count as visited. The cell under the robot is
  *   marked each step (line 5). */
 #include "behaviours/raster_scan.h"
+#include "perception/ir.h"
 
 #include <math.h>
 #include <string.h>
@@ -176,10 +177,10 @@ static bool obstacle_toward(const raster_scan_config_t *cfg, const sense_t *s, r
 {
     const float bearing = fw_wrap_angle(dir_heading_rad[d] - s->heading_rad);
     for (unsigned i = 0; i < HAL_IR_COUNT; ++i) {
-        if (fw_absf(fw_wrap_angle(hal_ir_bearing_rad(i) - bearing)) > cfg->sector_half_rad + 1e-3f) {
+        if (fw_absf(fw_wrap_angle(hal_ir_bearing_rad(i) - bearing)) > cfg->sector_half_rad + IR_SECTOR_EPS_RAD) {
             continue;
         }
-        const float distance_m = (1.0f - fw_clampf(s->ir[i], 0.0f, 1.0f)) * HAL_IR_RANGE_M;
+        const float distance_m = ir_distance_m(s->ir[i]);
         if (distance_m < cfg->obstacle_clear_m) {
             return true;
         }

@@ -19,3 +19,21 @@ foreach(_src IN LISTS _fw_sources)
     SOURCES ${_test}
     LIBS ${_libs})
 endforeach()
+
+# Adding a heuristic, shown (firmware/README.md): the test-only Standing
+# heuristic is its file pair under behaviours/extra/ and its #include and
+# one line in behaviours/extra/repository_extra.h (what BHV_REPOSITORY would
+# get), in a build of the firmware of its own; nothing else changes.
+get_target_property(_fw_lib_sources swarmhh_firmware SOURCES)
+list(TRANSFORM _fw_lib_sources PREPEND ${PROJECT_SOURCE_DIR}/firmware/)
+add_library(swarmhh_firmware_with_standing STATIC ${_fw_lib_sources}
+            ${CMAKE_CURRENT_SOURCE_DIR}/behaviours/extra/standing.c)
+target_include_directories(swarmhh_firmware_with_standing PUBLIC ${PROJECT_SOURCE_DIR}/firmware
+                           ${CMAKE_CURRENT_SOURCE_DIR}/behaviours/extra)
+target_compile_definitions(swarmhh_firmware_with_standing PUBLIC
+  [[BHV_REPOSITORY_TEST_INCLUDE="repository_extra.h"]])
+target_link_libraries(swarmhh_firmware_with_standing PUBLIC swarmhh_hal swarmhh_proto swarmhh_hh m
+                      PRIVATE swarmhh_firmware_warnings)
+swarmhh_add_cmocka_test(test_fw_behaviours_registry_extra
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/behaviours/extra/test_standing.c
+  LIBS swarmhh_firmware_with_standing swarmhh_hal_fake)
