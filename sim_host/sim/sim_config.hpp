@@ -23,8 +23,9 @@ struct SimConfig {
     int robots = 5;
     // "fixed:NAME" runs heuristic NAME forever; "random[:SET]" picks one of
     // SET (9, 8, 5 or a comma list; default 9) at random every interval
-    // (§4.5.3, no learning); "none" runs no firmware (robots stand still
-    // unless a test scripts them).
+    // (§4.5.3, no learning); "mab[:OPT...]" runs the MAB hyper-heuristic
+    // (Ch. 4; OPTs as mab_config in simulation.cpp reads them); "none" runs
+    // no firmware (robots stand still unless a test scripts them).
     std::string controller = "fixed:exploring";
     // Per-robot overrides of `controller` (tests of mixed groups): robot i
     // runs robot_controllers[i] when that is given and not empty.
