@@ -1,4 +1,5 @@
-# Host tests: cmocka unit tests mirroring the source tree, and fuzzers.
+# Host tests: cmocka unit tests mirroring the source tree, fuzzers, and
+# build checks of the firmware's shape (checks/).
 include(${PROJECT_SOURCE_DIR}/cmake/Testing.cmake)
 
 add_subdirectory(unit/firmware)
@@ -11,3 +12,4 @@ endif()
 add_subdirectory(sim_output)
 add_subdirectory(campaign)
 add_subdirectory(golden)
+add_subdirectory(checks)
