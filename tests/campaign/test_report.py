@@ -1,5 +1,6 @@
-"""End to end: the shipped smoke campaign gives its tables, figures and
-index.html; optional sections appear exactly when the data carries them."""
+"""End to end: the shipped smoke campaign gives its tables, figures and (on
+request) index.html and snapshots; optional sections appear exactly when the
+data carries them; the default report is Markdown, CSV and figures only."""
 
 import csv
 import html.parser
@@ -7,6 +8,7 @@ import re
 from pathlib import Path
 
 from conftest import ROOT, cli, make_wrapper, tiny_campaign
+from test_docs import image_links
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
@@ -26,7 +28,8 @@ class _Links(html.parser.HTMLParser):
 
 def test_smoke_campaign_end_to_end_produces_tables_figures_and_index(tmp_path, sim):
     out = tmp_path / "smoke"
-    p = cli("run", ROOT / "campaigns" / "smoke.toml", "--out", out, "--simulator", sim, "--report", check=0)
+    p = cli("run", ROOT / "campaigns" / "smoke.toml", "--out", out, "--simulator", sim, "--report",
+            "--html", "--snapshots", check=0)
     assert "24 of 24 runs done" in p.stderr
     rep = out / "report"
     md = (rep / "report.md").read_text()
@@ -94,8 +97,52 @@ def test_report_into_another_folder_is_self_contained(tmp_path, sim):
     out = tmp_path / "out"
     cli("run", camp, "--out", out, "--simulator", sim, check=0)
     dest = tmp_path / "docs" / "tiny"
-    p = cli("report", out, "--into", dest, check=0)
+    p = cli("report", out, "--into", dest, "--html", "--snapshots", check=0)
     assert Path(p.stdout.strip()) == dest / "index.html"
     html_text = (dest / "index.html").read_text()
     assert "../" not in html_text and str(out) not in html_text
     assert (dest / "snapshots" / "empty__fixed-exploring" / "snapshot_0000020s.png").exists()
+
+
+def test_the_default_report_is_markdown_csv_and_the_figures_it_shows(tmp_path, sim):
+    camp = tiny_campaign(tmp_path, seeds=2, scenarios='["empty"]', extra="[record]\nsnapshots = [20]")
+    out = tmp_path / "out"
+    cli("run", camp, "--out", out, "--simulator", sim, check=0)
+    dest = tmp_path / "docs" / "tiny"
+    # A full report first, then the default one into the same folder: nothing
+    # of the full one may be left behind.
+    cli("report", out, "--into", dest, "--html", "--snapshots", check=0)
+    assert (dest / "index.html").exists() and (dest / "snapshots").is_dir()
+    p = cli("report", out, "--into", dest, check=0)
+    assert Path(p.stdout.strip()) == dest / "report.md"
+    assert not (dest / "index.html").exists() and not (dest / "snapshots").exists()
+    md = (dest / "report.md").read_text()
+    assert "report DIR --snapshots" in md
+    shown = {(dest / link).resolve() for link in image_links(md)}
+    pngs = {q.resolve() for q in dest.rglob("*.png")}
+    assert shown == pngs and len(pngs) >= 3  # every figure shown, every one shown exists
+    for q in pngs:
+        assert q.read_bytes()[:8] == PNG_MAGIC
+
+
+def test_compact_png_keeps_every_pixel(tmp_path):
+    import numpy as np
+    from PIL import Image
+    from swarmhh_campaign import report
+    rng = np.random.default_rng(1)
+    rgba = np.dstack([rng.integers(0, 256, (40, 60, 3), dtype=np.uint8), np.full((40, 60), 255, np.uint8)])
+    rgba[:20, :30, :3] = 7  # a flat patch, so re-encoding has something to gain
+    f = tmp_path / "a.png"
+    Image.fromarray(rgba, "RGBA").save(f, compress_level=0)
+    before = f.stat().st_size
+    report.compact_png(f)
+    with Image.open(f) as im:
+        assert im.mode == "RGB" and f.stat().st_size < before
+        assert np.array_equal(np.asarray(im.convert("RGBA")), rgba)
+    # A picture with transparency keeps its alpha channel.
+    rgba[0, 0, 3] = 0
+    g = tmp_path / "b.png"
+    Image.fromarray(rgba, "RGBA").save(g, compress_level=0)
+    report.compact_png(g)
+    with Image.open(g) as im:
+        assert im.mode == "RGBA" and np.array_equal(np.asarray(im), rgba)

@@ -19,6 +19,7 @@ EPILOG = """examples:
   swarmhh-campaign run campaigns/smoke.toml --out runs/smoke --engine dask
   swarmhh-campaign status runs/baseline
   swarmhh-campaign report runs/baseline --into docs/baseline
+  swarmhh-campaign report runs/baseline --html --snapshots    (the full report, in runs/baseline/report/)
 
 exit status: 0 ok, 1 a run failed after its retry / campaign incomplete,
 2 invalid campaign file or arguments (nothing ran), 130 interrupted."""
@@ -33,6 +34,12 @@ def _parser():
         sp.add_argument("--simulator", metavar="PATH",
                         help="swarmhh-sim to use (default: the campaign's 'simulator', else $SWARMHH_SIM, "
                              "else build/release/sim_host/swarmhh-sim)")
+
+    def report_args(sp, prefix):
+        sp.add_argument("--html", action="store_true",
+                        help=prefix + "also write index.html (the same content as report.md)")
+        sp.add_argument("--snapshots", action="store_true",
+                        help=prefix + "copy in and show the cleaning-progress pictures of one seed per condition")
 
     v = sub.add_parser("validate", help="check a campaign file (and ask the simulator about each condition)")
     v.add_argument("campaign", type=Path)
@@ -52,6 +59,7 @@ def _parser():
     r.add_argument("--timeout", type=float, default=None, metavar="S",
                    help="wall-clock limit of one run [s] (default: none)")
     r.add_argument("--report", action="store_true", help="write DIR/report/ when the campaign is done")
+    report_args(r, "with --report, ")
     r.add_argument("--no-progress", action="store_true", help="no progress bar even on a terminal")
     sim_arg(r)
 
@@ -59,9 +67,10 @@ def _parser():
     s.add_argument("dir", type=Path)
     s.add_argument("--verbose", "-v", action="store_true", help="list every run that is not done")
 
-    rp = sub.add_parser("report", help="tables, figures and index.html from a campaign folder")
+    rp = sub.add_parser("report", help="report.md, tables and figures from a campaign folder")
     rp.add_argument("dir", type=Path)
     rp.add_argument("--into", type=Path, metavar="PATH", help="report folder (default DIR/report)")
+    report_args(rp, "")
     return p
 
 
@@ -112,7 +121,7 @@ def cmd_run(args):
         return 2
     if args.report and rc in (0, 1):
         from . import report
-        idx = report.build(args.out)
+        idx = report.build(args.out, html=args.html, snapshots=args.snapshots)
         print(f"report: {idx}", file=sys.stderr)
     return rc
 
@@ -163,7 +172,7 @@ def cmd_status(args):
 def cmd_report(args):
     from . import report
     try:
-        idx = report.build(args.dir, into=args.into)
+        idx = report.build(args.dir, into=args.into, html=args.html, snapshots=args.snapshots)
     except FileNotFoundError as e:
         print(f"swarmhh-campaign: {e}", file=sys.stderr)
         return 2

@@ -1,5 +1,7 @@
-"""A campaign's report in the thesis's forms: Markdown + PNG + a static
-index.html in one folder.
+"""A campaign's report in the thesis's forms: Markdown, CSV tables and PNG
+figures in one folder; on request (html=True) a static index.html of the
+same content, and (snapshots=True) the cleaning-progress pictures copied in
+from the runs.
 
 Sections: area per interval (the single-heuristic baseline), team cleaned
 units at chosen iterations with significance marks against a baseline
@@ -7,11 +9,21 @@ units at chosen iterations with significance marks against a baseline
 of final performance (Fig. 4.15), the learning-improvement curve e(t)
 (Fig. 4.16, 4.19), heuristic usage tables and heat maps (Table 7.1,
 Fig. 7.2-7.10), consensus times (Table 7.3, when the runs carry them),
-cleaning-progress pictures (Fig. 4.13), and every failure and retry."""
+cleaning-progress pictures (Fig. 4.13, with snapshots=True), and every
+failure and retry.
+
+Why the two are opt-in: the reports under docs/ are tracked, and there the
+HTML page only repeats report.md while the pictures of one seed per
+condition are most of the bytes (about 33 MB of the 43 MB docs/ held when
+both were tracked). Both come back from the campaign folder on demand.
+Figures are written as PNG re-encoded losslessly (RGB when the picture is
+opaque, best deflate), about 12 % smaller than matplotlib's own RGBA files,
+pixel for pixel the same."""
 
 from __future__ import annotations
 
 import csv
+import io
 import math
 import shutil
 import time
@@ -37,6 +49,9 @@ USAGE_BINS = 10
 FIG_DPI = 110
 UNIT_AREA_M2 = 2.98  # §4.5.2: one robot at full speed for one interval of 40 s
 GENERATED = ("figures", "snapshots", "tables")
+SNAPSHOTS_HINT = ("Pictures of the arena for one seed per condition at the recorded times and at the end "
+                  "(the form of Fig. 4.13) are not in this report: `swarmhh-campaign report DIR --snapshots` "
+                  "copies them in from the campaign folder.")
 
 
 def _fmt(x, nd=2):
@@ -144,14 +159,40 @@ def _subplots(n):
     return fig, list(axes.flat[:n])
 
 
-def build(out_dir, into=None) -> Path:
+def compact_png(path: Path):
+    """Re-encode a PNG in place, losslessly: RGB instead of RGBA when every
+    pixel is opaque, and Pillow's best deflate. Left as it is when Pillow
+    (Debian's python3-pil, which python3-matplotlib depends on) is missing."""
+    try:
+        from PIL import Image
+    except ImportError:
+        return
+    with Image.open(path) as im:
+        im.load()
+    if im.mode == "RGBA" and im.getchannel("A").getextrema() == (255, 255):
+        im = im.convert("RGB")
+    buf = io.BytesIO()
+    im.save(buf, "PNG", optimize=True)
+    if buf.tell() < path.stat().st_size:
+        path.write_bytes(buf.getvalue())
+
+
+def _savefig(fig, path: Path):
+    fig.savefig(path, dpi=FIG_DPI)
+    plt.close(fig)
+    compact_png(path)
+
+
+def build(out_dir, into=None, html=False, snapshots=False) -> Path:
+    """Write the report; returns its report.md (index.html when html)."""
     data = results.load(out_dir)
     rep = Path(into).resolve() if into else data.out_dir / "report"
     rep.mkdir(parents=True, exist_ok=True)
     for sub in GENERATED:
         store.remove_tree(rep / sub)
     for sub in GENERATED:
-        (rep / sub).mkdir()
+        if sub != "snapshots" or snapshots:
+            (rep / sub).mkdir()
     d = _Design(data)
     camp = data.campaign
     rspec = camp.get("report", {})
@@ -165,12 +206,17 @@ def build(out_dir, into=None) -> Path:
     _improvement(doc, data, d, rep, rspec)
     _usage(doc, data, d, rep, rspec)
     _consensus(doc, data, d, rep)
-    _snapshots(doc, data, d, rep)
+    _snapshots(doc, data, d, rep, snapshots)
     _failures(doc, data)
 
     (rep / "report.md").write_text(doc.markdown(), encoding="utf-8")
-    (rep / "index.html").write_text(doc.html(), encoding="utf-8")
-    return rep / "index.html"
+    index = rep / "index.html"
+    if html:
+        index.write_text(doc.html(), encoding="utf-8")
+        return index
+    if index.exists():  # from an earlier report with html: it would show the old content
+        index.unlink()
+    return rep / "report.md"
 
 
 def _overview(doc, data, d):
@@ -321,8 +367,7 @@ def _learning_curves(doc, data, d, rep):
             ax.grid(alpha=0.3)
             _legend(ax)
         fig.tight_layout()
-        fig.savefig(rep / "figures" / fname, dpi=FIG_DPI)
-        plt.close(fig)
+        _savefig(fig, rep / "figures" / fname)
         doc.image(f"figures/{fname}", f"{what}: mean across seeds with 95 % confidence band "
                                       f"(Student t) (the form of Fig. 4.18, 5.9).")
 
@@ -354,8 +399,7 @@ def _box_plots(doc, data, d, rep):
     ax.grid(axis="y", alpha=0.3)
     _legend(ax)
     fig.tight_layout()
-    fig.savefig(rep / "figures" / "final_boxplot.png", dpi=FIG_DPI)
-    plt.close(fig)
+    _savefig(fig, rep / "figures" / "final_boxplot.png")
     doc.image("figures/final_boxplot.png", "Distribution across seeds of the total area cleaned per run, "
                                            "by environment (the form of Fig. 4.15).")
 
@@ -405,8 +449,7 @@ def _improvement(doc, data, d, rep, rspec):
                         + [_fmt(above, 0)])
         fig.tight_layout()
         fname = f"improvement_{k}.png"
-        fig.savefig(rep / "figures" / fname, dpi=FIG_DPI)
-        plt.close(fig)
+        _savefig(fig, rep / "figures" / fname)
         doc.table(["Environment", "Learner", "Reference"] + [f"e({t}) [%]" for t in intervals]
                   + ["points > 0 [%]"], rows, caption=f"e(t): {pair['name']}", align_left_cols=3)
         doc.image(f"figures/{fname}", f"e(t) per iteration with its least-squares trend "
@@ -477,8 +520,7 @@ def _usage(doc, data, d, rep, rspec):
         fig.colorbar(im, ax=ax, label="share [%]")
         fig.tight_layout()
         fname = f"usage_{c['id']}.png"
-        fig.savefig(rep / "figures" / fname, dpi=FIG_DPI)
-        plt.close(fig)
+        _savefig(fig, rep / "figures" / fname)
         doc.image(f"figures/{fname}", f"Share of robot-intervals per heuristic in bins of {bin_n} iterations, "
                                       f"all seeds (the form of Fig. 7.2–7.10): {c['label']}.")
     if single:
@@ -510,8 +552,11 @@ def _consensus(doc, data, d, rep):
                ["scenario", "strategy", "runs", "mean_s", "sd_s", "decisions"], csvrows)
 
 
-def _snapshots(doc, data, d, rep):
+def _snapshots(doc, data, d, rep, wanted):
     doc.heading(1, "Cleaning progress")
+    if not wanted:
+        doc.para(SNAPSHOTS_HINT)
+        return
     shown = []
     times = sorted({t for c in d.conds for r in d.runs(c)[:1] for t, _ in r.snapshots})
     for c in d.conds:
