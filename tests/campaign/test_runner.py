@@ -1,31 +1,29 @@
 """The runner: atomic run folders, resume after SIGKILL and SIGINT, broken
-folders rerun, failed runs retried once and reported."""
+folders rerun, failed runs retried once and reported.
+
+No test sleeps or depends on timing. Where a runner must be caught mid-way,
+a Gate holds every run from a chosen one on inside the wrapper simulator,
+so exactly the runs before it can finish; the test waits (in select(), with
+a bound that only catches a hang) on the runner's event pipe for those
+runs' 'done' lines and for the held runs' 'gated' lines, and only then
+signals. Processes are waited on with communicate() or a pidfd."""
 
 import json
 import os
 import signal
 import subprocess
 import sys
-import time
 from collections import Counter
 from pathlib import Path
 
-from conftest import (CLI, cli, make_wrapper, manifest_events, planned_ids, read_log,
-                      tiny_campaign)
+from conftest import (CLI, Fifo, Gate, cli, make_wrapper, manifest_events, planned_ids, read_log,
+                      tiny_campaign, wait_gone)
 from swarmhh_campaign import store
+from swarmhh_campaign.runner import EVENTS_ENV
 
 
 def _done_ids(out):
     return [e["run"] for e in manifest_events(out) if e["event"] == "done"]
-
-
-def _wait_for(pred, timeout_s=60.0, what="condition"):
-    t0 = time.monotonic()
-    while time.monotonic() - t0 < timeout_s:
-        if pred():
-            return
-        time.sleep(0.05)
-    raise AssertionError(f"timed out waiting for {what}")
 
 
 def _session_members(sid):
@@ -43,8 +41,13 @@ def _session_members(sid):
     return members
 
 
-def _start_runner(camp, out, simulator, session, jobs=2):
+def _start_runner(camp, out, simulator, session, jobs=2, gate=None, events=None):
     env = dict(os.environ, WRAP_SESSION=session)
+    env.pop(EVENTS_ENV, None)
+    if gate:
+        env.update(gate.env())
+    if events:
+        env[EVENTS_ENV] = str(events.path)
     return subprocess.Popen([sys.executable, str(CLI), "run", str(camp), "--out", str(out),
                              "--jobs", str(jobs), "--simulator", str(simulator)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
@@ -80,19 +83,27 @@ def test_run_json_records_command_seed_version_and_checksums(tmp_path, sim):
 
 def test_sigkill_mid_campaign_then_resume_runs_every_run_exactly_once(tmp_path, sim):
     log = tmp_path / "calls.log"
-    wrapper = make_wrapper(tmp_path, sim, log, sleep_s=0.25)
+    wrapper = make_wrapper(tmp_path, sim, log)
     camp = tiny_campaign(tmp_path, seeds=6)  # 2 scenarios x 6 seeds = 12 runs
     out = tmp_path / "out"
-    p = _start_runner(camp, out, wrapper, "1")
-    _wait_for(lambda: (out / "manifest.jsonl").exists() and len(_done_ids(out)) >= 3,
-              what="3 finished runs")
+    gate, events = Gate(tmp_path, first=3), Fifo(tmp_path / "events")  # runs 4.. wait at the gate
+    p = _start_runner(camp, out, wrapper, "1", gate=gate, events=events)
+    # Three runs finished and recorded, both job slots held at the gate: the
+    # runner can do nothing more, so what it has done is fixed.
+    events.wait_for(lambda _: events.count("done") == 3 and events.count("gated") == 2,
+                    what="3 finished runs and 2 held ones")
+    members = _session_members(p.pid)
+    assert len(members) == 3  # the runner and the two held simulators
     os.kill(p.pid, signal.SIGKILL)  # the runner only, as after a crash or the OOM killer
-    p.communicate()
+    p.communicate(timeout=60)
     done1 = set(_done_ids(out))
     all_ids = set(planned_ids(out))
-    assert 3 <= len(done1) < len(all_ids)
-    # Its simulators die with it (no orphan keeps writing); their .tmp folders stay.
-    _wait_for(lambda: not _session_members(p.pid), what="the killed runner's session to be empty")
+    assert len(done1) == 3 and done1 == {ln.split()[1] for ln in events.lines if ln.startswith("done ")}
+    # Its simulators die with it (no orphan keeps writing).
+    wait_gone(members, what="the killed runner's simulators")
+    assert not _session_members(p.pid)
+    events.close()
+    gate.close()
 
     p2 = _start_runner(camp, out, wrapper, "2")
     o, e = p2.communicate(timeout=120)
@@ -107,17 +118,23 @@ def test_sigkill_mid_campaign_then_resume_runs_every_run_exactly_once(tmp_path, 
 
 def test_sigint_stops_cleanly_and_the_next_run_completes(tmp_path, sim):
     log = tmp_path / "calls.log"
-    wrapper = make_wrapper(tmp_path, sim, log, sleep_s=0.25)
+    wrapper = make_wrapper(tmp_path, sim, log)
     camp = tiny_campaign(tmp_path, seeds=5)
     out = tmp_path / "out"
-    p = _start_runner(camp, out, wrapper, "1")
-    _wait_for(lambda: (out / "manifest.jsonl").exists() and len(_done_ids(out)) >= 2, what="2 runs")
+    gate, events = Gate(tmp_path, first=2), Fifo(tmp_path / "events")  # runs 3.. wait at the gate
+    p = _start_runner(camp, out, wrapper, "1", gate=gate, events=events)
+    events.wait_for(lambda _: events.count("done") == 2 and events.count("gated") == 2,
+                    what="2 finished runs and 2 held ones")
     os.killpg(p.pid, signal.SIGINT)  # Ctrl-C: the whole foreground group
     o, e = p.communicate(timeout=60)
     assert p.returncode == 130, e
     assert "run the same command again to resume" in e
+    assert "(8 left)" in e  # 10 planned, the 2 that finished kept, the 2 held stopped
     assert not list((out / "runs").glob("*/*.tmp-*"))
     done1 = set(_done_ids(out))
+    assert len(done1) == 2
+    events.close()
+    gate.close()
     p2 = _start_runner(camp, out, wrapper, "2")
     p2.communicate(timeout=120)
     assert p2.returncode == 0
@@ -215,12 +232,17 @@ def test_a_run_that_fails_once_succeeds_on_retry_and_is_reported(tmp_path, sim):
 
 
 def test_a_second_runner_on_the_same_folder_is_refused(tmp_path, sim):
-    wrapper = make_wrapper(tmp_path, sim, tmp_path / "calls.log", sleep_s=0.3)
+    wrapper = make_wrapper(tmp_path, sim, tmp_path / "calls.log")
     camp = tiny_campaign(tmp_path, seeds=4, scenarios='["empty"]')
     out = tmp_path / "out"
-    p = _start_runner(camp, out, wrapper, "1", jobs=1)
-    _wait_for(lambda: (out / "manifest.jsonl").exists(), what="the first runner")
+    gate, events = Gate(tmp_path, first=0, last=1), Fifo(tmp_path / "events")  # only the first run waits
+    p = _start_runner(camp, out, wrapper, "1", jobs=1, gate=gate, events=events)
+    # A run in progress: the first runner holds the folder's lock.
+    events.wait_for(lambda _: events.count("gated") == 1, what="the first runner's first run")
     second = cli("run", camp, "--out", out, "--simulator", wrapper, check=2)
     assert "another runner is working on this campaign" in second.stderr
-    p.communicate(timeout=60)
-    assert p.returncode == 0
+    gate.open()
+    o, e = p.communicate(timeout=120)
+    assert p.returncode == 0, e
+    assert Counter(_done_ids(out)) == Counter({rid: 1 for rid in planned_ids(out)})
+    events.close()

@@ -23,6 +23,27 @@ from .execute import execute_run
 
 
 LOOPBACK = "127.0.0.1"
+# Test hook: when this names a file (the tests give a FIFO they hold open),
+# the main thread writes "<event> <run id>" to it after each manifest line it
+# appends for a run ('done' or 'failed'), so a test waits for an outcome
+# instead of sleeping. Unset in normal use: nothing is written.
+EVENTS_ENV = "SWARMHH_CAMPAIGN_EVENTS"
+
+
+class _Events:
+    """The EVENTS_ENV sink: one line per recorded outcome, or nothing."""
+
+    def __init__(self):
+        path = os.environ.get(EVENTS_ENV)
+        self.f = open(path, "a", buffering=1, encoding="utf-8") if path else None
+
+    def emit(self, event, run_id):
+        if self.f:
+            self.f.write(f"{event} {run_id}\n")  # one short line: a single atomic write
+
+    def close(self):
+        if self.f:
+            self.f.close()
 
 
 class RunnerError(Exception):
@@ -286,6 +307,7 @@ def _execute(camp, out_dir, todo, jobs, engine_name, scheduler, retries, timeout
     retried = []
     done_count = 0
     interrupted = False
+    events = _Events()
 
     def submit(run, attempt):
         fut = eng.submit(make_task(camp, out_dir, run, attempt, timeout_s))
@@ -299,6 +321,7 @@ def _execute(camp, out_dir, todo, jobs, engine_name, scheduler, retries, timeout
                              "wall_s": res.get("wall_s"), "host": res.get("host"),
                              "simulator_sha256": camp.sim_info.sha256, "time": store.now_iso()})
             done_count += 1
+            events.emit("done", run.id)
             return "ok", f"ok     {run.id} ({res.get('wall_s', 0):.1f} s)"
         final = attempt > retries
         manifest.append({"event": "failed", "run": run.id, "config_hash": run.config_hash,
@@ -306,6 +329,7 @@ def _execute(camp, out_dir, todo, jobs, engine_name, scheduler, retries, timeout
                          "reason": res.get("reason"), "exit": res.get("exit"),
                          "stderr": res.get("stderr", ""), "command": res.get("argv"),
                          "host": res.get("host"), "time": store.now_iso()})
+        events.emit("failed", run.id)
         if final:
             final_failures.append((run, res))
             return "failed", f"FAILED {run.id} (attempt {attempt}): {res.get('reason')}"
@@ -355,6 +379,7 @@ def _execute(camp, out_dir, todo, jobs, engine_name, scheduler, retries, timeout
             signal.signal(signal.SIGTERM, old_term)
         bar.close()
         eng.close()
+        events.close()
 
     total = len(camp.runs)
     already = total - len(todo)
