@@ -107,11 +107,10 @@ def strongly_connected(graph):
     return sorted(comps)
 
 
-def a_cycle(graph, comp):
-    """One cycle through the component's first node, as a list that starts
+def a_cycle(graph, comp, start):
+    """One cycle through start within the component, as a list that starts
     and ends with it (breadth-first, so the shortest such cycle)."""
     members = set(comp)
-    start = comp[0]
     prev = {}
     frontier = [start]
     while frontier:
@@ -133,15 +132,22 @@ def a_cycle(graph, comp):
 
 
 def report(kind, graph, out):
+    """Print, for each group of mutually dependent nodes, shortest cycles
+    until every member is on one; returns the number of groups."""
     comps = strongly_connected(graph)
     for comp in comps:
-        cyc = a_cycle(graph, comp)
-        print(f"include cycle among {kind}: " + " -> ".join(cyc), file=out)
-        for a, b in zip(cyc, cyc[1:]):
-            print(f"    {a} -> {b}: {graph[a][b][0]}"
-                  + (f" (and {len(graph[a][b]) - 1} more)" if len(graph[a][b]) > 1 else ""), file=out)
-        if len(comp) > len(cyc) - 1:
-            print(f"    (all {len(comp)} {kind} of this cycle: {', '.join(comp)})", file=out)
+        if len(comp) > 2:
+            print(f"{len(comp)} {kind} depend on each other: {', '.join(comp)}", file=out)
+        covered = set()
+        for start in comp:
+            if start in covered:
+                continue
+            cyc = a_cycle(graph, comp, start)
+            covered.update(cyc)
+            print(f"include cycle among {kind}: " + " -> ".join(cyc), file=out)
+            for a, b in zip(cyc, cyc[1:]):
+                print(f"    {a} -> {b}: {graph[a][b][0]}"
+                      + (f" (and {len(graph[a][b]) - 1} more)" if len(graph[a][b]) > 1 else ""), file=out)
     return len(comps)
 
 
@@ -155,7 +161,7 @@ def main(argv=None) -> int:
     units, folders = build_graphs(args.root)
     n = report("units", units, sys.stdout) + report("folders", folders, sys.stdout)
     if n:
-        print(f"include_cycles: {n} cycle(s) in {args.root}")
+        print(f"include_cycles: {n} include cycle group(s) in {args.root}")
         return 1
     print(f"include_cycles: no cycle among {len(units)} units and {len(folders)} folders of {args.root}")
     return 0
