@@ -1,15 +1,16 @@
 /* Differential-drive kinematics, Eq. 3.1 and 3.2 of §3.2.1. */
 #include "motion/kinematics.h"
 
+#include "swarmhh/hal/robot_facts.h"
 #include "util/fw_math.h"
 
 diff_drive_config_t diff_drive_default_config(void)
 {
     diff_drive_config_t cfg = {
-        .wheel_base_m = 0.4f,      /* Table 3.1: L */
-        .wheel_radius_m = 0.167f,  /* Table 3.1: R */
-        .v_max_mps = 0.5f,         /* Table 3.1: V_max */
-        .omega_max_radps = 0.66f,  /* Table 3.1: Ω_max */
+        .wheel_base_m = HAL_WHEEL_BASE_M,       /* Table 3.1: L */
+        .wheel_radius_m = HAL_WHEEL_RADIUS_M,   /* Table 3.1: R */
+        .v_max_mps = HAL_V_MAX_MPS,             /* Table 3.1: V_max */
+        .omega_max_radps = HAL_OMEGA_MAX_RADPS, /* Table 3.1: Ω_max */
     };
     return cfg;
 }

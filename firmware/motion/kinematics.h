@@ -3,11 +3,12 @@
 #ifndef SWARMHH_FIRMWARE_MOTION_KINEMATICS_H
 #define SWARMHH_FIRMWARE_MOTION_KINEMATICS_H
 
+/* The defaults are the robot's facts (swarmhh/hal/robot_facts.h). */
 typedef struct diff_drive_config {
-    float wheel_base_m;      /* L, Table 3.1: 0.4 m */
-    float wheel_radius_m;    /* R, Table 3.1: 0.167 m */
-    float v_max_mps;         /* V_max, Table 3.1: 0.5 m/s */
-    float omega_max_radps;   /* Ω_max, Table 3.1: 0.66 rad/s */
+    float wheel_base_m;      /* L, Table 3.1: HAL_WHEEL_BASE_M */
+    float wheel_radius_m;    /* R, Table 3.1: HAL_WHEEL_RADIUS_M */
+    float v_max_mps;         /* V_max, Table 3.1: HAL_V_MAX_MPS */
+    float omega_max_radps;   /* Ω_max, Table 3.1: HAL_OMEGA_MAX_RADPS */
 } diff_drive_config_t;
 
 /* Body twist: linear speed along the heading [m/s] and yaw rate [rad/s],

@@ -1,7 +1,8 @@
 // The physics seam: everything the simulator asks of a rigid-body engine.
 // Box2D is the default backend (box2d_world.cpp); a second one (ODE)
 // implements the same interface. No engine type crosses this header, and
-// nothing here reaches the firmware or the HAL (DESIGN.md invariant 8).
+// nothing here reaches the firmware or the HAL's calls (DESIGN.md invariant
+// 8); the body's size is the robot's fact (swarmhh/hal/robot_facts.h).
 #pragma once
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "core/geom.hpp"
+#include "swarmhh/hal/robot_facts.h"
 
 namespace swarmhh::sim {
 
@@ -20,7 +22,7 @@ constexpr JointId kNoJoint = 0xFFFFFFFFu;
 // A differential-drive robot body: a disc driven by wheel traction.
 struct RobotBodyDef {
     Pose pose;
-    float radius_m = 0.3f;           // DESIGN.md: body radius
+    float radius_m = HAL_BODY_RADIUS_M;  // Table 3.1: body radius
     float mass_kg = 5.0f;            // not in the thesis; a small facade robot
     // Traction: the largest force [N] and torque [N·m] the wheels can put on
     // the ground. A robot pushing another, or a wall, is limited by these, so

@@ -16,7 +16,7 @@
 namespace swarmhh::sim {
 
 struct RadioParams {
-    float range_m = 200.0f;          // Table 3.1
+    float range_m = HAL_RADIO_RANGE_M;  // Table 3.1
     uint32_t latency_ms = 5;         // air time + stack, fixed part
     float loss_prob = 0.0f;          // per frame and receiver
     uint32_t bandwidth_Bps = 31250;  // per robot: 250 kbit/s, an 802.15.4-class radio

@@ -5,9 +5,6 @@
 #include <cmath>
 
 namespace swarmhh::sim {
-namespace {
-constexpr float kPi = 3.14159265358979f;
-}
 
 void DiscIndex::rebuild(const std::vector<Disc> &discs, float width_m, float height_m, float cell_m)
 {
@@ -31,9 +28,9 @@ void DiscIndex::rebuild(const std::vector<Disc> &discs, float width_m, float hei
 }
 
 void ir_ring(const DiscIndex &index, const Layout &layout, int self, Pose pose,
-             const RobotGeometry &g, float out[12])
+             const RobotGeometry &g, float out[HAL_IR_COUNT])
 {
-    // Candidates once for all 12 rays: discs whose edge can be within range
+    // Candidates once for all the rays: discs whose edge can be within range
     // of the body surface. Discs are indexed by centre, so reach covers the
     // largest radius (obstacles) too.
     Disc near[64];
@@ -48,16 +45,17 @@ void ir_ring(const DiscIndex &index, const Layout &layout, int self, Pose pose,
     const bool near_wall = pose.p.x < wall_reach || pose.p.y < wall_reach ||
                            pose.p.x > layout.width_m - wall_reach || pose.p.y > layout.height_m - wall_reach;
     if (n_near == 0 && !near_wall) {  // nothing within range of any ray
-        for (int i = 0; i < 12; ++i) out[i] = 0.0f;
+        for (unsigned i = 0; i < HAL_IR_COUNT; ++i) out[i] = 0.0f;
         return;
     }
-    // The 12 bearings, rotated by the heading once (hal.h: 30° apart, 0 ahead).
+    // The bearings, rotated by the heading once (hal.h: HAL_IR_SPACING_RAD
+    // apart, 0 ahead).
     static const struct Ring {
-        Vec2 d[12];
-        Ring() { for (int i = 0; i < 12; ++i) d[i] = unit_from_angle(static_cast<float>(i) * (2.0f * kPi / 12.0f)); }
+        Vec2 d[HAL_IR_COUNT];
+        Ring() { for (unsigned i = 0; i < HAL_IR_COUNT; ++i) d[i] = unit_from_angle(hal_ir_bearing_rad(i)); }
     } ring;
     const Vec2 h = unit_from_angle(pose.heading_rad);
-    for (int i = 0; i < 12; ++i) {
+    for (unsigned i = 0; i < HAL_IR_COUNT; ++i) {
         const Vec2 b = ring.d[i];
         const Vec2 dir{h.x * b.x - h.y * b.y, h.y * b.x + h.x * b.y};
         const Vec2 origin = pose.p + g.radius_m * dir;
@@ -73,11 +71,11 @@ Vec2 gap_sensor_point(Pose pose, bool front, const RobotGeometry &g)
     return pose.p + off * unit_from_angle(pose.heading_rad);
 }
 
-void dirt_cameras(const DirtField &field, const ConePattern &cone, Pose pose, float out[4])
+void dirt_cameras(const DirtField &field, const ConePattern &cone, Pose pose, float out[HAL_DIRT_COUNT])
 {
     const Vec2 f = unit_from_angle(pose.heading_rad);
-    const Vec2 axes[4] = {f, {-f.y, f.x}, {-f.x, -f.y}, {f.y, -f.x}};  // front, left, back, right
-    for (int k = 0; k < 4; ++k) out[k] = cone.mean(field, pose.p, axes[k]);
+    const Vec2 axes[HAL_DIRT_COUNT] = {f, {-f.y, f.x}, {-f.x, -f.y}, {f.y, -f.x}};  // front, left, back, right
+    for (unsigned k = 0; k < HAL_DIRT_COUNT; ++k) out[k] = cone.mean(field, pose.p, axes[k]);
 }
 
 void add_unit_noise(float *v, int n, float sigma, Rng &rng)

@@ -1,5 +1,5 @@
 // Sensor models of the simulated robot (§3.2.2, DESIGN.md's robot table):
-// the 12-ray IR ring, front and back gap sensors, four dirt-camera cones and
+// the IR ring (HAL_IR_COUNT rays), front and back gap sensors, four dirt-camera cones and
 // the gripper camera, computed from the world's geometry (so they do not
 // depend on the physics backend), with configurable noise.
 #pragma once
@@ -11,6 +11,7 @@
 #include "core/rng.hpp"
 #include "env/dirt_field.hpp"
 #include "env/layout.hpp"
+#include "swarmhh/hal/hal.h"  // robot_facts.h and the sensor enums
 
 namespace swarmhh::sim {
 
@@ -25,16 +26,18 @@ struct SensorNoise {
     float gap_flip_prob = 0.0f;      // chance a gap reading is wrong
 };
 
+// The sensor models' geometry; the defaults are the robot's facts
+// (swarmhh/hal/robot_facts.h, where each says its source). A run may vary
+// them (sensitivity runs); the firmware always assumes the facts.
 struct RobotGeometry {
-    float radius_m = 0.3f;           // DESIGN.md
-    float ir_range_m = 0.53f;        // Table 3.1
-    float gap_sensor_offset_m = 0.25f;  // Fig. 3.5: g_f, g_b under the front and back edge
-    float dirt_radius_m = 0.6f;      // §3.2.2
+    float radius_m = HAL_BODY_RADIUS_M;
+    float ir_range_m = HAL_IR_RANGE_M;
+    float gap_sensor_offset_m = HAL_GAP_SENSOR_OFFSET_M;  // g_f, g_b ahead of / behind the centre
+    float dirt_radius_m = HAL_DIRT_RANGE_M;
     // The gripper arm holds a neighbour whose body is within this of ours,
-    // in front. Centres then sit up to 0.75 m apart: more than a gap's
-    // 0.67 m (§3.3), so a docked pair never has both centres over one gap.
-    float gripper_reach_m = 0.15f;
-    float gripper_align_rad = 0.2f;  // and within this bearing of straight ahead
+    // in front (and no nearer than HAL_GRIPPER_MIN_GAP_M) ...
+    float gripper_reach_m = HAL_GRIPPER_REACH_M;
+    float gripper_align_rad = HAL_GRIPPER_ALIGN_RAD;  // ... and within this bearing of straight ahead
 };
 
 // Discs the IR ring can see: robots (owner = robot index) and obstacles
@@ -73,11 +76,12 @@ private:
 
 // IR proximities of robot `self` at `pose` (hal.h's linear model), noise-free.
 void ir_ring(const DiscIndex &index, const Layout &layout, int self, Pose pose,
-             const RobotGeometry &g, float out[12]);
+             const RobotGeometry &g, float out[HAL_IR_COUNT]);
 // Gap sensor points.
 Vec2 gap_sensor_point(Pose pose, bool front, const RobotGeometry &g);
-// The four dirt cones (90° wide), noise-free: front, left, back, right.
-void dirt_cameras(const DirtField &field, const ConePattern &cone, Pose pose, float out[4]);
+// The four dirt cones (90° wide, HAL_DIRT_CONE_HALF_ANGLE_RAD either side),
+// noise-free, in hal_dirt_camera_t order: front, left, back, right.
+void dirt_cameras(const DirtField &field, const ConePattern &cone, Pose pose, float out[HAL_DIRT_COUNT]);
 
 // Adds noise in place and clamps to [0, 1].
 void add_unit_noise(float *v, int n, float sigma, Rng &rng);

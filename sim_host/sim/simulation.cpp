@@ -17,10 +17,6 @@ extern "C" {
 namespace swarmhh::sim {
 namespace {
 
-constexpr float kWheelRadius_m = 0.167f;  // Table 3.1: R
-constexpr float kWheelBase_m = 0.4f;      // Table 3.1: L
-constexpr float kVmax_mps = 0.5f;         // Table 3.1
-
 float gauss(Rng &rng, float sigma) { return sigma * static_cast<float>(rng.normal()); }
 
 // A period [s] as whole microseconds, at least one.
@@ -187,7 +183,7 @@ Pose SimRobot::pose() const { return pose_; }
 
 void SimRobot::hal_motor_set(float left_radps, float right_radps)
 {
-    const float lim = kVmax_mps / kWheelRadius_m;  // hal.h: clamped to V_max / R
+    const float lim = HAL_WHEEL_MAX_RADPS;  // hal.h: clamped to V_max / R
     left_ = std::isfinite(left_radps) ? std::clamp(left_radps, -lim, lim) : 0.0f;
     right_ = std::isfinite(right_radps) ? std::clamp(right_radps, -lim, lim) : 0.0f;
 }
@@ -314,7 +310,7 @@ Simulation::Simulation(const SimConfig &cfg)
       pose_log_ticks_(0),
       layout_rng_(make_rng(cfg.seed, RngStream::kLayout)),
       obstacle_rng_(make_rng(cfg.seed, RngStream::kDynamicObstacles)),
-      dirt_cone_(0.25f * 3.14159265f, cfg.geometry.dirt_radius_m)  // Fig. 3.5: four 90° cones
+      dirt_cone_(HAL_DIRT_CONE_HALF_ANGLE_RAD, cfg.geometry.dirt_radius_m)  // Fig. 3.5: four 90° cones
 {
     const auto problems = sim_config_problems(cfg_);
     if (!problems.empty()) {
@@ -430,7 +426,7 @@ int Simulation::aligned_in_front(int i) const
         if (d.owner < 0 || d.owner == i) return;
         const Vec2 rel = d.c - p.p;
         const float dist = length(rel);
-        if (dist > reach || dist < touch - 0.05f) return;
+        if (dist > reach || dist < touch + HAL_GRIPPER_MIN_GAP_M) return;
         const float bearing = wrap_angle(std::atan2(rel.y, rel.x) - p.heading_rad);
         if (std::fabs(bearing) > cfg_.geometry.gripper_align_rad) return;
         if (dist < best_d || (dist == best_d && d.owner < best)) {
@@ -644,8 +640,8 @@ void Simulation::tick()
     const float dt = static_cast<float>(tick_us_) * 1e-6f / static_cast<float>(cfg_.physics_substeps);
     for (auto &r : robots_) {
         if (!r->alive_) continue;
-        const float v = kWheelRadius_m * (r->left_ + r->right_) / 2.0f;
-        const float w = kWheelRadius_m * (r->right_ - r->left_) / kWheelBase_m;
+        const float v = HAL_WHEEL_RADIUS_M * (r->left_ + r->right_) / 2.0f;
+        const float w = HAL_WHEEL_RADIUS_M * (r->right_ - r->left_) / HAL_WHEEL_BASE_M;
         world_->set_drive(r->body_, v, w);
         world_->set_traction(r->body_, layout_.over_gap(r->pose().p) ? 0.0f : 1.0f);
     }

@@ -29,10 +29,10 @@ hal_board_config_t hal_board_default_config(void)
     hal_board_config_t cfg = {
         .robot_id = 1u,
         .random_seed = 0x5EED1234u,
-        .body_radius_m = 0.3f,           /* Table 3.1 */
-        .wheel_base_m = 0.4f,            /* Table 3.1: L */
-        .wheel_radius_m = 0.167f,        /* Table 3.1: R */
-        .wheel_limit_radps = 0.5f / 0.167f, /* Table 3.1: V_max / R */
+        .body_radius_m = HAL_BODY_RADIUS_M,       /* Table 3.1 */
+        .wheel_base_m = HAL_WHEEL_BASE_M,         /* Table 3.1: L */
+        .wheel_radius_m = HAL_WHEEL_RADIUS_M,     /* Table 3.1: R */
+        .wheel_limit_radps = HAL_WHEEL_MAX_RADPS, /* Table 3.1: V_max / R */
         .start_position = { .x_m = 0.0f, .y_m = 0.0f },
         .start_heading_rad = 0.0f,
         /* 1.3 m away at ~16° to the left: its surface is 0.33 m from the

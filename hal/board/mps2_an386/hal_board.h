@@ -29,10 +29,10 @@ typedef struct hal_board_config {
     uint16_t robot_id;
     uint32_t random_seed;       /* xorshift32 state; 0 is replaced by 1 */
 
-    float body_radius_m;        /* Table 3.1: 0.3 m */
-    float wheel_base_m;         /* Table 3.1: L = 0.4 m */
-    float wheel_radius_m;       /* Table 3.1: R = 0.167 m */
-    float wheel_limit_radps;    /* hal.h motor_set: V_max / R */
+    float body_radius_m;        /* Table 3.1: HAL_BODY_RADIUS_M */
+    float wheel_base_m;         /* Table 3.1: L, HAL_WHEEL_BASE_M */
+    float wheel_radius_m;       /* Table 3.1: R, HAL_WHEEL_RADIUS_M */
+    float wheel_limit_radps;    /* hal.h motor_set: HAL_WHEEL_MAX_RADPS = V_max / R */
 
     hal_position_t start_position; /* world frame [m] */
     float start_heading_rad;

@@ -24,21 +24,18 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "swarmhh/hal/robot_facts.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* ---- Fixed hardware facts (Tables 3.1, 4.1; Fig. 3.3, 3.5) ------------- */
+/* ---- Fixed hardware facts ---------------------------------------------- */
 
-#define HAL_IR_COUNT 12u            /* Fig. 3.3(b): 12 IR proximity sensors */
-#define HAL_IR_RANGE_M 0.53f        /* Table 3.1: IR sensing range */
-#define HAL_DIRT_RANGE_M 0.6f       /* §3.2.2: cone radius from the centre */
+/* The robot's geometry and limits (HAL_IR_COUNT, HAL_IR_RANGE_M,
+ * HAL_IR_SPACING_RAD, HAL_V_MAX_MPS, ...) are in robot_facts.h, once. */
+
 #define HAL_RADIO_FRAME_MAX 128u    /* bytes in one radio frame, all headers included */
-#define HAL_RADIO_RANGE_M 200.0f    /* Table 3.1 */
-
-/* Bearing of IR sensor i [rad], CCW from straight ahead: the 12 sensors are
- * spread evenly around the body, sensor 0 facing forward. */
-#define HAL_IR_SPACING_RAD 0.52359878f /* 2*pi/12 */
 
 /* Result of HAL calls that can fail. */
 typedef enum hal_status {
@@ -108,8 +105,8 @@ typedef struct hal_ops {
 
     /* Motors: commanded wheel angular speeds [rad/s], positive drives the
      * wheel forward. Values are clamped by the implementation to the motor
-     * limit V_max / R (Table 3.1: 0.5 / 0.167 ≈ 2.99 rad/s). Held until the
-     * next call. */
+     * limit HAL_WHEEL_MAX_RADPS = V_max / R (Table 3.1: 0.5 / 0.167 ≈ 2.99
+     * rad/s). Held until the next call. */
     void (*motor_set)(void *ctx, float left_radps, float right_radps);
 
     /* IR proximity, all 12 at once: proximity[i] in [0, 1], where 0 means
