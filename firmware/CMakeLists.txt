@@ -30,6 +30,7 @@ add_library(swarmhh_firmware STATIC
   robot/group_radio.c
   robot/controller_mab.c
   robot/robot.c
+  controller/controller_spec.c
 )
 target_include_directories(swarmhh_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmhh_firmware

@@ -1,0 +1,498 @@
+/* The controller-spec grammar (controller_spec.h): parsing a spec into the
+ * robot's configuration and writing a configuration back as its spec.
+ *
+ * The error texts are the simulator's (its CLI, the campaign tools and their
+ * tests quote them). γ is read by a decimal reader of our own, not strtof:
+ * newlib's strtof allocates, and the board image has no heap (DESIGN.md
+ * invariant 5). It rounds correctly, as glibc's strtof does, so a spec gives
+ * the same γ bit for bit on the host and on the board. */
+#include "controller/controller_spec.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+/* ---- Bounded text ------------------------------------------------------- */
+
+/* Text written into a caller's buffer, truncated to fit and always
+ * NUL-terminated (when cap > 0); `overflow` says something was cut. */
+typedef struct spec_text {
+    char *buf;
+    size_t cap;
+    size_t len;
+    bool overflow;
+} spec_text_t;
+
+static void text_init(spec_text_t *t, char *buf, size_t cap)
+{
+    t->buf = buf;
+    t->cap = buf != NULL ? cap : 0u;
+    t->len = 0u;
+    t->overflow = false;
+    if (t->cap > 0u) {
+        t->buf[0] = '\0';
+    }
+}
+
+static void text_mem(spec_text_t *t, const char *s, size_t n)
+{
+    for (size_t i = 0; i < n; ++i) {
+        if (t->len + 1u < t->cap) {
+            t->buf[t->len++] = s[i];
+        } else {
+            t->overflow = true;
+        }
+    }
+    if (t->cap > 0u) {
+        t->buf[t->len] = '\0';
+    }
+}
+
+static void text_str(spec_text_t *t, const char *s) { text_mem(t, s, strlen(s)); }
+
+/* ---- Words of the grammar ----------------------------------------------- */
+
+static const char *const select_words[HH_SELECT_COUNT] = {
+    [HH_SELECT_SR] = "sr",
+    [HH_SELECT_GR] = "gr",
+    [HH_SELECT_RW] = "rw",
+};
+
+static const char *const decide_words[HH_DECIDE_COUNT] = {
+    [HH_DECIDE_VOTE] = "vote",
+    [HH_DECIDE_MAXSUM] = "maxsum",
+    [HH_DECIDE_MAXMIN] = "maxmin",
+};
+
+#define SPEC_UCB_ALL "ucb=all"
+#define SPEC_UCB_RAN "ucb=ran"
+#define SPEC_GAMMA "gamma="
+#define SPEC_GAMMA_MAX 10.0f        /* γ's range is [0, SPEC_GAMMA_MAX] */
+#define SPEC_DECIMALS_MAX 9u        /* digits after a decimal point */
+#define SPEC_MANTISSA_MAX 100000000000ull /* 10^11: above it, any decimal exceeds SPEC_GAMMA_MAX */
+
+/* The message of a SET that is none of the set forms, shared by random and mab. */
+#define SPEC_SET_FORMS "9, 8, 5 or a comma list of names"
+
+/* Does the n bytes at p spell `word` exactly? */
+static bool token_is(const char *p, size_t n, const char *word)
+{
+    return strlen(word) == n && memcmp(p, word, n) == 0;
+}
+
+static bool starts_with(const char *s, const char *prefix)
+{
+    return strncmp(s, prefix, strlen(prefix)) == 0;
+}
+
+/* Index of the n bytes at p in words[0..count-1], or -1. */
+static int word_index(const char *const *words, int count, const char *p, size_t n)
+{
+    for (int i = 0; i < count; ++i) {
+        if (token_is(p, n, words[i])) {
+            return i;
+        }
+    }
+    return -1;
+}
+
+/* ---- Decimals ----------------------------------------------------------- */
+
+static uint64_t pow10_u64(unsigned e)
+{
+    uint64_t p = 1u;
+    for (unsigned i = 0; i < e; ++i) {
+        p *= 10u;
+    }
+    return p;
+}
+
+/* m / 10^e as the nearest float (ties to even), for m < 2^41 and e <= 9:
+ * a 26-bit quotient of m·2^k by 10^e, then IEEE rounding by hand. */
+static float decimal_to_float(uint64_t m, unsigned e)
+{
+    if (m == 0u) {
+        return 0.0f;
+    }
+    uint64_t num = m;
+    uint64_t den = pow10_u64(e);
+    int exp2 = 0;
+    while (num < (den << 25)) { /* num < 2^56: den < 2^30 */
+        num <<= 1;
+        exp2--;
+    }
+    while (num >= (den << 26)) {
+        den <<= 1;
+        exp2++;
+    }
+    const uint64_t q = num / den; /* in [2^25, 2^26) */
+    const bool inexact = num % den != 0u;
+    uint64_t mant = q >> 2;       /* 24 bits */
+    const bool round_bit = (q & 2u) != 0u;
+    const bool sticky = (q & 1u) != 0u || inexact;
+    if (round_bit && (sticky || (mant & 1u) != 0u)) {
+        mant++;
+    }
+    return ldexpf((float)mant, exp2 + 2);
+}
+
+/* A decimal "D", "D.D", ".D" or "D." with at most SPEC_DECIMALS_MAX digits
+ * after the point, in the n bytes at p. */
+static bool parse_decimal(const char *p, size_t n, float *out)
+{
+    uint64_t m = 0u;
+    unsigned decimals = 0u;
+    bool point = false, digit = false;
+    for (size_t i = 0; i < n; ++i) {
+        const char c = p[i];
+        if (c == '.' && !point) {
+            point = true;
+            continue;
+        }
+        if (c < '0' || c > '9' || m > SPEC_MANTISSA_MAX) {
+            return false;
+        }
+        if (point && ++decimals > SPEC_DECIMALS_MAX) {
+            return false;
+        }
+        m = m * 10u + (uint64_t)(c - '0');
+        digit = true;
+    }
+    if (!digit) {
+        return false;
+    }
+    *out = decimal_to_float(m, decimals);
+    return true;
+}
+
+/* The shortest decimal, at most SPEC_DECIMALS_MAX digits after the point,
+ * that parse_decimal reads back as g (in [0, SPEC_GAMMA_MAX]). */
+static bool format_decimal(spec_text_t *t, float g)
+{
+    if (!(g >= 0.0f && g <= SPEC_GAMMA_MAX)) {
+        return false;
+    }
+    int ex = 0;
+    const float fraction = frexpf(g, &ex);                    /* g = fraction · 2^ex */
+    const uint64_t mant = (uint64_t)ldexpf(fraction, 24);     /* exact: 24 bits */
+    const int e2 = ex - 24;                                   /* g = mant · 2^e2, e2 < 0 for g <= 10 */
+    for (unsigned p = 0; p <= SPEC_DECIMALS_MAX; ++p) {
+        const uint64_t scaled = mant * pow10_u64(p);          /* < 2^54 */
+        uint64_t n = 0u;
+        if (e2 >= 0) {
+            n = scaled << (unsigned)e2;
+        } else if (-e2 < 64) {
+            const unsigned s = (unsigned)(-e2);
+            const uint64_t rem = scaled & ((1ull << s) - 1u);
+            const uint64_t half = 1ull << (s - 1u);
+            n = scaled >> s;
+            if (rem > half || (rem == half && (n & 1u) != 0u)) {
+                n++;
+            }
+        }
+        if (decimal_to_float(n, p) != g) {
+            continue;
+        }
+        char digits[24];
+        unsigned len = 0u;
+        do {
+            digits[len++] = (char)('0' + (int)(n % 10u));
+            n /= 10u;
+        } while (n != 0u || len <= p); /* at least one digit before the point */
+        while (len > 0u) {
+            if (len == p) {
+                text_str(t, ".");
+            }
+            len--;
+            text_mem(t, &digits[len], 1u);
+        }
+        return true;
+    }
+    return false;
+}
+
+/* ---- Sets --------------------------------------------------------------- */
+
+static bool set_equal(const bhv_set_t *a, const bhv_set_t *b)
+{
+    if (a->count != b->count) {
+        return false;
+    }
+    for (uint8_t i = 0; i < a->count; ++i) {
+        if (a->ids[i] != b->ids[i]) {
+            return false;
+        }
+    }
+    return true;
+}
+
+static bool set_implemented(const bhv_set_t *set, const char *who, spec_text_t *why)
+{
+    for (uint8_t i = 0; i < set->count; ++i) {
+        if (!bhv_implemented(set->ids[i])) {
+            const char *name = bhv_name(set->ids[i]);
+            text_str(why, who);
+            text_str(why, ": heuristic '");
+            text_str(why, name != NULL ? name : "?");
+            text_str(why, "' of the set is not implemented yet");
+            return false;
+        }
+    }
+    return true;
+}
+
+static bool format_set(spec_text_t *t, const bhv_set_t *set)
+{
+    const bhv_set_t t71 = bhv_set_table_7_1(), t72 = bhv_set_table_7_2(), r5 = bhv_set_repository_5();
+    if (set_equal(set, &t71)) {
+        text_str(t, "9");
+        return true;
+    }
+    if (set_equal(set, &t72)) {
+        text_str(t, "8");
+        return true;
+    }
+    if (set_equal(set, &r5)) {
+        text_str(t, "5");
+        return true;
+    }
+    if (set->count == 0u || set->count > BHV_SET_MAX) {
+        return false;
+    }
+    for (uint8_t i = 0; i < set->count; ++i) {
+        const char *name = bhv_name(set->ids[i]);
+        if (name == NULL) {
+            return false;
+        }
+        if (i > 0u) {
+            text_str(t, ",");
+        }
+        text_str(t, name);
+    }
+    return true;
+}
+
+/* ---- Parsing ------------------------------------------------------------ */
+
+/* The controller fields of robot_config_t, filled before any is committed. */
+typedef struct spec_fields {
+    robot_controller_t controller;
+    bhv_id_t heuristic;
+    bhv_set_t set;
+    ctrl_mab_config_t mab;
+} spec_fields_t;
+
+static bool parse_fixed(const char *name, spec_fields_t *f, spec_text_t *why)
+{
+    f->controller = ROBOT_CTRL_FIXED;
+    f->heuristic = bhv_from_name(name);
+    if (f->heuristic == BHV_COUNT) {
+        text_str(why, "no heuristic named '");
+        text_str(why, name);
+        text_str(why, "'");
+        return false;
+    }
+    if (!bhv_implemented(f->heuristic)) {
+        text_str(why, "heuristic '");
+        text_str(why, name);
+        text_str(why, "' is not implemented yet");
+        return false;
+    }
+    return true;
+}
+
+static bool parse_random(const char *set, spec_fields_t *f, spec_text_t *why)
+{
+    f->controller = ROBOT_CTRL_RANDOM;
+    if (!bhv_set_parse(set, &f->set)) {
+        text_str(why, "'");
+        text_str(why, set);
+        text_str(why, "' is not a heuristic set (" SPEC_SET_FORMS ")");
+        return false;
+    }
+    return set_implemented(&f->set, "random", why);
+}
+
+/* Each kind of mab option at most once: false, with the message, for a
+ * second one. */
+static bool once(bool *have, const char *kind, const char *opt, size_t n, spec_text_t *why)
+{
+    if (*have) {
+        text_str(why, "mab: two ");
+        text_str(why, kind);
+        text_str(why, "s given ('");
+        text_mem(why, opt, n);
+        text_str(why, "')");
+        return false;
+    }
+    *have = true;
+    return true;
+}
+
+/* One mab option, the n bytes at opt. */
+static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool have[5], spec_text_t *why)
+{
+    enum { HAVE_SELECT, HAVE_DECIDE, HAVE_SET, HAVE_GAMMA, HAVE_UCB };
+    const int select = word_index(select_words, HH_SELECT_COUNT, opt, n);
+    const int decide = word_index(decide_words, HH_DECIDE_COUNT, opt, n);
+    const size_t gamma_len = strlen(SPEC_GAMMA);
+    if (select >= 0) {
+        if (!once(&have[HAVE_SELECT], "selection method", opt, n, why)) {
+            return false;
+        }
+        f->mab.decision.select = (hh_select_t)select;
+    } else if (decide >= 0) {
+        if (!once(&have[HAVE_DECIDE], "decision method", opt, n, why)) {
+            return false;
+        }
+        f->mab.decision.decide = (hh_decide_t)decide;
+    } else if (token_is(opt, n, SPEC_UCB_ALL) || token_is(opt, n, SPEC_UCB_RAN)) {
+        if (!once(&have[HAVE_UCB], "ucb reading", opt, n, why)) {
+            return false;
+        }
+        f->mab.bandit.ucb_every_arm = token_is(opt, n, SPEC_UCB_ALL);
+    } else if (n >= gamma_len && memcmp(opt, SPEC_GAMMA, gamma_len) == 0) {
+        if (!once(&have[HAVE_GAMMA], "gamma", opt, n, why)) {
+            return false;
+        }
+        float g = 0.0f;
+        if (!parse_decimal(opt + gamma_len, n - gamma_len, &g) || !(g >= 0.0f && g <= SPEC_GAMMA_MAX)) {
+            text_str(why, "mab: '");
+            text_mem(why, opt, n);
+            text_str(why, "': gamma must be a number in [0, 10]");
+            return false;
+        }
+        f->mab.bandit.gamma = g;
+    } else {
+        if (!once(&have[HAVE_SET], "heuristic set", opt, n, why)) {
+            return false;
+        }
+        /* The longest set text (BHV_SET_MAX names and commas) fits here. */
+        char set[BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX];
+        bool ok = n > 0u && n < sizeof set;
+        if (ok) {
+            memcpy(set, opt, n);
+            set[n] = '\0';
+            ok = bhv_set_parse(set, &f->set);
+        }
+        if (!ok) {
+            text_str(why, "mab: '");
+            text_mem(why, opt, n);
+            text_str(why, "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
+                          "heuristic set (" SPEC_SET_FORMS "), gamma=G or ucb=ran|all");
+            return false;
+        }
+    }
+    return true;
+}
+
+/* `options` is "" or ":OPT[:OPT...]". */
+static bool parse_mab(const char *options, spec_fields_t *f, spec_text_t *why)
+{
+    f->controller = ROBOT_CTRL_MAB;
+    f->set = bhv_set_table_7_1();
+    f->mab.decision.select = HH_SELECT_RW;
+    f->mab.decision.decide = HH_DECIDE_VOTE;
+    bool have[5] = { false, false, false, false, false };
+    const char *at = options;
+    while (*at != '\0') { /* at a ':' */
+        const char *opt = at + 1;
+        const char *colon = strchr(opt, ':');
+        const size_t n = colon != NULL ? (size_t)(colon - opt) : strlen(opt);
+        at = opt + n;
+        if (!parse_mab_option(opt, n, f, have, why)) {
+            return false;
+        }
+    }
+    if (f->set.count > HH_BANDIT_ARMS_MAX) {
+        text_str(why, "mab: a set of more than 16 heuristics");
+        return false;
+    }
+    return set_implemented(&f->set, "mab", why);
+}
+
+controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t *cfg,
+                                               char *why, size_t why_cap)
+{
+    spec_text_t msg;
+    text_init(&msg, why, why_cap);
+    if (spec == NULL) {
+        text_str(&msg, "no controller given");
+        return CONTROLLER_SPEC_INVALID;
+    }
+    if (strcmp(spec, "none") == 0) {
+        return CONTROLLER_SPEC_NONE;
+    }
+    spec_fields_t f = {
+        .controller = cfg->controller,
+        .heuristic = cfg->heuristic,
+        .set = cfg->set,
+        .mab = cfg->mab,
+    };
+    bool ok = false;
+    if (starts_with(spec, "fixed:")) {
+        ok = parse_fixed(spec + strlen("fixed:"), &f, &msg);
+    } else if (strcmp(spec, "random") == 0) {
+        ok = parse_random("9", &f, &msg);
+    } else if (starts_with(spec, "random:")) {
+        ok = parse_random(spec + strlen("random:"), &f, &msg);
+    } else if (strcmp(spec, "mab") == 0 || starts_with(spec, "mab:")) {
+        ok = parse_mab(spec + strlen("mab"), &f, &msg);
+    } else {
+        text_str(&msg, "'");
+        text_str(&msg, spec);
+        text_str(&msg, "' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
+    }
+    if (!ok) {
+        return CONTROLLER_SPEC_INVALID;
+    }
+    cfg->controller = f.controller;
+    cfg->heuristic = f.heuristic;
+    cfg->set = f.set;
+    cfg->mab = f.mab;
+    return CONTROLLER_SPEC_OK;
+}
+
+/* ---- Formatting --------------------------------------------------------- */
+
+bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
+{
+    spec_text_t t;
+    text_init(&t, out, cap);
+    bool ok = false;
+    if (cfg->controller == ROBOT_CTRL_FIXED) {
+        const char *name = bhv_name(cfg->heuristic);
+        ok = name != NULL;
+        if (ok) {
+            text_str(&t, "fixed:");
+            text_str(&t, name);
+        }
+    } else if (cfg->controller == ROBOT_CTRL_RANDOM) {
+        text_str(&t, "random:");
+        ok = format_set(&t, &cfg->set);
+    } else if (cfg->controller == ROBOT_CTRL_MAB) {
+        const hh_decision_config_t *d = &cfg->mab.decision;
+        ok = (unsigned)d->select < HH_SELECT_COUNT && (unsigned)d->decide < HH_DECIDE_COUNT;
+        if (ok) {
+            text_str(&t, "mab:");
+            text_str(&t, select_words[d->select]);
+            text_str(&t, ":");
+            text_str(&t, decide_words[d->decide]);
+            text_str(&t, ":");
+            ok = format_set(&t, &cfg->set);
+        }
+        if (ok) {
+            text_str(&t, ":" SPEC_GAMMA);
+            ok = format_decimal(&t, cfg->mab.bandit.gamma);
+        }
+        if (ok) {
+            text_str(&t, ":");
+            text_str(&t, cfg->mab.bandit.ucb_every_arm ? SPEC_UCB_ALL : SPEC_UCB_RAN);
+        }
+    }
+    if (!ok || t.overflow) {
+        text_init(&t, out, cap);
+        return false;
+    }
+    return true;
+}

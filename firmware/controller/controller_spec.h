@@ -1,0 +1,74 @@
+/* The controller-spec grammar: the text that names a robot's controller
+ * (DESIGN.md's controller table), parsed into robot_config_t and written
+ * back. The simulator's --controller, the campaign files, the tests and the
+ * board image all go through here, so the grammar exists once.
+ *
+ *   fixed:NAME      run heuristic NAME forever (bhv_from_name)
+ *   random[:SET]    Simple Random over SET every interval (§4.5.3, no
+ *                   learning); SET is 9, 8, 5 or a comma list of names
+ *                   (bhv_set_parse); default 9
+ *   mab[:OPT...]    the MAB controller (§4.2, §4.4); each OPT is one of
+ *                     sr | gr | rw           selection (§4.2.4)
+ *                     vote | maxsum | maxmin group decision (§4.2.4, §4.4)
+ *                     SET                    as for random
+ *                     gamma=G                Eq. 4.1's UCB weight γ, a
+ *                                            decimal in [0, 10] with at most
+ *                                            9 digits after the point
+ *                     ucb=ran | ucb=all      where Eq. 4.2's M enters
+ *                                            (hh_bandit.h)
+ *                   in any order, each kind at most once. Defaults: rw,
+ *                   vote, 9; γ and the UCB reading as the caller's config
+ *                   had them (robot_default_config: Table 4.2, ucb=ran).
+ *   none            no firmware at all (the simulator's robots stand still
+ *                   unless a test scripts them)
+ *
+ * No heap, no globals: everything is in the caller's buffers. */
+#ifndef SWARMHH_FIRMWARE_CONTROLLER_CONTROLLER_SPEC_H
+#define SWARMHH_FIRMWARE_CONTROLLER_CONTROLLER_SPEC_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "robot/robot.h"
+
+/* A message buffer of strlen(spec) + CONTROLLER_SPEC_WHY_EXTRA bytes holds
+ * any parse error whole (a message quotes at most the spec, or one part of
+ * it, and one heuristic name). */
+#define CONTROLLER_SPEC_WHY_EXTRA 256u
+
+/* Heuristic names are shorter than this (bhv_set_parse reads no longer). */
+#define CONTROLLER_SPEC_NAME_MAX 32u
+
+/* Longest canonical text controller_spec_format writes, NUL included:
+ * "mab:" "rw:" "maxsum:", a set of BHV_SET_MAX names with commas,
+ * ":gamma=10.123456789" and ":ucb=ran". */
+#define CONTROLLER_SPEC_TEXT_MAX (4u + 3u + 7u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 19u + 8u + 1u)
+
+typedef enum controller_spec_result {
+    CONTROLLER_SPEC_OK = 0,     /* cfg's controller fields hold the spec */
+    CONTROLLER_SPEC_NONE,       /* "none": run no firmware; cfg untouched */
+    CONTROLLER_SPEC_INVALID,    /* why holds the reason; cfg untouched */
+    CONTROLLER_SPEC_RESULT_COUNT
+} controller_spec_result_t;
+
+/* Parse `spec` into cfg->controller (ROBOT_CTRL_*), cfg->heuristic
+ * (fixed), cfg->set (random, mab) and cfg->mab (mab: decision.select,
+ * decision.decide, bandit.gamma, bandit.ucb_every_arm); every other field of
+ * *cfg, and those the spec does not set, keep the caller's values. A
+ * heuristic named or in a set must be implemented. On CONTROLLER_SPEC_INVALID
+ * the reason is written to why (NUL-terminated, truncated to why_cap; why
+ * may be NULL when why_cap is 0). */
+controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t *cfg,
+                                               char *why, size_t why_cap);
+
+/* Write cfg's controller as its canonical spec into out (capacity cap,
+ * CONTROLLER_SPEC_TEXT_MAX always suffices): "fixed:NAME", "random:SET" or
+ * "mab:SEL:DEC:SET:gamma=G:ucb=ran|all", a set as 9, 8 or 5 when it is that
+ * table exactly, else a comma list; G the shortest decimal that parses back
+ * to the same float. Parsing the text gives back the same controller fields.
+ * Returns false (out holds "" when cap > 0) if cfg has no spec (a controller,
+ * heuristic or set entry out of range, γ outside [0, 10] or not reachable
+ * with 9 decimals) or out is too small. */
+bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap);
+
+#endif /* SWARMHH_FIRMWARE_CONTROLLER_CONTROLLER_SPEC_H */

@@ -1,0 +1,323 @@
+/* Tests for firmware/controller/controller_spec.c: every form of the
+ * controller grammar, every error with the simulator's text, and
+ * format∘parse giving back the same controller. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "controller/controller_spec.h"
+
+#define WHY_CAP 512u
+
+/* Parse spec into a default config; returns the result, with the message. */
+static controller_spec_result_t parse(const char *spec, robot_config_t *cfg, char why[WHY_CAP])
+{
+    *cfg = robot_default_config();
+    return controller_spec_parse(spec, cfg, why, WHY_CAP);
+}
+
+/* spec must be refused with exactly `expected`, leaving the config as it was. */
+static void expect_error(const char *spec, const char *expected)
+{
+    robot_config_t cfg = robot_default_config();
+    const robot_config_t before = cfg;
+    char why[WHY_CAP];
+    assert_int_equal(controller_spec_parse(spec, &cfg, why, sizeof why), CONTROLLER_SPEC_INVALID);
+    assert_string_equal(why, expected);
+    assert_memory_equal(&cfg, &before, sizeof cfg);
+}
+
+static void test_fixed_name_runs_that_heuristic(void **state)
+{
+    (void)state;
+    robot_config_t cfg;
+    char why[WHY_CAP];
+    assert_int_equal(parse("fixed:circling", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_FIXED);
+    assert_int_equal(cfg.heuristic, BHV_CIRCLING);
+}
+
+static void test_random_defaults_to_table_7_1_and_takes_a_set(void **state)
+{
+    (void)state;
+    robot_config_t cfg;
+    char why[WHY_CAP];
+    const bhv_set_t nine = bhv_set_table_7_1(), eight = bhv_set_table_7_2();
+    assert_int_equal(parse("random", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_RANDOM);
+    assert_int_equal(cfg.set.count, nine.count);
+    assert_memory_equal(cfg.set.ids, nine.ids, nine.count * sizeof nine.ids[0]);
+
+    assert_int_equal(parse("random:8", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_memory_equal(cfg.set.ids, eight.ids, eight.count * sizeof eight.ids[0]);
+
+    assert_int_equal(parse("random:exploring,circling,sweeping", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.set.count, 3);
+    assert_int_equal(cfg.set.ids[0], BHV_EXPLORING);
+    assert_int_equal(cfg.set.ids[2], BHV_SWEEPING);
+}
+
+static void test_mab_alone_is_rw_vote_nine_with_the_callers_gamma_and_ucb(void **state)
+{
+    (void)state;
+    robot_config_t cfg = robot_default_config();
+    cfg.set = bhv_set_repository_5();             /* mab resets the set to 9 */
+    cfg.mab.decision.select = HH_SELECT_GR;       /* ... and the methods to rw, vote */
+    cfg.mab.decision.decide = HH_DECIDE_MAXMIN;
+    cfg.mab.bandit.gamma = 0.25f;                 /* ... but keeps γ and the UCB reading */
+    cfg.mab.bandit.ucb_every_arm = true;
+    char why[WHY_CAP];
+    assert_int_equal(controller_spec_parse("mab", &cfg, why, sizeof why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_MAB);
+    assert_int_equal(cfg.set.count, 9);
+    assert_int_equal(cfg.mab.decision.select, HH_SELECT_RW);
+    assert_int_equal(cfg.mab.decision.decide, HH_DECIDE_VOTE);
+    assert_true(cfg.mab.bandit.gamma == 0.25f);
+    assert_true(cfg.mab.bandit.ucb_every_arm);
+}
+
+static void test_mab_options_in_any_order(void **state)
+{
+    (void)state;
+    robot_config_t cfg;
+    char why[WHY_CAP];
+    assert_int_equal(parse("mab:ucb=all:5:maxsum:gamma=0.5:sr", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.mab.decision.select, HH_SELECT_SR);
+    assert_int_equal(cfg.mab.decision.decide, HH_DECIDE_MAXSUM);
+    assert_int_equal(cfg.set.count, 5);
+    assert_true(cfg.mab.bandit.gamma == 0.5f);
+    assert_true(cfg.mab.bandit.ucb_every_arm);
+
+    assert_int_equal(parse("mab:gr:maxmin:exploring,flocking:ucb=ran", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.mab.decision.select, HH_SELECT_GR);
+    assert_int_equal(cfg.mab.decision.decide, HH_DECIDE_MAXMIN);
+    assert_int_equal(cfg.set.count, 2);
+    assert_int_equal(cfg.set.ids[1], BHV_FLOCKING);
+    assert_false(cfg.mab.bandit.ucb_every_arm);
+}
+
+static void test_none_runs_no_firmware_and_leaves_the_config(void **state)
+{
+    (void)state;
+    robot_config_t cfg = robot_default_config();
+    const robot_config_t before = cfg;
+    char why[WHY_CAP];
+    assert_int_equal(controller_spec_parse("none", &cfg, why, sizeof why), CONTROLLER_SPEC_NONE);
+    assert_memory_equal(&cfg, &before, sizeof cfg);
+}
+
+static void test_every_error_has_the_simulators_text(void **state)
+{
+    (void)state;
+    expect_error("teleport", "'teleport' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
+    expect_error("", "'' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
+    expect_error("mabx", "'mabx' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
+    expect_error("fixed:teleporting", "no heuristic named 'teleporting'");
+    expect_error("fixed:", "no heuristic named ''");
+    expect_error("random:", "'' is not a heuristic set (9, 8, 5 or a comma list of names)");
+    expect_error("random:7", "'7' is not a heuristic set (9, 8, 5 or a comma list of names)");
+    expect_error("random:exploring,", "'exploring,' is not a heuristic set (9, 8, 5 or a comma list of names)");
+    expect_error("mab:xx", "mab: 'xx' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
+                           "heuristic set (9, 8, 5 or a comma list of names), gamma=G or ucb=ran|all");
+    expect_error("mab:", "mab: '' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
+                         "heuristic set (9, 8, 5 or a comma list of names), gamma=G or ucb=ran|all");
+    expect_error("mab:rw:gr", "mab: two selection methods given ('gr')");
+    expect_error("mab:vote:maxsum", "mab: two decision methods given ('maxsum')");
+    expect_error("mab:9:5", "mab: two heuristic sets given ('5')");
+    expect_error("mab:9:xx", "mab: two heuristic sets given ('xx')"); /* the kind is counted first */
+    expect_error("mab:ucb=all:ucb=ran", "mab: two ucb readings given ('ucb=ran')");
+    expect_error("mab:gamma=1:gamma=2", "mab: two gammas given ('gamma=2')");
+    expect_error("mab:gamma=-1", "mab: 'gamma=-1': gamma must be a number in [0, 10]");
+    expect_error("mab:gamma=x", "mab: 'gamma=x': gamma must be a number in [0, 10]");
+    expect_error("mab:gamma=", "mab: 'gamma=': gamma must be a number in [0, 10]");
+    expect_error("mab:gamma=10.5", "mab: 'gamma=10.5': gamma must be a number in [0, 10]");
+    expect_error("mab:gamma=0.1234567891", "mab: 'gamma=0.1234567891': gamma must be a number in [0, 10]");
+}
+
+static void test_a_long_message_is_cut_to_the_buffer_and_terminated(void **state)
+{
+    (void)state;
+    robot_config_t cfg = robot_default_config();
+    char why[8];
+    memset(why, 'x', sizeof why);
+    assert_int_equal(controller_spec_parse("fixed:teleporting", &cfg, why, sizeof why), CONTROLLER_SPEC_INVALID);
+    assert_string_equal(why, "no heur");
+    assert_int_equal(controller_spec_parse("bogus", &cfg, NULL, 0u), CONTROLLER_SPEC_INVALID);
+}
+
+static void test_spec_length_plus_extra_holds_any_message(void **state)
+{
+    (void)state;
+    /* The longest fixed text quotes one option of the spec. */
+    const char *spec = "mab:this-is-no-option-at-all";
+    const size_t cap = strlen(spec) + CONTROLLER_SPEC_WHY_EXTRA;
+    char *why = malloc(cap);
+    assert_non_null(why);
+    robot_config_t cfg = robot_default_config();
+    assert_int_equal(controller_spec_parse(spec, &cfg, why, cap), CONTROLLER_SPEC_INVALID);
+    assert_non_null(strstr(why, "gamma=G or ucb=ran|all")); /* the end arrived */
+    free(why);
+}
+
+/* The decimal reader rounds as a correctly rounding strtof does. */
+static void test_gamma_is_the_float_strtof_gives(void **state)
+{
+    (void)state;
+    const char *texts[] = { "0", "0.9", "0.5", "1", "10", "2.5", ".5", "5.", "0.1", "0.3", "3.14159265",
+                            "0.000000001", "9.999999999", "7.123456789", "0.333333333", "1.000000059",
+                            "1.000000060", "0.100000001", "00000000000000000000009" };
+    for (size_t i = 0; i < sizeof texts / sizeof texts[0]; ++i) {
+        char spec[64];
+        snprintf(spec, sizeof spec, "mab:gamma=%s", texts[i]);
+        robot_config_t cfg;
+        char why[WHY_CAP];
+        assert_int_equal(parse(spec, &cfg, why), CONTROLLER_SPEC_OK);
+        const float want = strtof(texts[i], NULL);
+        assert_memory_equal(&cfg.mab.bandit.gamma, &want, sizeof want);
+    }
+    /* Every 9-decimal step near 1, where ties and near-ties of float are dense. */
+    for (unsigned k = 0; k < 2000u; ++k) {
+        char number[32], spec[64];
+        snprintf(number, sizeof number, "1.%09u", 99000000u + k * 3u);
+        snprintf(spec, sizeof spec, "mab:gamma=%s", number);
+        robot_config_t cfg;
+        char why[WHY_CAP];
+        assert_int_equal(parse(spec, &cfg, why), CONTROLLER_SPEC_OK);
+        const float want = strtof(number, NULL);
+        assert_memory_equal(&cfg.mab.bandit.gamma, &want, sizeof want);
+    }
+}
+
+static void expect_format(const robot_config_t *cfg, const char *expected)
+{
+    char text[CONTROLLER_SPEC_TEXT_MAX];
+    assert_true(controller_spec_format(cfg, text, sizeof text));
+    assert_string_equal(text, expected);
+}
+
+static void test_format_writes_the_canonical_spec(void **state)
+{
+    (void)state;
+    robot_config_t cfg;
+    char why[WHY_CAP];
+    assert_int_equal(parse("fixed:raster_v", &cfg, why), CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "fixed:raster_v");
+    assert_int_equal(parse("random", &cfg, why), CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "random:9");
+    assert_int_equal(parse("random:circling,exploring", &cfg, why), CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "random:circling,exploring");
+    assert_int_equal(parse("mab", &cfg, why), CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=ran"); /* Table 4.2's γ */
+    assert_int_equal(parse("mab:rw:vote:9:ucb=all:gamma=0.5", &cfg, why), CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.5:ucb=all");
+    assert_int_equal(parse("mab:gr:maxmin:8:gamma=10", &cfg, why), CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "mab:gr:maxmin:8:gamma=10:ucb=ran");
+    assert_int_equal(parse("mab:sr:maxsum:exploring,circling,neighbourhood:gamma=0.000000001", &cfg, why),
+                     CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "mab:sr:maxsum:exploring,circling,neighbourhood:gamma=0.000000001:ucb=ran");
+}
+
+/* The controller fields the spec names compare equal after a round trip. */
+static void assert_same_controller(const robot_config_t *a, const robot_config_t *b)
+{
+    assert_int_equal(a->controller, b->controller);
+    if (a->controller == ROBOT_CTRL_FIXED) {
+        assert_int_equal(a->heuristic, b->heuristic);
+        return;
+    }
+    assert_int_equal(a->set.count, b->set.count);
+    assert_memory_equal(a->set.ids, b->set.ids, a->set.count * sizeof a->set.ids[0]);
+    if (a->controller == ROBOT_CTRL_MAB) {
+        assert_int_equal(a->mab.decision.select, b->mab.decision.select);
+        assert_int_equal(a->mab.decision.decide, b->mab.decision.decide);
+        assert_memory_equal(&a->mab.bandit.gamma, &b->mab.bandit.gamma, sizeof a->mab.bandit.gamma);
+        assert_int_equal(a->mab.bandit.ucb_every_arm, b->mab.bandit.ucb_every_arm);
+    }
+}
+
+static void test_parse_of_format_gives_back_the_controller(void **state)
+{
+    (void)state;
+    const char *specs[] = { "fixed:bridging_h", "fixed:neighbourhood", "random", "random:5",
+                            "random:sweeping,raster_h,bridging_v", "mab", "mab:sr:maxmin:9",
+                            "mab:gr:maxsum:9", "mab:rw:maxsum:5", "mab:gr:vote:8",
+                            "mab:rw:vote:9:ucb=all:gamma=0.5", "mab:gamma=0.1", "mab:gamma=3.333333333",
+                            "mab:gamma=9.999999999", "mab:gamma=0.000123457:flocking,circling" };
+    for (size_t i = 0; i < sizeof specs / sizeof specs[0]; ++i) {
+        robot_config_t first, again;
+        char why[WHY_CAP], text[CONTROLLER_SPEC_TEXT_MAX], text_again[CONTROLLER_SPEC_TEXT_MAX];
+        assert_int_equal(parse(specs[i], &first, why), CONTROLLER_SPEC_OK);
+        assert_true(controller_spec_format(&first, text, sizeof text));
+        assert_int_equal(parse(text, &again, why), CONTROLLER_SPEC_OK);
+        assert_same_controller(&first, &again);
+        assert_true(controller_spec_format(&again, text_again, sizeof text_again));
+        assert_string_equal(text, text_again); /* canonical: a fixed point */
+    }
+}
+
+static void test_format_refuses_what_has_no_spec(void **state)
+{
+    (void)state;
+    robot_config_t cfg = robot_default_config();
+    char text[CONTROLLER_SPEC_TEXT_MAX];
+    cfg.controller = ROBOT_CTRL_MAB;
+    cfg.mab.bandit.gamma = 11.0f;
+    assert_false(controller_spec_format(&cfg, text, sizeof text));
+    assert_string_equal(text, "");
+    cfg.mab.bandit.gamma = 0.9f;
+    cfg.set.count = 0u;
+    assert_false(controller_spec_format(&cfg, text, sizeof text));
+    cfg.controller = ROBOT_CTRL_COUNT;
+    assert_false(controller_spec_format(&cfg, text, sizeof text));
+    cfg.controller = ROBOT_CTRL_FIXED;
+    cfg.heuristic = BHV_COUNT;
+    assert_false(controller_spec_format(&cfg, text, sizeof text));
+    cfg.heuristic = BHV_EXPLORING;
+    char small[6]; /* "fixed:exploring" does not fit */
+    assert_false(controller_spec_format(&cfg, small, sizeof small));
+    assert_string_equal(small, "");
+}
+
+/* CONTROLLER_SPEC_TEXT_MAX assumes names shorter than CONTROLLER_SPEC_NAME_MAX. */
+static void test_the_longest_spec_fits_text_max(void **state)
+{
+    (void)state;
+    robot_config_t cfg = robot_default_config();
+    cfg.controller = ROBOT_CTRL_MAB;
+    cfg.mab.decision.decide = HH_DECIDE_MAXSUM;
+    cfg.mab.bandit.gamma = 7.123456789f;
+    cfg.set.count = 0u;
+    for (unsigned i = 0; i < BHV_COUNT; ++i) {
+        assert_non_null(bhv_name((bhv_id_t)i));
+        assert_true(strlen(bhv_name((bhv_id_t)i)) < CONTROLLER_SPEC_NAME_MAX);
+        cfg.set.ids[cfg.set.count++] = (bhv_id_t)i;
+    }
+    char text[CONTROLLER_SPEC_TEXT_MAX];
+    assert_true(controller_spec_format(&cfg, text, sizeof text));
+    assert_true(strlen(text) < CONTROLLER_SPEC_TEXT_MAX);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fixed_name_runs_that_heuristic),
+        cmocka_unit_test(test_random_defaults_to_table_7_1_and_takes_a_set),
+        cmocka_unit_test(test_mab_alone_is_rw_vote_nine_with_the_callers_gamma_and_ucb),
+        cmocka_unit_test(test_mab_options_in_any_order),
+        cmocka_unit_test(test_none_runs_no_firmware_and_leaves_the_config),
+        cmocka_unit_test(test_every_error_has_the_simulators_text),
+        cmocka_unit_test(test_a_long_message_is_cut_to_the_buffer_and_terminated),
+        cmocka_unit_test(test_spec_length_plus_extra_holds_any_message),
+        cmocka_unit_test(test_gamma_is_the_float_strtof_gives),
+        cmocka_unit_test(test_format_writes_the_canonical_spec),
+        cmocka_unit_test(test_parse_of_format_gives_back_the_controller),
+        cmocka_unit_test(test_format_refuses_what_has_no_spec),
+        cmocka_unit_test(test_the_longest_spec_fits_text_max),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
