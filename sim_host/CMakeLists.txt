@@ -14,6 +14,10 @@ add_library(swarmhh_sim STATIC
   env/dirt_field.cpp
   sensors/sensing.cpp
   radio/radio_channel.cpp
+  sim/sim_config.cpp
+  sim/sim_robot.cpp
+  sim/world.cpp
+  sim/interval_metrics.cpp
   sim/simulation.cpp
   ${PROJECT_SOURCE_DIR}/hal/sim/hal_sim.cpp
 )

@@ -1,0 +1,55 @@
+// Interval metrics: closing an interval into its row, and the firmware's
+// reward filled in once it has reported it.
+#include "sim/interval_metrics.hpp"
+
+#include "radio/radio_channel.hpp"
+#include "sim/sim_robot.hpp"
+
+namespace swarmhh::sim {
+
+void IntervalMetrics::close(double end_s, const std::vector<std::unique_ptr<SimRobot>> &robots,
+                            const RadioChannel &radio, int falls_total)
+{
+    row_ = IntervalRow{};
+    row_.interval = interval_;
+    row_.end_s = end_s;
+    for (const auto &r : robots) {
+        IntervalRow::PerRobot pr;
+        double &cleaned = cleaned_m2_[static_cast<size_t>(r->index())];
+        pr.cleaned_m2 = cleaned;
+        pr.cleaned_total_m2 = r->cleaned_m2();
+        pr.heuristic = r->mind().heuristic;
+        pr.fallen = r->fallen();
+        const RadioStats &st = radio.stats_of(r->index());
+        pr.msgs_sent = st.sent;
+        pr.msgs_dropped = st.dropped_total();
+        row_.team_cleaned_m2 += pr.cleaned_m2;
+        row_.team_cleaned_total_m2 += pr.cleaned_total_m2;
+        row_.robots.push_back(pr);
+        cleaned = 0.0;
+    }
+    row_.falls_total = falls_total;
+    row_.decisions = static_cast<int>(consensus_s_.size());
+    if (!consensus_s_.empty()) {
+        double sum = 0.0;
+        for (double t : consensus_s_) sum += t;
+        row_.consensus_s = sum / static_cast<double>(consensus_s_.size());
+    }
+    consensus_s_.clear();
+    row_.msgs_sent = radio.stats().sent;
+    row_.msgs_dropped = radio.stats().dropped_total();
+    pending_ = true;
+    interval_++;
+}
+
+const IntervalRow &IntervalMetrics::take(const std::vector<std::unique_ptr<SimRobot>> &robots)
+{
+    for (size_t i = 0; i < robots.size(); ++i) {
+        const RobotMind &m = robots[i]->mind();
+        row_.robots[i].reward = m.last_interval == row_.interval ? m.last_reward : 0.0f;
+    }
+    pending_ = false;
+    return row_;
+}
+
+}  // namespace swarmhh::sim

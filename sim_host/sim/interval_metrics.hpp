@@ -1,0 +1,73 @@
+// Interval metrics: every interval T (Table 4.2), what each robot and the
+// team cleaned by ground truth, the firmware's own reward for it, falls,
+// group decisions and radio figures, as one IntervalRow for the writers.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace swarmhh::sim {
+
+class RadioChannel;
+class SimRobot;
+
+// One interval's figures, ready for the metrics writers.
+struct IntervalRow {
+    int interval = 0;
+    double end_s = 0.0;
+    struct PerRobot {
+        double cleaned_m2 = 0.0;      // ground truth, this interval
+        double cleaned_total_m2 = 0.0;
+        float reward = 0.0f;          // the firmware's own, this interval
+        int heuristic = -1;
+        bool fallen = false;
+        uint64_t msgs_sent = 0;       // cumulative
+        uint64_t msgs_dropped = 0;    // cumulative, at this robot as receiver or sender
+    };
+    std::vector<PerRobot> robots;
+    double team_cleaned_m2 = 0.0;
+    double team_cleaned_total_m2 = 0.0;
+    int falls_total = 0;
+    // Group decisions (MAB controller) that ended in this interval, counted
+    // at the robot that led each (group_decision_t ROLE_LED), and their mean
+    // time from proposal to agreement [s] (Table 7.3); NaN with none.
+    int decisions = 0;
+    double consensus_s = std::numeric_limits<double>::quiet_NaN();
+    uint64_t msgs_sent = 0;
+    uint64_t msgs_dropped = 0;
+};
+
+// Collects one interval's figures while it runs, closes it into a row, and
+// hands the row out once the firmware has reported its reward for it (at
+// its next tick: the firmware closes its own interval T at the same time).
+class IntervalMetrics {
+public:
+    IntervalMetrics() = default;
+    explicit IntervalMetrics(int robots) : cleaned_m2_(static_cast<size_t>(robots), 0.0) {}
+
+    // Ground truth: robot i cleaned m2 this tick.
+    void add_cleaned(int robot, double m2) { cleaned_m2_[static_cast<size_t>(robot)] += m2; }
+    // A group decision that one of the robots led has ended, taking
+    // consensus_s from proposal to agreement.
+    void add_decision(double consensus_s) { consensus_s_.push_back(consensus_s); }
+
+    // Close the interval that ends at end_s; the row waits for the rewards.
+    void close(double end_s, const std::vector<std::unique_ptr<SimRobot>> &robots, const RadioChannel &radio,
+               int falls_total);
+    // A closed row is waiting for take().
+    bool pending() const { return pending_; }
+    // The closed row, each robot's reward the one its firmware reported for
+    // that interval (0 if it reported none); no longer pending.
+    const IntervalRow &take(const std::vector<std::unique_ptr<SimRobot>> &robots);
+
+private:
+    int interval_ = 0;
+    bool pending_ = false;
+    std::vector<double> cleaned_m2_;   // per robot, since the last close
+    std::vector<double> consensus_s_;  // led decisions ended since the last close
+    IntervalRow row_;
+};
+
+}  // namespace swarmhh::sim

@@ -1,0 +1,154 @@
+// The simulated robot's HAL: each hal_ops_t call answered from the world,
+// the dirt field, the radio channel and the sensor models, with their noise.
+#include "sim/sim_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/simulation.hpp"
+
+extern "C" {
+#include "swarmhh/proto/payload.h"
+#include "swarmhh_telemetry_group_decision_t.h"
+#include "swarmhh_telemetry_interval_reward_t.h"
+#include "swarmhh_telemetry_robot_heuristic_t.h"
+}
+
+namespace swarmhh::sim {
+namespace {
+
+float gauss(Rng &rng, float sigma) { return sigma * static_cast<float>(rng.normal()); }
+
+}  // namespace
+
+SimRobot::SimRobot(Simulation &sim, int index, uint64_t seed)
+    : sim_(sim),
+      index_(index),
+      sensor_rng_(make_rng(seed, RngStream::kSensorBase, static_cast<uint64_t>(index))),
+      fw_rng_(make_rng(seed, RngStream::kFirmwareBase, static_cast<uint64_t>(index)))
+{
+    hal_ = hal_sim_bind(this);
+}
+
+Pose SimRobot::pose() const { return pose_; }
+
+void SimRobot::hal_motor_set(float left_radps, float right_radps)
+{
+    const float lim = HAL_WHEEL_MAX_RADPS;  // hal.h: clamped to V_max / R
+    left_ = std::isfinite(left_radps) ? std::clamp(left_radps, -lim, lim) : 0.0f;
+    right_ = std::isfinite(right_radps) ? std::clamp(right_radps, -lim, lim) : 0.0f;
+}
+
+void SimRobot::hal_ir_read(float proximity[HAL_IR_COUNT])
+{
+    ir_ring(sim_.index_, sim_.layout_, index_, pose(), sim_.cfg_.geometry, proximity);
+    if (sim_.cfg_.noise.enabled) add_unit_noise(proximity, HAL_IR_COUNT, sim_.cfg_.noise.ir_sigma, sensor_rng_);
+}
+
+bool SimRobot::hal_gap_read(hal_gap_sensor_t which)
+{
+    if (which >= HAL_GAP_COUNT) return false;
+    bool gap = sim_.layout_.over_gap(gap_sensor_point(pose(), which == HAL_GAP_FRONT, sim_.cfg_.geometry));
+    if (sim_.cfg_.noise.enabled && sim_.cfg_.noise.gap_flip_prob > 0.0f &&
+        sensor_rng_.bernoulli(sim_.cfg_.noise.gap_flip_prob))
+        gap = !gap;
+    return gap;
+}
+
+void SimRobot::hal_dirt_read(float dirt[HAL_DIRT_COUNT])
+{
+    dirt_cameras(sim_.dirt_, sim_.dirt_cone_, pose(), dirt);
+    if (sim_.cfg_.noise.enabled) add_unit_noise(dirt, HAL_DIRT_COUNT, sim_.cfg_.noise.dirt_sigma, sensor_rng_);
+}
+
+hal_status_t SimRobot::hal_gripper_connect()
+{
+    if (gripped_ >= 0) return HAL_ERR_BUSY;
+    const int j = sim_.aligned_in_front(index_);
+    if (j < 0) return HAL_ERR_NOT_ALIGNED;
+    if (sim_.robot(j).gripped_ == index_) return HAL_ERR_BUSY;  // already joined, by its gripper
+    joint_ = sim_.world_->weld(body_, sim_.robot(j).body_);
+    gripped_ = j;
+    return HAL_OK;
+}
+
+void SimRobot::hal_gripper_disconnect()
+{
+    if (gripped_ < 0) return;
+    sim_.world_->unweld(joint_);
+    gripped_ = -1;
+    joint_ = kNoJoint;
+}
+
+hal_gripper_state_t SimRobot::hal_gripper_state()
+{
+    return gripped_ >= 0 ? HAL_GRIPPER_CONNECTED : HAL_GRIPPER_OPEN;
+}
+
+hal_led_t SimRobot::hal_gripper_camera()
+{
+    const int j = sim_.aligned_in_front(index_);
+    return j < 0 ? HAL_LED_OFF : sim_.robot(j).led_;
+}
+
+void SimRobot::hal_led_set(hal_led_t colour)
+{
+    // Other robots' gripper cameras see the colour at once; the telemetry
+    // reports the colour each robot shows at the end of a tick
+    // (Simulation::emit_led_changes), not the order of the firmware's writes.
+    if (colour >= HAL_LED_COUNT) return;
+    led_ = colour;
+}
+
+hal_status_t SimRobot::hal_radio_send(hal_radio_channel_t channel, const uint8_t *frame, size_t len)
+{
+    return sim_.radio_.send(index_, pose().p, channel, frame, len, sim_.now_us_);
+}
+
+size_t SimRobot::hal_radio_receive(hal_radio_channel_t channel, uint8_t *buf, size_t cap)
+{
+    return sim_.radio_.receive(index_, channel, buf, cap);
+}
+
+hal_position_t SimRobot::hal_gps_read()
+{
+    const Pose p = pose();
+    hal_position_t out{p.p.x, p.p.y};
+    if (sim_.cfg_.noise.enabled) {
+        out.x_m += gauss(sensor_rng_, sim_.cfg_.noise.gps_sigma_m);
+        out.y_m += gauss(sensor_rng_, sim_.cfg_.noise.gps_sigma_m);
+    }
+    return out;
+}
+
+float SimRobot::hal_compass_read()
+{
+    float h = pose().heading_rad;
+    if (sim_.cfg_.noise.enabled) h = wrap_angle(h + gauss(sensor_rng_, sim_.cfg_.noise.compass_sigma_rad));
+    return h;
+}
+
+uint32_t SimRobot::hal_clock_ms() { return static_cast<uint32_t>(sim_.now_us_ / 1000); }
+uint32_t SimRobot::hal_random_u32() { return fw_rng_.next_u32(); }
+
+void SimRobot::hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len)
+{
+    // Learn what the firmware says of itself; pass everything on.
+    proto_msg_t m;
+    if (type_id < PROTO_TYPE_COUNT &&
+        proto_payload_decode(static_cast<proto_type_t>(type_id), payload, len, &m) == PROTO_FRAME_OK) {
+        if (type_id == PROTO_TYPE_ROBOT_HEURISTIC) {
+            mind_.heuristic = m.robot_heuristic.heuristic;
+            mind_.locked = m.robot_heuristic.locked != 0;
+        } else if (type_id == PROTO_TYPE_INTERVAL_REWARD) {
+            mind_.last_interval = m.interval_reward.interval;
+            mind_.last_reward = m.interval_reward.reward;
+        } else if (type_id == PROTO_TYPE_GROUP_DECISION &&
+                   m.group_decision.role == SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_LED) {
+            sim_.metrics_.add_decision(static_cast<double>(m.group_decision.consensus_ms) / 1000.0);
+        }
+    }
+    sim_.emit(index_, type_id, payload, len);
+}
+
+}  // namespace swarmhh::sim

@@ -1,0 +1,102 @@
+// The simulated robot: one body in the world and the HAL its firmware runs
+// on (software in the loop). Every hal_ops_t call of the firmware lands in
+// a SimRobot method, which answers from the Simulation's world, dirt, radio
+// and sensor models. The simulator learns the firmware's mind only from its
+// telemetry (DESIGN.md invariant 8); firmware() is for tests.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "core/rng.hpp"
+#include "hal_sim.hpp"
+#include "physics/physics_world.hpp"
+
+extern "C" {
+#include "robot/robot.h"
+}
+
+namespace swarmhh::sim {
+
+class Simulation;
+
+// What the robot's own telemetry says about its mind (DESIGN.md 8): the
+// simulator shows nothing else of the firmware.
+struct RobotMind {
+    int heuristic = -1;
+    bool locked = false;
+    int32_t last_interval = -1;
+    float last_reward = 0.0f;        // Eq. 3.4 f of the last interval [m/s]
+};
+
+// A test's stand-in for the firmware: called every tick with the robot's HAL.
+using ScriptFn = std::function<void(const hal_t *hal, uint64_t tick)>;
+
+class SimRobot final : public HalSimBackend {
+public:
+    SimRobot(Simulation &sim, int index, uint64_t seed);
+
+    int index() const { return index_; }
+    uint16_t id() const { return static_cast<uint16_t>(index_ + 1); }
+    bool alive() const { return alive_; }
+    bool failed() const { return failed_; }  // stopped by SimConfig::failures
+    bool fallen() const { return fallen_; }
+    bool removed() const { return removed_; }   // taken out by a test (Simulation::remove_robot)
+    double fell_at_s() const { return fell_at_s_; }
+    // Where the robot is; for a fallen robot, where it fell.
+    Pose pose() const;
+    hal_led_t led() const { return led_; }
+    int gripping() const { return gripped_; }  // index of the robot our gripper holds, -1 none
+    const RobotMind &mind() const { return mind_; }
+    double cleaned_m2() const { return cleaned_m2_; }
+    const robot_t *firmware() const { return has_fw_ ? &fw_ : nullptr; }
+    float wheel_left_radps() const { return left_; }
+    float wheel_right_radps() const { return right_; }
+
+    // HalSimBackend: the firmware's view of the world.
+    uint16_t hal_robot_id() override { return id(); }
+    void hal_motor_set(float left_radps, float right_radps) override;
+    void hal_ir_read(float proximity[HAL_IR_COUNT]) override;
+    bool hal_gap_read(hal_gap_sensor_t which) override;
+    void hal_dirt_read(float dirt[HAL_DIRT_COUNT]) override;
+    hal_status_t hal_gripper_connect() override;
+    void hal_gripper_disconnect() override;
+    hal_gripper_state_t hal_gripper_state() override;
+    hal_led_t hal_gripper_camera() override;
+    void hal_led_set(hal_led_t colour) override;
+    hal_status_t hal_radio_send(hal_radio_channel_t channel, const uint8_t *frame, size_t len) override;
+    size_t hal_radio_receive(hal_radio_channel_t channel, uint8_t *buf, size_t cap) override;
+    hal_position_t hal_gps_read() override;
+    float hal_compass_read() override;
+    uint32_t hal_clock_ms() override;
+    uint32_t hal_random_u32() override;
+    void hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len) override;
+
+private:
+    friend class Simulation;
+    Simulation &sim_;
+    int index_;
+    BodyId body_ = kNoBody;
+    bool alive_ = true;
+    bool failed_ = false;
+    bool fallen_ = false;
+    bool removed_ = false;
+    double fell_at_s_ = 0.0;
+    hal_t hal_{};
+    robot_t fw_{};
+    bool has_fw_ = false;
+    ScriptFn script_;
+    Rng sensor_rng_;
+    Rng fw_rng_;
+    hal_led_t led_ = HAL_LED_OFF;
+    hal_led_t led_reported_ = HAL_LED_OFF;  // as last written to the telemetry
+    int gripped_ = -1;
+    JointId joint_ = kNoJoint;
+    float left_ = 0.0f, right_ = 0.0f;
+    Pose tick_start_;
+    Pose pose_;           // after the last physics step (or where it fell)
+    RobotMind mind_;
+    double cleaned_m2_ = 0.0;
+};
+
+}  // namespace swarmhh::sim
