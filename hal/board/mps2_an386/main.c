@@ -7,6 +7,7 @@
 #include <stdint.h>
 
 #include "console.h"
+#include "controller/controller_spec.h"
 #include "fmt.h"
 #include "hal_board.h"
 #include "robot/robot.h"
@@ -20,6 +21,9 @@
 #define SMOKE_MILLI 1000.0f    /* console prints SI values ×1000 */
 #define SMOKE_INTERVAL_MS 1000u /* the MAB controller's interval T in this run */
 #define SMOKE_DECIDE_MS 500u    /* a lone decision takes one 256 ms reply window, within this */
+/* The MAB controller (§4.2) over three heuristics, in the grammar the
+ * simulator takes (controller/controller_spec.h). */
+#define SMOKE_CONTROLLER "mab:exploring,circling,neighbourhood"
 
 static void smoke_fmt_pose(fmt_line_t *line, const hal_board_t *board, const robot_t *robot)
 {
@@ -78,15 +82,15 @@ int main(void)
     hal_board_t board;
     hal_board_init(&board, &board_cfg);
 
-    /* The MAB controller (§4.2), with a 1 s interval so the short run makes
+    /* SMOKE_CONTROLLER, with a 1 s interval so the short run makes
      * decisions: alone on the board, each one proposes, waits out its
      * reply window and decides by itself. */
     robot_config_t robot_cfg = robot_default_config();
-    robot_cfg.controller = ROBOT_CTRL_MAB;
     robot_cfg.reward.interval_ms = SMOKE_INTERVAL_MS;
-    (void)bhv_set_parse("exploring,circling,neighbourhood", &robot_cfg.set);
+    char why[sizeof SMOKE_CONTROLLER + CONTROLLER_SPEC_WHY_EXTRA];
+    const bool spec_ok = controller_spec_parse(SMOKE_CONTROLLER, &robot_cfg, why, sizeof why) == CONTROLLER_SPEC_OK;
     robot_t robot;
-    const bool robot_ready = robot_init(&robot, &board.hal, &robot_cfg);
+    const bool robot_ready = spec_ok && robot_init(&robot, &board.hal, &robot_cfg);
 
     fmt_line_t line;
     fmt_init(&line);
@@ -105,9 +109,19 @@ int main(void)
     fmt_str(&line, " mm");
     console_line(&line);
 
+    if (!spec_ok) {
+        return smoke_fail(0u, why);
+    }
     if (!robot_ready) {
         return smoke_fail(0u, "robot_init refused the configured heuristic");
     }
+
+    /* The controller as text, written back from the configuration. */
+    char controller[CONTROLLER_SPEC_TEXT_MAX];
+    fmt_init(&line);
+    fmt_str(&line, "controller: ");
+    fmt_str(&line, controller_spec_format(&robot_cfg, controller, sizeof controller) ? controller : "(no spec)");
+    console_line(&line);
     if (robot_cfg.control_period_ms == 0u) {
         return smoke_fail(0u, "control_period_ms is 0: time would not advance");
     }
