@@ -111,8 +111,8 @@ int run(int argc, char **argv)
                    "fixed:NAME (one heuristic forever, e.g. fixed:exploring), random[:SET] (a random heuristic of "
                    "SET = 9, 8, 5 or a comma list of names every interval), mab[:OPT...] (bandit learner with a group "
                    "decision; OPT: sr|gr|rw selection, vote|maxsum|maxmin decision, a SET, gamma=G (Eq. 4.1's UCB "
-                   "weight), ucb=ran|all (M in the score of the heuristic that ran, or every heuristic's at "
-                   "selection); defaults rw, vote, 9, gamma 0.9, ucb=ran; "
+                   "weight, a decimal in [0, 10]), ucb=ran|all (M in the score of the heuristic that ran, or "
+                   "every heuristic's at selection); defaults rw, vote, 9, gamma 0.9, ucb=ran; "
                    "e.g. mab:gr:maxsum:5), or none (no firmware)");
     app.add_option("--seconds", cfg.seconds, "Simulated time to run [s]")->check(kPositive);
     app.add_option("--seed", cfg.seed, "Seed: a run is a pure function of its flags and seed")->check(kUnsigned);

@@ -18,13 +18,14 @@
 #include "core/geom.hpp"
 #include "core/rng.hpp"
 #include "env/layout.hpp"
+#include "swarmhh/hal/robot_facts.h"
 
 namespace swarmhh::sim {
 
 struct CleaningParams {
-    float pass_fraction = 0.149f;   // §3.2.1: collected per pass at V_max
-    float v_max_mps = 0.5f;         // Table 3.1
-    float max_rate_m2ps = 0.0745f;  // Table 3.1: maximum cleaning speed
+    float pass_fraction = HAL_CLEAN_PASS_FRACTION;  // §3.2.1: collected per pass at V_max
+    float v_max_mps = HAL_V_MAX_MPS;                // Table 3.1
+    float max_rate_m2ps = HAL_CLEAN_RATE_MAX_M2PS;  // Table 3.1: maximum cleaning speed
     // Head width [m] that makes both figures hold (see above).
     float head_width_m() const { return max_rate_m2ps / (v_max_mps * pass_fraction); }
 };

@@ -23,6 +23,11 @@
 /* The motor limit hal.h's motor_set clamps to: V_max / R ≈ 2.994 rad/s. */
 #define HAL_WHEEL_MAX_RADPS (HAL_V_MAX_MPS / HAL_WHEEL_RADIUS_M)
 
+/* ---- Cleaning (Table 3.1, §3.2.1) --------------------------------------- */
+
+#define HAL_CLEAN_RATE_MAX_M2PS 0.0745f  /* Table 3.1: maximum cleaning speed */
+#define HAL_CLEAN_PASS_FRACTION 0.149f   /* §3.2.1: share of the dirt collected per pass at V_max */
+
 /* ---- IR proximity ring (Fig. 3.3(b), Table 3.1) ------------------------- */
 
 #define HAL_IR_COUNT 12u            /* Fig. 3.3(b): 12 IR proximity sensors */
