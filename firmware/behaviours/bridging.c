@@ -15,7 +15,7 @@ bridging_config_t bridging_default_config(void)
     bridging_config_t cfg = {
         .line = line_default_config(),
         /* "a pre-defined fixed speed" (§5.4.2), not given: half V_max. */
-        .move_v_mps = 0.25f,
+        .move_v_mps = 0.5f * HAL_V_MAX_MPS,
         /* Ahead of the leading end: stopping from 0.25 m/s takes one tick
          * (1.25 cm) and the move signal one radio hop; 0.2 m leaves the rest
          * for the members to follow. */

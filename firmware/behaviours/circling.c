@@ -38,7 +38,7 @@ circling_config_t circling_default_config(void)
          * radius, so the first loop is cleaned without a hole in the
          * middle (the cleaning head is 1.0 m wide). */
         .v0_mps = 0.2f,
-        .omega0_radps = 0.66f,
+        .omega0_radps = HAL_OMEGA_MAX_RADPS, /* Table 3.1 */
         /* Both ramps end together after 30 s: v reaches V_max (0.5 m/s)
          * at 0.01 m/s², ω reaches 0 at 0.022 rad/s². The radius v/ω grows
          * 0.30 → 0.68 m (10 s) → 1.8 m (20 s) → straight (30 s), about 1.6

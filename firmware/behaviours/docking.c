@@ -12,23 +12,27 @@ docking_config_t docking_default_config(void)
 {
     docking_config_t cfg = {
         /* Not in the thesis. The gripper holds a partner whose centre is
-         * 0.55–0.75 m ahead (two radii of 0.3 m plus its 0.15 m reach); the
-         * creep connects as soon as the partner is within reach, so lines
-         * end up spaced ~0.745 m: more than a gap's 0.67 m (§3.3), so two
-         * neighbours in a line are never over one gap together. */
+         * 0.55–0.75 m ahead (two body radii, HAL_BODY_RADIUS_M, less
+         * HAL_GRIPPER_MIN_GAP_M's 5 cm, up to HAL_GRIPPER_REACH_M beyond
+         * touching); the creep connects as soon as the partner is within
+         * reach, so lines end up spaced ~0.745 m (full reach less 5 mm):
+         * more than a gap's 0.67 m (§3.3), so two neighbours in a line are
+         * never over one gap together. */
         .d_dock_m = 0.745f,
-        /* The approach point sits 0.15 m beyond the docking point: out of
-         * the gripper's reach, so the creep starts aligned. */
-        .approach_extra_m = 0.15f,
-        /* Within the gripper's lateral tolerance (±0.2 rad at 0.75 m is
-         * ±0.15 m) with room for the creep's own correction. */
+        /* The approach point sits one gripper reach beyond the docking point:
+         * out of reach, so the creep starts aligned. */
+        .approach_extra_m = HAL_GRIPPER_REACH_M,
+        /* Within the gripper's lateral tolerance (HAL_GRIPPER_ALIGN_RAD,
+         * ±0.2 rad, at 0.75 m is ±0.15 m) with room for the creep's own
+         * correction. */
         .approach_tol_m = 0.05f,
         .align_tol_rad = 0.05f,
         /* 2.5 mm per 20 Hz tick: the weld closes within a few mm of full
          * reach. */
         .creep_v_mps = 0.05f,
-        /* Bodies 5 cm from touching: the gripper's minimum (hal_sim). */
-        .creep_min_m = 0.6f,
+        /* Centres this near, the bodies touch: with no connection by then
+         * there is nothing to hold. */
+        .creep_min_m = 2.0f * HAL_BODY_RADIUS_M,
         /* A 4 m approach at V_max takes 8 s; a partner waited for may take
          * its own attempt. 60 s bounds the wait for one that fell or left. */
         .timeout_ms = 60000u,

@@ -32,7 +32,7 @@ exploring_config_t exploring_default_config(void)
          * v_exp = V_max (Table 3.1) cleans fastest. A pass removes 14.9 % of
          * the dirt (§3.2.1), so once-cleaned surface reads 0.851 per camera;
          * T_dirt = 3.6 of 4 flags surface that is mostly cleaned already. */
-        .v_exp_mps = 0.5f,
+        .v_exp_mps = HAL_V_MAX_MPS,
         .t_dirt = 3.6f,
         .noise_lo_radps = -0.1f, /* Alg. 6 line 5 */
         .noise_hi_radps = 1.0f,  /* Alg. 6 line 5 */

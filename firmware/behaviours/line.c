@@ -44,7 +44,7 @@ line_config_t line_default_config(void)
     /* Searching at half V_max: Alg. 6 at V_max in the gaps layout's
      * 1.06 m corridors pushed robots over the edge (Exploring: 9 falls in
      * 30 min, tests/sil/test_behaviours.cpp). */
-    cfg.roam.v_exp_mps = 0.25f;
+    cfg.roam.v_exp_mps = 0.5f * HAL_V_MAX_MPS;
     return cfg;
 }
 

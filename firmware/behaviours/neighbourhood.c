@@ -39,7 +39,7 @@ neighbourhood_config_t neighbourhood_default_config(void)
 {
     neighbourhood_config_t cfg = {
         /* V_max (Table 3.1): the fastest cleaning rate (§3.2.1). */
-        .v_mps = 0.5f,
+        .v_mps = HAL_V_MAX_MPS,
         /* The thesis gives no T_neigh (irace-tuned, §4.5). A pass removes
          * 14.9 % of the dirt (§3.2.1), so surface this or another robot has
          * cleaned once reads ≤ 0.851: T_neigh = 0.9 keeps the robot going

@@ -91,7 +91,7 @@ raster_scan_config_t raster_scan_default_config(void)
          * also see a wall beside a lane and, in the gaps layout's 1.06 m
          * strips, block every lane. */
         .obstacle_clear_m = 0.25f,
-        .sector_half_rad = 0.52359878f, /* π/6 */
+        .sector_half_rad = HAL_IR_SPACING_RAD, /* π/6: one sensor spacing */
         /* A fifth of a cell: the lanes stay on the cell centres. */
         .arrive_m = 0.1f,
         /* 20°: inside it Eq. 3.3 drives and steers (Ω_max gives a 0.76 m

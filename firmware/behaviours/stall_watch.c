@@ -17,13 +17,13 @@ stall_watch_config_t stall_watch_default_config(void)
         /* 1.5 s at half V_max: 0.375 m, more than the 0.3 m body radius,
          * so the turn that follows is clear of what stopped the robot. */
         .backoff_ms = 1500u,
-        .backoff_v_mps = 0.25f,
+        .backoff_v_mps = 0.5f * HAL_V_MAX_MPS,
         /* Nothing straight behind within 0.15 m: the back-off runs without
          * Alg. 4 (which would stop it in the wedge), and a robot backing
          * blindly into a neighbour pushed it into a gap (seen). */
         .backoff_clear_m = 0.15f,
         /* Half V_max: a body radius (0.3 m) off the edge in 1.2 s. */
-        .edge_escape_v_mps = 0.25f,
+        .edge_escape_v_mps = 0.5f * HAL_V_MAX_MPS,
         /* R_avoid (Table 4.2): nearer, Alg. 4 slows and turns the robot. */
         .edge_escape_clear_m = 0.46f,
     };

@@ -14,13 +14,13 @@ sweeping_config_t sweeping_default_config(void)
     sweeping_config_t cfg = {
         .line = line_default_config(),
         /* As bridging's organism: half V_max (the thesis gives no speed). */
-        .v_mps = 0.25f,
+        .v_mps = 0.5f * HAL_V_MAX_MPS,
         /* As bridging's reversal distance (bridging.c). */
         .clear_m = 0.2f,
         /* Twenty ticks: the white reaches the last of five members in four. */
         .split_ms = 1000u,
-        /* A body width (0.6 m, Table 3.1's radius 0.3 m): the next lane. */
-        .lane_m = 0.6f,
+        /* A body width (Table 3.1's radius 0.3 m, twice): the next lane. */
+        .lane_m = 2.0f * HAL_BODY_RADIUS_M,
         /* 0.6 m sideways: a quarter turn, the run, a quarter turn back, ~6 s. */
         .shift_timeout_ms = 15000u,
         /* Members hold the line's heading within a few hundredths of a
