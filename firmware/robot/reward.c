@@ -9,6 +9,7 @@ reward_config_t reward_default_config(void)
         .interval_ms = 40000u,             /* Table 4.2: T = 40 s */
         .cleaned_m2_per_m = 0.0745f / 0.5f, /* Table 3.1: max cleaning speed / V_max */
         .max_step_m = 0.5f,                /* 10× what V_max covers in a 50 ms tick */
+        .credit_min_ms = 5000u,            /* not in the thesis: an eighth of T */
     };
     return cfg;
 }
@@ -20,6 +21,31 @@ void reward_init(reward_t *r, uint32_t now_ms)
     r->interval_start_ms = now_ms;
     r->interval = 0;
     r->sum_ld_m = 0.0f;
+    r->credit_start_ld_m = 0.0f;
+    r->credit_start_ms = 0u;
+}
+
+void reward_heuristic_switched(reward_t *r, uint32_t now_ms)
+{
+    r->credit_start_ld_m = r->sum_ld_m;
+    r->credit_start_ms = now_ms;
+}
+
+/* Eq. 3.4's f for the heuristic running at the interval's end: over the
+ * part of the interval since it started, when that was within the interval
+ * and at least credit_min_ms. Its Σ L·D is recovered from f over T (not
+ * over the interval's exact length): the runs' recorded fingerprints rest
+ * on this arithmetic. */
+static float credited_f_mps(const reward_t *r, const reward_config_t *cfg, const reward_interval_t *done)
+{
+    const uint32_t since_ms = (uint32_t)(done->end_ms - r->credit_start_ms);
+    const uint32_t interval_ms = cfg->interval_ms;
+    if (r->credit_start_ms == 0u || since_ms >= interval_ms || since_ms < cfg->credit_min_ms) {
+        return done->f_mps;
+    }
+    const float total_ld_m = done->f_mps * (float)interval_ms * 0.001f;
+    const float mine_ld_m = total_ld_m - r->credit_start_ld_m;
+    return mine_ld_m > 0.0f ? mine_ld_m / ((float)since_ms * 0.001f) : 0.0f;
 }
 
 bool reward_update(reward_t *r, const reward_config_t *cfg, const sense_t *s,
@@ -45,8 +71,11 @@ bool reward_update(reward_t *r, const reward_config_t *cfg, const sense_t *s,
     done->end_ms = s->now_ms;
     done->f_mps = r->sum_ld_m / ((float)elapsed_ms * 0.001f);
     done->cleaned_m2 = r->sum_ld_m * cfg->cleaned_m2_per_m;
+    done->credited_f_mps = credited_f_mps(r, cfg, done);
     r->interval++;
     r->interval_start_ms = s->now_ms;
     r->sum_ld_m = 0.0f;
+    r->credit_start_ld_m = 0.0f;
+    r->credit_start_ms = 0u;
     return true;
 }

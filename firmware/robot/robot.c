@@ -176,10 +176,6 @@ static bool controller_valid(const robot_config_t *cfg)
     return true;
 }
 
-/* A heuristic that ran less than this of an interval is not scored on that
- * part alone (too short to say anything); it gets the interval's f. */
-#define ROBOT_CREDIT_MIN_MS 5000u
-
 /* Apply heuristic `next` (a no-op if it runs already). */
 static void switch_to(robot_t *robot, bhv_id_t next, const bhv_ctx_t *ctx, uint32_t now_ms)
 {
@@ -188,27 +184,9 @@ static void switch_to(robot_t *robot, bhv_id_t next, const bhv_ctx_t *ctx, uint3
     }
     exit_heuristic(robot, ctx);
     (void)bhv_enter(&robot->bhv, next, &robot->cfg.bhv, ctx); /* implemented: checked at init */
-    robot->credit_start_ld_m = robot->reward.sum_ld_m;
-    robot->credit_start_ms = now_ms;
+    reward_heuristic_switched(&robot->reward, now_ms);
     robot->locked_reported = bhv_locked(&robot->bhv);
     telemetry_heuristic(robot->hal, now_ms, robot->bhv.id, robot->locked_reported);
-}
-
-/* Eq. 3.4's f for the heuristic running at an interval's end: over the part
- * of the interval since it started, when that was within the interval (a
- * group decision ends a fraction of a second to ~10 s into the interval, a
- * locked organism switches when it unlocks), so the seconds the previous
- * heuristic ran are not credited to it. */
-static float credited_f_mps(const robot_t *robot, const reward_interval_t *done)
-{
-    const uint32_t since_ms = (uint32_t)(done->end_ms - robot->credit_start_ms);
-    const uint32_t interval_ms = robot->cfg.reward.interval_ms;
-    if (robot->credit_start_ms == 0u || since_ms >= interval_ms || since_ms < ROBOT_CREDIT_MIN_MS) {
-        return done->f_mps;
-    }
-    const float total_ld_m = done->f_mps * (float)interval_ms * 0.001f;
-    const float mine_ld_m = total_ld_m - robot->credit_start_ld_m;
-    return mine_ld_m > 0.0f ? mine_ld_m / ((float)since_ms * 0.001f) : 0.0f;
 }
 
 bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
@@ -226,11 +204,10 @@ bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
     robot->beacon_sent = false;
     robot->rx_rejected = 0u;
     robot->ticks = 0u;
-    robot->credit_start_ld_m = 0.0f;
-    robot->credit_start_ms = 0u;
     robot->locked_reported = false;
     robot->last_cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
-    robot->last_interval = (reward_interval_t){ .interval = -1, .end_ms = 0u, .f_mps = 0.0f, .cleaned_m2 = 0.0f };
+    robot->last_interval = (reward_interval_t){ .interval = -1, .end_ms = 0u, .f_mps = 0.0f,
+                                                  .credited_f_mps = 0.0f, .cleaned_m2 = 0.0f };
 
     if (!controller_valid(cfg)) {
         return false;
@@ -309,12 +286,10 @@ void robot_step(robot_t *robot)
             /* Eq. 4.1-4.3 for the heuristic that ran, then the group decides
              * (§4.2.4, §4.4.2); its answer arrives in a later tick. */
             ctrl_mab_interval_end(&robot->mab, &cfg->mab, hal, &cfg->set, robot->bhv.id,
-                                  credited_f_mps(robot, &done), bhv_locked(&robot->bhv), s.now_ms);
+                                  done.credited_f_mps, bhv_locked(&robot->bhv), s.now_ms);
         } else if (cfg->controller == ROBOT_CTRL_RANDOM && !bhv_locked(&robot->bhv)) {
             switch_to(robot, choose(robot), &ctx, s.now_ms);
         }
-        robot->credit_start_ld_m = 0.0f;
-        robot->credit_start_ms = 0u;
         robot->locked_reported = bhv_locked(&robot->bhv);
         telemetry_heuristic(hal, s.now_ms, robot->bhv.id, robot->locked_reported);
     } else if (bhv_locked(&robot->bhv) != robot->locked_reported) {
@@ -332,10 +307,6 @@ bool robot_select_heuristic(robot_t *robot, bhv_id_t id)
     sense_t s;
     sense_read(robot->hal, &s);
     const bhv_ctx_t ctx = make_ctx(robot, &s);
-    exit_heuristic(robot, &ctx);
-    (void)bhv_enter(&robot->bhv, id, &robot->cfg.bhv, &ctx);
-    robot->cfg.heuristic = id;
-    robot->locked_reported = bhv_locked(&robot->bhv);
-    telemetry_heuristic(robot->hal, s.now_ms, robot->bhv.id, robot->locked_reported);
+    switch_to(robot, id, &ctx, s.now_ms);
     return true;
 }

@@ -67,10 +67,6 @@ typedef struct robot {
     body_twist_t last_cmd;              /* body twist commanded at the last tick */
     reward_interval_t last_interval;    /* the last finished interval */
     ctrl_mab_t mab;                     /* ROBOT_CTRL_MAB's learner and decision */
-    /* What the heuristic running now has earned in this interval: Σ L·D
-     * [m] when it started (0 if it ran the whole interval) and when. */
-    float credit_start_ld_m;
-    uint32_t credit_start_ms;
     bool locked_reported;               /* the lock as last reported in telemetry */
 } robot_t;
 
@@ -86,10 +82,12 @@ bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg);
 /* One control tick. */
 void robot_step(robot_t *robot);
 
-/* Switch to heuristic `id` now, as a decision point would (the running one
- * exits, releasing what it holds), whatever the controller; for a board's
- * console and for tests. Returns false (nothing changed) if `id` is not
- * implemented. A fixed controller keeps running `id` from then on. */
+/* Switch to heuristic `id` now, through the same path as a decision point
+ * (the running one exits, releasing what it holds; the rest of the interval
+ * is credited to `id`; nothing happens if `id` runs already), whatever the
+ * controller; for a board's console and for tests. Returns false (nothing
+ * changed) if `id` is not implemented. A fixed controller keeps running `id`
+ * from then on; a learning one switches again at its next decision. */
 bool robot_select_heuristic(robot_t *robot, bhv_id_t id);
 
 #endif /* SWARMHH_FIRMWARE_ROBOT_ROBOT_H */

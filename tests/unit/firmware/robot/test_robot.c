@@ -300,6 +300,35 @@ static void test_select_heuristic_switches_at_once_and_releases_the_gripper(void
     assert_int_equal(robot.bhv.id, BHV_EXPLORING);
 }
 
+static void test_select_heuristic_credits_the_rest_of_the_interval_to_the_new_one(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    make_dirty(&fake);
+    const robot_config_t cfg = robot_default_config();
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    for (unsigned t = 1; t <= 60u; ++t) { /* 3 s at V_max */
+        fake.now_ms = t * cfg.control_period_ms;
+        fake.position.x_m += 0.025f;
+        robot_step(&robot);
+    }
+    assert_true(robot.reward.sum_ld_m > 1.0f);
+    /* The same path as a decision point: the new heuristic's credit starts
+     * now, from the interval's Σ L·D so far. */
+    assert_true(robot_select_heuristic(&robot, BHV_CIRCLING));
+    assert_int_equal(robot.reward.credit_start_ms, 3000u);
+    assert_float_equal(robot.reward.credit_start_ld_m, robot.reward.sum_ld_m, 0.0f);
+    /* Selecting the running heuristic changes nothing, as a decision
+     * point's would not: no re-entry, no telemetry. */
+    const unsigned telemetry = fake.telemetry_count;
+    fake.now_ms += 50u;
+    assert_true(robot_select_heuristic(&robot, BHV_CIRCLING));
+    assert_int_equal(robot.reward.credit_start_ms, 3000u);
+    assert_int_equal(fake.telemetry_count, telemetry);
+}
+
 static void test_flocking_robot_broadcasts_beacons_at_four_hertz(void **state)
 {
     (void)state;
@@ -406,6 +435,7 @@ int main(void)
         cmocka_unit_test(test_exploring_robot_keeps_radio_silence),
         cmocka_unit_test(test_control_frames_reach_the_heuristic_and_bridging_beacons_carry_its_state),
         cmocka_unit_test(test_select_heuristic_switches_at_once_and_releases_the_gripper),
+        cmocka_unit_test(test_select_heuristic_credits_the_rest_of_the_interval_to_the_new_one),
         cmocka_unit_test(test_mab_credits_a_heuristic_only_with_its_own_part_of_the_interval),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
