@@ -1,7 +1,8 @@
 # The firmware: one library, the same sources for host and Cortex-M4.
-# Sub-folders are the layers of DESIGN.md: robot/ (the tick), perception/ (the
-# sense snapshot and neighbour table, read by every layer above), behaviours/
-# (heuristics and shared avoidance), motion/ (kinematics, target reaching),
+# Sub-folders are the layers of DESIGN.md: robot/ (the tick), controller/
+# (who picks the heuristic: the seam, one file per controller), perception/
+# (the sense snapshot and neighbour table, read by every layer above),
+# behaviours/ (heuristics and shared avoidance), motion/ (kinematics, target reaching),
 # util/ (maths, HAL-backed random), hh/ (domain-free learners and group decisions).
 add_subdirectory(hh)
 
@@ -26,10 +27,13 @@ add_library(swarmhh_firmware STATIC
   behaviours/sweeping.c
   perception/sense.c
   perception/neighbours.c
+  controller/controller.c
+  controller/fixed.c
+  controller/random.c
+  controller/group_radio.c
+  controller/mab.c
   robot/reward.c
   robot/telemetry.c
-  robot/group_radio.c
-  robot/controller_mab.c
   robot/robot.c
   controller/controller_spec.c
 )

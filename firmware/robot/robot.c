@@ -4,7 +4,6 @@
  * doing, which is all the simulator may show of its mind (DESIGN.md 8). */
 #include "robot/robot.h"
 
-#include "hh/hh_random.h"
 #include "swarmhh/proto/frame.h"
 #include "robot/telemetry.h"
 
@@ -110,14 +109,17 @@ static void receive_control(robot_t *robot, uint32_t now_ms)
     neighbours_expire(&robot->neighbours, now_ms, robot->cfg.neighbour_max_age_ms);
 }
 
-static void send_frame(robot_t *robot, proto_type_t type, const void *msg)
+/* Frame `msg` of `type` from this robot with its next sequence number and
+ * queue it on `channel`. A number is used up even if the frame is not sent. */
+static hal_status_t send_frame(robot_t *robot, hal_radio_channel_t channel, proto_type_t type, const void *msg)
 {
     const proto_frame_header_t hdr = proto_frame_header_for(type, hal_robot_id(robot->hal), robot->tx_sequence++);
     uint8_t frame[PROTO_FRAME_MAX];
     size_t len = 0u;
-    if (proto_frame_encode(&hdr, msg, frame, sizeof frame, &len) == PROTO_FRAME_OK) {
-        (void)hal_radio_send(robot->hal, HAL_RADIO_CONTROL, frame, len); /* a full queue drops it */
+    if (proto_frame_encode(&hdr, msg, frame, sizeof frame, &len) != PROTO_FRAME_OK) {
+        return HAL_ERR_INVALID;
     }
+    return hal_radio_send(robot->hal, channel, frame, len);
 }
 
 /* A heuristic's control message (Table 3.2), now. */
@@ -128,7 +130,7 @@ static void send_control(robot_t *robot, const bhv_control_msg_t *m)
                                         .control_state = m->control_state,
                                         .direction = m->direction,
                                         .recipient = (int16_t)m->recipient };
-    send_frame(robot, PROTO_TYPE_CONTROL, &c);
+    (void)send_frame(robot, HAL_RADIO_CONTROL, PROTO_TYPE_CONTROL, &c); /* a full queue drops it */
 }
 
 static void send_beacon(robot_t *robot, const sense_t *s, int8_t state)
@@ -143,37 +145,27 @@ static void send_beacon(robot_t *robot, const sense_t *s, int8_t state)
                                  .x_m = s->position.x_m,
                                  .y_m = s->position.y_m,
                                  .heading_rad = s->heading_rad };
-    send_frame(robot, PROTO_TYPE_BEACON, &b);
+    (void)send_frame(robot, HAL_RADIO_CONTROL, PROTO_TYPE_BEACON, &b); /* a full queue drops it */
     robot->last_beacon_ms = s->now_ms;
     robot->beacon_sent = true;
 }
 
-/* The next heuristic of a learning controller, at a decision point. */
-static bhv_id_t choose(const robot_t *robot)
+/* The controller's radio port: its messages go out on the hyper-heuristic
+ * channel, numbered with the robot's frames. */
+static hal_status_t send_hh(void *owner, proto_type_t type, const proto_msg_t *msg)
 {
-    const robot_config_t *cfg = &robot->cfg;
-    if (cfg->controller == ROBOT_CTRL_RANDOM) {
-        const uint8_t i = hh_random_select(hal_random_u32(robot->hal), cfg->set.count); /* §4.5.3 */
-        return cfg->set.ids[i];
-    }
-    return cfg->heuristic;
+    return send_frame((robot_t *)owner, HAL_RADIO_HH, type, msg);
 }
 
-static bool controller_valid(const robot_config_t *cfg)
+/* What the controller sees of this robot (controller/controller.h). */
+static ctrl_env_t make_ctrl_env(robot_t *robot)
 {
-    if (cfg->controller == ROBOT_CTRL_FIXED) {
-        return bhv_implemented(cfg->heuristic);
-    }
-    if ((cfg->controller != ROBOT_CTRL_RANDOM && cfg->controller != ROBOT_CTRL_MAB) || cfg->set.count == 0u ||
-        cfg->set.count > BHV_SET_MAX || cfg->set.count > HH_BANDIT_ARMS_MAX) {
-        return false;
-    }
-    for (uint8_t i = 0; i < cfg->set.count; ++i) {
-        if (!bhv_implemented(cfg->set.ids[i])) {
-            return false;
-        }
-    }
-    return true;
+    const ctrl_env_t env = { .hal = robot->hal,
+                             .radio = { .owner = robot, .send = send_hh },
+                             .heuristic = robot->cfg.heuristic,
+                             .set = &robot->cfg.set,
+                             .mab = &robot->cfg.mab };
+    return env;
 }
 
 /* Apply heuristic `next` (a no-op if it runs already). */
@@ -187,6 +179,18 @@ static void switch_to(robot_t *robot, bhv_id_t next, const bhv_ctx_t *ctx, uint3
     reward_heuristic_switched(&robot->reward, now_ms);
     robot->locked_reported = bhv_locked(&robot->bhv);
     telemetry_heuristic(robot->hal, now_ms, robot->bhv.id, robot->locked_reported);
+}
+
+/* The controller's answer: its group decision reported, its heuristic applied. */
+static void apply_answer(robot_t *robot, const ctrl_answer_t *a, const bhv_ctx_t *ctx, uint32_t now_ms)
+{
+    if (a->decided) {
+        telemetry_group_decision(robot->hal, now_ms, a->decision.heuristic, a->decision.method, a->decision.role,
+                                 a->decision.rounds, a->decision.consensus_ms);
+    }
+    if (a->apply) {
+        switch_to(robot, a->next, ctx, now_ms);
+    }
 }
 
 bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
@@ -209,16 +213,17 @@ bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
     robot->last_interval = (reward_interval_t){ .interval = -1, .end_ms = 0u, .f_mps = 0.0f,
                                                   .credited_f_mps = 0.0f, .cleaned_m2 = 0.0f };
 
-    if (!controller_valid(cfg)) {
+    const ctrl_env_t env = make_ctrl_env(robot);
+    if (!ctrl_valid(cfg->controller, &env)) {
         return false;
     }
     sense_t s;
     sense_read(hal, &s);
     reward_init(&robot->reward, s.now_ms);
     const bhv_ctx_t ctx = make_ctx(robot, &s);
-    const bhv_id_t first = cfg->controller == ROBOT_CTRL_MAB ? ctrl_mab_init(&robot->mab, &cfg->mab, hal, &cfg->set)
-                                                            : choose(robot);
-    if (!bhv_enter(&robot->bhv, first, &robot->cfg.bhv, &ctx)) {
+    bhv_id_t first;
+    if (!ctrl_init(&robot->ctrl, cfg->controller, &env, &first) ||
+        !bhv_enter(&robot->bhv, first, &robot->cfg.bhv, &ctx)) {
         return false;
     }
     telemetry_heuristic(hal, s.now_ms, robot->bhv.id, bhv_locked(&robot->bhv));
@@ -235,13 +240,10 @@ void robot_step(robot_t *robot)
     receive_control(robot, s.now_ms);
 
     const bhv_ctx_t ctx = make_ctx(robot, &s);
-    if (cfg->controller == ROBOT_CTRL_MAB) {
-        bhv_id_t next;
-        if (ctrl_mab_step(&robot->mab, &cfg->mab, hal, &cfg->set, bhv_locked(&robot->bhv), s.now_ms,
-                          &robot->tx_sequence, &next)) {
-            switch_to(robot, next, &ctx, s.now_ms);
-        }
-    }
+    const ctrl_env_t env = make_ctrl_env(robot);
+    ctrl_answer_t answer;
+    ctrl_step(&robot->ctrl, &env, bhv_locked(&robot->bhv), s.now_ms, &answer);
+    apply_answer(robot, &answer, &ctx, s.now_ms);
     bhv_output_t out;
     bhv_step(&robot->bhv, &cfg->bhv, &ctx, &out);
     apply_actuators(robot, &out);
@@ -280,16 +282,12 @@ void robot_step(robot_t *robot)
     if (reward_update(&robot->reward, &cfg->reward, &s, &done)) {
         robot->last_interval = done;
         telemetry_interval_reward(hal, &done);
-        /* A decision point (T, Table 4.2); a locked heuristic (an organism
-         * over a gap) is kept until it unlocks. */
-        if (cfg->controller == ROBOT_CTRL_MAB) {
-            /* Eq. 4.1-4.3 for the heuristic that ran, then the group decides
-             * (§4.2.4, §4.4.2); its answer arrives in a later tick. */
-            ctrl_mab_interval_end(&robot->mab, &cfg->mab, hal, &cfg->set, robot->bhv.id,
-                                  done.credited_f_mps, bhv_locked(&robot->bhv), s.now_ms);
-        } else if (cfg->controller == ROBOT_CTRL_RANDOM && !bhv_locked(&robot->bhv)) {
-            switch_to(robot, choose(robot), &ctx, s.now_ms);
-        }
+        /* A decision point (T, Table 4.2), with the reward credited to the
+         * heuristic that ran; a locked heuristic (an organism over a gap) is
+         * kept until it unlocks. */
+        ctrl_interval_end(&robot->ctrl, &env, robot->bhv.id, done.credited_f_mps, bhv_locked(&robot->bhv),
+                          s.now_ms, &answer);
+        apply_answer(robot, &answer, &ctx, s.now_ms);
         robot->locked_reported = bhv_locked(&robot->bhv);
         telemetry_heuristic(hal, s.now_ms, robot->bhv.id, robot->locked_reported);
     } else if (bhv_locked(&robot->bhv) != robot->locked_reported) {

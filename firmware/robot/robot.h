@@ -13,22 +13,14 @@
 #include "behaviours/gap_avoidance.h"
 #include "behaviours/heuristic.h"
 #include "behaviours/heuristic_set.h"
+#include "controller/controller.h"
 #include "motion/kinematics.h"
 #include "motion/target_reaching.h"
-#include "robot/controller_mab.h"
 #include "perception/neighbours.h"
 #include "robot/reward.h"
 #include "perception/sense.h"
 #include "swarmhh/hal/hal.h"
 #include "util/fw_random.h"
-
-/* Who picks the heuristic (DESIGN.md's controller table). */
-typedef enum robot_controller {
-    ROBOT_CTRL_FIXED = 0,   /* fixed:NAME: cfg.heuristic forever */
-    ROBOT_CTRL_RANDOM,      /* random: Simple Random over cfg.set every interval (§4.5.3) */
-    ROBOT_CTRL_MAB,         /* mab: bandit scores + group decision over cfg.set (§4.2, §4.4) */
-    ROBOT_CTRL_COUNT
-} robot_controller_t;
 
 typedef struct robot_config {
     diff_drive_config_t drive;          /* Table 3.1 */
@@ -37,7 +29,7 @@ typedef struct robot_config {
     gap_avoidance_config_t gap;         /* §4.3, Alg. 5 */
     bhv_config_t bhv;                   /* the heuristics' parameters */
     reward_config_t reward;             /* Eq. 3.4, Table 4.2 */
-    robot_controller_t controller;
+    robot_controller_t controller;      /* who picks the heuristic (controller/controller.h) */
     bhv_id_t heuristic;                 /* ROBOT_CTRL_FIXED: the heuristic run */
     bhv_set_t set;                      /* ROBOT_CTRL_RANDOM, _MAB: the heuristics chosen among */
     ctrl_mab_config_t mab;              /* ROBOT_CTRL_MAB: Table 4.2, selection, decision */
@@ -58,7 +50,7 @@ typedef struct robot {
     reward_t reward;
     neighbours_t neighbours;            /* from beacons on the control channel */
     bhv_inbox_t inbox;                  /* control messages for the running heuristic */
-    uint16_t tx_sequence;               /* frame sequence numbers */
+    uint16_t tx_sequence;               /* frame sequence numbers, on both channels */
     uint32_t last_beacon_ms;
     bool beacon_sent;                   /* a beacon has gone out since init */
     uint32_t rx_rejected;               /* frames the codec refused */
@@ -66,7 +58,7 @@ typedef struct robot {
     uint32_t ticks;                     /* control ticks run since robot_init */
     body_twist_t last_cmd;              /* body twist commanded at the last tick */
     reward_interval_t last_interval;    /* the last finished interval */
-    ctrl_mab_t mab;                     /* ROBOT_CTRL_MAB's learner and decision */
+    ctrl_t ctrl;                        /* the controller's state (cfg.controller's kind) */
     bool locked_reported;               /* the lock as last reported in telemetry */
 } robot_t;
 

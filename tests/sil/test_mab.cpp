@@ -132,7 +132,7 @@ static void test_the_swarm_keeps_deciding_when_a_robot_fails(void **)
             const int h0 = s.robot(0).mind().heuristic;
             for (int i = 2; i < 5; ++i) assert_int_equal(s.robot(i).mind().heuristic, h0);
         }
-        assert_true(s.robot(0).firmware()->mab.decisions >= 12u);
+        assert_true(ctrl_counters_of(&s.robot(0).firmware()->ctrl).decisions >= 12u);
         assert_true(length(s.robot(1).pose().p - stopped) < 0.5f);  // only pushed, never driven
         assert_true(s.robot(1).cleaned_m2() == cleaned);
     }

@@ -166,7 +166,7 @@ int main(void)
     fmt_str(&line, " radio_rejected=");
     fmt_u32(&line, board.radio_rejected);
     fmt_str(&line, " decisions=");
-    fmt_u32(&line, robot.mab.decisions);
+    fmt_u32(&line, ctrl_counters_of(&robot.ctrl).decisions);
     fmt_str(&line, " telemetry=");
     fmt_u32(&line, board.telemetry_messages);
     fmt_str(&line, " clock=");
@@ -190,7 +190,8 @@ int main(void)
     fmt_str(&line, " B)");
     console_line(&line);
 
-    if (robot.mab.decisions < (SMOKE_TICKS * robot_cfg.control_period_ms - SMOKE_DECIDE_MS) / SMOKE_INTERVAL_MS) {
+    const uint32_t decisions = ctrl_counters_of(&robot.ctrl).decisions;
+    if (decisions < (SMOKE_TICKS * robot_cfg.control_period_ms - SMOKE_DECIDE_MS) / SMOKE_INTERVAL_MS) {
         return smoke_fail(SMOKE_TICKS, "the MAB controller made fewer decisions than its intervals");
     }
     if (board.radio_rejected != 0u) {

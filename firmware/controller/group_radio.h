@@ -6,8 +6,8 @@
  * numbering), so robots agree on heuristics, not on positions. A score row
  * goes in set order: peers must run the same set, and a row of another
  * length is refused. */
-#ifndef SWARMHH_FIRMWARE_ROBOT_GROUP_RADIO_H
-#define SWARMHH_FIRMWARE_ROBOT_GROUP_RADIO_H
+#ifndef SWARMHH_FIRMWARE_CONTROLLER_GROUP_RADIO_H
+#define SWARMHH_FIRMWARE_CONTROLLER_GROUP_RADIO_H
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -15,10 +15,17 @@
 #include "behaviours/heuristic_set.h"
 #include "hh/hh_decision.h"
 #include "swarmhh/hal/hal.h"
+#include "swarmhh/proto/frame.h"
 
-/* Encode m as a complete radio frame from `sender` with sequence `seq`.
- * Returns false (nothing written) if m does not fit the messages (an arm
- * outside the set, a row longer than the message holds). */
+/* m as the radio message from `sender` (*type and *msg, for the robot to
+ * frame and number). Returns false (nothing written) if m does not fit the
+ * messages (an arm outside the set, a row longer than the message holds). */
+bool group_radio_message(const hh_msg_t *m, const bhv_set_t *set, uint16_t sender, proto_type_t *type,
+                         proto_msg_t *msg);
+
+/* Encode m as a complete radio frame from `sender` with sequence `seq`
+ * (group_radio_message, framed). Returns false (nothing written) if m does
+ * not fit the messages or the frame. */
 bool group_radio_encode(const hh_msg_t *m, const bhv_set_t *set, uint16_t sender, uint16_t seq,
                         uint8_t *frame, size_t cap, size_t *len);
 
@@ -28,4 +35,4 @@ bool group_radio_encode(const hh_msg_t *m, const bhv_set_t *set, uint16_t sender
  * whose length is not the set's. */
 bool group_radio_decode(const uint8_t *frame, size_t len, const bhv_set_t *set, hh_msg_t *m);
 
-#endif /* SWARMHH_FIRMWARE_ROBOT_GROUP_RADIO_H */
+#endif /* SWARMHH_FIRMWARE_CONTROLLER_GROUP_RADIO_H */

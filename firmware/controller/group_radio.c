@@ -1,5 +1,5 @@
 /* hh_msg_t ↔ voting_t / heuristic_score_t frames (see group_radio.h). */
-#include "robot/group_radio.h"
+#include "controller/group_radio.h"
 
 #include <string.h>
 
@@ -8,12 +8,12 @@
 _Static_assert(HH_BANDIT_ARMS_MAX == SWARMHH_RADIO_HEURISTIC_SCORE_T_SCORES_MAX,
                "a score row is one heuristic_score_t");
 
-bool group_radio_encode(const hh_msg_t *m, const bhv_set_t *set, uint16_t sender, uint16_t seq,
-                        uint8_t *frame, size_t cap, size_t *len)
+bool group_radio_message(const hh_msg_t *m, const bhv_set_t *set, uint16_t sender, proto_type_t *type,
+                         proto_msg_t *out)
 {
     proto_msg_t msg;
     memset(&msg, 0, sizeof msg);
-    proto_type_t type;
+    proto_type_t t;
     switch (m->kind) {
     case HH_MSG_PROPOSE:
     case HH_MSG_VOTE:
@@ -22,7 +22,7 @@ bool group_radio_encode(const hh_msg_t *m, const bhv_set_t *set, uint16_t sender
             return false;
         }
         swarmhh_radio_voting_t *v = &msg.voting;
-        type = PROTO_TYPE_VOTING;
+        t = PROTO_TYPE_VOTING;
         v->sender_id = (int16_t)sender;
         v->is_proposing = m->kind == HH_MSG_VOTE ? 0 : 1;
         v->candidate_heuristic = (int8_t)set->ids[m->heuristic];
@@ -39,7 +39,7 @@ bool group_radio_encode(const hh_msg_t *m, const bhv_set_t *set, uint16_t sender
             return false;
         }
         swarmhh_radio_heuristic_score_t *s = &msg.heuristic_score;
-        type = PROTO_TYPE_HEURISTIC_SCORE;
+        t = PROTO_TYPE_HEURISTIC_SCORE;
         s->sender_id = (int16_t)sender;
         s->is_proposing = m->kind == HH_MSG_SCORE_REQUEST ? 1 : 0;
         s->count = (int8_t)m->count;
@@ -50,6 +50,19 @@ bool group_radio_encode(const hh_msg_t *m, const bhv_set_t *set, uint16_t sender
     }
     case HH_MSG_KIND_COUNT:
     default:
+        return false;
+    }
+    *type = t;
+    *out = msg;
+    return true;
+}
+
+bool group_radio_encode(const hh_msg_t *m, const bhv_set_t *set, uint16_t sender, uint16_t seq,
+                        uint8_t *frame, size_t cap, size_t *len)
+{
+    proto_type_t type;
+    proto_msg_t msg;
+    if (!group_radio_message(m, set, sender, &type, &msg)) {
         return false;
     }
     const proto_frame_header_t hdr = proto_frame_header_for(type, sender, seq);

@@ -1,4 +1,4 @@
-/* Tests for firmware/robot/group_radio.c: hh_msg_t through real radio frames
+/* Tests for firmware/controller/group_radio.c: hh_msg_t through real radio frames
  * and back, repository indices on the air, and every refusal. */
 #include <stdarg.h>
 #include <stddef.h>
@@ -7,7 +7,7 @@
 
 #include <string.h>
 
-#include "robot/group_radio.h"
+#include "controller/group_radio.h"
 #include "swarmhh/proto/frame.h"
 
 /* A set whose positions differ from the repository's indices. */
@@ -140,6 +140,40 @@ static void test_foreign_candidates_rows_and_damaged_frames_are_refused(void **s
     assert_memory_equal(&out, &untouched, sizeof out);
 }
 
+/* The message the MAB hands the robot's radio port is the frame's payload:
+ * framed with the same sender and sequence it is group_radio_encode's frame,
+ * byte for byte. */
+static void test_the_message_for_the_robot_to_frame_is_the_frames_payload(void **state)
+{
+    (void)state;
+    const bhv_set_t set = three();
+    const hh_msg_t in[] = {
+        { .kind = HH_MSG_PROPOSE, .heuristic = 2u, .weight = 3.5f },
+        { .kind = HH_MSG_SCORE_REPLY, .count = 3u, .scores = { 0.5f, 0.25f, 1.0f } },
+    };
+    const proto_type_t want[] = { PROTO_TYPE_VOTING, PROTO_TYPE_HEURISTIC_SCORE };
+    for (unsigned i = 0; i < 2u; ++i) {
+        proto_type_t type;
+        proto_msg_t msg;
+        assert_true(group_radio_message(&in[i], &set, 7u, &type, &msg));
+        assert_int_equal(type, want[i]);
+        const proto_frame_header_t hdr = proto_frame_header_for(type, 7u, 42u);
+        uint8_t framed[PROTO_FRAME_MAX];
+        size_t framed_len = 0u;
+        assert_int_equal(proto_frame_encode(&hdr, &msg, framed, sizeof framed, &framed_len), PROTO_FRAME_OK);
+        uint8_t frame[PROTO_FRAME_MAX];
+        size_t len = 0u;
+        assert_true(group_radio_encode(&in[i], &set, 7u, 42u, frame, sizeof frame, &len));
+        assert_int_equal(framed_len, len);
+        assert_memory_equal(framed, frame, len);
+    }
+    const hh_msg_t outside = { .kind = HH_MSG_VOTE, .heuristic = 3u, .accept = true };
+    proto_type_t type = PROTO_TYPE_BEACON;
+    proto_msg_t msg;
+    assert_false(group_radio_message(&outside, &set, 7u, &type, &msg));
+    assert_int_equal(type, PROTO_TYPE_BEACON); /* untouched */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -147,6 +181,7 @@ int main(void)
         cmocka_unit_test(test_the_air_carries_the_repository_index_not_the_position),
         cmocka_unit_test(test_score_rows_survive_the_radio),
         cmocka_unit_test(test_foreign_candidates_rows_and_damaged_frames_are_refused),
+        cmocka_unit_test(test_the_message_for_the_robot_to_frame_is_the_frames_payload),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

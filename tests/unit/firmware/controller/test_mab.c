@@ -1,7 +1,8 @@
-/* Tests for firmware/robot/controller_mab.c: the MAB controller on the fake
- * HAL — scores from the interval's reward, proposals and votes on the
- * hyper-heuristic channel, results applied (or held while locked), and the
- * decision telemetry. */
+/* Tests for firmware/controller/mab.c: the MAB controller through the
+ * controller seam on the fake HAL — scores from the interval's reward,
+ * proposals and votes on the hyper-heuristic channel (sent through the
+ * robot's radio port, numbered by it), results applied (or held while
+ * locked), and the decision it reports. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -10,18 +11,39 @@
 #include <string.h>
 
 #include "hal_fake.h"
-#include "robot/controller_mab.h"
-#include "robot/group_radio.h"
+#include "controller/controller.h"
+#include "controller/group_radio.h"
 #include "swarmhh/proto/frame.h"
-#include "swarmhh/proto/payload.h"
 
 typedef struct fixture {
     hal_fake_t fake;
-    ctrl_mab_t mab;
+    ctrl_t c;
     ctrl_mab_config_t cfg;
     bhv_set_t set;
-    uint16_t seq;
+    uint16_t seq;                /* the "robot's" sequence numbers */
+    ctrl_answer_t last;          /* the last answer */
 } fixture_t;
+
+/* The robot's side of the radio port: frame, number, queue on HH. */
+static hal_status_t port_send(void *owner, proto_type_t type, const proto_msg_t *msg)
+{
+    fixture_t *f = owner;
+    const proto_frame_header_t hdr = proto_frame_header_for(type, hal_robot_id(&f->fake.hal), f->seq++);
+    uint8_t frame[PROTO_FRAME_MAX];
+    size_t len = 0u;
+    assert_int_equal(proto_frame_encode(&hdr, msg, frame, sizeof frame, &len), PROTO_FRAME_OK);
+    return hal_radio_send(&f->fake.hal, HAL_RADIO_HH, frame, len);
+}
+
+static ctrl_env_t env_of(fixture_t *f)
+{
+    const ctrl_env_t env = { .hal = &f->fake.hal,
+                             .radio = { .owner = f, .send = port_send },
+                             .heuristic = BHV_COUNT, /* not the MAB's */
+                             .set = &f->set,
+                             .mab = &f->cfg };
+    return env;
+}
 
 static bhv_id_t setup(fixture_t *f, hh_decide_t decide)
 {
@@ -31,12 +53,27 @@ static bhv_id_t setup(fixture_t *f, hh_decide_t decide)
     f->cfg = ctrl_mab_default_config();
     f->cfg.decision.decide = decide;
     f->set = bhv_set_repository_5();
-    return ctrl_mab_init(&f->mab, &f->cfg, &f->fake.hal, &f->set);
+    const ctrl_env_t env = env_of(f);
+    bhv_id_t first = BHV_COUNT;
+    assert_true(ctrl_init(&f->c, ROBOT_CTRL_MAB, &env, &first));
+    return first;
 }
 
 static bool step(fixture_t *f, bool locked, bhv_id_t *next)
 {
-    return ctrl_mab_step(&f->mab, &f->cfg, &f->fake.hal, &f->set, locked, f->fake.now_ms, &f->seq, next);
+    const ctrl_env_t env = env_of(f);
+    ctrl_step(&f->c, &env, locked, f->fake.now_ms, &f->last);
+    if (f->last.apply) {
+        *next = f->last.next;
+    }
+    return f->last.apply;
+}
+
+static void interval_end(fixture_t *f, bhv_id_t ran, float f_mps, bool locked)
+{
+    const ctrl_env_t env = env_of(f);
+    ctrl_interval_end(&f->c, &env, ran, f_mps, locked, f->fake.now_ms, &f->last);
+    assert_false(f->last.apply); /* the group answers later */
 }
 
 /* The last frame sent on the hyper-heuristic channel, decoded. */
@@ -57,9 +94,9 @@ static void test_init_starts_a_heuristic_of_the_set_with_equal_scores(void **sta
     fixture_t f;
     const bhv_id_t first = setup(&f, HH_DECIDE_VOTE);
     assert_true(bhv_set_index_of(&f.set, first) >= 0);
-    assert_int_equal(hh_bandit_count(&f.mab.bandit), f.set.count);
+    assert_int_equal(hh_bandit_count(&f.c.mab.bandit), f.set.count);
     for (uint8_t i = 0; i < f.set.count; ++i) {
-        assert_float_equal(hh_bandit_score(&f.mab.bandit, i), f.cfg.bandit.initial_score, 0.0f);
+        assert_float_equal(hh_bandit_score(&f.c.mab.bandit, i), f.cfg.bandit.initial_score, 0.0f);
     }
 }
 
@@ -72,11 +109,11 @@ static void test_interval_end_scores_the_heuristic_that_ran_and_proposes(void **
     /* f = 0.2 m/s over V_max 0.5: 0.4. First use, so M = sqrt(2 ln 1 / 1) = 0
      * and no pair yet: h = α·0.4 = 0.396; ĥ = θ h + (1-θ)·1.0
      * = 0.29·0.396 + 0.71 = 0.82484. */
-    ctrl_mab_interval_end(&f.mab, &f.cfg, &f.fake.hal, &f.set, BHV_CIRCLING, 0.2f, false, f.fake.now_ms);
+    interval_end(&f, BHV_CIRCLING, 0.2f, false);
     const int arm = bhv_set_index_of(&f.set, BHV_CIRCLING);
-    assert_float_equal(hh_bandit_score(&f.mab.bandit, (uint8_t)arm), 0.82484f, 1e-5f);
-    assert_int_equal(hh_bandit_uses(&f.mab.bandit, (uint8_t)arm), 1u);
-    assert_float_equal(f.mab.weight, 0.4f, 1e-6f);
+    assert_float_equal(hh_bandit_score(&f.c.mab.bandit, (uint8_t)arm), 0.82484f, 1e-5f);
+    assert_int_equal(hh_bandit_uses(&f.c.mab.bandit, (uint8_t)arm), 1u);
+    assert_float_equal(f.c.mab.weight, 0.4f, 1e-6f);
 
     bhv_id_t next;
     assert_false(step(&f, false, &next)); /* the proposal is out, no answer yet */
@@ -94,7 +131,7 @@ static void test_a_lone_robot_applies_its_own_candidate_and_reports_it(void **st
     fixture_t f;
     (void)setup(&f, HH_DECIDE_VOTE);
     f.fake.now_ms = 40000u;
-    ctrl_mab_interval_end(&f.mab, &f.cfg, &f.fake.hal, &f.set, BHV_EXPLORING, 0.1f, false, f.fake.now_ms);
+    interval_end(&f, BHV_EXPLORING, 0.1f, false);
     bhv_id_t next = BHV_COUNT;
     assert_false(step(&f, false, &next));
     proto_msg_t m;
@@ -107,26 +144,19 @@ static void test_a_lone_robot_applies_its_own_candidate_and_reports_it(void **st
     }
     assert_true(applied);
     assert_int_equal(next, candidate);
-    /* Its FINAL went out, and the telemetry says it decided alone. */
+    /* Its FINAL went out, and its answer reports that it decided alone (the
+     * robot turns that into swarmhh_telemetry_group_decision_t). */
     assert_int_equal(last_sent(&f, &m), PROTO_TYPE_VOTING);
     assert_int_equal(m.voting.verdict, SWARMHH_RADIO_VOTING_T_VERDICT_ACCEPT);
     assert_int_equal(m.voting.is_proposing, 1);
-    bool reported = false;
-    for (unsigned i = 0; i < f.fake.telemetry_count; ++i) {
-        const hal_fake_telemetry_t *t = &f.fake.telemetry[i];
-        if (t->type_id != PROTO_TYPE_GROUP_DECISION) {
-            continue;
-        }
-        proto_msg_t d;
-        assert_int_equal(proto_payload_decode(PROTO_TYPE_GROUP_DECISION, t->bytes, t->len, &d), PROTO_FRAME_OK);
-        assert_int_equal(d.group_decision.heuristic, candidate);
-        assert_int_equal(d.group_decision.role, SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_ALONE);
-        assert_int_equal(d.group_decision.method, 0);
-        assert_true(d.group_decision.consensus_ms >= 256);
-        reported = true;
-    }
-    assert_true(reported);
-    assert_int_equal(f.mab.decisions, 1u);
+    assert_true(f.last.decided);
+    assert_int_equal(f.last.decision.heuristic, candidate);
+    assert_int_equal(f.last.decision.role, HH_RESULT_ALONE);
+    assert_int_equal(f.last.decision.method, HH_DECIDE_VOTE);
+    assert_true(f.last.decision.consensus_ms >= 256u);
+    assert_int_equal(f.fake.telemetry_count, 0u); /* the controller writes none itself */
+    assert_int_equal(ctrl_counters_of(&f.c).decisions, 1u);
+    assert_int_equal(f.c.mab.decisions, 1u);
 }
 
 static void test_an_agreed_heuristic_waits_while_the_running_one_is_locked(void **state)
@@ -135,18 +165,18 @@ static void test_an_agreed_heuristic_waits_while_the_running_one_is_locked(void 
     fixture_t f;
     (void)setup(&f, HH_DECIDE_MAXSUM);
     f.fake.now_ms = 40000u;
-    ctrl_mab_interval_end(&f.mab, &f.cfg, &f.fake.hal, &f.set, BHV_EXPLORING, 0.1f, false, f.fake.now_ms);
+    interval_end(&f, BHV_EXPLORING, 0.1f, false);
     bhv_id_t next = BHV_COUNT;
     for (int t = 0; t < 20; ++t) {
         f.fake.now_ms += 50u;
         assert_false(step(&f, true, &next)); /* locked: held */
     }
-    assert_int_equal(f.mab.decisions, 1u);
-    assert_true(f.mab.pending);
+    assert_int_equal(f.c.mab.decisions, 1u);
+    assert_true(f.c.mab.pending);
     f.fake.now_ms += 50u;
     assert_true(step(&f, false, &next)); /* unlocked: applied at once */
     assert_true(bhv_set_index_of(&f.set, next) >= 0);
-    assert_false(f.mab.pending);
+    assert_false(f.c.mab.pending);
 }
 
 static void test_a_locked_interval_end_scores_but_does_not_propose(void **state)
@@ -155,11 +185,11 @@ static void test_a_locked_interval_end_scores_but_does_not_propose(void **state)
     fixture_t f;
     (void)setup(&f, HH_DECIDE_VOTE);
     f.fake.now_ms = 40000u;
-    ctrl_mab_interval_end(&f.mab, &f.cfg, &f.fake.hal, &f.set, BHV_BRIDGING_H, 0.0f, true, f.fake.now_ms);
+    interval_end(&f, BHV_BRIDGING_H, 0.0f, true);
     bhv_id_t next;
     assert_false(step(&f, true, &next));
     assert_int_equal(f.fake.sent_count, 0u);
-    assert_int_equal(hh_bandit_uses(&f.mab.bandit, (uint8_t)bhv_set_index_of(&f.set, BHV_BRIDGING_H)), 1u);
+    assert_int_equal(hh_bandit_uses(&f.c.mab.bandit, (uint8_t)bhv_set_index_of(&f.set, BHV_BRIDGING_H)), 1u);
 }
 
 static void test_a_peers_proposal_gets_a_vote_and_its_final_is_applied(void **state)
@@ -203,8 +233,40 @@ static void test_frames_for_another_set_are_counted_and_ignored(void **state)
     assert_true(hal_fake_push_rx(&f.fake, HAL_RADIO_HH, frame, len));
     bhv_id_t next;
     assert_false(step(&f, false, &next));
-    assert_int_equal(f.mab.rx_refused, 1u);
+    assert_int_equal(f.c.mab.rx_refused, 1u);
     assert_int_equal(f.fake.sent_count, 0u);
+}
+
+static void test_its_frames_take_the_robots_sequence_numbers(void **state)
+{
+    (void)state;
+    fixture_t f;
+    (void)setup(&f, HH_DECIDE_VOTE);
+    f.seq = 41u; /* the robot has sent 41 frames of its own */
+    f.fake.now_ms = 40000u;
+    interval_end(&f, BHV_EXPLORING, 0.1f, false);
+    bhv_id_t next;
+    assert_false(step(&f, false, &next));
+    assert_int_equal(f.fake.sent_count, 1u);
+    proto_frame_header_t hdr;
+    proto_msg_t m;
+    assert_int_equal(proto_frame_decode(f.fake.sent[0].bytes, f.fake.sent[0].len, &hdr, &m), PROTO_FRAME_OK);
+    assert_int_equal(hdr.sequence, 41u);
+    assert_int_equal(f.seq, 42u);
+}
+
+static void test_a_message_the_radio_refuses_is_counted(void **state)
+{
+    (void)state;
+    fixture_t f;
+    (void)setup(&f, HH_DECIDE_VOTE);
+    f.fake.radio_tx_capacity = 0u; /* every send: HAL_ERR_FULL */
+    f.fake.now_ms = 40000u;
+    interval_end(&f, BHV_EXPLORING, 0.1f, false);
+    bhv_id_t next;
+    assert_false(step(&f, false, &next));
+    assert_int_equal(f.fake.sent_count, 0u);
+    assert_int_equal(ctrl_counters_of(&f.c).tx_failed, 1u);
 }
 
 int main(void)
@@ -217,6 +279,8 @@ int main(void)
         cmocka_unit_test(test_a_locked_interval_end_scores_but_does_not_propose),
         cmocka_unit_test(test_a_peers_proposal_gets_a_vote_and_its_final_is_applied),
         cmocka_unit_test(test_frames_for_another_set_are_counted_and_ignored),
+        cmocka_unit_test(test_its_frames_take_the_robots_sequence_numbers),
+        cmocka_unit_test(test_a_message_the_radio_refuses_is_counted),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,51 @@
+/* The fixed controller: cfg.heuristic, never switched (see controller/fixed.h). */
+#include "controller/fixed.h"
+
+#include "controller/controller.h"
+
+static bool fixed_valid(const ctrl_env_t *env)
+{
+    return bhv_implemented(env->heuristic);
+}
+
+static bhv_id_t fixed_init(ctrl_t *c, const ctrl_env_t *env)
+{
+    c->fixed.heuristic = env->heuristic;
+    return env->heuristic;
+}
+
+static void fixed_step(ctrl_t *c, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
+{
+    (void)c;
+    (void)env;
+    (void)locked;
+    (void)now_ms;
+    (void)out; /* never a switch */
+}
+
+static void fixed_interval_end(ctrl_t *c, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
+                               uint32_t now_ms, ctrl_answer_t *out)
+{
+    (void)c;
+    (void)env;
+    (void)ran;
+    (void)f_mps;
+    (void)locked;
+    (void)now_ms;
+    (void)out; /* never a switch */
+}
+
+static ctrl_counters_t fixed_counters(const ctrl_t *c)
+{
+    (void)c;
+    return (ctrl_counters_t){ .decisions = 0u, .rx_refused = 0u, .tx_failed = 0u };
+}
+
+const ctrl_ops_t ctrl_fixed_ops = {
+    .name = "fixed",
+    .valid = fixed_valid,
+    .init = fixed_init,
+    .step = fixed_step,
+    .interval_end = fixed_interval_end,
+    .counters = fixed_counters,
+};

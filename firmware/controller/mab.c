@@ -1,0 +1,130 @@
+/* The MAB controller: bandit scores and group decisions on the robot (see
+ * controller/mab.h). */
+#include "controller/mab.h"
+
+#include "controller/controller.h"
+#include "controller/group_radio.h"
+
+ctrl_mab_config_t ctrl_mab_default_config(void)
+{
+    ctrl_mab_config_t cfg = {
+        .bandit = hh_bandit_default_config(),
+        .decision = hh_decision_default_config(),
+        .reward_scale_mps = 0.5f, /* V_max, Table 3.1 */
+    };
+    return cfg;
+}
+
+static bool mab_valid(const ctrl_env_t *env)
+{
+    return ctrl_set_valid(env->set);
+}
+
+/* Fresh scores over the set's heuristics (§4.4.2: all the same); the first
+ * heuristic is chosen by the selection method (§4.2.1). */
+static bhv_id_t mab_init(ctrl_t *c, const ctrl_env_t *env)
+{
+    ctrl_mab_t *m = &c->mab;
+    hh_bandit_init(&m->bandit, &env->mab->bandit, env->set->count, hal_random_u32(env->hal));
+    hh_decision_init(&m->decision, &env->mab->decision, hal_robot_id(env->hal));
+    m->weight = 0.0f;
+    m->pending = false;
+    m->pending_id = env->set->ids[0];
+    m->rx_refused = 0u;
+    m->tx_failed = 0u;
+    m->decisions = 0u;
+    const uint8_t arm = hh_bandit_select(&m->bandit, env->mab->decision.select, hal_random_u32(env->hal));
+    return env->set->ids[arm];
+}
+
+/* Eq. 4.1-4.3 for the heuristic that ran, then (unless it is locked) the
+ * group decides (§4.2.4, §4.4.2); its answer arrives in a later tick. */
+static void mab_interval_end(ctrl_t *c, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
+                             uint32_t now_ms, ctrl_answer_t *out)
+{
+    (void)out; /* nothing to switch to until the group agrees */
+    ctrl_mab_t *m = &c->mab;
+    const int arm = bhv_set_index_of(env->set, ran);
+    const float f = f_mps / env->mab->reward_scale_mps;
+    if (arm >= 0) {
+        hh_bandit_update(&m->bandit, &env->mab->bandit, (uint8_t)arm, f); /* Eq. 4.1-4.3 */
+    }
+    m->weight += f;
+    if (!locked) {
+        hh_decision_start(&m->decision, &m->bandit, m->weight, now_ms, hal_random_u32(env->hal));
+    }
+}
+
+static void receive(ctrl_mab_t *m, const ctrl_env_t *env, uint32_t now_ms)
+{
+    uint8_t buf[HAL_RADIO_FRAME_MAX];
+    size_t len;
+    while ((len = hal_radio_receive(env->hal, HAL_RADIO_HH, buf, sizeof buf)) > 0u) {
+        hh_msg_t msg;
+        if (!group_radio_decode(buf, len, env->set, &msg)) {
+            m->rx_refused++;
+            continue;
+        }
+        hh_decision_receive(&m->decision, &m->bandit, &msg, now_ms, hal_random_u32(env->hal));
+    }
+}
+
+/* The decision's outgoing messages, through the robot's radio (which
+ * numbers them). */
+static void transmit(ctrl_mab_t *m, const ctrl_env_t *env)
+{
+    hh_msg_t msg;
+    while (hh_decision_pop(&m->decision, &msg)) {
+        proto_type_t type;
+        proto_msg_t radio_msg;
+        if (!group_radio_message(&msg, env->set, hal_robot_id(env->hal), &type, &radio_msg) ||
+            env->radio.send(env->radio.owner, type, &radio_msg) != HAL_OK) {
+            m->tx_failed++;
+        }
+    }
+}
+
+/* Inbound frames, the decision's timers, outbound frames; then an agreed
+ * heuristic, applied now unless the running one is locked (then it waits
+ * until it unlocks). */
+static void mab_step(ctrl_t *c, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
+{
+    ctrl_mab_t *m = &c->mab;
+    receive(m, env, now_ms);
+    hh_decision_tick(&m->decision, &m->bandit, now_ms, hal_random_u32(env->hal));
+    transmit(m, env);
+
+    hh_decision_result_t r;
+    if (hh_decision_take(&m->decision, &r) && r.heuristic < env->set->count) {
+        m->decisions++;
+        m->pending = true;
+        m->pending_id = env->set->ids[r.heuristic];
+        out->decided = true;
+        out->decision = (ctrl_decision_t){ .heuristic = m->pending_id,
+                                           .method = (uint8_t)env->mab->decision.decide,
+                                           .role = (uint8_t)r.how,
+                                           .rounds = r.rounds,
+                                           .consensus_ms = r.consensus_ms };
+    }
+    if (m->pending && !locked) {
+        m->pending = false;
+        out->apply = true;
+        out->next = m->pending_id;
+    }
+}
+
+static ctrl_counters_t mab_counters(const ctrl_t *c)
+{
+    return (ctrl_counters_t){ .decisions = c->mab.decisions,
+                              .rx_refused = c->mab.rx_refused,
+                              .tx_failed = c->mab.tx_failed };
+}
+
+const ctrl_ops_t ctrl_mab_ops = {
+    .name = "mab",
+    .valid = mab_valid,
+    .init = mab_init,
+    .step = mab_step,
+    .interval_end = mab_interval_end,
+    .counters = mab_counters,
+};
