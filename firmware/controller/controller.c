@@ -2,8 +2,6 @@
  * the only place a controller kind is looked up (see controller/controller.h). */
 #include "controller/controller.h"
 
-#include "hh/hh_bandit.h"
-
 static const ctrl_ops_t *const ctrl_table[] = {
 #define CTRL_ENTRY_(kind, name) [ROBOT_CTRL_##kind] = &ctrl_##name##_ops,
     CTRL_LIST(CTRL_ENTRY_)
@@ -37,7 +35,7 @@ bool ctrl_init(ctrl_t *c, robot_controller_t kind, const ctrl_env_t *env, bhv_id
         return false;
     }
     c->kind = kind;
-    *first = ctrl_table[kind]->init(c, env);
+    *first = ctrl_table[kind]->init(&c->state, env);
     return true;
 }
 
@@ -49,30 +47,17 @@ static ctrl_answer_t no_answer(void)
 void ctrl_step(ctrl_t *c, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
 {
     *out = no_answer();
-    ctrl_table[c->kind]->step(c, env, locked, now_ms, out);
+    ctrl_table[c->kind]->step(&c->state, env, locked, now_ms, out);
 }
 
 void ctrl_interval_end(ctrl_t *c, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
                        uint32_t now_ms, ctrl_answer_t *out)
 {
     *out = no_answer();
-    ctrl_table[c->kind]->interval_end(c, env, ran, f_mps, locked, now_ms, out);
+    ctrl_table[c->kind]->interval_end(&c->state, env, ran, f_mps, locked, now_ms, out);
 }
 
 ctrl_counters_t ctrl_counters_of(const ctrl_t *c)
 {
-    return ctrl_table[c->kind]->counters(c);
-}
-
-bool ctrl_set_valid(const bhv_set_t *set)
-{
-    if (set->count == 0u || set->count > BHV_SET_MAX || set->count > HH_BANDIT_ARMS_MAX) {
-        return false;
-    }
-    for (uint8_t i = 0; i < set->count; ++i) {
-        if (!bhv_implemented(set->ids[i])) {
-            return false;
-        }
-    }
-    return true;
+    return ctrl_table[c->kind]->counters(&c->state);
 }

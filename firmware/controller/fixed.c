@@ -1,32 +1,31 @@
 /* The fixed controller: cfg.heuristic, never switched (see controller/fixed.h). */
 #include "controller/fixed.h"
 
-#include "controller/controller.h"
-
 static bool fixed_valid(const ctrl_env_t *env)
 {
     return bhv_implemented(env->heuristic);
 }
 
-static bhv_id_t fixed_init(ctrl_t *c, const ctrl_env_t *env)
+static bhv_id_t fixed_init(void *state, const ctrl_env_t *env)
 {
-    c->fixed.heuristic = env->heuristic;
+    ctrl_fixed_t *st = state;
+    st->heuristic = env->heuristic;
     return env->heuristic;
 }
 
-static void fixed_step(ctrl_t *c, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
+static void fixed_step(void *state, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
 {
-    (void)c;
+    (void)state;
     (void)env;
     (void)locked;
     (void)now_ms;
     (void)out; /* never a switch */
 }
 
-static void fixed_interval_end(ctrl_t *c, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
+static void fixed_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
                                uint32_t now_ms, ctrl_answer_t *out)
 {
-    (void)c;
+    (void)state;
     (void)env;
     (void)ran;
     (void)f_mps;
@@ -35,9 +34,9 @@ static void fixed_interval_end(ctrl_t *c, const ctrl_env_t *env, bhv_id_t ran, f
     (void)out; /* never a switch */
 }
 
-static ctrl_counters_t fixed_counters(const ctrl_t *c)
+static ctrl_counters_t fixed_counters(const void *state)
 {
-    (void)c;
+    (void)state;
     return (ctrl_counters_t){ .decisions = 0u, .rx_refused = 0u, .tx_failed = 0u };
 }
 

@@ -6,9 +6,12 @@
 #define SWARMHH_FIRMWARE_CONTROLLER_FIXED_H
 
 #include "behaviours/heuristic.h"
+#include "controller/controller_ops.h"
 
 typedef struct ctrl_fixed {
     bhv_id_t heuristic;           /* the heuristic it started */
 } ctrl_fixed_t;
+
+extern const ctrl_ops_t ctrl_fixed_ops;
 
 #endif /* SWARMHH_FIRMWARE_CONTROLLER_FIXED_H */

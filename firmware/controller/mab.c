@@ -2,7 +2,6 @@
  * controller/mab.h). */
 #include "controller/mab.h"
 
-#include "controller/controller.h"
 #include "controller/group_radio.h"
 
 ctrl_mab_config_t ctrl_mab_default_config(void)
@@ -22,9 +21,9 @@ static bool mab_valid(const ctrl_env_t *env)
 
 /* Fresh scores over the set's heuristics (§4.4.2: all the same); the first
  * heuristic is chosen by the selection method (§4.2.1). */
-static bhv_id_t mab_init(ctrl_t *c, const ctrl_env_t *env)
+static bhv_id_t mab_init(void *state, const ctrl_env_t *env)
 {
-    ctrl_mab_t *m = &c->mab;
+    ctrl_mab_t *m = state;
     hh_bandit_init(&m->bandit, &env->mab->bandit, env->set->count, hal_random_u32(env->hal));
     hh_decision_init(&m->decision, &env->mab->decision, hal_robot_id(env->hal));
     m->weight = 0.0f;
@@ -39,11 +38,11 @@ static bhv_id_t mab_init(ctrl_t *c, const ctrl_env_t *env)
 
 /* Eq. 4.1-4.3 for the heuristic that ran, then (unless it is locked) the
  * group decides (§4.2.4, §4.4.2); its answer arrives in a later tick. */
-static void mab_interval_end(ctrl_t *c, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
+static void mab_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
                              uint32_t now_ms, ctrl_answer_t *out)
 {
     (void)out; /* nothing to switch to until the group agrees */
-    ctrl_mab_t *m = &c->mab;
+    ctrl_mab_t *m = state;
     const int arm = bhv_set_index_of(env->set, ran);
     const float f = f_mps / env->mab->reward_scale_mps;
     if (arm >= 0) {
@@ -87,9 +86,9 @@ static void transmit(ctrl_mab_t *m, const ctrl_env_t *env)
 /* Inbound frames, the decision's timers, outbound frames; then an agreed
  * heuristic, applied now unless the running one is locked (then it waits
  * until it unlocks). */
-static void mab_step(ctrl_t *c, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
+static void mab_step(void *state, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
 {
-    ctrl_mab_t *m = &c->mab;
+    ctrl_mab_t *m = state;
     receive(m, env, now_ms);
     hh_decision_tick(&m->decision, &m->bandit, now_ms, hal_random_u32(env->hal));
     transmit(m, env);
@@ -113,11 +112,10 @@ static void mab_step(ctrl_t *c, const ctrl_env_t *env, bool locked, uint32_t now
     }
 }
 
-static ctrl_counters_t mab_counters(const ctrl_t *c)
+static ctrl_counters_t mab_counters(const void *state)
 {
-    return (ctrl_counters_t){ .decisions = c->mab.decisions,
-                              .rx_refused = c->mab.rx_refused,
-                              .tx_failed = c->mab.tx_failed };
+    const ctrl_mab_t *m = state;
+    return (ctrl_counters_t){ .decisions = m->decisions, .rx_refused = m->rx_refused, .tx_failed = m->tx_failed };
 }
 
 const ctrl_ops_t ctrl_mab_ops = {

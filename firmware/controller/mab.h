@@ -16,6 +16,7 @@
 #include <stdint.h>
 
 #include "behaviours/heuristic.h"
+#include "controller/controller_ops.h"
 #include "hh/hh_bandit.h"
 #include "hh/hh_decision.h"
 
@@ -42,5 +43,7 @@ typedef struct ctrl_mab {
 } ctrl_mab_t;
 
 ctrl_mab_config_t ctrl_mab_default_config(void);
+
+extern const ctrl_ops_t ctrl_mab_ops;
 
 #endif /* SWARMHH_FIRMWARE_CONTROLLER_MAB_H */

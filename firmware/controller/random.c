@@ -2,7 +2,6 @@
  * controller/random.h). */
 #include "controller/random.h"
 
-#include "controller/controller.h"
 #include "hh/hh_random.h"
 
 /* One uniform draw from the set, from the HAL's random source (§4.5.3). */
@@ -17,15 +16,16 @@ static bool random_valid(const ctrl_env_t *env)
     return ctrl_set_valid(env->set);
 }
 
-static bhv_id_t random_init(ctrl_t *c, const ctrl_env_t *env)
+static bhv_id_t random_init(void *state, const ctrl_env_t *env)
 {
-    c->random.draws = 0u;
+    ctrl_random_t *st = state;
+    st->draws = 0u;
     return draw(env);
 }
 
-static void random_step(ctrl_t *c, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
+static void random_step(void *state, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
 {
-    (void)c;
+    (void)state;
     (void)env;
     (void)locked;
     (void)now_ms;
@@ -34,23 +34,25 @@ static void random_step(ctrl_t *c, const ctrl_env_t *env, bool locked, uint32_t 
 
 /* A decision point (T, Table 4.2): a new draw, unless the running heuristic
  * is locked (kept until the next interval's end). The reward is not used. */
-static void random_interval_end(ctrl_t *c, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
+static void random_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
                                 uint32_t now_ms, ctrl_answer_t *out)
 {
+    ctrl_random_t *st = state;
     (void)ran;
     (void)f_mps;
     (void)now_ms;
     if (locked) {
         return;
     }
-    c->random.draws++;
+    st->draws++;
     out->apply = true;
     out->next = draw(env);
 }
 
-static ctrl_counters_t random_counters(const ctrl_t *c)
+static ctrl_counters_t random_counters(const void *state)
 {
-    return (ctrl_counters_t){ .decisions = c->random.draws, .rx_refused = 0u, .tx_failed = 0u };
+    const ctrl_random_t *st = state;
+    return (ctrl_counters_t){ .decisions = st->draws, .rx_refused = 0u, .tx_failed = 0u };
 }
 
 const ctrl_ops_t ctrl_random_ops = {

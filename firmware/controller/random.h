@@ -9,8 +9,12 @@
 
 #include <stdint.h>
 
+#include "controller/controller_ops.h"
+
 typedef struct ctrl_random {
     uint32_t draws;               /* heuristics drawn at interval ends */
 } ctrl_random_t;
+
+extern const ctrl_ops_t ctrl_random_ops;
 
 #endif /* SWARMHH_FIRMWARE_CONTROLLER_RANDOM_H */

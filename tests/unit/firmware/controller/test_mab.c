@@ -94,9 +94,9 @@ static void test_init_starts_a_heuristic_of_the_set_with_equal_scores(void **sta
     fixture_t f;
     const bhv_id_t first = setup(&f, HH_DECIDE_VOTE);
     assert_true(bhv_set_index_of(&f.set, first) >= 0);
-    assert_int_equal(hh_bandit_count(&f.c.mab.bandit), f.set.count);
+    assert_int_equal(hh_bandit_count(&f.c.state.mab.bandit), f.set.count);
     for (uint8_t i = 0; i < f.set.count; ++i) {
-        assert_float_equal(hh_bandit_score(&f.c.mab.bandit, i), f.cfg.bandit.initial_score, 0.0f);
+        assert_float_equal(hh_bandit_score(&f.c.state.mab.bandit, i), f.cfg.bandit.initial_score, 0.0f);
     }
 }
 
@@ -111,9 +111,9 @@ static void test_interval_end_scores_the_heuristic_that_ran_and_proposes(void **
      * = 0.29·0.396 + 0.71 = 0.82484. */
     interval_end(&f, BHV_CIRCLING, 0.2f, false);
     const int arm = bhv_set_index_of(&f.set, BHV_CIRCLING);
-    assert_float_equal(hh_bandit_score(&f.c.mab.bandit, (uint8_t)arm), 0.82484f, 1e-5f);
-    assert_int_equal(hh_bandit_uses(&f.c.mab.bandit, (uint8_t)arm), 1u);
-    assert_float_equal(f.c.mab.weight, 0.4f, 1e-6f);
+    assert_float_equal(hh_bandit_score(&f.c.state.mab.bandit, (uint8_t)arm), 0.82484f, 1e-5f);
+    assert_int_equal(hh_bandit_uses(&f.c.state.mab.bandit, (uint8_t)arm), 1u);
+    assert_float_equal(f.c.state.mab.weight, 0.4f, 1e-6f);
 
     bhv_id_t next;
     assert_false(step(&f, false, &next)); /* the proposal is out, no answer yet */
@@ -156,7 +156,7 @@ static void test_a_lone_robot_applies_its_own_candidate_and_reports_it(void **st
     assert_true(f.last.decision.consensus_ms >= 256u);
     assert_int_equal(f.fake.telemetry_count, 0u); /* the controller writes none itself */
     assert_int_equal(ctrl_counters_of(&f.c).decisions, 1u);
-    assert_int_equal(f.c.mab.decisions, 1u);
+    assert_int_equal(f.c.state.mab.decisions, 1u);
 }
 
 static void test_an_agreed_heuristic_waits_while_the_running_one_is_locked(void **state)
@@ -171,12 +171,12 @@ static void test_an_agreed_heuristic_waits_while_the_running_one_is_locked(void 
         f.fake.now_ms += 50u;
         assert_false(step(&f, true, &next)); /* locked: held */
     }
-    assert_int_equal(f.c.mab.decisions, 1u);
-    assert_true(f.c.mab.pending);
+    assert_int_equal(f.c.state.mab.decisions, 1u);
+    assert_true(f.c.state.mab.pending);
     f.fake.now_ms += 50u;
     assert_true(step(&f, false, &next)); /* unlocked: applied at once */
     assert_true(bhv_set_index_of(&f.set, next) >= 0);
-    assert_false(f.c.mab.pending);
+    assert_false(f.c.state.mab.pending);
 }
 
 static void test_a_locked_interval_end_scores_but_does_not_propose(void **state)
@@ -189,7 +189,7 @@ static void test_a_locked_interval_end_scores_but_does_not_propose(void **state)
     bhv_id_t next;
     assert_false(step(&f, true, &next));
     assert_int_equal(f.fake.sent_count, 0u);
-    assert_int_equal(hh_bandit_uses(&f.c.mab.bandit, (uint8_t)bhv_set_index_of(&f.set, BHV_BRIDGING_H)), 1u);
+    assert_int_equal(hh_bandit_uses(&f.c.state.mab.bandit, (uint8_t)bhv_set_index_of(&f.set, BHV_BRIDGING_H)), 1u);
 }
 
 static void test_a_peers_proposal_gets_a_vote_and_its_final_is_applied(void **state)
@@ -233,7 +233,7 @@ static void test_frames_for_another_set_are_counted_and_ignored(void **state)
     assert_true(hal_fake_push_rx(&f.fake, HAL_RADIO_HH, frame, len));
     bhv_id_t next;
     assert_false(step(&f, false, &next));
-    assert_int_equal(f.c.mab.rx_refused, 1u);
+    assert_int_equal(f.c.state.mab.rx_refused, 1u);
     assert_int_equal(f.fake.sent_count, 0u);
 }
 

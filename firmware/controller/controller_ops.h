@@ -1,0 +1,100 @@
+/* The interface every controller implements (the seam's ops table and what
+ * it passes), apart from the list of controllers (controller/controller.h),
+ * so a controller's files include this and their own header only. */
+#ifndef SWARMHH_FIRMWARE_CONTROLLER_CONTROLLER_OPS_H
+#define SWARMHH_FIRMWARE_CONTROLLER_CONTROLLER_OPS_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "behaviours/heuristic.h"
+#include "behaviours/heuristic_set.h"
+#include "hh/hh_bandit.h"
+#include "swarmhh/hal/hal.h"
+#include "swarmhh/proto/frame.h"
+
+struct ctrl_mab_config;
+
+/* The robot's radio as a controller sends on it: the robot frames the
+ * message with its id and its next sequence number and queues it on the
+ * hyper-heuristic channel. Returns HAL_OK, or why it was not queued
+ * (HAL_ERR_FULL: dropped; HAL_ERR_INVALID: the codec refused it). */
+typedef struct ctrl_radio {
+    void *owner;
+    hal_status_t (*send)(void *owner, proto_type_t type, const proto_msg_t *msg);
+} ctrl_radio_t;
+
+/* What a controller is given on every call: the HAL (random source, robot
+ * id, the hyper-heuristic channel's receive queue), the radio port, and
+ * its part of robot_config_t (views of the robot's fields of those names). */
+typedef struct ctrl_env {
+    const hal_t *hal;
+    ctrl_radio_t radio;
+    bhv_id_t heuristic;           /* FIXED: the heuristic run */
+    const bhv_set_t *set;         /* RANDOM, MAB: the heuristics chosen among */
+    const struct ctrl_mab_config *mab; /* MAB: Table 4.2, selection, decision (controller/mab.h) */
+} ctrl_env_t;
+
+/* A group decision as this robot saw it end, for the robot's telemetry
+ * (swarmhh_telemetry_group_decision_t): the agreed heuristic, the method
+ * (hh_decide_t), how the robot came to it (ROLE_*), the proposals made and
+ * the time from its start to agreement. */
+typedef struct ctrl_decision {
+    bhv_id_t heuristic;
+    uint8_t method;
+    uint8_t role;
+    uint8_t rounds;
+    uint32_t consensus_ms;
+} ctrl_decision_t;
+
+/* A controller's answer at a tick or an interval's end. */
+typedef struct ctrl_answer {
+    bool apply;                 /* run `next` now (a no-op if it runs already) */
+    bhv_id_t next;
+    bool decided;               /* a group decision ended: report `decision` */
+    ctrl_decision_t decision;
+} ctrl_answer_t;
+
+/* What a controller has done since init, for a console or a test. */
+typedef struct ctrl_counters {
+    uint32_t decisions;         /* heuristics chosen at decision points (not the first) */
+    uint32_t rx_refused;        /* hyper-heuristic frames not for this set, or malformed */
+    uint32_t tx_failed;         /* messages the radio did not queue */
+} ctrl_counters_t;
+
+/* One controller. Every member is set; the seam checks nothing per call.
+ * `state` is the controller's own member of ctrl_t's union (its ctrl_NAME_t),
+ * as a Zephyr driver gets its data: the controller casts it back. */
+typedef struct ctrl_ops {
+    const char *name;           /* as the controller spec spells it */
+    /* Whether env's configuration can run (its heuristics implemented, its
+     * set within BHV_SET_MAX and the bandit's arms). No HAL call. */
+    bool (*valid)(const ctrl_env_t *env);
+    /* Fresh state; returns the first heuristic. May draw random numbers. */
+    bhv_id_t (*init)(void *state, const ctrl_env_t *env);
+    /* One tick, before the heuristic runs; `locked`: the running heuristic
+     * must not be switched now (an organism over a gap, §5.4.2). */
+    void (*step)(void *state, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out);
+    /* An interval ended in which `ran` was running at its end and is
+     * credited with f [m/s] (Eq. 3.4, robot/reward.h's credit). */
+    void (*interval_end)(void *state, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
+                         uint32_t now_ms, ctrl_answer_t *out);
+    ctrl_counters_t (*counters)(const void *state);
+} ctrl_ops_t;
+
+/* For the controllers: a set a learner can choose among (1..BHV_SET_MAX
+ * heuristics, no more than the bandit's arms, each implemented). */
+static inline bool ctrl_set_valid(const bhv_set_t *set)
+{
+    if (set->count == 0u || set->count > BHV_SET_MAX || set->count > HH_BANDIT_ARMS_MAX) {
+        return false;
+    }
+    for (uint8_t i = 0; i < set->count; ++i) {
+        if (!bhv_implemented(set->ids[i])) {
+            return false;
+        }
+    }
+    return true;
+}
+
+#endif /* SWARMHH_FIRMWARE_CONTROLLER_CONTROLLER_OPS_H */
