@@ -300,6 +300,35 @@ static void test_select_heuristic_switches_at_once_and_releases_the_gripper(void
     assert_int_equal(robot.bhv.id, BHV_EXPLORING);
 }
 
+static void test_select_heuristic_credits_the_rest_of_the_interval_to_the_new_one(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    make_dirty(&fake);
+    const robot_config_t cfg = robot_default_config();
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    for (unsigned t = 1; t <= 60u; ++t) { /* 3 s at V_max */
+        fake.now_ms = t * cfg.control_period_ms;
+        fake.position.x_m += 0.025f;
+        robot_step(&robot);
+    }
+    assert_true(robot.reward.sum_ld_m > 1.0f);
+    /* The same path as a decision point: the new heuristic's credit starts
+     * now, from the interval's Σ L·D so far. */
+    assert_true(robot_select_heuristic(&robot, BHV_CIRCLING));
+    assert_int_equal(robot.reward.credit_start_ms, 3000u);
+    assert_float_equal(robot.reward.credit_start_ld_m, robot.reward.sum_ld_m, 0.0f);
+    /* Selecting the running heuristic changes nothing, as a decision
+     * point's would not: no re-entry, no telemetry. */
+    const unsigned telemetry = fake.telemetry_count;
+    fake.now_ms += 50u;
+    assert_true(robot_select_heuristic(&robot, BHV_CIRCLING));
+    assert_int_equal(robot.reward.credit_start_ms, 3000u);
+    assert_int_equal(fake.telemetry_count, telemetry);
+}
+
 static void test_flocking_robot_broadcasts_beacons_at_four_hertz(void **state)
 {
     (void)state;
@@ -358,7 +387,7 @@ static void test_mab_credits_a_heuristic_only_with_its_own_part_of_the_interval(
     if (robot.bhv.id != BHV_EXPLORING) {
         assert_true(robot_select_heuristic(&robot, BHV_EXPLORING));
     }
-    hh_bandit_set_score(&robot.mab.bandit, 1u, 5.0f); /* Greedy will pick Neighbourhood Search */
+    hh_bandit_set_score(&robot.ctrl.state.mab.bandit, 1u, 5.0f); /* Greedy will pick Neighbourhood Search */
     /* The robot covers dirty ground at 0.5 m/s (f = V_max: 1.0 once
      * normalised) except while it runs Exploring in the second interval:
      * from the decision point (10 s) to the lone decision's end it stands. */
@@ -375,17 +404,17 @@ static void test_mab_credits_a_heuristic_only_with_its_own_part_of_the_interval(
         }
     }
     assert_true(switched_ms > 10000u && switched_ms <= 10500u); /* one 256 ms reply window, alone */
-    assert_int_equal(hh_bandit_uses(&robot.mab.bandit, 1u), 1u);
+    assert_int_equal(hh_bandit_uses(&robot.ctrl.state.mab.bandit, 1u), 1u);
     /* Neighbourhood Search is credited with f over its own ~9.7 s (1.0),
      * not over the whole interval (~0.97): ĥ = 0.29·(α f + β f^ij + γ M)
      * + 0.71·5, with f^ij = f (its first time after Exploring) and
      * M = √(2 ln 2 / 1). */
     const float m = sqrtf(2.0f * logf(2.0f));
     const float want = 0.29f * (0.99f * 1.0f + 0.01f * 1.0f + 0.9f * m) + 0.71f * 5.0f;
-    assert_float_equal(hh_bandit_score(&robot.mab.bandit, 1u), want, 2e-3f);
+    assert_float_equal(hh_bandit_score(&robot.ctrl.state.mab.bandit, 1u), want, 2e-3f);
     const float whole_f = (float)(20000u - switched_ms) / 10000.0f;
     const float whole = 0.29f * (whole_f + 0.9f * m) + 0.71f * 5.0f;
-    assert_true(fabsf(hh_bandit_score(&robot.mab.bandit, 1u) - whole) > 5e-3f);
+    assert_true(fabsf(hh_bandit_score(&robot.ctrl.state.mab.bandit, 1u) - whole) > 5e-3f);
 }
 
 int main(void)
@@ -406,6 +435,7 @@ int main(void)
         cmocka_unit_test(test_exploring_robot_keeps_radio_silence),
         cmocka_unit_test(test_control_frames_reach_the_heuristic_and_bridging_beacons_carry_its_state),
         cmocka_unit_test(test_select_heuristic_switches_at_once_and_releases_the_gripper),
+        cmocka_unit_test(test_select_heuristic_credits_the_rest_of_the_interval_to_the_new_one),
         cmocka_unit_test(test_mab_credits_a_heuristic_only_with_its_own_part_of_the_interval),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
