@@ -35,7 +35,7 @@ add_library(swarmhh_firmware STATIC
   robot/reward.c
   robot/telemetry.c
   robot/robot.c
-  controller/controller_spec.c
+  robot/controller_spec.c
 )
 target_include_directories(swarmhh_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmhh_firmware

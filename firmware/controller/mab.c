@@ -9,7 +9,7 @@ ctrl_mab_config_t ctrl_mab_default_config(void)
     ctrl_mab_config_t cfg = {
         .bandit = hh_bandit_default_config(),
         .decision = hh_decision_default_config(),
-        .reward_scale_mps = 0.5f, /* V_max, Table 3.1 */
+        .reward_scale_mps = HAL_V_MAX_MPS, /* Table 3.1 */
     };
     return cfg;
 }

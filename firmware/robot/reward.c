@@ -7,8 +7,8 @@ reward_config_t reward_default_config(void)
 {
     reward_config_t cfg = {
         .interval_ms = 40000u,             /* Table 4.2: T = 40 s */
-        .cleaned_m2_per_m = 0.0745f / 0.5f, /* Table 3.1: max cleaning speed / V_max */
-        .max_step_m = 0.5f,                /* 10× what V_max covers in a 50 ms tick */
+        .cleaned_m2_per_m = HAL_CLEAN_RATE_MAX_M2PS / HAL_V_MAX_MPS, /* Table 3.1: max cleaning speed / V_max */
+        .max_step_m = 0.5f,                /* 20× what V_max covers in a 50 ms tick */
         .credit_min_ms = 5000u,            /* not in the thesis: an eighth of T */
     };
     return cfg;

@@ -1,6 +1,6 @@
 // A run's configuration: which controller each robot runs, the firmware
 // configuration that follows from it, and every problem with a SimConfig.
-// The controller grammar itself is the firmware's (controller/controller_spec.h).
+// The controller grammar itself is the firmware's (robot/controller_spec.h).
 #include "sim/sim_config.hpp"
 
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include <vector>
 
 extern "C" {
-#include "controller/controller_spec.h"
+#include "robot/controller_spec.h"
 }
 
 namespace swarmhh::sim {

@@ -53,6 +53,6 @@ inline ScriptFn constant_wheels(float left, float right)
     return [left, right](const hal_t *hal, uint64_t) { hal_motor_set(hal, left, right); };
 }
 
-constexpr float kVmaxWheel = 0.5f / 0.167f;  // V_max / R [rad/s]
+constexpr float kVmaxWheel = HAL_WHEEL_MAX_RADPS;  // V_max / R [rad/s]
 
 }  // namespace sil

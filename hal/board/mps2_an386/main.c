@@ -7,7 +7,7 @@
 #include <stdint.h>
 
 #include "console.h"
-#include "controller/controller_spec.h"
+#include "robot/controller_spec.h"
 #include "fmt.h"
 #include "hal_board.h"
 #include "robot/robot.h"
@@ -22,7 +22,7 @@
 #define SMOKE_INTERVAL_MS 1000u /* the MAB controller's interval T in this run */
 #define SMOKE_DECIDE_MS 500u    /* a lone decision takes one 256 ms reply window, within this */
 /* The MAB controller (§4.2) over three heuristics, in the grammar the
- * simulator takes (controller/controller_spec.h). */
+ * simulator takes (robot/controller_spec.h). */
 #define SMOKE_CONTROLLER "mab:exploring,circling,neighbourhood"
 
 static void smoke_fmt_pose(fmt_line_t *line, const hal_board_t *board, const robot_t *robot)

@@ -1,4 +1,4 @@
-/* Tests for firmware/controller/controller_spec.c: every form of the
+/* Tests for firmware/robot/controller_spec.c: every form of the
  * controller grammar, every error with the simulator's text, and
  * format∘parse giving back the same controller. */
 #include <stdarg.h>
@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "controller/controller_spec.h"
+#include "robot/controller_spec.h"
 
 #define WHY_CAP 512u
 

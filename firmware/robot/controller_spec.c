@@ -6,7 +6,7 @@
  * newlib's strtof allocates, and the board image has no heap (DESIGN.md
  * invariant 5). It rounds correctly, as glibc's strtof does, so a spec gives
  * the same γ bit for bit on the host and on the board. */
-#include "controller/controller_spec.h"
+#include "robot/controller_spec.h"
 
 #include <math.h>
 #include <stdint.h>

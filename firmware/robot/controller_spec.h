@@ -23,8 +23,8 @@
  *                   unless a test scripts them)
  *
  * No heap, no globals: everything is in the caller's buffers. */
-#ifndef SWARMHH_FIRMWARE_CONTROLLER_CONTROLLER_SPEC_H
-#define SWARMHH_FIRMWARE_CONTROLLER_CONTROLLER_SPEC_H
+#ifndef SWARMHH_FIRMWARE_ROBOT_CONTROLLER_SPEC_H
+#define SWARMHH_FIRMWARE_ROBOT_CONTROLLER_SPEC_H
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -71,4 +71,4 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
  * with 9 decimals) or out is too small. */
 bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap);
 
-#endif /* SWARMHH_FIRMWARE_CONTROLLER_CONTROLLER_SPEC_H */
+#endif /* SWARMHH_FIRMWARE_ROBOT_CONTROLLER_SPEC_H */
