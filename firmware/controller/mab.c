@@ -9,9 +9,55 @@ ctrl_mab_config_t ctrl_mab_default_config(void)
     ctrl_mab_config_t cfg = {
         .bandit = hh_bandit_default_config(),
         .decision = hh_decision_default_config(),
-        .reward_scale_mps = HAL_V_MAX_MPS, /* Table 3.1 */
+        .reward_scale_mps = CTRL_MAB_PERCENT_SCALE_MPS,
     };
+    ctrl_mab_apply_readings(&cfg, CTRL_MAB_READINGS_V2);
     return cfg;
+}
+
+/* One bundle's fields (hh_bandit.h's readings and this file's f scale). */
+static ctrl_mab_config_t readings_bundle(ctrl_mab_readings_t r)
+{
+    ctrl_mab_config_t c;
+    if (r == CTRL_MAB_READINGS_V1) {
+        c.bandit = hh_bandit_legacy_config();
+        c.reward_scale_mps = HAL_V_MAX_MPS; /* Table 3.1: f in [0, 1] */
+    } else {
+        c.bandit = hh_bandit_default_config();
+        c.reward_scale_mps = CTRL_MAB_PERCENT_SCALE_MPS;
+        /* §4.2.1 random ĥ_0 over the whole range of f: U[0, f_max), f_max =
+         * V_max on fully dirty ground in percent units (50). */
+        const float f_max = HAL_V_MAX_MPS / CTRL_MAB_PERCENT_SCALE_MPS;
+        c.bandit.initial_score = 0.5f * f_max;
+        c.bandit.initial_jitter = 0.5f * f_max;
+    }
+    return c;
+}
+
+void ctrl_mab_apply_readings(ctrl_mab_config_t *cfg, ctrl_mab_readings_t r)
+{
+    const ctrl_mab_config_t c = readings_bundle(r);
+    cfg->bandit.theta_on_previous = c.bandit.theta_on_previous;
+    cfg->bandit.ties_random = c.bandit.ties_random;
+    cfg->bandit.ucb_every_arm = c.bandit.ucb_every_arm;
+    cfg->bandit.initial_score = c.bandit.initial_score;
+    cfg->bandit.initial_jitter = c.bandit.initial_jitter;
+    cfg->reward_scale_mps = c.reward_scale_mps;
+}
+
+ctrl_mab_readings_t ctrl_mab_readings_of(const ctrl_mab_config_t *cfg)
+{
+    for (int r = 0; r < (int)CTRL_MAB_READINGS_COUNT; ++r) {
+        const ctrl_mab_config_t c = readings_bundle((ctrl_mab_readings_t)r);
+        if (cfg->bandit.theta_on_previous == c.bandit.theta_on_previous &&
+            cfg->bandit.ties_random == c.bandit.ties_random &&
+            cfg->bandit.initial_score == c.bandit.initial_score &&
+            cfg->bandit.initial_jitter == c.bandit.initial_jitter &&
+            cfg->reward_scale_mps == c.reward_scale_mps) {
+            return (ctrl_mab_readings_t)r;
+        }
+    }
+    return CTRL_MAB_READINGS_COUNT;
 }
 
 static bool mab_valid(const ctrl_env_t *env)
@@ -19,8 +65,9 @@ static bool mab_valid(const ctrl_env_t *env)
     return ctrl_set_valid(env->set);
 }
 
-/* Fresh scores over the set's heuristics (§4.4.2: all the same); the first
- * heuristic is chosen by the selection method (§4.2.1). */
+/* Fresh scores over the set's heuristics (v1: all the same, §4.4.2; v2:
+ * random, §4.2.1, from the HAL's random word); the first heuristic is chosen
+ * by the selection method (§4.2.1). */
 static bhv_id_t mab_init(void *state, const ctrl_env_t *env)
 {
     ctrl_mab_t *m = state;

@@ -23,13 +23,44 @@
 typedef struct ctrl_mab_config {
     hh_bandit_config_t bandit;      /* Eq. 4.1-4.3, Table 4.2 */
     hh_decision_config_t decision;  /* selection, group decision, Eq. 4.6 δ, timeouts */
-    /* The bandit's objective is Eq. 3.4's f over this speed: the fraction
-     * of the maximum cleaning rate achieved (V_max on fully dirty ground,
-     * Table 3.1), in [0, 1]. Eq. 4.1 weighs f against the unit-free UCB term
-     * M (Eq. 4.2) with Table 4.2's α and γ; with f in m/s (≤ 0.5) M would
-     * drown it. */
+    /* The bandit's objective is Eq. 3.4's f (m/s: L_t · D_t, D_t a fraction)
+     * over this speed. Eq. 4.1 weighs f against the unit-free UCB term M
+     * (Eq. 4.2) with Table 4.2's α = 0.99 and γ = 0.9, so the scale of f is a
+     * reading of the thesis, not a free choice:
+     *  - v2 (the default) CTRL_MAB_PERCENT_SCALE_MPS: f = L_t · D_t with D_t
+     *    as a percentage, Eq. 3.4 as the thesis's figures use it (its team
+     *    rewards, e.g. 35.83 per 1 s iteration, §5.5.1, are 14 % of the
+     *    ceiling 5 × 0.5 m/s × 100 = 250, as §4.5's ≈ 0.7 of 5 units per
+     *    iteration is; no reading in m² fits both chapters). One robot's f
+     *    is in [0, 50); on `obstacles` the heuristics earn 0.5-17 (the
+     *    baseline's rates, docs/baseline), so γ M ≈ 1 is a bonus the size of
+     *    the worst heuristic's f, and a few per cent of the best's: M steers
+     *    among close or untried heuristics and does not flatten the rest.
+     *  - v1 HAL_V_MAX_MPS: f over V_max, in [0, 1], the fraction of the
+     *    maximum cleaning rate. There γ M ≈ 1 outweighs every f a heuristic
+     *    earns (0.01-0.33 on `obstacles`), and the scores stay within ~7 %
+     *    of each other over 50 intervals (issue 11). */
     float reward_scale_mps;
 } ctrl_mab_config_t;
+
+/* Eq. 3.4 with D_t in percent: f = L_t[m/s] · 100 D_t = f_mps / 0.01 m/s. */
+#define CTRL_MAB_PERCENT_SCALE_MPS 0.01f
+
+/* The bundles of readings a spec can name (`readings=v1|v2`, robot/
+ * controller_spec.h); hh_bandit.h states and justifies each reading. */
+typedef enum ctrl_mab_readings {
+    CTRL_MAB_READINGS_V1 = 0, /* every run before v2: Eq. 4.3's θ, M stored, ĥ_0 = 1, index ties, f / V_max */
+    CTRL_MAB_READINGS_V2,     /* the default: Alg. 3's θ, M at selection, ĥ_0 ~ U[0, f_max), random ties, f in % */
+    CTRL_MAB_READINGS_COUNT
+} ctrl_mab_readings_t;
+
+/* Set cfg's bandit readings, their ucb_every_arm and reward scale to the
+ * bundle r (Table 4.2's α, β, γ, θ values are untouched). */
+void ctrl_mab_apply_readings(ctrl_mab_config_t *cfg, ctrl_mab_readings_t r);
+
+/* Which bundle cfg holds, ucb_every_arm aside (the spec's ucb= may override
+ * it); CTRL_MAB_READINGS_COUNT if neither. */
+ctrl_mab_readings_t ctrl_mab_readings_of(const ctrl_mab_config_t *cfg);
 
 typedef struct ctrl_mab {
     hh_bandit_t bandit;

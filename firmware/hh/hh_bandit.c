@@ -10,12 +10,28 @@
 
 hh_bandit_config_t hh_bandit_default_config(void)
 {
-    /* initial_score: §4.4.2 starts every heuristic with the same score. 1.0
-     * is the size of the exploration term γ M that a freshly tried heuristic
-     * earns in the first intervals (γ √(2 ln 2) = 1.06 at N = 2, n = 1), so an
-     * untried heuristic competes with tried ones under GR instead of being
-     * starved, and it is positive, which RW (Eq. 4.5) needs: with 0 the first
-     * heuristic to earn a positive score would take every later RW draw. */
+    /* The v2 readings of hh_bandit.h, for an f in [0, 1]: ĥ_0 ~ U[0, 1)
+     * (§4.2.1 random values over the objective's whole range). */
+    return (hh_bandit_config_t){
+        .theta = 0.29f, /* Table 4.2 */
+        .alpha = 0.99f, /* Table 4.2 */
+        .beta = 0.01f,  /* Table 4.2 */
+        .gamma = 0.9f,  /* Table 4.2 */
+        .initial_score = 0.5f,  /* centre of [0, f_max), f_max = 1 */
+        .initial_jitter = 0.5f, /* half of it: U[0, f_max) */
+        .theta_on_previous = true, /* Alg. 3 line 8 */
+        .ties_random = true,
+        .ucb_every_arm = true,     /* UCB1: M at selection */
+    };
+}
+
+hh_bandit_config_t hh_bandit_legacy_config(void)
+{
+    /* initial_score (v1): §4.4.2 starts every heuristic with the same score.
+     * 1.0 is the size of the exploration term γ M that a freshly tried
+     * heuristic earns in the first intervals (γ √(2 ln 2) = 1.06 at N = 2,
+     * n = 1), so an untried heuristic competes with tried ones under GR, and
+     * it is positive, which RW (Eq. 4.5) needs. */
     return (hh_bandit_config_t){
         .theta = 0.29f, /* Table 4.2 */
         .alpha = 0.99f, /* Table 4.2 */
@@ -23,7 +39,9 @@ hh_bandit_config_t hh_bandit_default_config(void)
         .gamma = 0.9f,  /* Table 4.2 */
         .initial_score = 1.0f,
         .initial_jitter = 0.0f, /* §4.4.2: no prior knowledge, equal scores */
-        .ucb_every_arm = false, /* the reading in hh_bandit.h */
+        .theta_on_previous = false, /* Eq. 4.3 */
+        .ties_random = false,
+        .ucb_every_arm = false,
     };
 }
 
@@ -56,6 +74,7 @@ void hh_bandit_init(hh_bandit_t *b, const hh_bandit_config_t *cfg, uint8_t k,
     b->k = k;
     b->previous = HH_BANDIT_NO_ARM;
     b->ucb_every_arm = cfg->ucb_every_arm;
+    b->ties_random = cfg->ties_random;
     b->gamma = cfg->gamma;
     for (uint8_t i = 0; i < HH_BANDIT_ARMS_MAX; ++i) {
         float s = 0.0f;
@@ -116,22 +135,44 @@ void hh_bandit_update(hh_bandit_t *b, const hh_bandit_config_t *cfg, uint8_t use
     /* Eq. 4.1: h = α f + β f^ij + γ M (Σ collapsed: f is the interval's
      * value); under ucb_every_arm M is added at selection instead. */
     const float h = cfg->alpha * f + cfg->beta * f_pair + (b->ucb_every_arm ? 0.0f : cfg->gamma * m);
-    /* Eq. 4.3: ĥ_t = θ h_t + (1 - θ) ĥ_{t-1}. */
-    b->score[used] = cfg->theta * h + (1.0f - cfg->theta) * b->score[used];
+    if (cfg->theta_on_previous) {
+        /* Alg. 3 line 8: ĥ_t = θ ĥ_{t-1} + (1 - θ) h_t (v2). */
+        b->score[used] = cfg->theta * b->score[used] + (1.0f - cfg->theta) * h;
+    } else {
+        /* Eq. 4.3: ĥ_t = θ h_t + (1 - θ) ĥ_{t-1} (v1). */
+        b->score[used] = cfg->theta * h + (1.0f - cfg->theta) * b->score[used];
+    }
     b->previous = used;
 }
 
-/* Eq. 4.4: H_c = argmax Ĥ; ties go to the lowest index (the first seen), so
- * GR is deterministic. NaN scores never win. */
-static uint8_t hh_bandit_greedy(const hh_bandit_t *b)
+/* Eq. 4.4: H_c = argmax Ĥ. A tie goes to one of the tied arms drawn
+ * uniformly from random_word under ties_random (v2), else to the lowest
+ * index (v1). NaN scores never win. */
+static uint8_t hh_bandit_greedy(const hh_bandit_t *b, uint32_t random_word)
 {
     uint8_t best = 0u;
     float best_v = hh_bandit_value(b, 0u);
+    uint8_t ties = 1u;
     for (uint8_t i = 1; i < b->k; ++i) {
         const float v = hh_bandit_value(b, i);
         if (v > best_v || isnan(best_v)) {
             best = i;
             best_v = v;
+            ties = 1u;
+        } else if (v == best_v) {
+            ties++;
+        }
+    }
+    if (!b->ties_random || ties < 2u) {
+        return best;
+    }
+    uint8_t nth = hh_random_select(random_word, ties); /* which of the tied arms */
+    for (uint8_t i = best; i < b->k; ++i) {
+        if (hh_bandit_value(b, i) == best_v) {
+            if (nth == 0u) {
+                return i;
+            }
+            nth--;
         }
     }
     return best;
@@ -171,7 +212,7 @@ uint8_t hh_bandit_select(const hh_bandit_t *b, hh_select_t sel, uint32_t random_
 {
     switch (sel) {
     case HH_SELECT_GR:
-        return hh_bandit_greedy(b);
+        return hh_bandit_greedy(b, random_word);
     case HH_SELECT_RW:
         return hh_bandit_roulette(b, random_word);
     case HH_SELECT_SR:
@@ -225,6 +266,11 @@ float hh_bandit_pair(const hh_bandit_t *b, uint8_t i, uint8_t j)
 uint8_t hh_bandit_count(const hh_bandit_t *b)
 {
     return b->k;
+}
+
+bool hh_bandit_ties_random(const hh_bandit_t *b)
+{
+    return b->ties_random;
 }
 
 void hh_bandit_set_score(hh_bandit_t *b, uint8_t i, float score)

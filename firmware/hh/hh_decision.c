@@ -360,10 +360,12 @@ static void hh_close_window(hh_decision_t *d, const hh_bandit_t *b, uint32_t now
     const uint8_t k = hh_bandit_count(b);
     switch (d->cfg.decide) {
     case HH_DECIDE_MAXSUM:
-        hh_decide(d, hh_group_max_sum(&d->rows[0][0], d->answers, k, HH_BANDIT_ARMS_MAX), now_ms);
+        hh_decide(d, hh_group_max_sum(&d->rows[0][0], d->answers, k, HH_BANDIT_ARMS_MAX,
+                                     hh_bandit_ties_random(b), random_word), now_ms);
         return;
     case HH_DECIDE_MAXMIN:
-        hh_decide(d, hh_group_max_min(&d->rows[0][0], d->answers, k, HH_BANDIT_ARMS_MAX), now_ms);
+        hh_decide(d, hh_group_max_min(&d->rows[0][0], d->answers, k, HH_BANDIT_ARMS_MAX,
+                                     hh_bandit_ties_random(b), random_word), now_ms);
         return;
     case HH_DECIDE_VOTE:
     case HH_DECIDE_COUNT:

@@ -21,9 +21,16 @@ bool hh_group_accepts(uint8_t accepts, uint8_t replies, float delta);
 
 /* Eq. 4.7 MAX-SUM: argmax_k Σ_n ĥ^{nk}. Eq. 4.8 MAX-MIN: argmax_k min_n ĥ^{nk}.
  * scores[n · row_stride + c] is robot n's score of heuristic c, n < rows,
- * c < k ≤ row_stride (elements, not bytes). Ties go to the lowest index;
- * a NaN column never wins; rows = 0 or k = 0 gives 0. */
-uint8_t hh_group_max_sum(const float *scores, uint8_t rows, uint8_t k, size_t row_stride);
-uint8_t hh_group_max_min(const float *scores, uint8_t rows, uint8_t k, size_t row_stride);
+ * c < k ≤ row_stride (elements, not bytes). A tie goes, with random_ties,
+ * to one of the tied columns drawn uniformly from random_word (the HAL's
+ * random source through the caller; hh_bandit.h's v2 reading: with every
+ * untried heuristic at HH_BANDIT_UNTRIED_VALUE, ties are the rule early on
+ * and a lowest-index rule would make the repository's order the group's
+ * exploration order), without it to the lowest index (v1). A NaN column
+ * never wins; rows = 0 or k = 0 gives 0. */
+uint8_t hh_group_max_sum(const float *scores, uint8_t rows, uint8_t k, size_t row_stride,
+                         bool random_ties, uint32_t random_word);
+uint8_t hh_group_max_min(const float *scores, uint8_t rows, uint8_t k, size_t row_stride,
+                         bool random_ties, uint32_t random_word);
 
 #endif /* SWARMHH_FIRMWARE_HH_HH_GROUP_H */

@@ -66,10 +66,16 @@ static const char *const decide_words[HH_DECIDE_COUNT] = {
 
 #define SPEC_UCB_ALL "ucb=all"
 #define SPEC_UCB_RAN "ucb=ran"
+#define SPEC_READINGS "readings="
 #define SPEC_GAMMA "gamma="
 #define SPEC_GAMMA_MAX 10.0f        /* γ's range is [0, SPEC_GAMMA_MAX] */
 #define SPEC_DECIMALS_MAX 9u        /* digits after a decimal point */
 #define SPEC_MANTISSA_MAX 100000000000ull /* 10^11: above it, any decimal exceeds SPEC_GAMMA_MAX */
+
+static const char *const readings_words[CTRL_MAB_READINGS_COUNT] = {
+    [CTRL_MAB_READINGS_V1] = "v1",
+    [CTRL_MAB_READINGS_V2] = "v2",
+};
 
 /* The message of a SET that is none of the set forms, shared by random and mab. */
 #define SPEC_SET_FORMS "9, 8, 5 or a comma list of names"
@@ -280,6 +286,8 @@ typedef struct spec_fields {
     bhv_id_t heuristic;
     bhv_set_t set;
     ctrl_mab_config_t mab;
+    int readings; /* a ctrl_mab_readings_t, or -1: not given */
+    int ucb_all;  /* 1 ucb=all, 0 ucb=ran, -1 not given: applied over readings */
 } spec_fields_t;
 
 static bool parse_fixed(const char *name, spec_fields_t *f, spec_text_t *why)
@@ -330,9 +338,10 @@ static bool once(bool *have, const char *kind, const char *opt, size_t n, spec_t
 }
 
 /* One mab option, the n bytes at opt. */
-static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool have[5], spec_text_t *why)
+static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool have[6], spec_text_t *why)
 {
-    enum { HAVE_SELECT, HAVE_DECIDE, HAVE_SET, HAVE_GAMMA, HAVE_UCB };
+    enum { HAVE_SELECT, HAVE_DECIDE, HAVE_SET, HAVE_GAMMA, HAVE_UCB, HAVE_READINGS };
+    const size_t readings_len = strlen(SPEC_READINGS);
     const int select = word_index(select_words, HH_SELECT_COUNT, opt, n);
     const int decide = word_index(decide_words, HH_DECIDE_COUNT, opt, n);
     const size_t gamma_len = strlen(SPEC_GAMMA);
@@ -350,7 +359,18 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
         if (!once(&have[HAVE_UCB], "ucb reading", opt, n, why)) {
             return false;
         }
-        f->mab.bandit.ucb_every_arm = token_is(opt, n, SPEC_UCB_ALL);
+        f->ucb_all = token_is(opt, n, SPEC_UCB_ALL) ? 1 : 0;
+    } else if (n >= readings_len && memcmp(opt, SPEC_READINGS, readings_len) == 0) {
+        if (!once(&have[HAVE_READINGS], "readings bundle", opt, n, why)) {
+            return false;
+        }
+        f->readings = word_index(readings_words, CTRL_MAB_READINGS_COUNT, opt + readings_len, n - readings_len);
+        if (f->readings < 0) {
+            text_str(why, "mab: '");
+            text_mem(why, opt, n);
+            text_str(why, "': readings must be v1 or v2");
+            return false;
+        }
     } else if (n >= gamma_len && memcmp(opt, SPEC_GAMMA, gamma_len) == 0) {
         if (!once(&have[HAVE_GAMMA], "gamma", opt, n, why)) {
             return false;
@@ -379,7 +399,7 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
             text_str(why, "mab: '");
             text_mem(why, opt, n);
             text_str(why, "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                          "heuristic set (" SPEC_SET_FORMS "), gamma=G or ucb=ran|all");
+                          "heuristic set (" SPEC_SET_FORMS "), gamma=G, ucb=ran|all or readings=v1|v2");
             return false;
         }
     }
@@ -393,7 +413,7 @@ static bool parse_mab(const char *options, spec_fields_t *f, spec_text_t *why)
     f->set = bhv_set_table_7_1();
     f->mab.decision.select = HH_SELECT_RW;
     f->mab.decision.decide = HH_DECIDE_VOTE;
-    bool have[5] = { false, false, false, false, false };
+    bool have[6] = { false, false, false, false, false, false };
     const char *at = options;
     while (*at != '\0') { /* at a ':' */
         const char *opt = at + 1;
@@ -403,6 +423,12 @@ static bool parse_mab(const char *options, spec_fields_t *f, spec_text_t *why)
         if (!parse_mab_option(opt, n, f, have, why)) {
             return false;
         }
+    }
+    if (f->readings >= 0) { /* the bundle first, then an explicit ucb= over it */
+        ctrl_mab_apply_readings(&f->mab, (ctrl_mab_readings_t)f->readings);
+    }
+    if (f->ucb_all >= 0) {
+        f->mab.bandit.ucb_every_arm = f->ucb_all == 1;
     }
     if (f->set.count > HH_BANDIT_ARMS_MAX) {
         text_str(why, "mab: a set of more than 16 heuristics");
@@ -428,6 +454,8 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
         .heuristic = cfg->heuristic,
         .set = cfg->set,
         .mab = cfg->mab,
+        .readings = -1,
+        .ucb_all = -1,
     };
     bool ok = false;
     if (starts_with(spec, "fixed:")) {
@@ -488,6 +516,12 @@ bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
         if (ok) {
             text_str(&t, ":");
             text_str(&t, cfg->mab.bandit.ucb_every_arm ? SPEC_UCB_ALL : SPEC_UCB_RAN);
+            const ctrl_mab_readings_t r = ctrl_mab_readings_of(&cfg->mab);
+            ok = r < CTRL_MAB_READINGS_COUNT;
+            if (ok) {
+                text_str(&t, ":" SPEC_READINGS);
+                text_str(&t, readings_words[r]);
+            }
         }
     }
     if (!ok || t.overflow) {

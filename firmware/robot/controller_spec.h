@@ -16,9 +16,20 @@
  *                                            9 digits after the point
  *                     ucb=ran | ucb=all      where Eq. 4.2's M enters
  *                                            (hh_bandit.h)
+ *                     readings=v1 | v2       the bandit's readings of the
+ *                                            thesis as one bundle
+ *                                            (controller/mab.h,
+ *                                            hh_bandit.h): v1 every run
+ *                                            before v2 (θ on h, M stored,
+ *                                            ĥ_0 = 1, index ties, f/V_max,
+ *                                            ucb=ran), v2 the default (θ
+ *                                            on ĥ_prev, ĥ_0 random, random
+ *                                            ties, f in %, ucb=all); an
+ *                                            explicit ucb= applies over it
  *                   in any order, each kind at most once. Defaults: rw,
- *                   vote, 9; γ and the UCB reading as the caller's config
- *                   had them (robot_default_config: Table 4.2, ucb=ran).
+ *                   vote, 9; γ, the readings and the UCB reading as the
+ *                   caller's config had them (robot_default_config: Table
+ *                   4.2, readings=v2 with ucb=all).
  *   none            no firmware at all (the simulator's robots stand still
  *                   unless a test scripts them)
  *
@@ -41,8 +52,8 @@
 
 /* Longest canonical text controller_spec_format writes, NUL included:
  * "mab:" "rw:" "maxsum:", a set of BHV_SET_MAX names with commas,
- * ":gamma=10.123456789" and ":ucb=ran". */
-#define CONTROLLER_SPEC_TEXT_MAX (4u + 3u + 7u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 19u + 8u + 1u)
+ * ":gamma=10.123456789", ":ucb=ran" and ":readings=v1". */
+#define CONTROLLER_SPEC_TEXT_MAX (4u + 3u + 7u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 19u + 8u + 12u + 1u)
 
 typedef enum controller_spec_result {
     CONTROLLER_SPEC_OK = 0,     /* cfg's controller fields hold the spec */
@@ -53,7 +64,8 @@ typedef enum controller_spec_result {
 
 /* Parse `spec` into cfg->controller (ROBOT_CTRL_*), cfg->heuristic
  * (fixed), cfg->set (random, mab) and cfg->mab (mab: decision.select,
- * decision.decide, bandit.gamma, bandit.ucb_every_arm); every other field of
+ * decision.decide, bandit.gamma, bandit.ucb_every_arm and, with readings=,
+ * the bundle ctrl_mab_apply_readings sets); every other field of
  * *cfg, and those the spec does not set, keep the caller's values. A
  * heuristic named or in a set must be implemented. On CONTROLLER_SPEC_INVALID
  * the reason is written to why (NUL-terminated, truncated to why_cap; why
@@ -63,12 +75,13 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
 
 /* Write cfg's controller as its canonical spec into out (capacity cap,
  * CONTROLLER_SPEC_TEXT_MAX always suffices): "fixed:NAME", "random:SET" or
- * "mab:SEL:DEC:SET:gamma=G:ucb=ran|all", a set as 9, 8 or 5 when it is that
+ * "mab:SEL:DEC:SET:gamma=G:ucb=ran|all:readings=v1|v2", a set as 9, 8 or 5 when it is that
  * table exactly, else a comma list; G the shortest decimal that parses back
  * to the same float. Parsing the text gives back the same controller fields.
  * Returns false (out holds "" when cap > 0) if cfg has no spec (a controller,
  * heuristic or set entry out of range, γ outside [0, 10] or not reachable
- * with 9 decimals) or out is too small. */
+ * with 9 decimals, bandit readings that are neither bundle) or out is too
+ * small. */
 bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap);
 
 #endif /* SWARMHH_FIRMWARE_ROBOT_CONTROLLER_SPEC_H */

@@ -112,7 +112,10 @@ int run(int argc, char **argv)
                    "SET = 9, 8, 5 or a comma list of names every interval), mab[:OPT...] (bandit learner with a group "
                    "decision; OPT: sr|gr|rw selection, vote|maxsum|maxmin decision, a SET, gamma=G (Eq. 4.1's UCB "
                    "weight, a decimal in [0, 10]), ucb=ran|all (M in the score of the heuristic that ran, or "
-                   "every heuristic's at selection); defaults rw, vote, 9, gamma 0.9, ucb=ran; "
+                   "every heuristic's at selection), readings=v1|v2 (the bandit's readings as one bundle: v1 those of "
+                   "every run before v2 -- theta on h, M stored, equal initial scores, index ties, f/V_max, ucb=ran; "
+                   "v2 -- theta on the previous score, random initial scores, random ties, f in percent, ucb=all); "
+                   "defaults rw, vote, 9, gamma 0.9, readings=v2 (ucb=all); "
                    "e.g. mab:gr:maxsum:5), or none (no firmware)");
     app.add_option("--seconds", cfg.seconds, "Simulated time to run [s]")->check(kPositive);
     app.add_option("--seed", cfg.seed, "Seed: a run is a pure function of its flags and seed")->check(kUnsigned);

@@ -88,16 +88,22 @@ static proto_type_t last_sent(const fixture_t *f, proto_msg_t *msg)
     return (proto_type_t)hdr.type;
 }
 
-static void test_init_starts_a_heuristic_of_the_set_with_equal_scores(void **state)
+/* v2 readings (§4.2.1): random ĥ_0 over f's whole range, U[0, 50) in
+ * percent units, not all equal (v1 had every score 1.0). */
+static void test_init_starts_a_heuristic_of_the_set_with_random_scores(void **state)
 {
     (void)state;
     fixture_t f;
     const bhv_id_t first = setup(&f, HH_DECIDE_VOTE);
     assert_true(bhv_set_index_of(&f.set, first) >= 0);
     assert_int_equal(hh_bandit_count(&f.c.state.mab.bandit), f.set.count);
+    bool differ = false;
     for (uint8_t i = 0; i < f.set.count; ++i) {
-        assert_float_equal(hh_bandit_score(&f.c.state.mab.bandit, i), f.cfg.bandit.initial_score, 0.0f);
+        const float s = hh_bandit_score(&f.c.state.mab.bandit, i);
+        assert_true(s >= 0.0f && s <= HAL_V_MAX_MPS / CTRL_MAB_PERCENT_SCALE_MPS);
+        differ = differ || s != hh_bandit_score(&f.c.state.mab.bandit, 0u);
     }
+    assert_true(differ);
 }
 
 static void test_interval_end_scores_the_heuristic_that_ran_and_proposes(void **state)
@@ -106,14 +112,15 @@ static void test_interval_end_scores_the_heuristic_that_ran_and_proposes(void **
     fixture_t f;
     (void)setup(&f, HH_DECIDE_VOTE);
     f.fake.now_ms = 40000u;
-    /* f = 0.2 m/s over V_max 0.5: 0.4. First use, so M = sqrt(2 ln 1 / 1) = 0
-     * and no pair yet: h = α·0.4 = 0.396; ĥ = θ h + (1-θ)·1.0
-     * = 0.29·0.396 + 0.71 = 0.82484. */
-    interval_end(&f, BHV_CIRCLING, 0.2f, false);
+    /* v2: f = 0.2 m/s in percent units (/ 0.01 m/s): 20. No pair yet and M
+     * is added at selection, not stored: h = α·20 = 19.8; Alg. 3 line 8,
+     * ĥ = θ ĥ_0 + (1-θ) h = 0.29 ĥ_0 + 0.71·19.8. */
     const int arm = bhv_set_index_of(&f.set, BHV_CIRCLING);
-    assert_float_equal(hh_bandit_score(&f.c.state.mab.bandit, (uint8_t)arm), 0.82484f, 1e-5f);
+    const float h0 = hh_bandit_score(&f.c.state.mab.bandit, (uint8_t)arm);
+    interval_end(&f, BHV_CIRCLING, 0.2f, false);
+    assert_float_equal(hh_bandit_score(&f.c.state.mab.bandit, (uint8_t)arm), 0.29f * h0 + 0.71f * 19.8f, 1e-4f);
     assert_int_equal(hh_bandit_uses(&f.c.state.mab.bandit, (uint8_t)arm), 1u);
-    assert_float_equal(f.c.state.mab.weight, 0.4f, 1e-6f);
+    assert_float_equal(f.c.state.mab.weight, 20.0f, 1e-4f);
 
     bhv_id_t next;
     assert_false(step(&f, false, &next)); /* the proposal is out, no answer yet */
@@ -122,7 +129,7 @@ static void test_interval_end_scores_the_heuristic_that_ran_and_proposes(void **
     assert_int_equal(m.voting.is_proposing, 1);
     assert_int_equal(m.voting.verdict, SWARMHH_RADIO_VOTING_T_VERDICT_NONE);
     assert_true(bhv_set_index_of(&f.set, (bhv_id_t)m.voting.candidate_heuristic) >= 0);
-    assert_float_equal(m.voting.weight, 0.4f, 1e-6f);
+    assert_float_equal(m.voting.weight, 20.0f, 1e-4f);
 }
 
 static void test_a_lone_robot_applies_its_own_candidate_and_reports_it(void **state)
@@ -272,7 +279,7 @@ static void test_a_message_the_radio_refuses_is_counted(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_init_starts_a_heuristic_of_the_set_with_equal_scores),
+        cmocka_unit_test(test_init_starts_a_heuristic_of_the_set_with_random_scores),
         cmocka_unit_test(test_interval_end_scores_the_heuristic_that_ran_and_proposes),
         cmocka_unit_test(test_a_lone_robot_applies_its_own_candidate_and_reports_it),
         cmocka_unit_test(test_an_agreed_heuristic_waits_while_the_running_one_is_locked),

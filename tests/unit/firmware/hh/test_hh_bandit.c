@@ -46,10 +46,25 @@ static void assert_binomial(unsigned count, unsigned n, double p)
     assert_true(fabs((double)count - mean) <= 4.5 * sd + 1e-9);
 }
 
-static void test_default_config_is_table_4_2(void **state)
+/* The tests from here to test_every_arm_ucb_... compute the v1 readings'
+ * figures by hand (Eq. 4.3's θ on h, M stored, ĥ_0 = 1, index ties), so they
+ * run on hh_bandit_legacy_config; the v2 readings have their own tests
+ * below. */
+static void test_default_config_is_table_4_2_with_the_v2_readings(void **state)
 {
     (void)state;
-    const hh_bandit_config_t c = hh_bandit_default_config();
+    const hh_bandit_config_t d = hh_bandit_default_config();
+    assert_true(d.theta == 0.29f && d.alpha == 0.99f && d.beta == 0.01f && d.gamma == 0.9f);
+    assert_true(d.theta_on_previous && d.ties_random && d.ucb_every_arm);
+    assert_true(d.initial_score - d.initial_jitter == 0.0f); /* ĥ_0 ~ U[0, 1) */
+    assert_true(d.initial_score + d.initial_jitter == 1.0f);
+}
+
+static void test_legacy_config_is_table_4_2_with_the_v1_readings(void **state)
+{
+    (void)state;
+    const hh_bandit_config_t c = hh_bandit_legacy_config();
+    assert_false(c.theta_on_previous || c.ties_random || c.ucb_every_arm);
     assert_true(c.theta == 0.29f);
     assert_true(c.alpha == 0.99f);
     assert_true(c.beta == 0.01f);
@@ -61,7 +76,7 @@ static void test_default_config_is_table_4_2(void **state)
 static void test_init_gives_every_arm_the_same_score_and_no_uses(void **state)
 {
     (void)state;
-    const hh_bandit_config_t c = hh_bandit_default_config();
+    const hh_bandit_config_t c = hh_bandit_legacy_config();
     hh_bandit_t b;
     hh_bandit_init(&b, &c, 5, 0x1234u);
     assert_int_equal(hh_bandit_count(&b), 5);
@@ -79,7 +94,7 @@ static void test_init_gives_every_arm_the_same_score_and_no_uses(void **state)
 static void test_init_jitter_stays_within_bounds_and_follows_the_word(void **state)
 {
     (void)state;
-    hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_config_t c = hh_bandit_legacy_config();
     c.initial_jitter = 0.25f;
     hh_bandit_t a, b, other;
     hh_bandit_init(&a, &c, 8, 77u);
@@ -115,7 +130,7 @@ static void test_init_jitter_stays_within_bounds_and_follows_the_word(void **sta
 static void test_scores_follow_eq_4_1_to_4_3_by_hand(void **state)
 {
     (void)state;
-    const hh_bandit_config_t c = hh_bandit_default_config();
+    const hh_bandit_config_t c = hh_bandit_legacy_config();
     hh_bandit_t b;
     hh_bandit_init(&b, &c, 3, 0u);
 
@@ -146,7 +161,7 @@ static void test_scores_follow_eq_4_1_to_4_3_by_hand(void **state)
 static void test_update_ignores_bad_index_and_non_finite_reward(void **state)
 {
     (void)state;
-    const hh_bandit_config_t c = hh_bandit_default_config();
+    const hh_bandit_config_t c = hh_bandit_legacy_config();
     hh_bandit_t b;
     hh_bandit_init(&b, &c, 3, 0u);
     hh_bandit_update(&b, &c, 3, 1.0f);
@@ -161,7 +176,7 @@ static void test_update_ignores_bad_index_and_non_finite_reward(void **state)
 static void test_gr_picks_argmax_with_ties_to_lowest_index(void **state)
 {
     (void)state;
-    const hh_bandit_config_t c = hh_bandit_default_config();
+    const hh_bandit_config_t c = hh_bandit_legacy_config();
     hh_bandit_t b;
     hh_bandit_init(&b, &c, 4, 0u);
     assert_int_equal(hh_bandit_select(&b, HH_SELECT_GR, 0u), 0); /* all equal */
@@ -178,7 +193,7 @@ static void test_rw_selection_frequency_follows_eq_4_5(void **state)
 {
     (void)state;
     /* ĥ = (1, 2, 3, 0, -1): p = (1/6, 2/6, 3/6, 0, 0), the negative clipped. */
-    const hh_bandit_config_t c = hh_bandit_default_config();
+    const hh_bandit_config_t c = hh_bandit_legacy_config();
     hh_bandit_t b;
     hh_bandit_init(&b, &c, 5, 0u);
     const float s[5] = { 1.0f, 2.0f, 3.0f, 0.0f, -1.0f };
@@ -204,7 +219,7 @@ static void test_rw_selection_frequency_follows_eq_4_5(void **state)
 static void test_rw_without_positive_scores_is_uniform(void **state)
 {
     (void)state;
-    const hh_bandit_config_t c = hh_bandit_default_config();
+    const hh_bandit_config_t c = hh_bandit_legacy_config();
     hh_bandit_t b;
     hh_bandit_init(&b, &c, 3, 0u);
     hh_bandit_set_score(&b, 0, -1.0f);
@@ -224,7 +239,7 @@ static void test_rw_without_positive_scores_is_uniform(void **state)
 static void test_sr_is_uniform_whatever_the_scores(void **state)
 {
     (void)state;
-    const hh_bandit_config_t c = hh_bandit_default_config();
+    const hh_bandit_config_t c = hh_bandit_legacy_config();
     hh_bandit_t b;
     hh_bandit_init(&b, &c, 4, 0u);
     hh_bandit_set_score(&b, 2, 100.0f);
@@ -245,7 +260,7 @@ static void test_sr_is_uniform_whatever_the_scores(void **state)
 static double best_arm_share(hh_select_t sel, uint32_t seed, int steps)
 {
     static const double mean[4] = { 0.2, 0.4, 0.6, 1.0 };
-    const hh_bandit_config_t c = hh_bandit_default_config();
+    const hh_bandit_config_t c = hh_bandit_legacy_config();
     hh_bandit_t b;
     hh_bandit_init(&b, &c, 4, xorshift32(&seed));
     int best = 0;
@@ -285,7 +300,7 @@ static void test_learner_solves_a_gaussian_four_armed_bandit(void **state)
 static void test_every_arm_ucb_tries_each_heuristic_first_and_adds_m_at_selection(void **state)
 {
     (void)state;
-    hh_bandit_config_t cfg = hh_bandit_default_config();
+    hh_bandit_config_t cfg = hh_bandit_legacy_config();
     cfg.ucb_every_arm = true;
     hh_bandit_t b;
     hh_bandit_init(&b, &cfg, 3u, 0u);
@@ -313,7 +328,7 @@ static void test_every_arm_ucb_tries_each_heuristic_first_and_adds_m_at_selectio
         assert_float_equal(row[i], hh_bandit_value(&b, i), 0.0f);
     }
     /* The default reading's values are its scores. */
-    hh_bandit_config_t d = hh_bandit_default_config();
+    hh_bandit_config_t d = hh_bandit_legacy_config();
     hh_bandit_t c;
     hh_bandit_init(&c, &d, 3u, 0u);
     hh_bandit_update(&c, &d, 1u, 0.5f);
@@ -321,10 +336,211 @@ static void test_every_arm_ucb_tries_each_heuristic_first_and_adds_m_at_selectio
     assert_float_equal(hh_bandit_value(&c, 0u), 1.0f, 0.0f);
 }
 
+/* ---- A bandit at the domain's scale ------------------------------------
+ * Nine arms that pay like the single-heuristic baseline on `obstacles`
+ * (docs/baseline/tables/area_per_interval.csv: team units per 40 s interval
+ * over 5 robots; one unit is 2.98 m², one robot's maximum, so a robot's
+ * share is mean_units / 5, the fraction of its maximum rate), in Table 7.1's
+ * order. Noise: per-interval sd 30 % of the mean, clipped at 0 (the tables
+ * give only the run-to-run sd of the 50-interval team mean, 1-50 % of the
+ * mean, which understates one robot's interval-to-interval spread). The
+ * robot's f is these fractions times the controller's scale: 1 under v1
+ * (f / V_max), 50 under v2 (D_t in percent, controller/mab.h). */
+#define DOMAIN_ARMS 9u
+#define DOMAIN_PULLS 50u            /* the chapter's 50 intervals */
+#define DOMAIN_LATE_FROM 25u        /* usage counted over pulls 26-50 */
+#define DOMAIN_REPS 200u
+#define DOMAIN_NOISE_FRACTION 0.3
+static const double domain_rate[DOMAIN_ARMS] = {
+    0.1001516 / 5.0, /* bridging_h */
+    0.7957770 / 5.0, /* sweeping */
+    0.8016901 / 5.0, /* exploring */
+    0.3267955 / 5.0, /* flocking */
+    1.6619686 / 5.0, /* circling: the best */
+    0.9685790 / 5.0, /* raster_h */
+    1.0021893 / 5.0, /* raster_v: third */
+    1.3568688 / 5.0, /* neighbourhood: second */
+    0.0500770 / 5.0, /* bridging_v */
+};
+enum { DOMAIN_BEST = 4, DOMAIN_SECOND = 7, DOMAIN_THIRD = 6 };
+
+typedef struct domain_share {
+    double best, top3, bridging;          /* mean shares of pulls 26-50 */
+    double per_heuristic[DOMAIN_ARMS];    /* share of all pulls, by heuristic */
+} domain_share_t;
+
+/* reps runs of 50 pulls; arm position p holds heuristic order[p]. */
+static domain_share_t domain_run(const hh_bandit_config_t *c, hh_select_t sel, double scale,
+                                 const uint8_t order[DOMAIN_ARMS], uint32_t seed)
+{
+    domain_share_t out = { 0 };
+    uint32_t rng = seed;
+    for (unsigned r = 0; r < DOMAIN_REPS; ++r) {
+        hh_bandit_t b;
+        hh_bandit_init(&b, c, (uint8_t)DOMAIN_ARMS, xorshift32(&rng));
+        uint8_t arm = hh_bandit_select(&b, sel, xorshift32(&rng));
+        unsigned late[DOMAIN_ARMS] = { 0 };
+        for (unsigned t = 0; t < DOMAIN_PULLS; ++t) {
+            const uint8_t h = order[arm];
+            const double mean = domain_rate[h] * scale;
+            double f = mean + DOMAIN_NOISE_FRACTION * mean * normal01(&rng);
+            f = f > 0.0 ? f : 0.0;
+            out.per_heuristic[h] += 1.0 / (double)(DOMAIN_REPS * DOMAIN_PULLS);
+            if (t >= DOMAIN_LATE_FROM) {
+                late[h]++;
+            }
+            hh_bandit_update(&b, c, arm, (float)f);
+            arm = hh_bandit_select(&b, sel, xorshift32(&rng));
+        }
+        const double n = (double)(DOMAIN_PULLS - DOMAIN_LATE_FROM) * (double)DOMAIN_REPS;
+        out.best += late[DOMAIN_BEST] / n;
+        out.top3 += (late[DOMAIN_BEST] + late[DOMAIN_SECOND] + late[DOMAIN_THIRD]) / n;
+        out.bridging += (late[0] + late[8]) / n;
+    }
+    return out;
+}
+
+static const uint8_t domain_identity[DOMAIN_ARMS] = { 0, 1, 2, 3, 4, 5, 6, 7, 8 };
+static const uint8_t domain_reversed[DOMAIN_ARMS] = { 8, 7, 6, 5, 4, 3, 2, 1, 0 };
+
+/* The v2 readings as controller/mab.c sets them for f in percent. */
+static hh_bandit_config_t domain_v2(void)
+{
+    hh_bandit_config_t c = hh_bandit_default_config();
+    c.initial_score = 25.0f; /* ĥ_0 ~ U[0, 50): f_max = 0.5 m/s · 100 % */
+    c.initial_jitter = 25.0f;
+    return c;
+}
+
+static void test_new_readings_concentrate_usage_within_50_pulls_and_old_do_not(void **state)
+{
+    (void)state;
+    const hh_bandit_config_t v1 = hh_bandit_legacy_config();
+    const hh_bandit_config_t v2 = domain_v2();
+    const domain_share_t rw1 = domain_run(&v1, HH_SELECT_RW, 1.0, domain_identity, 11u);
+    const domain_share_t rw2 = domain_run(&v2, HH_SELECT_RW, 50.0, domain_identity, 11u);
+    const domain_share_t gr1 = domain_run(&v1, HH_SELECT_GR, 1.0, domain_identity, 12u);
+    const domain_share_t gr2 = domain_run(&v2, HH_SELECT_GR, 50.0, domain_identity, 12u);
+    print_message("pulls 26-50, mean of %u runs (uniform: best 0.111, top-3 0.333, bridging 0.222)\n",
+                  DOMAIN_REPS);
+    print_message("RW v1: best %.3f top-3 %.3f bridging %.3f | v2: best %.3f top-3 %.3f bridging %.3f\n",
+                  rw1.best, rw1.top3, rw1.bridging, rw2.best, rw2.top3, rw2.bridging);
+    print_message("GR v1: best %.3f top-3 %.3f bridging %.3f | v2: best %.3f top-3 %.3f bridging %.3f\n",
+                  gr1.best, gr1.top3, gr1.bridging, gr2.best, gr2.top3, gr2.bridging);
+    /* RW: p ∝ ĥ (Eq. 4.5) caps the best arm's share near its share of Σ f
+     * (0.33 / 1.40 = 24 %, top three 57 %); the v2 readings must get most of
+     * the way there within 50 pulls, v1 must not (it stays near uniform). */
+    assert_true(rw2.best >= 0.17);
+    assert_true(rw2.top3 >= 0.45);
+    assert_true(rw2.bridging <= 0.12);
+    assert_true(rw1.best < 0.14);
+    assert_true(rw1.top3 < 0.40);
+    assert_true(rw1.bridging > 0.18);
+    /* GR exploits; v2's top three take most late pulls. (v1's GR happens to
+     * reach the best arm often in this order: see the permutation test.) */
+    assert_true(gr2.top3 >= 0.75);
+    assert_true(gr2.bridging <= 0.05);
+    assert_true(gr1.top3 < 0.70);
+}
+
+/* The same rewards per heuristic, the repository in reverse order: under v2
+ * usage per heuristic stays put (within 4 points, a few σ of 200 runs);
+ * under v1 it moves with the order (ĥ_0 all 1.0, ties to the lowest index,
+ * M = 0 on the first update: GR walks the repository in index order). */
+static void test_permuting_the_arm_order_does_not_move_usage(void **state)
+{
+    (void)state;
+    const hh_bandit_config_t v1 = hh_bandit_legacy_config();
+    const hh_bandit_config_t v2 = domain_v2();
+    const hh_select_t sels[2] = { HH_SELECT_GR, HH_SELECT_RW };
+    for (unsigned s = 0; s < 2u; ++s) {
+        const domain_share_t a = domain_run(&v2, sels[s], 50.0, domain_identity, 21u);
+        const domain_share_t b = domain_run(&v2, sels[s], 50.0, domain_reversed, 22u);
+        double worst = 0.0;
+        for (unsigned h = 0; h < DOMAIN_ARMS; ++h) {
+            const double d = fabs(a.per_heuristic[h] - b.per_heuristic[h]);
+            worst = d > worst ? d : worst;
+        }
+        print_message("%s v2: largest usage change on reversing the order %.3f\n", s == 0u ? "GR" : "RW", worst);
+        assert_true(worst <= 0.04);
+    }
+    const domain_share_t a = domain_run(&v1, HH_SELECT_GR, 1.0, domain_identity, 21u);
+    const domain_share_t b = domain_run(&v1, HH_SELECT_GR, 1.0, domain_reversed, 22u);
+    double worst = 0.0;
+    for (unsigned h = 0; h < DOMAIN_ARMS; ++h) {
+        const double d = fabs(a.per_heuristic[h] - b.per_heuristic[h]);
+        worst = d > worst ? d : worst;
+    }
+    print_message("GR v1: largest usage change on reversing the order %.3f\n", worst);
+    assert_true(worst > 0.10); /* the test tells the readings apart */
+}
+
+/* v2's GR takes each tied arm about equally often; v1's the lowest index. */
+static void test_gr_breaks_ties_uniformly_at_random(void **state)
+{
+    (void)state;
+    hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_t b;
+    hh_bandit_init(&b, &c, 9u, 5u);
+    /* Fresh under ucb_every_arm: all nine untried, all tied. */
+    unsigned count[9] = { 0 };
+    uint32_t rng = 31u;
+    const unsigned n = 9000u;
+    for (unsigned i = 0; i < n; ++i) {
+        count[hh_bandit_select(&b, HH_SELECT_GR, xorshift32(&rng))]++;
+    }
+    for (unsigned i = 0; i < 9u; ++i) {
+        assert_binomial(count[i], n, 1.0 / 9.0);
+    }
+    /* Tried arms with equal values: 2, 5 and 7 tie at the top. */
+    c.ucb_every_arm = false;
+    hh_bandit_init(&b, &c, 9u, 5u);
+    for (uint8_t i = 0; i < 9u; ++i) {
+        hh_bandit_set_score(&b, i, (i == 2u || i == 5u || i == 7u) ? 3.0f : 1.0f);
+    }
+    unsigned tied[9] = { 0 };
+    for (unsigned i = 0; i < n; ++i) {
+        tied[hh_bandit_select(&b, HH_SELECT_GR, xorshift32(&rng))]++;
+    }
+    assert_int_equal(tied[2] + tied[5] + tied[7], n);
+    assert_binomial(tied[2], n, 1.0 / 3.0);
+    assert_binomial(tied[5], n, 1.0 / 3.0);
+    assert_binomial(tied[7], n, 1.0 / 3.0);
+    /* v1: the lowest index, whatever the word. */
+    c.ties_random = false;
+    hh_bandit_init(&b, &c, 9u, 5u);
+    for (uint8_t i = 0; i < 9u; ++i) {
+        hh_bandit_set_score(&b, i, (i == 2u || i == 5u || i == 7u) ? 3.0f : 1.0f);
+    }
+    for (unsigned i = 0; i < 100u; ++i) {
+        assert_int_equal(hh_bandit_select(&b, HH_SELECT_GR, xorshift32(&rng)), 2u);
+    }
+}
+
+/* Alg. 3 line 8 by hand: ĥ = θ ĥ_prev + (1-θ)(α f + β f^ij), M at selection. */
+static void test_v2_scores_follow_alg_3_line_8_by_hand(void **state)
+{
+    (void)state;
+    hh_bandit_config_t c = hh_bandit_default_config();
+    c.initial_jitter = 0.0f; /* a known ĥ_0 = 0.5 */
+    hh_bandit_t b;
+    hh_bandit_init(&b, &c, 3u, 0u);
+    hh_bandit_update(&b, &c, 1u, 0.8f);
+    /* No previous heuristic: ĥ1 = .29·.5 + .71·(.99·.8) = 0.70732. */
+    assert_float_equal(hh_bandit_score(&b, 1u), 0.70732f, 1e-5f);
+    hh_bandit_update(&b, &c, 2u, 0.4f);
+    /* After arm 1: f^21 = .4; ĥ2 = .29·.5 + .71·(.99·.4 + .01·.4) = 0.429. */
+    assert_float_equal(hh_bandit_score(&b, 2u), 0.429f, 1e-5f);
+    /* The value adds γ M with today's counts: √(2 ln 2 / 1). */
+    assert_float_equal(hh_bandit_value(&b, 2u), 0.429f + 0.9f * sqrtf(2.0f * logf(2.0f)), 1e-5f);
+    assert_float_equal(hh_bandit_value(&b, 0u), HH_BANDIT_UNTRIED_VALUE, 0.0f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_default_config_is_table_4_2),
+        cmocka_unit_test(test_default_config_is_table_4_2_with_the_v2_readings),
+        cmocka_unit_test(test_legacy_config_is_table_4_2_with_the_v1_readings),
         cmocka_unit_test(test_init_gives_every_arm_the_same_score_and_no_uses),
         cmocka_unit_test(test_init_jitter_stays_within_bounds_and_follows_the_word),
         cmocka_unit_test(test_scores_follow_eq_4_1_to_4_3_by_hand),
@@ -335,6 +551,10 @@ int main(void)
         cmocka_unit_test(test_sr_is_uniform_whatever_the_scores),
         cmocka_unit_test(test_learner_solves_a_gaussian_four_armed_bandit),
         cmocka_unit_test(test_every_arm_ucb_tries_each_heuristic_first_and_adds_m_at_selection),
+        cmocka_unit_test(test_v2_scores_follow_alg_3_line_8_by_hand),
+        cmocka_unit_test(test_gr_breaks_ties_uniformly_at_random),
+        cmocka_unit_test(test_new_readings_concentrate_usage_within_50_pulls_and_old_do_not),
+        cmocka_unit_test(test_permuting_the_arm_order_does_not_move_usage),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

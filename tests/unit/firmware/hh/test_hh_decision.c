@@ -75,7 +75,7 @@ static void swarm_init(int n, hh_decide_t decide, hh_select_t select, uint32_t s
     hh_decision_config_t dc = hh_decision_default_config();
     dc.decide = decide;
     dc.select = select;
-    const hh_bandit_config_t bc = hh_bandit_default_config();
+    const hh_bandit_config_t bc = hh_bandit_legacy_config();
     for (int i = 0; i < n; ++i) {
         hh_bandit_init(&sw.bandit[i], &bc, 4, 0u);
         hh_decision_init(&sw.dec[i], &dc, (uint16_t)(i + 1)); /* ids 1..n */
@@ -555,7 +555,7 @@ static void test_maxmin_adopts_eq_4_8_over_all_rows(void **state)
 static void test_full_outbox_drops_with_a_counter(void **state)
 {
     (void)state;
-    hh_bandit_config_t bc = hh_bandit_default_config();
+    hh_bandit_config_t bc = hh_bandit_legacy_config();
     hh_bandit_t b;
     hh_bandit_init(&b, &bc, 4, 0u);
     hh_decision_config_t dc = hh_decision_default_config();
@@ -580,7 +580,7 @@ static void test_full_outbox_drops_with_a_counter(void **state)
 static void test_malformed_and_foreign_messages_are_ignored(void **state)
 {
     (void)state;
-    hh_bandit_config_t bc = hh_bandit_default_config();
+    hh_bandit_config_t bc = hh_bandit_legacy_config();
     hh_bandit_t b;
     hh_bandit_init(&b, &bc, 4, 0u);
     hh_decision_config_t dc = hh_decision_default_config();

@@ -62,45 +62,73 @@ static const float matrix[3][4] = { /* stride 4: the last column is padding */
 static void test_max_sum_picks_the_largest_column_sum(void **state)
 {
     (void)state;
-    assert_int_equal(hh_group_max_sum(&matrix[0][0], 3, 3, 4), 0);
-    assert_int_equal(hh_group_max_sum(&matrix[0][0], 3, 4, 4), 3); /* padding counted only if asked */
+    assert_int_equal(hh_group_max_sum(&matrix[0][0], 3, 3, 4, false, 0u), 0);
+    assert_int_equal(hh_group_max_sum(&matrix[0][0], 3, 4, 4, false, 0u), 3); /* padding counted only if asked */
 }
 
 static void test_max_min_picks_the_largest_column_minimum(void **state)
 {
     (void)state;
-    assert_int_equal(hh_group_max_min(&matrix[0][0], 3, 3, 4), 1);
+    assert_int_equal(hh_group_max_min(&matrix[0][0], 3, 3, 4, false, 0u), 1);
 }
 
 static void test_one_row_reduces_both_to_argmax(void **state)
 {
     (void)state;
     const float row[4] = { 0.1f, 0.7f, 0.3f, 0.7f };
-    assert_int_equal(hh_group_max_sum(row, 1, 4, 4), 1); /* tie → lower index */
-    assert_int_equal(hh_group_max_min(row, 1, 4, 4), 1);
+    assert_int_equal(hh_group_max_sum(row, 1, 4, 4, false, 0u), 1); /* tie → lower index */
+    assert_int_equal(hh_group_max_min(row, 1, 4, 4, false, 0u), 1);
 }
 
 static void test_ties_and_empty_inputs_give_the_lowest_index(void **state)
 {
     (void)state;
     const float flat[2][3] = { { 1.0f, 1.0f, 1.0f }, { 1.0f, 1.0f, 1.0f } };
-    assert_int_equal(hh_group_max_sum(&flat[0][0], 2, 3, 3), 0);
-    assert_int_equal(hh_group_max_min(&flat[0][0], 2, 3, 3), 0);
-    assert_int_equal(hh_group_max_sum(&flat[0][0], 0, 3, 3), 0);
-    assert_int_equal(hh_group_max_min(&flat[0][0], 2, 0, 3), 0);
+    assert_int_equal(hh_group_max_sum(&flat[0][0], 2, 3, 3, false, 0u), 0);
+    assert_int_equal(hh_group_max_min(&flat[0][0], 2, 3, 3, false, 0u), 0);
+    assert_int_equal(hh_group_max_sum(&flat[0][0], 0, 3, 3, false, 0u), 0);
+    assert_int_equal(hh_group_max_min(&flat[0][0], 2, 0, 3, false, 0u), 0);
 }
 
 static void test_a_nan_column_never_wins(void **state)
 {
     (void)state;
     const float m[2][3] = { { NAN, 1.0f, 2.0f }, { 5.0f, 1.0f, NAN } };
-    assert_int_equal(hh_group_max_sum(&m[0][0], 2, 3, 3), 1);
-    assert_int_equal(hh_group_max_min(&m[0][0], 2, 3, 3), 1);
+    assert_int_equal(hh_group_max_sum(&m[0][0], 2, 3, 3, false, 0u), 1);
+    assert_int_equal(hh_group_max_min(&m[0][0], 2, 3, 3, false, 0u), 1);
+}
+
+/* v2 (random_ties): a tie goes to each tied column about equally often, for
+ * MAX-SUM and MAX-MIN; v1 (without): the lowest index, whatever the word. */
+static void test_ties_are_broken_at_random_when_asked(void **state)
+{
+    (void)state;
+    const float m[2][4] = { { 1.0f, 3.0f, 0.0f, 2.0f }, { 1.0f, 1.0f, 0.5f, 2.0f } }; /* sums 2 4 .5 4; mins 1 1 0 2 */
+    const float u[2][4] = { { 9.0f, 9.0f, 9.0f, 9.0f }, { 9.0f, 9.0f, 9.0f, 9.0f } };
+    uint32_t w = 77u;
+    unsigned sum1 = 0u, sum3 = 0u, all[4] = { 0 };
+    const unsigned n = 4000u;
+    for (unsigned i = 0; i < n; ++i) {
+        w ^= w << 13; w ^= w >> 17; w ^= w << 5;
+        const uint8_t c = hh_group_max_sum(&m[0][0], 2, 4, 4, true, w);
+        sum1 += c == 1u;
+        sum3 += c == 3u;
+        all[hh_group_max_min(&u[0][0], 2, 4, 4, true, w)]++;
+        assert_int_equal(hh_group_max_min(&m[0][0], 2, 4, 4, true, w), 3); /* no tie: the max */
+        assert_int_equal(hh_group_max_sum(&m[0][0], 2, 4, 4, false, w), 1);
+        assert_int_equal(hh_group_max_min(&u[0][0], 2, 4, 4, false, w), 0);
+    }
+    assert_int_equal(sum1 + sum3, n);
+    assert_true(sum1 > 1850u && sum1 < 2150u); /* 4.7 σ of Binomial(4000, 1/2) */
+    for (unsigned c = 0; c < 4u; ++c) {
+        assert_true(all[c] > 880u && all[c] < 1120u); /* 4.4 σ of Binomial(4000, 1/4) */
+    }
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_ties_are_broken_at_random_when_asked),
         cmocka_unit_test(test_half_of_the_replies_accepting_passes_at_delta_one_half),
         cmocka_unit_test(test_one_accept_among_many_rejects_fails),
         cmocka_unit_test(test_no_replies_accepts_so_a_lone_robot_decides),
