@@ -38,7 +38,42 @@ DirtField::DirtField(const Layout &layout, float cell_m, DirtPattern pattern, in
             d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)] = v;
         }
     }
+    cover(layout);
+    for (Covered &c : covered_) c.hidden = 0.0f;  // the first pillars stand on no dirt
     initial_m2_ = remaining_m2();
+}
+
+void DirtField::cover(const Layout &layout)
+{
+    for (const Covered &c : covered_) d_[c.index] += c.hidden;  // the old pillars' dirt comes back
+    covered_.clear();
+    const float r = layout.obstacle_radius_m;
+    const float r2 = r * r;
+    for (const Vec2 &o : layout.obstacles) {
+        // Cells whose centre (i + 0.5) · cell lies within r of o.
+        const int ix0 = std::max(0, static_cast<int>(std::floor((o.x - r) * inv_cell_ - 0.5f)));
+        const int ix1 = std::min(nx_ - 1, static_cast<int>(std::ceil((o.x + r) * inv_cell_ - 0.5f)));
+        const int iy0 = std::max(0, static_cast<int>(std::floor((o.y - r) * inv_cell_ - 0.5f)));
+        const int iy1 = std::min(ny_ - 1, static_cast<int>(std::ceil((o.y + r) * inv_cell_ - 0.5f)));
+        for (int iy = iy0; iy <= iy1; ++iy) {
+            for (int ix = ix0; ix <= ix1; ++ix) {
+                const Vec2 c{(static_cast<float>(ix) + 0.5f) * cell_, (static_cast<float>(iy) + 0.5f) * cell_};
+                if (length_sq(c - o) >= r2) continue;
+                float &cell = d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)];
+                // A cell under two pillars is listed twice, the second time
+                // with nothing hidden, so giving back still restores it once.
+                covered_.push_back({static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix), cell});
+                cell = 0.0f;
+            }
+        }
+    }
+}
+
+double DirtField::hidden_m2() const
+{
+    double sum = 0.0;
+    for (const Covered &c : covered_) sum += c.hidden;
+    return sum * static_cast<double>(cell_) * static_cast<double>(cell_);
 }
 
 double DirtField::remaining_m2() const

@@ -1,5 +1,19 @@
 // The dirt on the surfaces: a density grid in [0, 1] (1 = untouched), zero
-// over gaps, and the cleaning model of §3.2.1.
+// over gaps and under pillars, and the cleaning model of §3.2.1.
+//
+// Pillars. A cell whose centre lies inside a pillar (distance to its centre
+// < the pillar's radius) holds no dirt: nothing there can be reached, seen
+// by a dirt camera or cleaned, and "dirt at start" (initial_m2) counts only
+// the surface robots can reach. Cells under the pillars a field is built
+// with start clean (they are not dirty surface). When pillars move
+// (dynamic obstacles, cover()), the dirt under a pillar's new place is
+// hidden, not destroyed: it is kept aside, reads as 0 and counts in neither
+// remaining_m2() nor what robots clean, and it comes back as it was when the
+// pillar moves off; the cells the first pillars stood on come out clean.
+// So the dirt on the surface (visible + hidden) only ever falls by
+// cleaning, and initial_m2 bounds what a run can clean. Deleting the dirt
+// under a moved pillar instead would drain the surface by itself: 50
+// pillars cover 70.5 m², about a fifth of the reachable surface, per move.
 //
 // Cleaning model. §3.2.1 gives two figures: a robot collects 14.9 % of the
 // available dirt per pass at V_max = 0.5 m/s, and cleans at most
@@ -34,9 +48,19 @@ class DirtField {
 public:
     DirtField() = default;
     // Fill the field for `layout`: uniform 1.0, or patchy (random discs of
-    // dirt on clean surface); gap cells hold nothing.
+    // dirt on clean surface); gap cells and cells under layout.obstacles
+    // hold nothing (see above).
     DirtField(const Layout &layout, float cell_m, DirtPattern pattern, int patches,
               float patch_radius_m, Rng &rng);
+
+    // The pillars now stand at layout.obstacles (radius
+    // layout.obstacle_radius_m): give back the dirt the previous ones hid,
+    // then hide the dirt under the new ones (see above).
+    void cover(const Layout &layout);
+    // Dirt hidden under pillars that moved onto it [m²-equivalent].
+    double hidden_m2() const;
+    // Cells whose centre lies under a pillar now.
+    size_t covered_cells() const { return covered_.size(); }
 
     int nx() const { return nx_; }
     int ny() const { return ny_; }
@@ -50,7 +74,8 @@ public:
         return density(ix, iy);
     }
     float density(int ix, int iy) const { return d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)]; }
-    // Total dirt [m²-equivalent] still on the surfaces, and at the start.
+    // Total dirt [m²-equivalent] still on the reachable surface (not under a
+    // pillar, not over a gap), and on it at the start.
     double remaining_m2() const;
     double initial_m2() const { return initial_m2_; }
 
@@ -65,6 +90,12 @@ private:
     float inv_cell_ = 20.0f;
     std::vector<float> d_;
     double initial_m2_ = 0.0;
+    // Cells under a pillar: index into d_ and the dirt hidden there.
+    struct Covered {
+        size_t index;
+        float hidden;
+    };
+    std::vector<Covered> covered_;
 };
 
 // A dirt camera's view: the mean density over a cone sector with its apex

@@ -8,7 +8,7 @@ namespace swarmhh::sim {
 const std::vector<std::string> &scenario_preset_names()
 {
     static const std::vector<std::string> names = {
-        "empty", "obstacles", "gaps", "gaps_obstacles", "dynamic_obstacles", "random"};
+        "empty", "empty_small", "obstacles", "gaps", "gaps_obstacles", "dynamic_obstacles", "random"};
     return names;
 }
 
@@ -23,31 +23,42 @@ const std::vector<std::string> &scenario_preset_names()
 // along x (members 0.745 m apart) can form, so nothing could ever bridge a
 // gap and environment (c) would only test staying on one strip; 20 m leaves
 // five 3.46 m surfaces, as in gaps_obstacles.
-constexpr float kObstacleArena_m = 20.0f;
+// The empty preset is 20 m × 20 m as well, so the four environment types
+// differ only in what stands on the surface: on 8 m × 8 m five robots have
+// removed 80 % of its 21.5 units of dirt by interval 10–19 of chapter 4's
+// 50 (docs/simulator.md), so comparisons there measure saturation,
+// and against 20 m environments they flip (a heuristic that covers ground
+// cleans less on 8 m only because there is less to clean). The 8 m surface
+// of §4.5.1 stays available as empty_small.
+constexpr float kArena_m = 20.0f;
+constexpr float kSmallArena_m = 8.0f;  // §4.5.1: 8 m × 8 m
 
 Scenario scenario_preset(const std::string &name)
 {
     Scenario s;
     s.name = name;
-    if (name == "empty") {                 // Fig. 4.13(a)
+    if (name == "empty") {                 // Fig. 4.13(a), on the common 20 m surface
+        s.width_m = s.height_m = kArena_m;
+    } else if (name == "empty_small") {    // §4.5.1's 8 m × 8 m surface (saturates: see above)
+        s.width_m = s.height_m = kSmallArena_m;
     } else if (name == "obstacles") {      // Fig. 4.13(b): 50 obstacles
         s.obstacles = 50;
-        s.width_m = s.height_m = kObstacleArena_m;
+        s.width_m = s.height_m = kArena_m;
     } else if (name == "gaps") {           // Fig. 4.13(c): 4 gaps, 5 surfaces
         s.gaps = 4;
-        s.width_m = s.height_m = kObstacleArena_m;
+        s.width_m = s.height_m = kArena_m;
     } else if (name == "gaps_obstacles") { // Fig. 4.13(d): 4 gaps and 30 obstacles
         s.gaps = 4;
         s.obstacles = 30;
-        s.width_m = s.height_m = kObstacleArena_m;
+        s.width_m = s.height_m = kArena_m;
     } else if (name == "dynamic_obstacles") {  // §5.5: obstacles move every 300 s
         s.obstacles = 50;
         s.obstacle_period_s = 300.0f;
-        s.width_m = s.height_m = kObstacleArena_m;
+        s.width_m = s.height_m = kArena_m;
     } else if (name == "random") {         // §6.2.3 Environment II
         s.random_sequence = true;
         s.episode_s = 600.0f;
-        s.width_m = s.height_m = kObstacleArena_m;  // some episodes have obstacles
+        s.width_m = s.height_m = kArena_m;  // some episodes have obstacles
     } else {
         std::string known;
         for (const auto &n : scenario_preset_names()) known += (known.empty() ? "" : ", ") + n;

@@ -17,8 +17,8 @@ enum class DirtPattern { kUniform, kPatchy };
 
 struct Scenario {
     std::string name = "empty";
-    float width_m = 8.0f;                 // §4.5.1: 8 m × 8 m
-    float height_m = 8.0f;
+    float width_m = 8.0f;                 // §4.5.1: 8 m × 8 m (the empty_small preset;
+    float height_m = 8.0f;                //   every other preset is 20 m × 20 m)
     int obstacles = 0;                    // §3.3: cylinders ...
     float obstacle_radius_m = 0.67f;      // ... of radius 0.67 m
     int gaps = 0;                         // §3.3: strips splitting the surface
@@ -46,7 +46,7 @@ struct ScenarioError : std::runtime_error {
     explicit ScenarioError(const std::string &what) : std::runtime_error(what) {}
 };
 
-// The presets: empty, obstacles, gaps, gaps_obstacles, dynamic_obstacles, random.
+// The presets: empty, empty_small, obstacles, gaps, gaps_obstacles, dynamic_obstacles, random.
 const std::vector<std::string> &scenario_preset_names();
 // Throws ScenarioError for an unknown name.
 Scenario scenario_preset(const std::string &name);

@@ -30,7 +30,7 @@ const robot_t &fw(const Simulation &s, int i) { return *s.robot(i).firmware(); }
 // and the commanded twist is the heuristic's own.
 static void test_circling_spiral_widens_then_gives_way_to_a_straight_run(void **)
 {
-    SimConfig c = noisy_config("empty", 1, 80.0);
+    SimConfig c = noisy_config("empty_small", 1, 80.0);
     c.controller = "fixed:circling";
     c.scenario.width_m = c.scenario.height_m = 30.0f;
     c.start_poses = {{{15.0f, 15.0f}, 0.0f}};
@@ -130,7 +130,7 @@ double swept_share(const Simulation &s)
 
 Sweep sweep(const std::string &heuristic, double lane_s, double total_s)
 {
-    SimConfig c = noisy_config("empty", 1, total_s);
+    SimConfig c = noisy_config("empty_small", 1, total_s);
     c.controller = "fixed:" + heuristic;
     c.start_poses = {{{4.0f, 4.0f}, 0.0f}};
     Simulation s(c);
@@ -228,7 +228,7 @@ static void test_neighbourhood_search_cleans_more_than_exploring_on_patchy_dirt(
         double got[2];
         const char *names[2] = {"fixed:neighbourhood", "fixed:exploring"};
         for (int k = 0; k < 2; ++k) {
-            SimConfig c = noisy_config("empty", 5, 600.0, seed);
+            SimConfig c = noisy_config("empty_small", 5, 600.0, seed);
             c.scenario.dirt = DirtPattern::kPatchy;
             c.controller = names[k];
             Simulation s(c);

@@ -203,7 +203,7 @@ static void test_switched_away_they_all_disconnect(void **)
 // never joined; one switched to bridging later is absorbed into the line.
 static void test_a_late_bridging_robot_is_absorbed(void **)
 {
-    SimConfig c = noisy_config("empty", 5, 600.0, 1);
+    SimConfig c = noisy_config("empty_small", 5, 600.0, 1);
     c.controller = "fixed:bridging_v";
     c.robot_controllers = {"", "", "", "fixed:exploring", "fixed:exploring"};
     Simulation s(c);
@@ -231,7 +231,7 @@ static void test_a_late_bridging_robot_is_absorbed(void **)
 // and move; a member taken out of a line splits it, and both parts go on.
 static void test_removing_a_robot_mid_assembly_does_not_stall_the_others(void **)
 {
-    SimConfig c = noisy_config("empty", 5, 600.0, 2);
+    SimConfig c = noisy_config("empty_small", 5, 600.0, 2);
     c.controller = "fixed:bridging_v";
     Simulation s(c);
     assert_true(run_until_organism(s, 2, 180.0) > 0.0);

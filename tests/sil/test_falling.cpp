@@ -111,7 +111,7 @@ static void test_released_robot_over_the_gap_falls(void **)
 
 static void test_connect_fails_without_an_aligned_neighbour(void **)
 {
-    SimConfig c = quiet_config("empty", 2, 1.0);
+    SimConfig c = quiet_config("empty_small", 2, 1.0);
     c.controller = "none";
     c.start_poses = {{{2.0f, 4.0f}, 0.0f}, {{2.0f, 5.0f}, 0.0f}};  // beside, not in front
     Simulation s(c);

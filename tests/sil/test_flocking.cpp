@@ -52,7 +52,7 @@ static void test_flock_stays_cohesive_and_travels_for_ten_minutes(void **)
 
 static void test_lone_flocker_runs_straight_and_sends_beacons(void **)
 {
-    SimConfig c = quiet_config("empty", 1, 4.0);
+    SimConfig c = quiet_config("empty_small", 1, 4.0);
     c.controller = "fixed:flocking";
     c.start_poses = {{{2.0f, 4.0f}, 0.0f}};
     Simulation s(c);
@@ -67,7 +67,7 @@ static void test_without_beacons_the_flock_falls_apart(void **)
 {
     // The same group with a radio that reaches no one: no teammate is ever
     // heard, so each runs straight alone and the group spreads.
-    SimConfig c = quiet_config("empty", 5, 120.0, 2);
+    SimConfig c = quiet_config("empty_small", 5, 120.0, 2);
     c.controller = "fixed:flocking";
     c.radio.range_m = 0.0f;
     Simulation s(c);

@@ -39,7 +39,7 @@ struct Agreement {
 // decision point, whether every robot runs the same heuristic.
 Agreement run(const std::string &decide, float loss, int robots, int intervals, double settle_s, uint64_t seed)
 {
-    SimConfig c = quiet_config("empty", robots, 40.0 * intervals, seed);
+    SimConfig c = quiet_config("empty_small", robots, 40.0 * intervals, seed);
     c.noise = SensorNoise{};
     c.scenario.width_m = c.scenario.height_m = 12.0f;
     c.controller = "mab:rw:" + decide + ":" + kSet;
@@ -117,7 +117,7 @@ static void test_agreement_survives_twenty_percent_loss(void **)
 static void test_the_swarm_keeps_deciding_when_a_robot_fails(void **)
 {
     for (const char *decide : {"vote", "maxsum"}) {
-        SimConfig c = quiet_config("empty", 5, 600.0, 4);
+        SimConfig c = quiet_config("empty_small", 5, 600.0, 4);
         c.noise = SensorNoise{};
         c.scenario.width_m = c.scenario.height_m = 12.0f;
         c.controller = std::string("mab:rw:") + decide + ":" + kSet;

@@ -31,7 +31,7 @@ struct Broadcast {
 
 static void test_loss_probability_drops_that_share_of_frames(void **)
 {
-    SimConfig c = quiet_config("empty", 2, 100.0);
+    SimConfig c = quiet_config("empty_small", 2, 100.0);
     c.controller = "none";
     c.radio.loss_prob = 0.2f;
     c.start_poses = {{{2.0f, 4.0f}, 0.0f}, {{5.0f, 4.0f}, 0.0f}};
@@ -50,7 +50,7 @@ static void test_loss_probability_drops_that_share_of_frames(void **)
 
 static void test_frames_reach_robots_in_range_and_not_beyond(void **)
 {
-    SimConfig c = quiet_config("empty", 3, 20.0);
+    SimConfig c = quiet_config("empty_small", 3, 20.0);
     c.controller = "none";
     c.radio.range_m = 2.0f;
     c.start_poses = {{{2.0f, 4.0f}, 0.0f}, {{3.5f, 4.0f}, 0.0f}, {{5.0f, 4.0f}, 0.0f}};
@@ -66,7 +66,7 @@ static void test_frames_reach_robots_in_range_and_not_beyond(void **)
 
 static void test_bandwidth_limit_refuses_and_counts_excess_frames(void **)
 {
-    SimConfig c = quiet_config("empty", 2, 10.0);
+    SimConfig c = quiet_config("empty_small", 2, 10.0);
     c.controller = "none";
     c.radio.bandwidth_Bps = 400;  // 10 frames of 40 B per second; we send 20
     c.start_poses = {{{2.0f, 4.0f}, 0.0f}, {{3.0f, 4.0f}, 0.0f}};
@@ -80,7 +80,7 @@ static void test_bandwidth_limit_refuses_and_counts_excess_frames(void **)
 
 static void test_latency_delays_delivery(void **)
 {
-    SimConfig c = quiet_config("empty", 2, 2.0);
+    SimConfig c = quiet_config("empty_small", 2, 2.0);
     c.controller = "none";
     c.radio.latency_ms = 500;
     c.start_poses = {{{2.0f, 4.0f}, 0.0f}, {{3.0f, 4.0f}, 0.0f}};

@@ -71,7 +71,7 @@ static void test_each_class_of_bad_file_is_rejected_with_its_field(void **)
 
 static void test_a_layout_that_cannot_hold_its_obstacles_stops_before_running(void **)
 {
-    SimConfig c = quiet_config("empty", 5, 10.0);
+    SimConfig c = quiet_config("empty_small", 5, 10.0);
     c.scenario = scenario_from_file(write("crowded.toml", "obstacles = 200\n"));  // 8 m × 8 m
     try {
         Simulation s(c);
@@ -87,9 +87,9 @@ static void test_unknown_preset_and_bad_config_are_rejected(void **)
         scenario_preset("moon");
         fail_msg("unknown preset accepted");
     } catch (const ScenarioError &e) {
-        assert_non_null(strstr(e.what(), "known: empty, obstacles"));
+        assert_non_null(strstr(e.what(), "known: empty, empty_small, obstacles"));
     }
-    SimConfig c = quiet_config("empty", 0, -1.0);
+    SimConfig c = quiet_config("empty_small", 0, -1.0);
     c.controller = "fixed:teleporting";
     try {
         Simulation s(c);

@@ -5,7 +5,7 @@ using namespace sil;
 
 static void test_ir_readings_rise_as_a_robot_approaches_a_wall(void **)
 {
-    SimConfig c = quiet_config("empty", 1, 20.0);
+    SimConfig c = quiet_config("empty_small", 1, 20.0);
     c.controller = "none";
     c.start_poses = {{{5.0f, 4.0f}, 0.0f}};  // facing the wall at x = 8
     Simulation s(c);
@@ -53,7 +53,7 @@ static void test_gap_sensors_see_the_gap_before_the_centre_reaches_it(void **)
 
 static void test_dirt_cameras_see_cleaned_surface_behind(void **)
 {
-    SimConfig c = quiet_config("empty", 1, 10.0);
+    SimConfig c = quiet_config("empty_small", 1, 10.0);
     c.controller = "none";
     c.start_poses = {{{2.0f, 4.0f}, 0.0f}};
     Simulation s(c);
@@ -70,7 +70,7 @@ static void test_dirt_cameras_see_cleaned_surface_behind(void **)
 
 static void test_gripper_camera_sees_the_led_of_an_aligned_neighbour(void **)
 {
-    SimConfig c = quiet_config("empty", 2, 2.0);
+    SimConfig c = quiet_config("empty_small", 2, 2.0);
     c.controller = "none";
     c.start_poses = {{{3.0f, 4.0f}, 0.0f}, {{3.7f, 4.0f}, 1.0f}};
     Simulation s(c);

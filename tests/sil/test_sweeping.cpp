@@ -52,7 +52,7 @@ uint32_t splits(const Simulation &s)
 static void test_the_line_forms_comes_apart_at_a_wall_and_reforms_the_other_way_a_lane_over(void **)
 {
     for (uint64_t seed = 1; seed <= 3; ++seed) {
-        Simulation s(noisy_config("empty", 5, 600.0, seed));
+        Simulation s(noisy_config("empty_small", 5, 600.0, seed));
         // Measured (seeds 1–3): 35–60 s for all five.
         double formed = -1.0;
         while (s.time_s() < 180.0 && formed < 0.0) {

@@ -13,6 +13,22 @@ static void test_four_gaps_make_five_surfaces(void **)
     for (int i = 0; i < 5; ++i) assert_int_equal(s.layout().surface_index(s.robot(i).pose().p), 0);
 }
 
+// Item 6 of issue 11: the four environment types share one surface size,
+// so comparisons between them are not comparisons between sizes; the 8 m
+// surface of §4.5.1 is a preset of its own.
+static void test_every_environment_type_has_the_same_surface_size(void **)
+{
+    for (const char *preset : {"empty", "obstacles", "gaps", "gaps_obstacles", "dynamic_obstacles", "random"}) {
+        const Scenario s = scenario_preset(preset);
+        assert_float_equal(s.width_m, 20.0f, 0.0f);
+        assert_float_equal(s.height_m, 20.0f, 0.0f);
+    }
+    const Scenario small = scenario_preset("empty_small");
+    assert_float_equal(small.width_m, 8.0f, 0.0f);
+    assert_float_equal(small.height_m, 8.0f, 0.0f);
+    assert_int_equal(small.obstacles + small.gaps, 0);
+}
+
 static void test_obstacles_keep_off_gaps_the_start_area_and_each_other(void **)
 {
     for (const char *preset : {"obstacles", "gaps_obstacles"}) {
@@ -89,7 +105,7 @@ static void test_nothing_passes_through_anything(void **)
 
 static void test_a_driving_robot_pushes_an_idle_one_and_is_slowed(void **)
 {
-    SimConfig c = quiet_config("empty", 2, 6.0);
+    SimConfig c = quiet_config("empty_small", 2, 6.0);
     c.controller = "none";
     c.start_poses = {{{2.0f, 4.0f}, 0.0f}, {{2.7f, 4.0f}, 0.0f}};
     Simulation s(c);
@@ -109,6 +125,7 @@ int main()
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_four_gaps_make_five_surfaces),
+        cmocka_unit_test(test_every_environment_type_has_the_same_surface_size),
         cmocka_unit_test(test_obstacles_keep_off_gaps_the_start_area_and_each_other),
         cmocka_unit_test(test_dynamic_obstacles_move_every_period),
         cmocka_unit_test(test_random_sequence_draws_a_new_environment_each_episode),

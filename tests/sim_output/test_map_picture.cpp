@@ -159,7 +159,7 @@ static void test_a_fallen_robot_is_a_red_cross_where_it_fell(void **)
 static void test_connected_robots_are_joined_by_a_thick_line(void **)
 {
     ScratchDir dir;
-    SimConfig c = quiet_config("empty", 2, 1.0);
+    SimConfig c = quiet_config("empty_small", 2, 1.0);
     c.controller = "none";
     // Robot 0 faces robot 1, bodies 0.12 m apart: within the gripper's reach.
     c.start_poses = {{{3.0f, 4.0f}, 0.0f}, {{3.72f, 4.0f}, 0.0f}};

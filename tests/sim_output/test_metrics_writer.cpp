@@ -23,7 +23,7 @@ struct RowRecorder : RunObserver {
 static void test_robot_rows_follow_the_intervals_and_add_up(void **)
 {
     ScratchDir dir;
-    SimConfig c = quiet_config("empty", 3, 100.0);  // intervals end at 40, 80 and (partial) 100 s
+    SimConfig c = quiet_config("empty_small", 3, 100.0);  // intervals end at 40, 80 and (partial) 100 s
     Simulation sim(c);
     MetricsWriter w(dir.str());
     RowRecorder rec;
@@ -89,7 +89,7 @@ static void test_a_shorter_interval_reports_the_firmware_reward_of_each(void **)
     // T is both the metrics interval and the firmware's reward interval, so
     // every full interval carries the reward the robot reported for it.
     ScratchDir dir;
-    SimConfig c = quiet_config("empty", 2, 100.0);
+    SimConfig c = quiet_config("empty_small", 2, 100.0);
     c.interval_s = 20.0;
     Simulation sim(c);
     MetricsWriter w(dir.str());
@@ -185,7 +185,7 @@ static void test_files_appear_only_when_the_run_finishes(void **)
 {
     ScratchDir dir;
     {
-        Simulation sim(quiet_config("empty", 2, 100.0));
+        Simulation sim(quiet_config("empty_small", 2, 100.0));
         MetricsWriter w(dir.str());
         sim.add_observer(&w);
         run_until(sim, 45.0);  // one interval written to the temporary files
@@ -198,7 +198,7 @@ static void test_files_appear_only_when_the_run_finishes(void **)
     }
     assert_int_equal(list_dir(dir.str()).size(), 0);
 
-    Simulation sim(quiet_config("empty", 2, 60.0));
+    Simulation sim(quiet_config("empty_small", 2, 60.0));
     MetricsWriter w(dir.str());
     sim.add_observer(&w);
     sim.run();

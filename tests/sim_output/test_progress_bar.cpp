@@ -14,7 +14,7 @@ std::string drawn_by(bool enabled)
     std::FILE *f = std::tmpfile();
     if (f == nullptr) fail_msg("tmpfile failed");
     {
-        Simulation sim(quiet_config("empty", 2, 30.0));
+        Simulation sim(quiet_config("empty_small", 2, 30.0));
         ProgressBar bar(f, enabled);
         sim.add_observer(&bar);
         sim.run();

@@ -67,7 +67,7 @@ proto_type_t type_of_channel(const std::string &ch)
 static void test_every_message_is_logged_in_order_on_its_channel_at_sim_time(void **)
 {
     ScratchDir dir;
-    SimConfig c = quiet_config("empty", 3, 100.0);
+    SimConfig c = quiet_config("empty_small", 3, 100.0);
     Simulation sim(c);
     TelemetryLog log(dir.str());
     TelemetryRecorder rec;
@@ -132,7 +132,7 @@ static void test_channels_are_named_for_telemetry_types_only(void **)
 static void test_led_changes_are_logged(void **)
 {
     ScratchDir dir;
-    SimConfig c = quiet_config("empty", 1, 3.0);
+    SimConfig c = quiet_config("empty_small", 1, 3.0);
     c.controller = "none";
     Simulation sim(c);
     sim.set_script(0, [](const hal_t *hal, uint64_t tick) {
@@ -157,7 +157,7 @@ static void test_the_log_appears_only_when_the_run_finishes(void **)
 {
     ScratchDir dir;
     {
-        Simulation sim(quiet_config("empty", 2, 20.0));
+        Simulation sim(quiet_config("empty_small", 2, 20.0));
         TelemetryLog log(dir.str());
         sim.add_observer(&log);
         run_until(sim, 5.0);
