@@ -35,8 +35,12 @@ def test_smoke_campaign_end_to_end_produces_tables_figures_and_index(tmp_path, s
     md = (rep / "report.md").read_text()
     # Table 4.3 form: every iteration column, marks against the 'none' baseline.
     assert "| Environment | Strategy | Iteration 1 | Iteration 2 | Iteration 3 |" in md
-    row = next(ln for ln in md.splitlines() if ln.startswith("| Overall | fixed:exploring robots=3 |"))
-    assert row.count("‡") == 3
+    # Per-environment tests only: the pooled Overall row is descriptive.
+    row = next(ln for ln in md.splitlines()
+               if ln.startswith("| Overall (descriptive) | fixed:exploring robots=3 |"))
+    assert "‡" not in row and "⊖" not in row
+    row = next(ln for ln in md.splitlines() if ln.startswith("| empty | fixed:exploring robots=3 |"))
+    assert row.count("‡") + row.count("⊖") == 3
     assert re.search(r"\| empty \| none robots=2 \| 0\.00 ± 0\.00 \| 0\.00 ± 0\.00 \| 0\.00 ± 0\.00 \|", md)
     # The baseline-per-interval table and the usage table (Table 7.1 form).
     assert "| Strategy | empty | gaps |" in md
@@ -46,6 +50,9 @@ def test_smoke_campaign_end_to_end_produces_tables_figures_and_index(tmp_path, s
         rows = list(csv.DictReader(f))
     assert len(rows) == 12 * 3  # (8 conditions + 4 overall) x 3 iterations
     assert {r["test_method"] for r in rows} <= {"exact", "asymptotic", "degenerate", ""}
+    assert all(r["p_holm"] == "" for r in rows if r["environment"].startswith("Overall"))
+    assert all(r["p_holm"] != "" and float(r["p_holm"]) >= float(r["p_two_sided"])
+               for r in rows if r["p_two_sided"])
     for name in ("learning_curve.png", "cumulative.png", "final_boxplot.png", "improvement_0.png"):
         assert (rep / "figures" / name).read_bytes()[:8] == PNG_MAGIC
     # index.html shows every picture, each of which exists; no scripts.

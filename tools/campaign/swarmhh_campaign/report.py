@@ -5,7 +5,8 @@ from the runs.
 
 Sections: area per interval (the single-heuristic baseline), team cleaned
 units at chosen iterations with significance marks against a baseline
-(Table 4.3), learning curves with 95 % CI bands (Fig. 4.18, 5.9), box plots
+(Table 4.3; per environment, Holm-Bonferroni over each table's tests, Cliff's
+delta beside p, the pooled Overall rows descriptive only), learning curves with 95 % CI bands (Fig. 4.18, 5.9), box plots
 of final performance (Fig. 4.15), the learning-improvement curve e(t)
 (Fig. 4.16, 4.19), heuristic usage tables and heat maps (Table 7.1,
 Fig. 7.2-7.10), consensus times (Table 7.3, when the runs carry them),
@@ -273,72 +274,131 @@ def _overview(doc, data, d):
 def _area_table(doc, data, d, rep):
     doc.heading(1, "Area cleaned per interval")
     doc.para("Mean ± sd across seeds of each run's mean team area cleaned per interval [unit area]: "
-             "the single-heuristic baseline table.")
+             "the single-heuristic baseline table; after it, in brackets, the robots that fell into gaps "
+             "per run (mean).")
     header = ["Strategy"] + d.scenarios
     rows, csvrows = [], []
     for v in d.variants:
         row = [v]
         for s in d.scenarios:
             c = d.cell.get((s, v))
-            vals = [_run_mean_units(r) for r in d.runs(c)] if c else []
+            runs = d.runs(c) if c else []
+            vals = [_run_mean_units(r) for r in runs]
             sm = stats.summarize(vals)
-            row.append(_pm(sm, 3) if c else "")
+            falls = float(np.mean([r.falls for r in runs])) if runs else math.nan
+            row.append(f"{_pm(sm, 3)} [falls {_fmt(falls)}]" if c else "")
             if c:
-                csvrows.append([s, v, sm.n, sm.mean, sm.sd, sm.ci_half])
+                csvrows.append([s, v, sm.n, sm.mean, sm.sd, sm.ci_half, falls])
         rows.append(row)
-    doc.table(header, rows, caption="Team area per interval [unit area], mean ± sd")
+    doc.table(header, rows, caption="Team area per interval [unit area], mean ± sd [falls per run]")
     _write_csv(rep / "tables" / "area_per_interval.csv",
-               ["scenario", "strategy", "n", "mean_units", "sd_units", "ci95_half"], csvrows)
+               ["scenario", "strategy", "n", "mean_units", "sd_units", "ci95_half", "falls_per_run"], csvrows)
     doc.para("Data: `tables/area_per_interval.csv`.")
+
+
+def _falls(runs):
+    """Falls per run, mean ± sd (the robots lost into gaps in a run)."""
+    return _pm(stats.summarize([r.falls for r in runs]), 2)
+
+
+def _comparisons(rspec):
+    """The tested tables: report.baseline first, then report.comparisons."""
+    out = []
+    if rspec.get("baseline"):
+        out.append({"name": "", "baseline": rspec["baseline"]})
+    out += [c for c in (rspec.get("comparisons") or []) if c.get("baseline")]
+    return out
 
 
 def _iteration_table(doc, data, d, rep, rspec):
     intervals = rspec.get("intervals") or []
-    base = rspec.get("baseline") or {}
     doc.heading(1, "Team cleaned units at chosen iterations")
     if not intervals:
         doc.para("No iterations chosen (report.intervals).")
         return
-    btxt = ", ".join(f"{k} = {fmt_value(v)}" for k, v in base.items())
-    if base:
-        doc.para(f"Total area cleaned by the team up to each iteration [unit area], mean ± sd across seeds "
-                 f"(the form of Table 4.3). Against the baseline ({btxt}) in the same environment, by the "
-                 f"two-sided Mann–Whitney U test: ‡ p < 0.05, ⊖ p ≥ 0.05; baseline rows carry no mark.")
-    else:
-        doc.para("Total area cleaned by the team up to each iteration [unit area], mean ± sd across seeds "
-                 "(the form of Table 4.3). No baseline named (report.baseline), so no significance marks.")
-    header = ["Environment", "Strategy"] + [f"Iteration {t}" for t in intervals]
-    rows, csvrows = [], []
+    comps = _comparisons(rspec)
+    doc.para("Total area cleaned by the team up to each iteration [unit area], mean ± sd across seeds "
+             "(the form of Table 4.3), and the robots that fell into gaps per run. Tests are per "
+             "environment only: each condition against its reference in the same environment, by the "
+             "two-sided Mann–Whitney U test, with the Holm–Bonferroni correction over all the tests of the "
+             "table (every environment, strategy and iteration: one family per table); ‡ adjusted "
+             "p < 0.05, ⊖ adjusted p ≥ 0.05; reference rows carry no mark. Effect size: Cliff's delta "
+             "δ = P(X > Y) − P(X < Y) (equal to the rank-biserial r), > 0 when the condition cleaned more "
+             "than its reference. The Overall rows pool every environment's runs and are descriptive only: "
+             "no test, no mark (pooling environments of different difficulty is not a test of anything).")
+    if not comps:
+        doc.para("No reference named (report.baseline, report.comparisons), so no tests and no marks.")
+        _one_iteration_table(doc, d, rep, intervals, None, "iterations.csv",
+                             "Team cleaned units (cumulative), mean ± sd")
+        return
+    for k, comp in enumerate(comps):
+        btxt = ", ".join(f"{kk} = {fmt_value(v)}" for kk, v in comp["baseline"].items())
+        title = comp["name"] or f"against {btxt}"
+        if k:
+            doc.heading(2, f"Team cleaned units: {title}")
+        fname = "iterations.csv" if k == 0 else f"iterations_{k}.csv"
+        _one_iteration_table(doc, d, rep, intervals, comp["baseline"], fname,
+                             f"Team cleaned units (cumulative), mean ± sd; tests against {btxt} "
+                             f"(Holm over {{m}} tests)")
 
-    def cells(env, strategy, runs, base_runs):
-        row = [env, strategy]
-        for t in intervals:
-            x = _at(runs, "cum_units", t)
-            sm = stats.summarize(x)
-            mw = stats.mann_whitney(x, _at(base_runs, "cum_units", t)) if base_runs is not None else None
-            row.append(_pm(sm) + (f" {mw.mark}" if mw else ""))
-            csvrows.append([env, strategy, t, sm.n, sm.mean, sm.sd, sm.ci_half,
-                            mw.u if mw else "", mw.p if mw else "", mw.method if mw else ""])
-        return row
 
+def _one_iteration_table(doc, d, rep, intervals, base, fname, caption):
+    header = ["Environment", "Strategy"] + [f"Iteration {t}" for t in intervals] + ["falls / run"]
+    cells = []   # (env, strategy, runs, base_runs or None, pooled)
     for s in d.scenarios:
         for v in d.variants:
             c = d.cell.get((s, v))
             if not c:
                 continue
-            b = d.counterpart(c, base)
-            rows.append(cells(s, v, d.runs(c), d.runs(b) if b else None))
+            b = d.counterpart(c, base) if base else None
+            cells.append((s, v, d.runs(c), d.runs(b) if b else None, False))
     if len(d.scenarios) > 1:
         for v in d.variants:
-            bv = d.variant_counterpart(v, base)
-            rows.append(cells("Overall", v, d.pooled(v), d.pooled(bv) if bv else None))
-    doc.table(header, rows, caption="Team cleaned units (cumulative), mean ± sd", align_left_cols=2)
-    _write_csv(rep / "tables" / "iterations.csv",
+            cells.append(("Overall (descriptive)", v, d.pooled(v), None, True))
+    # Every test of the table first: one Holm family.
+    tests = {}
+    for i, (_, _, runs, base_runs, _) in enumerate(cells):
+        for t in intervals:
+            if base_runs is not None:
+                tests[(i, t)] = stats.mann_whitney(_at(runs, "cum_units", t), _at(base_runs, "cum_units", t))
+    keys = [k for k, mw in tests.items() if mw is not None]
+    adj = dict(zip(keys, stats.holm([tests[k].p for k in keys])))
+    rows, prow, csvrows = [], [], []
+    for i, (env, strategy, runs, base_runs, pooled) in enumerate(cells):
+        row, pr = [env, strategy], [env, strategy]
+        for t in intervals:
+            x = _at(runs, "cum_units", t)
+            sm = stats.summarize(x)
+            mw = tests.get((i, t))
+            pa = adj.get((i, t))
+            row.append(_pm(sm) + (f" {stats.significance_mark(pa)}" if mw else ""))
+            pr.append(f"{_p(mw.p)} / {_p(pa)} / {mw.delta:+.2f}" if mw else "—")
+            csvrows.append([env, strategy, t, sm.n, sm.mean, sm.sd, sm.ci_half,
+                            mw.u if mw else "", mw.p if mw else "", pa if mw else "",
+                            mw.delta if mw else "", mw.method if mw else "",
+                            float(np.mean([r.falls for r in runs])) if runs else ""])
+        row.append(_falls(runs))
+        rows.append(row)
+        if any((i, t) in tests for t in intervals):
+            prow.append(pr)
+    doc.table(header, rows, caption=caption.replace("{m}", str(len(keys))), align_left_cols=2)
+    if prow:
+        doc.table(["Environment", "Strategy"] + [f"Iteration {t}: p / p_Holm / δ" for t in intervals], prow,
+                  caption=f"Tests of the table above: raw two-sided p, Holm-adjusted p (m = {len(keys)}), "
+                          f"Cliff's delta", align_left_cols=2)
+    _write_csv(rep / "tables" / fname,
                ["environment", "strategy", "iteration", "n", "mean_units", "sd_units", "ci95_half",
-                "mannwhitney_u", "p_two_sided", "test_method"], csvrows)
-    doc.para("Data with U statistics, p-values and the test method (exact without ties and up to "
-             f"{stats.EXACT_MAX_N} runs per group, otherwise the normal approximation with tie and continuity "
-             "corrections): `tables/iterations.csv`.")
+                "mannwhitney_u", "p_two_sided", "p_holm", "cliffs_delta", "test_method", "falls_per_run"],
+               csvrows)
+    doc.para(f"Data with U statistics, raw and Holm-adjusted p-values, Cliff's delta, the test method (exact "
+             f"without ties and up to {stats.EXACT_MAX_N} runs per group, otherwise the normal approximation "
+             f"with tie and continuity corrections) and falls per run: `tables/{fname}`.")
+
+
+def _p(p):
+    if p is None or (isinstance(p, float) and math.isnan(p)):
+        return "—"
+    return f"{p:.2g}" if p < 0.001 else f"{p:.3f}"
 
 
 def _learning_curves(doc, data, d, rep):
@@ -446,12 +506,13 @@ def _improvement(doc, data, d, rep, rspec):
             above = 100.0 * float(np.mean(e[ok] > 0)) if ok.any() else math.nan
             rows.append([c["factors"]["scenario"], c["variant"], ref["variant"]]
                         + [_fmt(100 * e[t_ - 1], 1) if t_ <= len(e) else "—" for t_ in intervals]
-                        + [_fmt(above, 0)])
+                        + [_fmt(above, 0), _falls(d.runs(c)), _falls(d.runs(ref))])
         fig.tight_layout()
         fname = f"improvement_{k}.png"
         _savefig(fig, rep / "figures" / fname)
         doc.table(["Environment", "Learner", "Reference"] + [f"e({t}) [%]" for t in intervals]
-                  + ["points > 0 [%]"], rows, caption=f"e(t): {pair['name']}", align_left_cols=3)
+                  + ["points > 0 [%]", "falls / run (learner)", "falls / run (reference)"], rows,
+                  caption=f"e(t): {pair['name']}", align_left_cols=3)
         doc.image(f"figures/{fname}", f"e(t) per iteration with its least-squares trend "
                                       f"(the form of Fig. 4.16, 4.19): {pair['name']}.")
 
@@ -482,9 +543,11 @@ def _usage(doc, data, d, rep, rspec):
         tot = per_cond[c["id"]]
         n = sum(tot.values())
         rows.append([f"{c['factors']['scenario']}: {c['variant']}"]
-                    + [_fmt(100.0 * tot.get(h, 0) / n, 2) if n else "—" for h in names])
+                    + [_fmt(100.0 * tot.get(h, 0) / n, 2) if n else "—" for h in names]
+                    + [_falls(d.runs(c))])
         csvrows += [[c["factors"]["scenario"], c["variant"], h, tot.get(h, 0), n] for h in names]
-    doc.table(["Environment: strategy"] + [_h_label(h) for h in names], rows, caption="Heuristic percentage")
+    doc.table(["Environment: strategy"] + [_h_label(h) for h in names] + ["falls / run"], rows,
+              caption="Heuristic percentage")
     _write_csv(rep / "tables" / "heuristic_usage.csv",
                ["scenario", "strategy", "heuristic", "robot_intervals", "total_robot_intervals"], csvrows)
 
@@ -545,9 +608,10 @@ def _consensus(doc, data, d, rep):
                    if r.consensus is not None and np.any(~np.isnan(r.consensus))]
         decisions = sum(int(np.sum(~np.isnan(r.consensus))) for r in d.runs(c) if r.consensus is not None)
         sm = stats.summarize(per_run)
-        rows.append([c["factors"]["scenario"], c["variant"], _pm(sm, 3), str(decisions)])
+        rows.append([c["factors"]["scenario"], c["variant"], _pm(sm, 3), str(decisions), _falls(d.runs(c))])
         csvrows.append([c["factors"]["scenario"], c["variant"], sm.n, sm.mean, sm.sd, decisions])
-    doc.table(["Environment", "Strategy", "consensus time [s]", "decisions"], rows, align_left_cols=2)
+    doc.table(["Environment", "Strategy", "consensus time [s]", "decisions", "falls / run"], rows,
+              align_left_cols=2)
     _write_csv(rep / "tables" / "consensus.csv",
                ["scenario", "strategy", "runs", "mean_s", "sd_s", "decisions"], csvrows)
 

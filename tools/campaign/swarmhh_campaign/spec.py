@@ -33,11 +33,12 @@ TOP_KEYS = {
     "grid": "table: simulator flag -> list of values; runs take their product",
     "flags": "table: simulator flag -> one value, given to every run",
     "record": "table: snapshots (list of times [s]), trajectories (bool)",
-    "report": "table: baseline, intervals, improvement, usage_bin, usage_from",
+    "report": "table: baseline, comparisons, intervals, improvement, usage_bin, usage_from",
 }
 ENTRY_KEYS = {"scenario": ("name", "scenario", "flags"), "controller": ("name", "controller", "flags")}
 RECORD_KEYS = ("snapshots", "trajectories")
-REPORT_KEYS = ("baseline", "intervals", "improvement", "usage_bin", "usage_from")
+REPORT_KEYS = ("baseline", "comparisons", "intervals", "improvement", "usage_bin", "usage_from")
+COMPARISON_KEYS = ("name", "baseline")
 IMPROVEMENT_KEYS = ("name", "learner", "reference")
 # Flags the campaign sets itself, with where to say them instead.
 RESERVED_FLAGS = {
@@ -126,6 +127,7 @@ class Run:
 @dataclass
 class ReportSpec:
     baseline: dict = field(default_factory=dict)
+    comparisons: list = field(default_factory=list)  # [{name, baseline}]: one more tested table each
     intervals: list = field(default_factory=list)
     improvement: list = field(default_factory=list)  # [{name, learner, reference}]
     usage_bin: int = 0      # intervals per heat-map bin; 0: about ten bins
@@ -168,7 +170,8 @@ class Campaign:
             "controllers": [entry(e) for e in self.controllers],
             "grid": self.grid, "flags": self.flags,
             "record": {"snapshots": self.snapshots, "trajectories": self.trajectories},
-            "report": {"baseline": self.report.baseline, "intervals": self.report.intervals,
+            "report": {"baseline": self.report.baseline, "comparisons": self.report.comparisons,
+                       "intervals": self.report.intervals,
                        "improvement": self.report.improvement,
                        "usage_bin": self.report.usage_bin, "usage_from": self.report.usage_from},
             "interval_s": self.interval_s,
@@ -556,6 +559,21 @@ def _report_spec(err, raw, scenarios, controllers, grid, seconds, interval_s) ->
     n_intervals = int(math.floor(seconds / interval_s + 1e-9)) if seconds else 0
     if "baseline" in raw:
         spec.baseline = _selector(err, "report.baseline", raw["baseline"], factor_values)
+    comps = raw.get("comparisons", [])
+    if not isinstance(comps, list):
+        err.add("report.comparisons", "must be a list of {name, baseline} tables")
+        comps = []
+    for i, item in enumerate(comps):
+        k = f"report.comparisons[{i}]"
+        if not isinstance(item, dict):
+            err.add(k, "must be a table {name = \"...\", baseline = {...}}")
+            continue
+        for kk in item:
+            if kk not in COMPARISON_KEYS:
+                err.add(f"{k}.{kk}", f"unknown key{_suggest(kk, COMPARISON_KEYS)}")
+        b = _selector(err, f"{k}.baseline", item.get("baseline"), factor_values)
+        name = item.get("name") or ("against " + " ".join(fmt_value(v) for v in b.values()))
+        spec.comparisons.append({"name": str(name), "baseline": b})
     if "intervals" in raw:
         iv = raw["intervals"]
         if (not isinstance(iv, list) or not iv

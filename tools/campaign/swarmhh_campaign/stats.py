@@ -1,6 +1,21 @@
 """Statistics of the thesis's experiments: mean, sd and the Student-t 95 %
 confidence interval across seeds; the two-sided Mann-Whitney U test
-(scipy.stats.mannwhitneyu); the learning-improvement curve e(t) of §4.5.3."""
+(scipy.stats.mannwhitneyu) with Cliff's delta as its effect size and the
+Holm-Bonferroni correction over a family of tests; the learning-improvement
+curve e(t) of §4.5.3.
+
+Effect size. Cliff's delta, delta = P(X > Y) - P(X < Y) over all pairs of
+one run of each condition, computed from the U statistic scipy returns for
+the first sample (U1 counts pairs with x > y, ties as 1/2): delta =
+2 U1 / (n1 n2) - 1. For two independent samples this is the same number as
+the rank-biserial correlation r. It is in [-1, 1]; > 0 when the first
+sample (the condition) tends to be larger than the second (its reference).
+
+Holm-Bonferroni. The report tests every cell of a table (environment x
+strategy x iteration) against its reference; the m p-values of one table
+form one family and are adjusted together (step-down: the i-th smallest p
+times (m - i + 1), made monotone, capped at 1), so the marks control the
+family-wise error rate at ALPHA per table."""
 
 from __future__ import annotations
 
@@ -72,7 +87,27 @@ class MannWhitney:
 
     @property
     def mark(self) -> str:
+        """The mark of the raw p (a single test); tables mark Holm-adjusted p."""
         return significance_mark(self.p)
+
+    @property
+    def delta(self) -> float:
+        """Cliff's delta (= rank-biserial r): 2 U1 / (n1 n2) - 1."""
+        return 2.0 * self.u / (self.n1 * self.n2) - 1.0
+
+
+def holm(pvalues):
+    """Holm-Bonferroni adjusted p-values, in the order given; None or NaN
+    entries are not tests (not counted in m) and stay as they are."""
+    p = [math.nan if v is None else float(v) for v in pvalues]
+    idx = [i for i, v in enumerate(p) if not math.isnan(v)]
+    m = len(idx)
+    out = list(p)
+    running = 0.0
+    for rank, i in enumerate(sorted(idx, key=lambda j: p[j])):
+        running = max(running, min(1.0, (m - rank) * p[i]))  # monotone step-down
+        out[i] = running
+    return out
 
 
 def significance_mark(p) -> str:
