@@ -268,7 +268,8 @@ def _overview(doc, data, d):
                      _fmt(r.dirt_initial_m2, 1), _fmt(r.dirt_initial_m2 / UNIT_AREA_M2, 1)])
     if rows:
         doc.table(["Environment", "arena", "obstacles", "surfaces", "dirt at start [m²]", "[unit area]"], rows,
-                  caption="Environments (first finished run of each; obstacle and gap positions vary by seed)")
+                  caption="Environments (first finished run of each; obstacle and gap positions vary by seed; "
+                          "dirt at start is the reachable surface: none over gaps or under pillars)")
 
 
 def _area_table(doc, data, d, rep):
