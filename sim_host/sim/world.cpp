@@ -165,6 +165,7 @@ void Simulation::move_obstacles()
         return;  // the robots block too much of the surface this time: keep the obstacles where they are
     }
     for (size_t k = 0; k < obstacle_bodies_.size(); ++k) world_->move_obstacle(obstacle_bodies_[k], layout_.obstacles[k]);
+    dirt_.cover(layout_);  // the dirt under the new places is hidden, the old places' given back
 }
 
 }  // namespace swarmhh::sim
