@@ -28,6 +28,14 @@ line_config_t line_default_config(void)
          * for robots docking (60 s each at most, docking.c), so this is a
          * fault's bound, under the watchdog's 2 min (test_behaviours.cpp). */
         .stand_timeout_ms = 110000u,
+        /* Each state's own timer restarts when the state changes: a head
+         * waiting alone, then with a member docked, stood 140 s in a corner
+         * (seen, sweeping on gaps_obstacles, seed 2). So standing on one spot
+         * (within a body radius) is bounded too, across states, by the
+         * head's own bound: the robot then has half a minute of the
+         * watchdog's 2 min to roam off (from a corner it took 20 s). */
+        .stand_spot_ms = 90000u,
+        .stand_moved_m = 0.3f,
         /* Alg. 4 guards the approach until this near the approach point:
          * two and a half body lengths, past the members already in line. */
         .free_approach_m = 1.5f,
@@ -246,6 +254,12 @@ static void aim(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx
     st->dock.hold = g->rank != 1u;
 }
 
+/* Standing in one spot (head, docked) longer than any wait may last. */
+static bool stood_too_long(const line_state_t *st, const line_config_t *cfg, const sense_t *s)
+{
+    return (uint32_t)(s->now_ms - st->stand_since_ms) >= cfg->stand_spot_ms;
+}
+
 static void give_up(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
 {
     if (ctx->sense->gripper == HAL_GRIPPER_CONNECTED) {
@@ -270,6 +284,8 @@ void line_enter(line_state_t *st, line_axis_t axis, float dir, const bhv_ctx_t *
     st->lateral_m = 0.0f;
     st->head_ms = 0u;
     st->last_step_ms = ctx->sense->now_ms;
+    st->stand_at = ctx->sense->position;
+    st->stand_since_ms = ctx->sense->now_ms;
     st->rank = 1u;
     st->partner_id = 0u;
     st->holding = false;
@@ -308,7 +324,7 @@ line_free_result_t line_free_step(line_state_t *st, const line_config_t *cfg, co
         return LINE_FREE_DONE;
     }
     if (g->end == NULL && g->self_is_head) { /* rule 4 */
-        if (st->head_ms >= cfg->head_timeout_ms) {
+        if (st->head_ms >= cfg->head_timeout_ms || stood_too_long(st, cfg, s)) {
             give_up(st, ctx, out); /* head too long, nobody docked */
             roam(st, cfg, ctx, out);
             return LINE_FREE_DONE;
@@ -423,8 +439,10 @@ bool line_connected_step(line_state_t *st, const line_config_t *cfg, const bhv_c
     }
     /* Standing in a line too long: whatever it waits for is not coming
      * (every wait has an end). */
-    if ((st->fsm == LINE_DOCKED || (st->fsm == LINE_HEAD_READY && g->behind_me)) &&
-        (uint32_t)(s->now_ms - st->since_ms) >= cfg->stand_timeout_ms) {
+    const bool standing = st->fsm == LINE_DOCKED || st->fsm == LINE_HEAD_READY;
+    if ((standing && stood_too_long(st, cfg, s)) ||
+        ((st->fsm == LINE_DOCKED || (st->fsm == LINE_HEAD_READY && g->behind_me)) &&
+         (uint32_t)(s->now_ms - st->since_ms) >= cfg->stand_timeout_ms)) {
         give_up(st, ctx, out);
         return false;
     }
@@ -448,6 +466,14 @@ line_view_t line_begin(line_state_t *st, const line_config_t *cfg, const bhv_ctx
     /* Time as a head nobody has docked to, across the head's flips to
      * search and back while the others come and go (seen: a head at a
      * wall, turning on the spot for 6 min as dockers gave up in turn). */
+    /* Standing: the spot and time the robot stopped moving, across states. */
+    const sense_t *s = ctx->sense;
+    const float mx = s->position.x_m - st->stand_at.x_m, my = s->position.y_m - st->stand_at.y_m;
+    if (line_fsm_moving((int8_t)st->fsm) || st->fsm == LINE_BACKOFF ||
+        mx * mx + my * my > cfg->stand_moved_m * cfg->stand_moved_m) {
+        st->stand_at = s->position;
+        st->stand_since_ms = s->now_ms;
+    }
     const uint32_t dt = (uint32_t)(ctx->sense->now_ms - st->last_step_ms);
     st->last_step_ms = ctx->sense->now_ms;
     if (g.behind_me || st->holding) {

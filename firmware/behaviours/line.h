@@ -73,6 +73,9 @@ typedef struct line_config {
     uint32_t head_timeout_ms;    /* a head nobody docks to gives up */
     uint32_t backoff_ms;         /* after giving up: roam this long */
     uint32_t stand_timeout_ms;   /* standing in a line longer than this: give up */
+    uint32_t stand_spot_ms;      /* standing on one spot (head, in a line) longer than this, whatever
+                                  * the states it went through: give up */
+    float stand_moved_m;         /* ... on one spot: not this far from where it stopped */
     float free_approach_m;       /* docking: no Alg. 4 this near the approach point */
     float near_v_mps;            /* ... there, at most this fast */
     float near_clear_m;          /* ... and stopped by anything this near ahead */
@@ -92,6 +95,8 @@ typedef struct line_state {
     uint32_t last_reverse_ms;
     uint32_t last_step_ms;
     uint32_t head_ms;            /* time as a head nobody has docked to yet */
+    hal_position_t stand_at;     /* where the robot stopped moving (line_begin) */
+    uint32_t stand_since_ms;     /* ... and when */
     float lateral_m;             /* moving: the track's coordinate across the axis */
     uint8_t rank;                /* docking: places behind the line's end (rule 5) */
     uint16_t partner_id;         /* docking: the line's end we dock to (0: a robot not there yet) */

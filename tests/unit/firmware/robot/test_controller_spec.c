@@ -101,6 +101,17 @@ static void test_mab_options_in_any_order(void **state)
     assert_false(cfg.mab.bandit.ucb_every_arm);
 }
 
+/* Every field of two bandit configurations (not memcmp: the struct has
+ * padding bytes whose values are indeterminate). */
+static void assert_bandit_config_equal(const hh_bandit_config_t *a, const hh_bandit_config_t *b)
+{
+    assert_true(a->theta == b->theta && a->alpha == b->alpha && a->beta == b->beta && a->gamma == b->gamma);
+    assert_true(a->initial_score == b->initial_score && a->initial_jitter == b->initial_jitter);
+    assert_int_equal(a->theta_on_previous, b->theta_on_previous);
+    assert_int_equal(a->ties_random, b->ties_random);
+    assert_int_equal(a->ucb_every_arm, b->ucb_every_arm);
+}
+
 /* readings=v1 is every field of today's bandit (hh_bandit_legacy_config, f
  * over V_max, ucb=ran); v2 is the default; an explicit ucb= applies over the
  * bundle whichever comes first. */
@@ -112,7 +123,7 @@ static void test_readings_select_the_bundle_and_ucb_applies_over_it(void **state
     const hh_bandit_config_t v1 = hh_bandit_legacy_config();
     assert_int_equal(parse("mab:readings=v1", &cfg, why), CONTROLLER_SPEC_OK);
     assert_int_equal(ctrl_mab_readings_of(&cfg.mab), CTRL_MAB_READINGS_V1);
-    assert_memory_equal(&cfg.mab.bandit, &v1, sizeof v1);
+    assert_bandit_config_equal(&cfg.mab.bandit, &v1);
     assert_true(cfg.mab.reward_scale_mps == HAL_V_MAX_MPS);
 
     assert_int_equal(parse("mab", &cfg, why), CONTROLLER_SPEC_OK); /* the default is v2 */
