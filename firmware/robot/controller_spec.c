@@ -64,6 +64,14 @@ static const char *const decide_words[HH_DECIDE_COUNT] = {
     [HH_DECIDE_MAXMIN] = "maxmin",
 };
 
+/* The reward option every controller takes (controller_spec.h). */
+#define SPEC_REWARD "reward="
+static const char *const reward_words[REWARD_MOTION_COUNT] = {
+    [REWARD_MOTION_GPS_STEP] = "gps",
+    [REWARD_MOTION_ODOMETRY] = "odometry",
+    [REWARD_MOTION_ODOMETRY_GPS] = "odometry_gps",
+};
+
 #define SPEC_UCB_ALL "ucb=all"
 #define SPEC_UCB_RAN "ucb=ran"
 #define SPEC_GAMMA "gamma="
@@ -420,6 +428,30 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
         text_str(&msg, "no controller given");
         return CONTROLLER_SPEC_INVALID;
     }
+    /* A trailing ":reward=R" belongs to no controller kind: read it, and
+     * parse the rest as the controller. */
+    reward_motion_t motion = cfg->reward.motion;
+    char head[CONTROLLER_SPEC_TEXT_MAX];
+    const char *last_colon = strrchr(spec, ':');
+    if (last_colon != NULL && starts_with(last_colon + 1, SPEC_REWARD)) {
+        const char *word = last_colon + 1 + strlen(SPEC_REWARD);
+        const int m = word_index(reward_words, REWARD_MOTION_COUNT, word, strlen(word));
+        if (m < 0) {
+            text_str(&msg, "'");
+            text_str(&msg, last_colon + 1);
+            text_str(&msg, "': the reward reading is one of gps, odometry, odometry_gps");
+            return CONTROLLER_SPEC_INVALID;
+        }
+        const size_t n = (size_t)(last_colon - spec);
+        if (n >= sizeof head) {
+            text_str(&msg, "the controller spec is too long");
+            return CONTROLLER_SPEC_INVALID;
+        }
+        memcpy(head, spec, n);
+        head[n] = '\0';
+        spec = head;
+        motion = (reward_motion_t)m;
+    }
     if (strcmp(spec, "none") == 0) {
         return CONTROLLER_SPEC_NONE;
     }
@@ -450,6 +482,7 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
     cfg->heuristic = f.heuristic;
     cfg->set = f.set;
     cfg->mab = f.mab;
+    cfg->reward.motion = motion;
     return CONTROLLER_SPEC_OK;
 }
 
@@ -488,6 +521,14 @@ bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
         if (ok) {
             text_str(&t, ":");
             text_str(&t, cfg->mab.bandit.ucb_every_arm ? SPEC_UCB_ALL : SPEC_UCB_RAN);
+        }
+    }
+    /* The reward reading, when it is not the default one. */
+    if (ok && cfg->reward.motion != reward_default_config().motion) {
+        ok = (unsigned)cfg->reward.motion < REWARD_MOTION_COUNT;
+        if (ok) {
+            text_str(&t, ":" SPEC_REWARD);
+            text_str(&t, reward_words[cfg->reward.motion]);
         }
     }
     if (!ok || t.overflow) {

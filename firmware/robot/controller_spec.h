@@ -22,6 +22,13 @@
  *   none            no firmware at all (the simulator's robots stand still
  *                   unless a test scripts them)
  *
+ * Any of them may end in ":reward=R", how the robot measures the distance
+ * L_t of its reward (Eq. 3.4, robot/reward.h): gps (fix-to-fix GPS steps,
+ * the reading of runs before the odometric reward), odometry, or
+ * odometry_gps (odometry bounded by GPS over 1 s). Without it, the caller's
+ * config's reading (robot_default_config: odometry_gps).
+ * "fixed:circling:reward=gps", "mab:gr:maxsum:reward=gps".
+ *
  * No heap, no globals: everything is in the caller's buffers. */
 #ifndef SWARMHH_FIRMWARE_ROBOT_CONTROLLER_SPEC_H
 #define SWARMHH_FIRMWARE_ROBOT_CONTROLLER_SPEC_H
@@ -41,8 +48,8 @@
 
 /* Longest canonical text controller_spec_format writes, NUL included:
  * "mab:" "rw:" "maxsum:", a set of BHV_SET_MAX names with commas,
- * ":gamma=10.123456789" and ":ucb=ran". */
-#define CONTROLLER_SPEC_TEXT_MAX (4u + 3u + 7u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 19u + 8u + 1u)
+ * ":gamma=10.123456789", ":ucb=ran" and ":reward=odometry_gps". */
+#define CONTROLLER_SPEC_TEXT_MAX (4u + 3u + 7u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 19u + 8u + 20u + 1u)
 
 typedef enum controller_spec_result {
     CONTROLLER_SPEC_OK = 0,     /* cfg's controller fields hold the spec */
@@ -52,8 +59,9 @@ typedef enum controller_spec_result {
 } controller_spec_result_t;
 
 /* Parse `spec` into cfg->controller (ROBOT_CTRL_*), cfg->heuristic
- * (fixed), cfg->set (random, mab) and cfg->mab (mab: decision.select,
- * decision.decide, bandit.gamma, bandit.ucb_every_arm); every other field of
+ * (fixed), cfg->set (random, mab), cfg->mab (mab: decision.select,
+ * decision.decide, bandit.gamma, bandit.ucb_every_arm) and cfg->reward.motion
+ * (":reward=R"); every other field of
  * *cfg, and those the spec does not set, keep the caller's values. A
  * heuristic named or in a set must be implemented. On CONTROLLER_SPEC_INVALID
  * the reason is written to why (NUL-terminated, truncated to why_cap; why
@@ -63,7 +71,8 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
 
 /* Write cfg's controller as its canonical spec into out (capacity cap,
  * CONTROLLER_SPEC_TEXT_MAX always suffices): "fixed:NAME", "random:SET" or
- * "mab:SEL:DEC:SET:gamma=G:ucb=ran|all", a set as 9, 8 or 5 when it is that
+ * "mab:SEL:DEC:SET:gamma=G:ucb=ran|all", then ":reward=R" when the reward
+ * reading is not reward_default_config()'s, a set as 9, 8 or 5 when it is that
  * table exactly, else a comma list; G the shortest decimal that parses back
  * to the same float. Parsing the text gives back the same controller fields.
  * Returns false (out holds "" when cap > 0) if cfg has no spec (a controller,

@@ -279,7 +279,7 @@ void robot_step(robot_t *robot)
     robot->ticks++;
 
     reward_interval_t done;
-    if (reward_update(&robot->reward, &cfg->reward, &s, &done)) {
+    if (reward_update(&robot->reward, &cfg->reward, &s, wheels, &done)) {
         robot->last_interval = done;
         telemetry_interval_reward(hal, &done);
         /* A decision point (T, Table 4.2), with the reward credited to the

@@ -113,7 +113,10 @@ int run(int argc, char **argv)
                    "decision; OPT: sr|gr|rw selection, vote|maxsum|maxmin decision, a SET, gamma=G (Eq. 4.1's UCB "
                    "weight, a decimal in [0, 10]), ucb=ran|all (M in the score of the heuristic that ran, or "
                    "every heuristic's at selection); defaults rw, vote, 9, gamma 0.9, ucb=ran; "
-                   "e.g. mab:gr:maxsum:5), or none (no firmware)");
+                   "e.g. mab:gr:maxsum:5), or none (no firmware); any of them may end in :reward=R, how the "
+                   "firmware measures Eq. 3.4's distance L_t: odometry_gps (default: commanded wheel speeds, bounded "
+                   "by GPS over 1 s), odometry, or gps (fix-to-fix GPS steps, the reading of earlier runs), e.g. "
+                   "fixed:circling:reward=gps");
     app.add_option("--seconds", cfg.seconds, "Simulated time to run [s]")->check(kPositive);
     app.add_option("--seed", cfg.seed, "Seed: a run is a pure function of its flags and seed")->check(kUnsigned);
     app.add_option("--out", o.out_dir, "Output folder (created; files in it are replaced)");

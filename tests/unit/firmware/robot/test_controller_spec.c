@@ -302,10 +302,88 @@ static void test_the_longest_spec_fits_text_max(void **state)
     assert_true(strlen(text) < CONTROLLER_SPEC_TEXT_MAX);
 }
 
+/* The fields a spec sets, and the reward's, compared one by one (a struct's
+ * padding bytes are not copied by assignment, so memory compares may differ). */
+static void assert_same_spec_fields(const robot_config_t *a, const robot_config_t *b)
+{
+    assert_int_equal(a->controller, b->controller);
+    assert_int_equal(a->heuristic, b->heuristic);
+    assert_int_equal(a->set.count, b->set.count);
+    assert_memory_equal(a->set.ids, b->set.ids, a->set.count * sizeof a->set.ids[0]);
+    assert_int_equal(a->mab.decision.select, b->mab.decision.select);
+    assert_int_equal(a->mab.decision.decide, b->mab.decision.decide);
+    assert_memory_equal(&a->mab.bandit.gamma, &b->mab.bandit.gamma, sizeof a->mab.bandit.gamma);
+    assert_int_equal(a->mab.bandit.ucb_every_arm, b->mab.bandit.ucb_every_arm);
+    assert_int_equal(a->reward.interval_ms, b->reward.interval_ms);
+    assert_int_equal(a->reward.motion, b->reward.motion);
+    assert_int_equal(a->reward.check_updates, b->reward.check_updates);
+    assert_int_equal(a->reward.credit_min_ms, b->reward.credit_min_ms);
+    assert_float_equal(a->reward.cleaned_m2_per_m, b->reward.cleaned_m2_per_m, 0.0f);
+    assert_float_equal(a->reward.max_step_m, b->reward.max_step_m, 0.0f);
+    assert_float_equal(a->reward.check_slack_m, b->reward.check_slack_m, 0.0f);
+}
+
+/* ":reward=R" ends any controller's spec and sets only the reward reading
+ * (robot/reward.h); without it the caller's reading stays; format writes it
+ * back only when it is not the default, so older specs keep their text. */
+static void test_every_controller_takes_a_trailing_reward_reading(void **state)
+{
+    (void)state;
+    robot_config_t cfg, plain;
+    char why[WHY_CAP];
+    assert_int_equal(parse("fixed:circling:reward=gps", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_FIXED);
+    assert_int_equal(cfg.heuristic, BHV_CIRCLING);
+    assert_int_equal(cfg.reward.motion, REWARD_MOTION_GPS_STEP);
+    expect_format(&cfg, "fixed:circling:reward=gps");
+    /* Nothing else differs from the spec without it. */
+    assert_int_equal(parse("fixed:circling", &plain, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(plain.reward.motion, REWARD_MOTION_ODOMETRY_GPS);
+    plain.reward.motion = REWARD_MOTION_GPS_STEP;
+    assert_same_spec_fields(&cfg, &plain);
+
+    assert_int_equal(parse("random:reward=odometry", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_RANDOM);
+    assert_int_equal(cfg.set.count, 9);
+    assert_int_equal(cfg.reward.motion, REWARD_MOTION_ODOMETRY);
+    expect_format(&cfg, "random:9:reward=odometry");
+    assert_int_equal(parse("random:exploring,circling:reward=gps", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.set.count, 2);
+    assert_int_equal(cfg.reward.motion, REWARD_MOTION_GPS_STEP);
+    assert_int_equal(parse("mab:gr:maxsum:reward=gps", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_MAB);
+    assert_int_equal(cfg.mab.decision.select, HH_SELECT_GR);
+    assert_int_equal(cfg.reward.motion, REWARD_MOTION_GPS_STEP);
+    expect_format(&cfg, "mab:gr:maxsum:9:gamma=0.9:ucb=ran:reward=gps");
+    assert_int_equal(parse("mab:reward=odometry_gps", &cfg, why), CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=ran"); /* the default is not written */
+
+    /* Without the option the caller's reading stays. */
+    cfg = robot_default_config();
+    cfg.reward.motion = REWARD_MOTION_GPS_STEP;
+    assert_int_equal(controller_spec_parse("fixed:sweeping", &cfg, why, sizeof why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.reward.motion, REWARD_MOTION_GPS_STEP);
+
+    /* Round trip: the canonical text with the option parses to itself. */
+    char text[CONTROLLER_SPEC_TEXT_MAX];
+    assert_int_equal(parse("mab:sr:maxmin:5:reward=odometry", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_true(controller_spec_format(&cfg, text, sizeof text));
+    assert_int_equal(parse(text, &plain, why), CONTROLLER_SPEC_OK);
+    assert_same_spec_fields(&cfg, &plain);
+
+    expect_error("fixed:circling:reward=wheels",
+                 "'reward=wheels': the reward reading is one of gps, odometry, odometry_gps");
+    expect_error("fixed:circling:reward=", "'reward=': the reward reading is one of gps, odometry, odometry_gps");
+    expect_error("fixed:reward=gps", "'fixed' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
+    /* Only as the last part: elsewhere it is no mab option. */
+    assert_int_equal(parse("mab:reward=gps:gr", &cfg, why), CONTROLLER_SPEC_INVALID);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fixed_name_runs_that_heuristic),
+        cmocka_unit_test(test_every_controller_takes_a_trailing_reward_reading),
         cmocka_unit_test(test_random_defaults_to_table_7_1_and_takes_a_set),
         cmocka_unit_test(test_mab_alone_is_rw_vote_nine_with_the_callers_gamma_and_ucb),
         cmocka_unit_test(test_mab_options_in_any_order),

@@ -381,6 +381,9 @@ static void test_mab_credits_a_heuristic_only_with_its_own_part_of_the_interval(
     cfg.controller = ROBOT_CTRL_MAB;
     cfg.mab.decision.select = HH_SELECT_GR; /* the scores below decide */
     cfg.reward.interval_ms = 10000u;
+    /* The test moves the robot by its GPS fixes, not by its wheels: read L_t
+     * from GPS steps (reward.h), so f is the scripted 0.5 m/s. */
+    cfg.reward.motion = REWARD_MOTION_GPS_STEP;
     assert_true(bhv_set_parse("exploring,neighbourhood", &cfg.set));
     robot_t robot;
     assert_true(robot_init(&robot, &fake.hal, &cfg));
