@@ -116,7 +116,10 @@ int run(int argc, char **argv)
                    "every run before v2 -- theta on h, M stored, equal initial scores, index ties, f/V_max, ucb=ran; "
                    "v2 -- theta on the previous score, random initial scores, random ties, f in percent, ucb=all); "
                    "defaults rw, vote, 9, gamma 0.9, readings=v2 (ucb=all); "
-                   "e.g. mab:gr:maxsum:5), or none (no firmware)");
+                   "e.g. mab:gr:maxsum:5), or none (no firmware); any of them may end in :reward=R, how the "
+                   "firmware measures Eq. 3.4's distance L_t: odometry_gps (default: commanded wheel speeds, bounded "
+                   "by GPS over 1 s), odometry, or gps (fix-to-fix GPS steps, the reading of earlier runs), e.g. "
+                   "fixed:circling:reward=gps");
     app.add_option("--seconds", cfg.seconds, "Simulated time to run [s]")->check(kPositive);
     app.add_option("--seed", cfg.seed, "Seed: a run is a pure function of its flags and seed")->check(kUnsigned);
     app.add_option("--out", o.out_dir, "Output folder (created; files in it are replaced)");
