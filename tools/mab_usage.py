@@ -1,0 +1,103 @@
+#!/usr/bin/env python3
+"""Does the MAB learner follow the single-heuristic baseline? (issue 11's check)
+
+Runs, with the built simulator, every heuristic of Table 7.1 alone (the
+baseline) and each learner / control, on each environment, 5 robots, and
+prints per environment and controller: Spearman's rho between the heuristics'
+usage over intervals 26-50 (robot-intervals) and the baseline's team area, the
+baseline's top three's share of that usage, the two bridging heuristics' share,
+the team's cleaned area against the best single heuristic's, and falls.
+Runs already in --out are reused, so a second call only reports.
+
+  tools/mab_usage.py --out runs/mab_usage --seeds 10 --baseline-seeds 3
+
+Uniform usage gives a top-three share of 33 % and a bridging share of 22 %.
+"""
+import argparse
+import csv
+import os
+import statistics
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+from scipy.stats import spearmanr
+
+HEURISTICS = ["bridging_h", "sweeping", "exploring", "flocking", "circling",
+              "raster_h", "raster_v", "neighbourhood", "bridging_v"]
+CONTROLLERS = ["mab:rw:vote:9", "mab:gr:maxsum:9", "mab:sr:vote:9", "random:9",
+               "mab:rw:vote:9:readings=v1:reward=gps", "mab:gr:maxsum:9:readings=v1:reward=gps"]
+SECOND_HALF_FROM = 25  # interval index: intervals 26-50
+
+
+def run(sim, scenario, controller, seed, seconds, out):
+    if os.path.exists(os.path.join(out, "metrics.csv")):
+        return
+    subprocess.run([sim, "--scenario", scenario, "--controller", controller, "--seed", str(seed),
+                    "--seconds", str(seconds), "--robots", "5", "--quiet", "--image-px", "100",
+                    "--out", out], check=True, stdout=subprocess.DEVNULL)
+
+
+def rows(path):
+    with open(os.path.join(path, "metrics.csv"), newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def folder(out, scenario, controller, seed):
+    return os.path.join(out, scenario, controller.replace(":", "_").replace("=", "-"), str(seed))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sim", default="build/release/sim_host/swarmhh-sim")
+    ap.add_argument("--out", required=True, help="folder for the runs (reused)")
+    ap.add_argument("--scenarios", default="obstacles,empty")
+    ap.add_argument("--controllers", default=",".join(CONTROLLERS), help="comma list; ';' inside none")
+    ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--baseline-seeds", type=int, default=3)
+    ap.add_argument("--seconds", type=float, default=2000.0)
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args()
+    if not os.access(a.sim, os.X_OK):
+        sys.exit(f"mab_usage: no simulator at {a.sim} (build the release preset, or pass --sim)")
+    scenarios = a.scenarios.split(",")
+    controllers = a.controllers.split(",")
+    jobs = []
+    for s in scenarios:
+        jobs += [(s, "fixed:" + h, k) for h in HEURISTICS for k in range(1, a.baseline_seeds + 1)]
+        jobs += [(s, c, k) for c in controllers for k in range(1, a.seeds + 1)]
+    with ThreadPoolExecutor(a.jobs) as pool:
+        for f in [pool.submit(run, a.sim, s, c, k, a.seconds, folder(a.out, s, c, k)) for s, c, k in jobs]:
+            f.result()
+    for s in scenarios:
+        base = {h: statistics.mean(sum(float(r["cleaned_m2"]) for r in rows(folder(a.out, s, "fixed:" + h, k)))
+                                   for k in range(1, a.baseline_seeds + 1)) for h in HEURISTICS}
+        order = sorted(HEURISTICS, key=lambda h: -base[h])
+        best = base[order[0]]
+        print(f"{s}: baseline team area over {a.seconds:.0f} s [m²], {a.baseline_seeds} seeds: "
+              + ", ".join(f"{h} {base[h]:.0f}" for h in order))
+        print(f"  {'controller':40s} {'rho':>5s} {'top-3':>6s} {'bridging':>8s} {'team m²':>8s} {'of best':>7s} "
+              f"{'falls/run':>9s}  usage % ({', '.join(HEURISTICS)})")
+        for c in controllers:
+            use = {h: 0 for h in HEURISTICS}
+            team, falls = [], []
+            for k in range(1, a.seeds + 1):
+                rs = rows(folder(a.out, s, c, k))
+                team.append(sum(float(r["cleaned_m2"]) for r in rs))
+                last = max(int(r["interval"]) for r in rs)
+                falls.append(sum(1 for r in rs if int(r["interval"]) == last and r["fallen"] in ("1", "true")))
+                for r in rs:
+                    if int(r["interval"]) >= SECOND_HALF_FROM and r["heuristic"] in use:
+                        use[r["heuristic"]] += 1
+            n = sum(use.values())
+            share = {h: use[h] / n for h in HEURISTICS}
+            rho = spearmanr([base[h] for h in HEURISTICS], [share[h] for h in HEURISTICS]).statistic
+            top3 = sum(share[h] for h in order[:3])
+            bridging = share["bridging_h"] + share["bridging_v"]
+            print(f"  {c:40s} {rho:5.2f} {top3 * 100:5.1f}% {bridging * 100:7.1f}% {statistics.mean(team):8.1f} "
+                  f"{statistics.mean(team) / best * 100:6.1f}% {statistics.mean(falls):9.2f}  "
+                  + " ".join(f"{share[h] * 100:.0f}" for h in HEURISTICS))
+
+
+if __name__ == "__main__":
+    main()
