@@ -31,6 +31,13 @@ bridging_config_t bridging_default_config(void)
         /* Four beacon periods (robot.c: 250 ms) after a stop, members still
          * reporting a move missed it... or we missed the move. */
         .adopt_after_ms = 1000u,
+        /* Not in the thesis (bridging.h, "Gaps a line can span"): the weld
+         * closes within a few mm of full reach (0.745–0.75 m, docking.c),
+         * a gap's edge is passed up to a tick (1.25 cm at 0.25 m/s) before
+         * its sensor says so, and a line slower than commanded overstates
+         * the depth. 5 cm keeps a pair (span 0.695 m) crossing the presets'
+         * 0.67 m gaps (§3.3: "two or more robots connected"). */
+        .span_margin_m = 0.05f,
     };
     return cfg;
 }
@@ -131,6 +138,28 @@ static bool blocked_ahead(const line_state_t *st, const bridging_config_t *cfg, 
     return obstacle_in_way(ctx, back, cfg->reverse_clear_m);
 }
 
+float bridging_span_m(const bridging_config_t *cfg, uint8_t members)
+{
+    if (members < 2u) {
+        return 0.0f; /* one robot spans nothing */
+    }
+    return (float)(members - 1u) * cfg->line.docking.d_dock_m - cfg->span_margin_m;
+}
+
+/* The leading end's gap sensor has gone farther over a gap than the line
+ * spans (bridging.h, "Gaps a line can span"): the gap is too wide for it,
+ * or may be, and the line must turn back before its last member's centre
+ * leaves the surface. */
+static bool gap_too_wide(const line_state_t *st, const bridging_config_t *cfg, const line_view_t *g, bool back)
+{
+    const bool leading = back ? !g->behind_me : !st->holding;
+    if (!leading) {
+        return false;
+    }
+    const uint8_t members = (uint8_t)(1u + g->ahead + g->behind);
+    return line_gap_depth_m(st, back) > bridging_span_m(cfg, members);
+}
+
 /* A connected H0/H8 member (the line machinery has done its part): the
  * move signal (conditions 7, rule 8–10), crossing (8, 9), reversing (10,
  * 11) and stopping for a newcomer. */
@@ -176,7 +205,14 @@ static void line_motion(line_state_t *st, const bridging_config_t *cfg, const bh
         line_set_fsm(st, LINE_DOCKED, s);
         return;
     }
-    if (blocked_ahead(st, cfg, ctx, g) && (uint32_t)(s->now_ms - st->last_reverse_ms) >= cfg->reverse_hold_ms) {
+    /* A gap too wide for the line: back the way it came, at once (no
+     * reversal hold: a gap does not wait). */
+    const bool refuse = gap_too_wide(st, cfg, g, back);
+    if (refuse) {
+        st->gaps_refused++;
+    }
+    if (refuse || (blocked_ahead(st, cfg, ctx, g) &&
+                   (uint32_t)(s->now_ms - st->last_reverse_ms) >= cfg->reverse_hold_ms)) {
         const bool crossing = line_fsm_crossing((int8_t)st->fsm);
         const line_fsm_t next = back ? (crossing ? LINE_CROSS_FWD : LINE_MOVE_FWD)
                                          : (crossing ? LINE_CROSS_BACK : LINE_MOVE_BACK);

@@ -19,7 +19,47 @@
  * Line geometry: in this robot a gripper holds only a robot in front of it,
  * so a connected line is a train along its own axis, and an organism moves
  * only along that axis. H0's horizontal line crosses gaps that run along y
- * (the presets' vertical strips); H8's vertical line crosses gaps along x. */
+ * (the presets' vertical strips); H8's vertical line crosses gaps along x.
+ *
+ * Gaps a line can span (not in the thesis, whose gaps are all 0.67 m,
+ * §3.3; issue 11 item 8). A member whose centre is over a gap is held by
+ * the organism as long as one member's centre is on a surface (the
+ * simulator's fall rule, sim_host/sim/world.cpp). A train of n members
+ * d_dock = 0.745 m apart covers (n − 1) · d_dock between its end centres,
+ * so it crosses a gap of width w with a member always on a surface if and
+ * only if w < (n − 1) · d_dock; a lone robot (n = 1) never, a pair only
+ * gaps under 0.745 m (the presets' 0.67 m, §3.3's "two or more robots").
+ * The rule, kept by the leading end (the head going forward, the tail going
+ * backward): its leading gap sensor measures how far it has gone over the
+ * gap it sees (line_gap_depth_m: the line's commanded speed × time since
+ * that sensor first saw the gap), a lower bound on the gap's width; once
+ * that exceeds the span
+ *
+ *     S(n) = (n − 1) · d_dock − span_margin_m     (0 for n = 1)
+ *          = 0.695, 1.44, 2.185, 2.93 m for n = 2, 3, 4, 5,
+ *
+ * with n = 1 + the members it hears ahead of and behind it on its own
+ * track (line_view_t ahead, behind), it sends the reversal at once (as
+ * conditions 10, 11, without the reversal hold) and the organism backs the
+ * way it came. Re-checked every tick, so a crossing also turns back when
+ * the line loses a member on the way. At that moment the last member's
+ * centre is still HAL_GAP_SENSOR_OFFSET_M + span_margin_m = 0.30 m short
+ * of the gap (1.2 s at 0.25 m/s for the signal to take effect), so no
+ * member is ever left unsupported, whatever the gap's width: gaps up to
+ * S(n) are crossed (a full line of five: 2.93 m), wider ones are probed and
+ * refused. A pair on 0.8–1.0 m gaps puts its front member over the edge
+ * (held by the other) and turns back.
+ *
+ * Limits: the measure trusts the commanded speed (a line pushed faster
+ * than it drives would understate the depth; slower overstates it, and a
+ * pair may then refuse a 0.67 m gap it could cross); a gap sensor's false
+ * "ground" reading over a gap restarts the measure (the simulator's
+ * gap_flip_prob is 0 by default); a lost reversal message leaves the
+ * leading end driving back alone against the rest (the radio's loss is 0
+ * by default; the others still see the gap as it comes); another line
+ * standing in our train a spacing off our end would be counted as ours;
+ * gaps are crossed square (lines move only along their axis, the gaps are
+ * axis-aligned strips). */
 #ifndef SWARMHH_FIRMWARE_BEHAVIOURS_BRIDGING_H
 #define SWARMHH_FIRMWARE_BEHAVIOURS_BRIDGING_H
 
@@ -38,12 +78,16 @@ typedef struct bridging_config {
     float dirt_behind;           /* rule 9: dirt behind above this → move backwards */
     uint32_t adopt_after_ms;     /* standing this long, follow members whose beacons say they move */
     uint32_t cross_hold_ms;      /* crossing lasts this long after the last gap seen */
+    float span_margin_m;         /* a line spans (n − 1) · d_dock less this (above) */
 } bridging_config_t;
 
 /* H0 and H8 run the line machinery's state. */
 typedef line_state_t bridging_state_t;
 
 bridging_config_t bridging_default_config(void);
+
+/* S(n) above: the widest gap a line of `members` crosses [m]. */
+float bridging_span_m(const bridging_config_t *cfg, uint8_t members);
 
 /* Start bridging with lines along `axis` (H0: x, H8: y), the head at the
  * least coordinate. */

@@ -139,13 +139,45 @@ static bool ahead_is_mate(const line_state_t *st, const line_config_t *cfg, cons
     return false;
 }
 
+/* Our own line's members on one side of us (`side` −1: towards the head,
+ * +1: away from it): connected groupmates on our track, each about one
+ * spacing from the last, outwards from us. Another line's members nearby
+ * (group_radius_m) are not ours unless they stand in our train. */
+static uint8_t chain(const line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx, float side)
+{
+    const sense_t *s = ctx->sense;
+    const neighbours_t *t = ctx->neighbours;
+    const float spacing = cfg->docking.d_dock_m;
+    const float side_me = st->axis == LINE_ALONG_X ? s->position.y_m : s->position.x_m;
+    float at = key(st, s->position.x_m, s->position.y_m);
+    uint8_t count = 0u;
+    bool found = true;
+    while (found && count < t->count) { /* each step takes one more member: bounded */
+        found = false;
+        for (uint8_t i = 0; i < t->count && !found; ++i) {
+            const neighbour_t *n = &t->n[i];
+            if (!groupmate(st, cfg, ctx, n) || !line_fsm_connected(fsm_of(n))) {
+                continue;
+            }
+            const float d_along = side * (key(st, n->x_m, n->y_m) - at);
+            const float d_side = (st->axis == LINE_ALONG_X ? n->y_m : n->x_m) - side_me;
+            if (d_along > 0.5f * spacing && d_along < 1.5f * spacing && fw_absf(d_side) < 0.5f * spacing) {
+                at = key(st, n->x_m, n->y_m);
+                count++;
+                found = true;
+            }
+        }
+    }
+    return count;
+}
+
 static line_view_t look(const line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx)
 {
     const sense_t *s = ctx->sense;
     const uint16_t me = ctx->robot_id;
     const float px = s->position.x_m, py = s->position.y_m;
     const float spacing = cfg->docking.d_dock_m;
-    line_view_t g = { 0u, 0u, false, false, -1, NULL, NULL, false, 1u, false, 0.0f };
+    line_view_t g = { 0u, 0u, false, false, -1, NULL, NULL, false, 1u, false, 0u, 0u, 0.0f };
     const neighbours_t *t = ctx->neighbours;
     for (uint8_t i = 0; i < t->count; ++i) {
         const neighbour_t *n = &t->n[i];
@@ -176,6 +208,8 @@ static line_view_t look(const line_state_t *st, const line_config_t *cfg, const 
             }
         }
     }
+    g.ahead = chain(st, cfg, ctx, -1.0f);
+    g.behind = chain(st, cfg, ctx, 1.0f);
     /* Without a line the head is the undocked robot least along the axis
      * (rule 1), which may be us. */
     if (g.end == NULL && g.undocked > 0u &&
@@ -279,6 +313,13 @@ void line_enter(line_state_t *st, line_axis_t axis, float dir, const bhv_ctx_t *
     st->reversals = 0u;
     st->crossings = 0u;
     st->gave_up = 0u;
+    st->gaps_refused = 0u;
+    for (int k = 0; k < (int)HAL_GAP_COUNT; ++k) {
+        st->gap_depth_m[k] = 0.0f;
+        st->gap_prev[k] = false;
+    }
+    st->gap_tracked = false;
+    st->last_v_mps = 0.0f;
 }
 
 line_free_result_t line_free_step(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx,
@@ -441,6 +482,34 @@ bool line_connected_step(line_state_t *st, const line_config_t *cfg, const bhv_c
     return true;
 }
 
+static float maxf(float a, float b) { return a > b ? a : b; }
+
+/* Each gap sensor's travel over the gap it sees (line_gap_depth_m): the
+ * front one goes deeper moving forward, the back one moving backward. */
+static void track_gaps(line_state_t *st, const sense_t *s, uint32_t dt_ms)
+{
+    for (int k = 0; k < (int)HAL_GAP_COUNT; ++k) {
+        const float ahead = k == (int)HAL_GAP_FRONT ? 1.0f : -1.0f;
+        const float travel_m = ahead * st->last_v_mps * (float)dt_ms * 1e-3f;
+        float *depth = &st->gap_depth_m[k];
+        if (!s->gap[k]) {
+            *depth = 0.0f;
+        } else if (!st->gap_tracked) {
+            *depth = maxf(*depth, HAL_GAP_SENSOR_OFFSET_M); /* not seen going in: the most it can be */
+        } else if (!st->gap_prev[k]) {
+            *depth = maxf(0.0f, travel_m); /* the edge was passed within the last tick */
+        } else {
+            *depth = maxf(0.0f, *depth + travel_m);
+        }
+        st->gap_prev[k] = s->gap[k];
+    }
+}
+
+float line_gap_depth_m(const line_state_t *st, bool backward)
+{
+    return st->gap_depth_m[backward ? HAL_GAP_BACK : HAL_GAP_FRONT];
+}
+
 line_view_t line_begin(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx, bhv_output_t *out)
 {
     out->beacon = true; /* §5.4.2: heuristic and location, continuously */
@@ -450,6 +519,7 @@ line_view_t line_begin(line_state_t *st, const line_config_t *cfg, const bhv_ctx
      * wall, turning on the spot for 6 min as dockers gave up in turn). */
     const uint32_t dt = (uint32_t)(ctx->sense->now_ms - st->last_step_ms);
     st->last_step_ms = ctx->sense->now_ms;
+    track_gaps(st, ctx->sense, dt);
     if (g.behind_me || st->holding) {
         st->head_ms = 0u;
     } else if (st->fsm == LINE_HEAD || st->fsm == LINE_HEAD_READY) {
@@ -458,8 +528,12 @@ line_view_t line_begin(line_state_t *st, const line_config_t *cfg, const bhv_ctx
     return g;
 }
 
-void line_end(const line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
+void line_end(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
 {
+    /* In a line the twist commanded is the one driven (Alg. 4 and 5 are
+     * off); alone, Alg. 5 may change it, so nothing is tracked. */
+    st->gap_tracked = line_fsm_connected((int8_t)st->fsm);
+    st->last_v_mps = st->gap_tracked ? out->cmd.v_mps : 0.0f;
     /* My gap sensor sees a gap now: a member's own reading, never its
      * crossing state, so crossing ends when nobody sees a gap. */
     const bool gap_now = ctx->sense->gap[HAL_GAP_FRONT] || ctx->sense->gap[HAL_GAP_BACK];

@@ -98,11 +98,19 @@ typedef struct line_state {
     bool holding;                /* our gripper holds the robot ahead (we docked) */
     docking_t dock;
     exploring_state_t roam;      /* SEARCH and BACKOFF run Alg. 6's straight runs */
+    /* How far each gap sensor (front, back) has travelled over the gap it
+     * sees now [m], 0 on ground: the distance the line was commanded to
+     * move since the sensor's reading turned to "gap" (line_gap_depth_m). */
+    float gap_depth_m[HAL_GAP_COUNT];
+    bool gap_prev[HAL_GAP_COUNT];   /* last tick's readings */
+    bool gap_tracked;               /* last tick in a line: last_v_mps is how it moved */
+    float last_v_mps;               /* the speed commanded last tick */
     /* Counters, for tests and telemetry. */
     uint32_t moves_sent;
     uint32_t reversals;
     uint32_t crossings;
     uint32_t gave_up;
+    uint32_t gaps_refused;       /* H0/H8: a gap too wide for the line turned it back */
 } line_state_t;
 
 /* What a member sees of its group in one tick (from beacons). */
@@ -117,6 +125,9 @@ typedef struct line_view {
     bool self_is_head;
     uint8_t rank;                /* our place behind the end (rule 5), 1 = next to it */
     bool behind_me;              /* a connected member one spacing behind us */
+    uint8_t ahead;               /* our own line's members ahead of us (towards the head) ... */
+    uint8_t behind;              /* ... and behind: connected members on our track, each one
+                                  * spacing (d_dock ± half) from the next, outwards from us */
     float dir;                   /* a connected member's travel sign (sweeping), 0 none heard */
 } line_view_t;
 
@@ -170,8 +181,18 @@ void line_head_turn(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t 
 bool line_connected_step(line_state_t *st, const line_config_t *cfg, const bhv_ctx_t *ctx,
                          const line_view_t *g, bhv_output_t *out);
 
-/* A tick ends: the beacon's state. */
-void line_end(const line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out);
+/* A tick ends: the beacon's state; the speed commanded (out->cmd) is kept
+ * for the gap sensors' travel (line_gap_depth_m). */
+void line_end(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out);
+
+/* How far the gap sensor leading the way (the back one when `backward`)
+ * has travelled over the gap it sees now [m], 0 if it sees ground: a lower
+ * bound on that gap's width. Measured in a line by the speeds it was
+ * commanded, tick by tick (a slower line than commanded overstates it, the
+ * safe way); a sensor that already saw a gap when the robot joined a line
+ * counts HAL_GAP_SENSOR_OFFSET_M, the most it can be in with the robot's
+ * centre on a surface. */
+float line_gap_depth_m(const line_state_t *st, bool backward);
 
 /* Let go and turn the LED off (every line heuristic's exit). */
 void line_exit(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out);

@@ -295,6 +295,182 @@ static void test_the_leading_end_reverses_at_an_obstacle(void **state)
     assert_int_equal(f.st.u.bridging_h.reversals, 1);
 }
 
+/* bridging.h, "Gaps a line can span": S(n) = (n − 1) · 0.745 − 0.05 m. */
+static void test_a_line_spans_n_minus_one_spacings_less_the_margin(void **state)
+{
+    (void)state;
+    const bridging_config_t cfg = bridging_default_config();
+    assert_float_equal(bridging_span_m(&cfg, 0u), 0.0f, EPS);
+    assert_float_equal(bridging_span_m(&cfg, 1u), 0.0f, EPS);  /* a lone robot never goes over */
+    assert_float_equal(bridging_span_m(&cfg, 2u), 0.695f, EPS);
+    assert_float_equal(bridging_span_m(&cfg, 3u), 1.44f, EPS);
+    assert_float_equal(bridging_span_m(&cfg, 5u), 2.93f, EPS);
+    /* A pair crosses the presets' 0.67 m gaps (§3.3), not 0.8 m ones. */
+    assert_true(bridging_span_m(&cfg, 2u) > 0.67f);
+    assert_true(bridging_span_m(&cfg, 2u) < 0.8f);
+}
+
+/* We (id 1) head a line at x = 1 moving forward (−x) at 0.25 m/s, with
+ * `behind` members on our track at x = 1.745, 2.49, ...; the clock at 5 s. */
+static void moving_head(fx_t *f, unsigned behind)
+{
+    setup(f, 1.0f, PI);
+    mate(f, 2u, 2.0f, 0.0f, LINE_SEARCH);
+    step(f); /* head, already facing −x */
+    assert_int_equal(fsm(f), LINE_HEAD_READY);
+    f->nbrs.count = 0u;
+    f->s.now_ms = 5000u;
+    for (unsigned k = 1u; k <= behind; ++k) {
+        mate(f, (uint16_t)(1u + k), 1.0f + (float)k * 0.745f, 0.0f, LINE_MOVE_FWD);
+    }
+    f->inbox.msg[0] = (bhv_control_msg_t){ .sender_id = 2u, .start = true, .control_state = LINE_MOVE_FWD,
+                                           .direction = BHV_DIRECTION_FORWARD, .recipient = BHV_RECIPIENT_BROADCAST };
+    f->inbox.count = 1u;
+    step(f);
+    f->inbox.count = 0u;
+    assert_int_equal(fsm(f), LINE_MOVE_FWD);
+}
+
+/* Ticks of 50 ms with the front gap sensor over a gap (the fake robot does
+ * not move: the depth is the commanded 0.25 m/s × time, 1.25 cm a tick);
+ * the first tick that sends a control message, or 0 if none in `ticks`. */
+static unsigned ticks_over_gap_until_signal(fx_t *f, unsigned ticks)
+{
+    f->s.gap[HAL_GAP_FRONT] = true;
+    for (unsigned k = 1u; k <= ticks; ++k) {
+        f->s.now_ms += 50u;
+        step(f);
+        if (f->out.send_control) {
+            return k;
+        }
+    }
+    return 0u;
+}
+
+static void test_a_pair_turns_back_from_a_gap_wider_than_it_spans(void **state)
+{
+    (void)state;
+    fx_t f;
+    moving_head(&f, 1u);
+    /* 55 ticks: 0.6875 m over the gap, within a pair's 0.695 m; the 56th
+     * (0.70 m) is past it: the gap is at least that wide. */
+    const unsigned k = ticks_over_gap_until_signal(&f, 80u);
+    assert_int_equal(k, 56);
+    assert_float_equal(line_gap_depth_m(&f.st.u.bridging_h, false), 0.70f, 1e-3f);
+    assert_true(f.out.control.start);
+    assert_int_equal(f.out.control.direction, BHV_DIRECTION_BACKWARD);
+    assert_int_equal(fsm(&f), LINE_CROSS_BACK); /* still over the gap: locked, backing out */
+    assert_true(bhv_locked(&f.st));
+    assert_float_equal(f.out.cmd.v_mps, -0.25f, EPS);
+    assert_int_equal(f.st.u.bridging_h.gaps_refused, 1);
+    /* Backing out, the sensor's depth shrinks and nothing more is sent. */
+    f.s.now_ms += 50u;
+    step(&f);
+    assert_false(f.out.send_control);
+    assert_float_equal(line_gap_depth_m(&f.st.u.bridging_h, false), 0.6875f, 1e-3f);
+}
+
+static void test_a_pair_crosses_a_gap_it_spans(void **state)
+{
+    (void)state;
+    fx_t f;
+    moving_head(&f, 1u);
+    /* The presets' 0.67 m: the sensor sees ground again after 54 ticks
+     * (0.675 m) — no reversal, the crossing goes on. */
+    assert_int_equal(ticks_over_gap_until_signal(&f, 54u), 0);
+    assert_int_equal(fsm(&f), LINE_CROSS_FWD);
+    f.s.gap[HAL_GAP_FRONT] = false;
+    f.s.now_ms += 50u;
+    step(&f);
+    assert_false(f.out.send_control);
+    assert_float_equal(line_gap_depth_m(&f.st.u.bridging_h, false), 0.0f, EPS);
+    assert_float_equal(f.out.cmd.v_mps, 0.25f, EPS);
+    assert_int_equal(f.st.u.bridging_h.gaps_refused, 0);
+}
+
+static void test_a_line_of_three_crosses_what_a_pair_refuses(void **state)
+{
+    (void)state;
+    fx_t f;
+    moving_head(&f, 2u);
+    /* 0.9 m over the gap (72 ticks): under a line of three's 1.44 m. */
+    assert_int_equal(ticks_over_gap_until_signal(&f, 72u), 0);
+    assert_int_equal(fsm(&f), LINE_CROSS_FWD);
+    /* The same line losing its tail on the way turns back at once. */
+    f.nbrs.count = 0u;
+    mate(&f, 2u, 1.745f, 0.0f, LINE_CROSS_FWD);
+    assert_int_equal(ticks_over_gap_until_signal(&f, 1u), 1);
+    assert_int_equal(f.out.control.direction, BHV_DIRECTION_BACKWARD);
+}
+
+static void test_another_lines_members_are_not_counted_as_ours(void **state)
+{
+    (void)state;
+    fx_t f;
+    moving_head(&f, 1u);
+    /* A line of three standing 2 m beside ours: within the group radius
+     * (4 m), connected, but not on our track — we are still a pair. */
+    for (uint16_t k = 0u; k < 3u; ++k) {
+        mate(&f, (uint16_t)(10u + k), 1.0f + (float)k * 0.745f, 2.0f, LINE_DOCKED);
+    }
+    assert_int_equal(ticks_over_gap_until_signal(&f, 80u), 56);
+    assert_int_equal(f.out.control.direction, BHV_DIRECTION_BACKWARD);
+}
+
+static void test_only_the_leading_end_measures_and_the_tail_leads_backwards(void **state)
+{
+    (void)state;
+    fx_t f;
+    setup(&f, 3.0f, PI);
+    mate(&f, 9u, 4.0f, 0.0f, LINE_DOCKING); /* keeps us from sending the move ourselves */
+    dock(&f);                               /* we hold the head at x = 1, from x = 1.895 */
+    assert_int_equal(fsm(&f), LINE_DOCKED);
+    f.nbrs.count = 0u;
+    mate(&f, 7u, 1.0f, 0.0f, LINE_HEAD_READY);
+    f.s.now_ms = 5000u;
+    f.inbox.msg[0] = (bhv_control_msg_t){ .sender_id = 7u, .start = true, .control_state = LINE_MOVE_FWD,
+                                          .direction = BHV_DIRECTION_FORWARD, .recipient = BHV_RECIPIENT_BROADCAST };
+    f.inbox.count = 1u;
+    step(&f);
+    f.inbox.count = 0u;
+    assert_int_equal(fsm(&f), LINE_MOVE_FWD);
+    /* Going forward we are the tail of a pair, not its leading end: our
+     * front sensor far over a gap is the head's business. */
+    assert_int_equal(ticks_over_gap_until_signal(&f, 80u), 0);
+    f.s.gap[HAL_GAP_FRONT] = false;
+    /* Going backward we lead: our back sensor measures. */
+    f.inbox.msg[0] = (bhv_control_msg_t){ .sender_id = 7u, .start = true, .control_state = LINE_MOVE_BACK,
+                                          .direction = BHV_DIRECTION_BACKWARD, .recipient = BHV_RECIPIENT_BROADCAST };
+    f.inbox.count = 1u;
+    f.s.now_ms += 50u;
+    step(&f);
+    f.inbox.count = 0u;
+    assert_true(line_fsm_backward((int8_t)fsm(&f)));
+    f.s.gap[HAL_GAP_BACK] = true;
+    unsigned k = 0u;
+    for (k = 1u; k <= 80u; ++k) {
+        f.s.now_ms += 50u;
+        step(&f);
+        if (f.out.send_control) {
+            break;
+        }
+    }
+    assert_int_equal(k, 56);
+    assert_int_equal(f.out.control.direction, BHV_DIRECTION_FORWARD);
+}
+
+static void test_a_sensor_already_over_a_gap_counts_its_offset(void **state)
+{
+    (void)state;
+    fx_t f;
+    setup(&f, 1.0f, PI);
+    f.s.gap[HAL_GAP_FRONT] = true; /* alone at an edge: not seen going in */
+    step(&f);
+    step(&f);
+    assert_float_equal(line_gap_depth_m(&f.st.u.bridging_h, false), HAL_GAP_SENSOR_OFFSET_M, EPS);
+    assert_float_equal(line_gap_depth_m(&f.st.u.bridging_h, true), 0.0f, EPS);
+}
+
 static void test_a_partner_leaving_the_heuristic_is_let_go(void **state)
 {
     (void)state;
@@ -364,6 +540,13 @@ int main(void)
         cmocka_unit_test(test_with_an_undocked_robot_near_the_line_waits),
         cmocka_unit_test(test_a_member_starts_on_the_move_signal_and_is_locked_over_a_gap),
         cmocka_unit_test(test_the_leading_end_reverses_at_an_obstacle),
+        cmocka_unit_test(test_a_line_spans_n_minus_one_spacings_less_the_margin),
+        cmocka_unit_test(test_a_pair_turns_back_from_a_gap_wider_than_it_spans),
+        cmocka_unit_test(test_a_pair_crosses_a_gap_it_spans),
+        cmocka_unit_test(test_a_line_of_three_crosses_what_a_pair_refuses),
+        cmocka_unit_test(test_another_lines_members_are_not_counted_as_ours),
+        cmocka_unit_test(test_only_the_leading_end_measures_and_the_tail_leads_backwards),
+        cmocka_unit_test(test_a_sensor_already_over_a_gap_counts_its_offset),
         cmocka_unit_test(test_a_partner_leaving_the_heuristic_is_let_go),
         cmocka_unit_test(test_a_head_nobody_docks_to_gives_up),
         cmocka_unit_test(test_exit_releases_the_gripper_and_turns_the_led_off),

@@ -154,6 +154,30 @@ static void test_exit_lets_go_and_turns_the_led_off(void **state)
 
 /* The beacon's state byte: the FSM in six bits, the way in bit 6, the gap
  * sensor in bit 7; a byte with bit 7 set travels as a negative int8_t. */
+/* Our own line is the chain of connected mates on our track, a spacing
+ * (0.745 m ± half) from one to the next: what is off the track, past a
+ * break in the chain or not connected is not ours. */
+static void test_the_view_counts_our_own_line_ahead_and_behind(void **state)
+{
+    (void)state;
+    fx_t f;
+    setup(&f, LINE_ALONG_X, -1.0f); /* the head at the least x; we are at (2, 2) */
+    const int8_t h = (int8_t)BHV_SWEEPING;
+    mate(&f, 2u, 1.255f, 2.0f, LINE_DOCKED, h);      /* ahead, one spacing */
+    mate(&f, 3u, 0.51f, 2.02f, LINE_HEAD_READY, h);  /* ahead, two */
+    mate(&f, 4u, 2.75f, 1.98f, LINE_MOVE_FWD, h);    /* behind, one */
+    mate(&f, 5u, 4.0f, 2.0f, LINE_DOCKED, h);        /* 1.25 m past 4: a break, not ours */
+    mate(&f, 6u, 2.745f, 3.0f, LINE_DOCKED, h);      /* beside the track */
+    mate(&f, 7u, 3.49f, 2.0f, LINE_DOCKING, h);      /* a spacing past 4, not connected */
+    const bhv_ctx_t c = bhv_test_ctx(&f.ctx, BHV_SWEEPING);
+    f.out = (bhv_output_t){ .gripper = BHV_GRIPPER_KEEP };
+    const line_view_t g = line_begin(&f.st, lcfg(&f), &c, &f.out);
+    assert_int_equal(g.connected, 5);  /* every connected mate near */
+    assert_int_equal(g.ahead, 2);
+    assert_int_equal(g.behind, 1);
+    assert_true(g.behind_me);
+}
+
 static void test_beacon_state_encodes_and_decodes_every_bit(void **state)
 {
     (void)state;
@@ -179,6 +203,7 @@ int main(void)
         cmocka_unit_test(test_mirrored_the_head_has_the_greatest_coordinate_and_ranks_count_down),
         cmocka_unit_test(test_other_heuristics_and_backing_off_robots_are_not_groupmates),
         cmocka_unit_test(test_the_track_steers_back_to_the_line),
+        cmocka_unit_test(test_the_view_counts_our_own_line_ahead_and_behind),
         cmocka_unit_test(test_exit_lets_go_and_turns_the_led_off),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
