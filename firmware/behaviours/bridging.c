@@ -31,13 +31,15 @@ bridging_config_t bridging_default_config(void)
         /* Four beacon periods (robot.c: 250 ms) after a stop, members still
          * reporting a move missed it... or we missed the move. */
         .adopt_after_ms = 1000u,
-        /* Not in the thesis (bridging.h, "Gaps a line can span"): the weld
-         * closes within a few mm of full reach (0.745–0.75 m, docking.c),
-         * a gap's edge is passed up to a tick (1.25 cm at 0.25 m/s) before
-         * its sensor says so, and a line slower than commanded overstates
-         * the depth. 5 cm keeps a pair (span 0.695 m) crossing the presets'
-         * 0.67 m gaps (§3.3: "two or more robots connected"). */
-        .span_margin_m = 0.05f,
+        /* Not in the thesis (bridging.h, "Gaps a line can span"). The depth
+         * measure does not understate (line_gap_depth_m), so the margin
+         * covers only a weld closed short of d_dock: within a few mm of full
+         * reach (docking.c). It overstates by the drive's lag (~4–6 %: 0.240
+         * m/s for 0.25, SIL) and up to a tick at the edge (1.25 cm): a
+         * pair's leading sensor read the presets' 0.67 m gaps as 0.70–0.73 m
+         * (SIL, gaps preset), under its 0.74 m span (§3.3: "two or more
+         * robots connected" cross them). */
+        .span_margin_m = 0.005f,
     };
     return cfg;
 }

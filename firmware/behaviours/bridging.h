@@ -32,34 +32,43 @@
  * The rule, kept by the leading end (the head going forward, the tail going
  * backward): its leading gap sensor measures how far it has gone over the
  * gap it sees (line_gap_depth_m: the line's commanded speed × time since
- * that sensor first saw the gap), a lower bound on the gap's width; once
- * that exceeds the span
+ * that sensor first saw the gap or, if more, its GPS displacement along
+ * the heading since then), a lower bound on the gap's width; once that
+ * exceeds the span
  *
  *     S(n) = (n − 1) · d_dock − span_margin_m     (0 for n = 1)
- *          = 0.695, 1.44, 2.185, 2.93 m for n = 2, 3, 4, 5,
+ *          = 0.74, 1.485, 2.23, 2.975 m for n = 2, 3, 4, 5,
  *
  * with n = 1 + the members it hears ahead of and behind it on its own
  * track (line_view_t ahead, behind), it sends the reversal at once (as
  * conditions 10, 11, without the reversal hold) and the organism backs the
  * way it came. Re-checked every tick, so a crossing also turns back when
- * the line loses a member on the way. At that moment the last member's
- * centre is still HAL_GAP_SENSOR_OFFSET_M + span_margin_m = 0.30 m short
- * of the gap (1.2 s at 0.25 m/s for the signal to take effect), so no
- * member is ever left unsupported, whatever the gap's width: gaps up to
- * S(n) are crossed (a full line of five: 2.93 m), wider ones are probed and
- * refused. A pair on 0.8–1.0 m gaps puts its front member over the edge
- * (held by the other) and turns back.
+ * the line loses a member on the way. The measure does not understate the
+ * depth (the commanded travel while the drive is no faster than commanded,
+ * the GPS's when the line's ends disagree), so a line crosses only gaps
+ * narrower than S(n), no wider than its members' spread, and at a refusal
+ * the last member's centre is still HAL_GAP_SENSOR_OFFSET_M +
+ * span_margin_m = 0.255 m short of the gap (1 s at 0.25 m/s for the signal
+ * to take effect): no member is ever left unsupported, whatever the gap's
+ * width. Gaps up to S(n) are crossed (a full line of five: 2.975 m),
+ * wider ones are probed and refused; a pair on 0.8–1.0 m gaps puts its
+ * front member's centre over the edge (held by the other) and turns back.
+ * The measure overstates by the drive's lag (~4–6 %), so a line refuses
+ * gaps a little narrower than S(n) too: a pair crosses the presets' 0.67 m
+ * gaps (read as 0.70–0.73 m), not much wider ones (0.72 m reads ~0.76 m).
  *
- * Limits: the measure trusts the commanded speed (a line pushed faster
- * than it drives would understate the depth; slower overstates it, and a
- * pair may then refuse a 0.67 m gap it could cross); a gap sensor's false
- * "ground" reading over a gap restarts the measure (the simulator's
- * gap_flip_prob is 0 by default); a lost reversal message leaves the
- * leading end driving back alone against the rest (the radio's loss is 0
- * by default; the others still see the gap as it comes); another line
- * standing in our train a spacing off our end would be counted as ours;
- * gaps are crossed square (lines move only along their axis, the gaps are
- * axis-aligned strips). */
+ * Limits: a drive faster than commanded understates the commanded depth
+ * (the GPS's, σ 1.4 cm, is then the floor); a drive much slower than the
+ * simulator's overstates it and a pair may refuse a 0.67 m gap it could
+ * cross, as may a line whose ends disagree for long under radio loss (it
+ * counts commanded travel it did not make); a gap sensor's false "ground"
+ * reading over a gap restarts the measure (the simulator's gap_flip_prob
+ * is 0 by default); a lost reversal message leaves the leading end driving
+ * back alone against the rest (the radio's loss is 0 by default); another
+ * line standing in our train a spacing off our end would be counted as
+ * ours; gaps are crossed square (lines move only along their axis, the
+ * gaps are axis-aligned strips); a short line between a wall and a gap it
+ * cannot span shuttles between them until the controller switches. */
 #ifndef SWARMHH_FIRMWARE_BEHAVIOURS_BRIDGING_H
 #define SWARMHH_FIRMWARE_BEHAVIOURS_BRIDGING_H
 

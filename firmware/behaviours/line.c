@@ -316,6 +316,8 @@ void line_enter(line_state_t *st, line_axis_t axis, float dir, const bhv_ctx_t *
     st->gaps_refused = 0u;
     for (int k = 0; k < (int)HAL_GAP_COUNT; ++k) {
         st->gap_depth_m[k] = 0.0f;
+        st->gap_base_m[k] = 0.0f;
+        st->gap_onset[k] = (hal_position_t){ 0.0f, 0.0f };
         st->gap_prev[k] = false;
     }
     st->gap_tracked = false;
@@ -485,23 +487,42 @@ bool line_connected_step(line_state_t *st, const line_config_t *cfg, const bhv_c
 static float maxf(float a, float b) { return a > b ? a : b; }
 
 /* Each gap sensor's travel over the gap it sees (line_gap_depth_m): the
- * front one goes deeper moving forward, the back one moving backward. */
+ * front one goes deeper moving forward, the back one moving backward. Two
+ * measures, the larger kept: the travel commanded (no noise; overstates by
+ * the drive's lag), and the GPS displacement along the heading since the
+ * sensor first saw the gap (σ 1.4 cm) — what the robot did move. The
+ * commanded travel alone understates when a line's ends disagree: for a
+ * tick at each reversal one end drives back while the other still drives
+ * on (seen: 2.5 m gaps, a pair trapped between a gap and a robot ahead,
+ * reversing every 2 s, its count drifted 0.1 m under the truth until both
+ * fell). Adding the commanded travel only one way instead made lines that
+ * turned inside a gap count it twice (pairs refused 0.67 m gaps under
+ * radio loss). */
 static void track_gaps(line_state_t *st, const sense_t *s, uint32_t dt_ms)
 {
+    const float hx = cosf(s->heading_rad), hy = sinf(s->heading_rad);
     for (int k = 0; k < (int)HAL_GAP_COUNT; ++k) {
         const float ahead = k == (int)HAL_GAP_FRONT ? 1.0f : -1.0f;
         const float travel_m = ahead * st->last_v_mps * (float)dt_ms * 1e-3f;
         float *depth = &st->gap_depth_m[k];
         if (!s->gap[k]) {
             *depth = 0.0f;
-        } else if (!st->gap_tracked) {
-            *depth = maxf(*depth, HAL_GAP_SENSOR_OFFSET_M); /* not seen going in: the most it can be */
-        } else if (!st->gap_prev[k]) {
-            *depth = maxf(0.0f, travel_m); /* the edge was passed within the last tick */
+            st->gap_prev[k] = false;
+            continue;
+        }
+        if (!st->gap_tracked || !st->gap_prev[k]) {
+            /* Not seen going in: the most it can be with the robot's centre
+             * on a surface; seen: the edge passed within the last tick. */
+            st->gap_base_m[k] = st->gap_tracked ? 0.0f : maxf(*depth, HAL_GAP_SENSOR_OFFSET_M);
+            *depth = st->gap_tracked ? maxf(0.0f, travel_m) : st->gap_base_m[k];
+            st->gap_onset[k] = s->position;
         } else {
             *depth = maxf(0.0f, *depth + travel_m);
         }
-        st->gap_prev[k] = s->gap[k];
+        const float moved_m = ahead * ((s->position.x_m - st->gap_onset[k].x_m) * hx +
+                                       (s->position.y_m - st->gap_onset[k].y_m) * hy);
+        *depth = maxf(*depth, st->gap_base_m[k] + moved_m);
+        st->gap_prev[k] = true;
     }
 }
 

@@ -99,9 +99,10 @@ typedef struct line_state {
     docking_t dock;
     exploring_state_t roam;      /* SEARCH and BACKOFF run Alg. 6's straight runs */
     /* How far each gap sensor (front, back) has travelled over the gap it
-     * sees now [m], 0 on ground: the distance the line was commanded to
-     * move since the sensor's reading turned to "gap" (line_gap_depth_m). */
+     * sees now [m], 0 on ground (line_gap_depth_m). */
     float gap_depth_m[HAL_GAP_COUNT];
+    float gap_base_m[HAL_GAP_COUNT];        /* its depth when first seen */
+    hal_position_t gap_onset[HAL_GAP_COUNT]; /* where we were then (GPS) */
     bool gap_prev[HAL_GAP_COUNT];   /* last tick's readings */
     bool gap_tracked;               /* last tick in a line: last_v_mps is how it moved */
     float last_v_mps;               /* the speed commanded last tick */
@@ -186,12 +187,14 @@ bool line_connected_step(line_state_t *st, const line_config_t *cfg, const bhv_c
 void line_end(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out);
 
 /* How far the gap sensor leading the way (the back one when `backward`)
- * has travelled over the gap it sees now [m], 0 if it sees ground: a lower
- * bound on that gap's width. Measured in a line by the speeds it was
- * commanded, tick by tick (a slower line than commanded overstates it, the
- * safe way); a sensor that already saw a gap when the robot joined a line
- * counts HAL_GAP_SENSOR_OFFSET_M, the most it can be in with the robot's
- * centre on a surface. */
+ * has gone over the gap it sees now [m], 0 if it sees ground: a lower
+ * bound on that gap's width. In a line, the larger of the travel commanded
+ * towards that side since the sensor first saw the gap (a line slower than
+ * commanded overstates it, the safe way) and the GPS displacement along
+ * the heading since then (what it moved, pushed by the others or not); a
+ * sensor that already saw a gap when the robot joined a line starts at
+ * HAL_GAP_SENSOR_OFFSET_M, the most it can be with the robot's centre on a
+ * surface. */
 float line_gap_depth_m(const line_state_t *st, bool backward);
 
 /* Let go and turn the LED off (every line heuristic's exit). */

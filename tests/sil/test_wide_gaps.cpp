@@ -1,12 +1,14 @@
 // SIL: gaps wider than the presets' 0.67 m (issue 11 item 8) cost no
 // robot. On the gaps preset with 0.9 m gaps — more than a docked pair
 // spans (0.745 m), less than a line of three (1.49 m) — every
-// self-assembling heuristic and the MAB controller run without a fall, with
-// the gaps across H0's lines (vertical strips) and across H8's (horizontal
-// strips). Before the span rule (bridging.h, "Gaps a line can span") these
-// seeds lost robots in pairs: fixed:bridging_h seed 3 at 34 s, MAB seeds 1
-// and 3 (vertical) 2 and 4 each, fixed:bridging_v seed 2 (horizontal) 2 at
-// 114 s, MAB seeds 4 and 5 (horizontal) 4 each.
+// self-assembling heuristic and the MAB controller run without a fall,
+// with the gaps across H0's lines (vertical strips) and across H8's
+// (horizontal strips); on 2.5 m gaps, which only a line of five spans,
+// shorter lines turn back. Before the span rule (bridging.h, "Gaps a line
+// can span") these seeds lost robots in pairs: fixed:bridging_h seed 3 at
+// 34 s, MAB seeds 1 and 3 (vertical) 4 each, fixed:bridging_v seed 2
+// (horizontal) 2 at 114 s, MAB seeds 4 and 5 (horizontal) 4 each; on
+// 2.5 m gaps fixed:bridging_h seeds 1–3 lost 4 each in 1000 s.
 #include <cstdio>
 #include <string>
 
@@ -73,9 +75,9 @@ static void test_bridging_lines_meeting_0_9_m_gaps_lose_no_robot(void **)
         refused += h.refused + v.refused;
         crossed += (h.far_surface > 0 ? 1 : 0) + (v.far_surface > 0 ? 1 : 0);
     }
-    // Measured: refusals on 2 of 6 runs (24 and 27, pairs probing and
-    // turning back), and lines of three or more crossed to the far surface
-    // on the other 4.
+    // Measured: refusals on 2 of 6 runs (23 and 7: pairs probing a gap
+    // and turning back), and on all 6 lines of three or more crossed, to
+    // the far (fifth) surface.
     assert_true(refused > 0);  // the rule was what kept them up, not runs that never met a gap
     assert_true(crossed > 0);  // lines that span 0.9 m still cross it
 }
@@ -89,6 +91,18 @@ static void test_other_self_assembling_runs_on_0_9_m_gaps_lose_no_robot(void **)
         assert_int_equal(run(kVertical, "fixed:bridging_v", 600.0, seed).falls, 0);
         assert_int_equal(run(kVertical, "fixed:sweeping", 600.0, seed).falls, 0);
         assert_int_equal(run(kHorizontal, "fixed:sweeping", 600.0, seed).falls, 0);
+    }
+}
+
+// 2.5 m gaps, which only a line of five spans: shorter lines probe and turn
+// back. Seed 2 lost a pair at 95 s when the depth was counted from the
+// commanded speed alone: trapped between the gap and a robot ahead of its
+// head, the pair reversed every 2 s, its ends disagreeing for a tick each
+// time, and its count drifted under the truth (line.c, track_gaps).
+static void test_lines_shorter_than_a_2_5_m_gap_turn_back_from_it(void **)
+{
+    for (uint64_t seed = 1; seed <= 3; ++seed) {
+        assert_int_equal(run("wide_gaps_2_5.toml", "fixed:bridging_h", 1000.0, seed).falls, 0);
     }
 }
 
@@ -107,6 +121,7 @@ int main()
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bridging_lines_meeting_0_9_m_gaps_lose_no_robot),
         cmocka_unit_test(test_other_self_assembling_runs_on_0_9_m_gaps_lose_no_robot),
+        cmocka_unit_test(test_lines_shorter_than_a_2_5_m_gap_turn_back_from_it),
         cmocka_unit_test(test_mab_swarms_on_0_9_m_gaps_lose_no_robot),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);

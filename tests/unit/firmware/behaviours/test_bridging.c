@@ -295,19 +295,20 @@ static void test_the_leading_end_reverses_at_an_obstacle(void **state)
     assert_int_equal(f.st.u.bridging_h.reversals, 1);
 }
 
-/* bridging.h, "Gaps a line can span": S(n) = (n − 1) · 0.745 − 0.05 m. */
+/* bridging.h, "Gaps a line can span": S(n) = (n − 1) · 0.745 − 0.005 m. */
 static void test_a_line_spans_n_minus_one_spacings_less_the_margin(void **state)
 {
     (void)state;
     const bridging_config_t cfg = bridging_default_config();
     assert_float_equal(bridging_span_m(&cfg, 0u), 0.0f, EPS);
     assert_float_equal(bridging_span_m(&cfg, 1u), 0.0f, EPS);  /* a lone robot never goes over */
-    assert_float_equal(bridging_span_m(&cfg, 2u), 0.695f, EPS);
-    assert_float_equal(bridging_span_m(&cfg, 3u), 1.44f, EPS);
-    assert_float_equal(bridging_span_m(&cfg, 5u), 2.93f, EPS);
-    /* A pair crosses the presets' 0.67 m gaps (§3.3), not 0.8 m ones. */
-    assert_true(bridging_span_m(&cfg, 2u) > 0.67f);
-    assert_true(bridging_span_m(&cfg, 2u) < 0.8f);
+    assert_float_equal(bridging_span_m(&cfg, 2u), 0.74f, EPS);
+    assert_float_equal(bridging_span_m(&cfg, 3u), 1.485f, EPS);
+    assert_float_equal(bridging_span_m(&cfg, 5u), 2.975f, EPS);
+    /* A pair crosses the presets' 0.67 m gaps (§3.3) as its sensor reads
+     * them (up to 0.73 m), and nothing as wide as its own spacing. */
+    assert_true(bridging_span_m(&cfg, 2u) > 0.73f);
+    assert_true(bridging_span_m(&cfg, 2u) < 0.745f);
 }
 
 /* We (id 1) head a line at x = 1 moving forward (−x) at 0.25 m/s, with
@@ -331,14 +332,14 @@ static void moving_head(fx_t *f, unsigned behind)
     assert_int_equal(fsm(f), LINE_MOVE_FWD);
 }
 
-/* Ticks of 50 ms with the front gap sensor over a gap (the fake robot does
- * not move: the depth is the commanded 0.25 m/s × time, 1.25 cm a tick);
+/* Ticks of 40 ms with the front gap sensor over a gap (the fake robot does
+ * not move: the depth is the commanded 0.25 m/s × time, 1 cm a tick);
  * the first tick that sends a control message, or 0 if none in `ticks`. */
 static unsigned ticks_over_gap_until_signal(fx_t *f, unsigned ticks)
 {
     f->s.gap[HAL_GAP_FRONT] = true;
     for (unsigned k = 1u; k <= ticks; ++k) {
-        f->s.now_ms += 50u;
+        f->s.now_ms += 40u;
         step(f);
         if (f->out.send_control) {
             return k;
@@ -352,22 +353,30 @@ static void test_a_pair_turns_back_from_a_gap_wider_than_it_spans(void **state)
     (void)state;
     fx_t f;
     moving_head(&f, 1u);
-    /* 55 ticks: 0.6875 m over the gap, within a pair's 0.695 m; the 56th
-     * (0.70 m) is past it: the gap is at least that wide. */
-    const unsigned k = ticks_over_gap_until_signal(&f, 80u);
-    assert_int_equal(k, 56);
-    assert_float_equal(line_gap_depth_m(&f.st.u.bridging_h, false), 0.70f, 1e-3f);
+    /* 74 ticks: 0.74 m over the gap, within a pair's 0.74 m; the 75th
+     * (0.75 m) is past it: the gap is at least that wide. */
+    const unsigned k = ticks_over_gap_until_signal(&f, 100u);
+    assert_int_equal(k, 75);
+    assert_float_equal(line_gap_depth_m(&f.st.u.bridging_h, false), 0.75f, 1e-3f);
     assert_true(f.out.control.start);
     assert_int_equal(f.out.control.direction, BHV_DIRECTION_BACKWARD);
     assert_int_equal(fsm(&f), LINE_CROSS_BACK); /* still over the gap: locked, backing out */
     assert_true(bhv_locked(&f.st));
     assert_float_equal(f.out.cmd.v_mps, -0.25f, EPS);
     assert_int_equal(f.st.u.bridging_h.gaps_refused, 1);
-    /* Backing out, the sensor's depth shrinks and nothing more is sent. */
-    f.s.now_ms += 50u;
+    /* Backing out, the commanded depth shrinks and nothing more is sent:
+     * we lead no more. */
+    f.s.now_ms += 40u;
     step(&f);
     assert_false(f.out.send_control);
-    assert_float_equal(line_gap_depth_m(&f.st.u.bridging_h, false), 0.6875f, 1e-3f);
+    assert_float_equal(line_gap_depth_m(&f.st.u.bridging_h, false), 0.74f, 1e-3f);
+    /* Pushed on by the others instead (their ends disagree for a tick at
+     * a reversal), 0.9 m past where the sensor first saw the gap (GPS,
+     * along our heading −x): the depth is what we moved. */
+    f.s.position.x_m = 0.1f;
+    f.s.now_ms += 40u;
+    step(&f);
+    assert_float_equal(line_gap_depth_m(&f.st.u.bridging_h, false), 0.9f, 1e-3f);
 }
 
 static void test_a_pair_crosses_a_gap_it_spans(void **state)
@@ -375,12 +384,12 @@ static void test_a_pair_crosses_a_gap_it_spans(void **state)
     (void)state;
     fx_t f;
     moving_head(&f, 1u);
-    /* The presets' 0.67 m: the sensor sees ground again after 54 ticks
-     * (0.675 m) — no reversal, the crossing goes on. */
-    assert_int_equal(ticks_over_gap_until_signal(&f, 54u), 0);
+    /* The presets' 0.67 m as the lagging drive reads it (0.73 m, 73 ticks),
+     * then ground — no reversal, the crossing goes on. */
+    assert_int_equal(ticks_over_gap_until_signal(&f, 73u), 0);
     assert_int_equal(fsm(&f), LINE_CROSS_FWD);
     f.s.gap[HAL_GAP_FRONT] = false;
-    f.s.now_ms += 50u;
+    f.s.now_ms += 40u;
     step(&f);
     assert_false(f.out.send_control);
     assert_float_equal(line_gap_depth_m(&f.st.u.bridging_h, false), 0.0f, EPS);
@@ -393,8 +402,8 @@ static void test_a_line_of_three_crosses_what_a_pair_refuses(void **state)
     (void)state;
     fx_t f;
     moving_head(&f, 2u);
-    /* 0.9 m over the gap (72 ticks): under a line of three's 1.44 m. */
-    assert_int_equal(ticks_over_gap_until_signal(&f, 72u), 0);
+    /* 0.9 m over the gap (90 ticks): under a line of three's 1.485 m. */
+    assert_int_equal(ticks_over_gap_until_signal(&f, 90u), 0);
     assert_int_equal(fsm(&f), LINE_CROSS_FWD);
     /* The same line losing its tail on the way turns back at once. */
     f.nbrs.count = 0u;
@@ -413,7 +422,7 @@ static void test_another_lines_members_are_not_counted_as_ours(void **state)
     for (uint16_t k = 0u; k < 3u; ++k) {
         mate(&f, (uint16_t)(10u + k), 1.0f + (float)k * 0.745f, 2.0f, LINE_DOCKED);
     }
-    assert_int_equal(ticks_over_gap_until_signal(&f, 80u), 56);
+    assert_int_equal(ticks_over_gap_until_signal(&f, 100u), 75);
     assert_int_equal(f.out.control.direction, BHV_DIRECTION_BACKWARD);
 }
 
@@ -436,7 +445,7 @@ static void test_only_the_leading_end_measures_and_the_tail_leads_backwards(void
     assert_int_equal(fsm(&f), LINE_MOVE_FWD);
     /* Going forward we are the tail of a pair, not its leading end: our
      * front sensor far over a gap is the head's business. */
-    assert_int_equal(ticks_over_gap_until_signal(&f, 80u), 0);
+    assert_int_equal(ticks_over_gap_until_signal(&f, 100u), 0);
     f.s.gap[HAL_GAP_FRONT] = false;
     /* Going backward we lead: our back sensor measures. */
     f.inbox.msg[0] = (bhv_control_msg_t){ .sender_id = 7u, .start = true, .control_state = LINE_MOVE_BACK,
@@ -448,14 +457,14 @@ static void test_only_the_leading_end_measures_and_the_tail_leads_backwards(void
     assert_true(line_fsm_backward((int8_t)fsm(&f)));
     f.s.gap[HAL_GAP_BACK] = true;
     unsigned k = 0u;
-    for (k = 1u; k <= 80u; ++k) {
-        f.s.now_ms += 50u;
+    for (k = 1u; k <= 100u; ++k) {
+        f.s.now_ms += 40u;
         step(&f);
         if (f.out.send_control) {
             break;
         }
     }
-    assert_int_equal(k, 56);
+    assert_int_equal(k, 75);
     assert_int_equal(f.out.control.direction, BHV_DIRECTION_FORWARD);
 }
 
