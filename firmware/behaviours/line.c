@@ -553,13 +553,11 @@ line_view_t line_begin(line_state_t *st, const line_config_t *cfg, const bhv_ctx
 {
     out->beacon = true; /* §5.4.2: heuristic and location, continuously */
     const line_view_t g = look(st, cfg, ctx);
-    /* Time as a head nobody has docked to, across the head's flips to
-     * search and back while the others come and go (seen: a head at a
-     * wall, turning on the spot for 6 min as dockers gave up in turn). */
-    /* Standing: the spot and time the robot stopped moving, across states. */
+    /* Standing: the spot and time the robot stopped moving, roaming or
+     * docking, across the states since (stood_too_long). */
     const sense_t *s = ctx->sense;
     const float mx = s->position.x_m - st->stand_at.x_m, my = s->position.y_m - st->stand_at.y_m;
-    if (line_fsm_moving((int8_t)st->fsm) || st->fsm == LINE_BACKOFF ||
+    if (line_fsm_moving((int8_t)st->fsm) || st->fsm == LINE_BACKOFF || st->fsm == LINE_DOCKING ||
         mx * mx + my * my > cfg->stand_moved_m * cfg->stand_moved_m) {
         st->stand_at = s->position;
         st->stand_since_ms = s->now_ms;
@@ -567,6 +565,9 @@ line_view_t line_begin(line_state_t *st, const line_config_t *cfg, const bhv_ctx
     const uint32_t dt = (uint32_t)(ctx->sense->now_ms - st->last_step_ms);
     st->last_step_ms = ctx->sense->now_ms;
     track_gaps(st, ctx->sense, dt);
+    /* Time as a head nobody has docked to, across the head's flips to
+     * search and back while the others come and go (seen: a head at a
+     * wall, turning on the spot for 6 min as dockers gave up in turn). */
     if (g.behind_me || st->holding) {
         st->head_ms = 0u;
     } else if (st->fsm == LINE_HEAD || st->fsm == LINE_HEAD_READY) {

@@ -30,7 +30,9 @@
  *
  * The machinery ends every wait: a docking attempt
  * fails after 60 s or 20 s without getting nearer, a head nobody docks to
- * gives up after 90 s, a member standing 110 s gives up; who gives up
+ * gives up after 90 s, a member standing 110 s gives up, and a head or
+ * member that has stood on one spot 90 s across its state changes (not
+ * counting docking, which has its own bounds) gives up; who gives up
  * roams for backoff_ms, ignored by the others. A robot whose partner ahead
  * leaves the heuristic, the line or the run lets go. */
 #ifndef SWARMHH_FIRMWARE_BEHAVIOURS_LINE_H
@@ -73,8 +75,8 @@ typedef struct line_config {
     uint32_t head_timeout_ms;    /* a head nobody docks to gives up */
     uint32_t backoff_ms;         /* after giving up: roam this long */
     uint32_t stand_timeout_ms;   /* standing in a line longer than this: give up */
-    uint32_t stand_spot_ms;      /* standing on one spot (head, in a line) longer than this, whatever
-                                  * the states it went through: give up */
+    uint32_t stand_spot_ms;      /* a head or docked member on one spot this long since it stopped
+                                  * moving, roaming or docking, whatever the states since: give up */
     float stand_moved_m;         /* ... on one spot: not this far from where it stopped */
     float free_approach_m;       /* docking: no Alg. 4 this near the approach point */
     float near_v_mps;            /* ... there, at most this fast */

@@ -63,8 +63,16 @@ static void apply_actuators(robot_t *robot, const bhv_output_t *out)
 /* Leave the running heuristic and apply what it releases. */
 static void exit_heuristic(robot_t *robot, const bhv_ctx_t *ctx)
 {
+    /* The gripper as it is now, not as the tick's snapshot saw it: a switch
+     * at an interval's end comes after this tick's step, which may have just
+     * connected (docking ends with the connect command); an exit that read
+     * "open" would leave the robot welded to its partner. */
+    sense_t now = *ctx->sense;
+    now.gripper = hal_gripper_state(robot->hal);
+    bhv_ctx_t c = *ctx;
+    c.sense = &now;
     bhv_output_t out;
-    bhv_exit(&robot->bhv, &robot->cfg.bhv, ctx, &out);
+    bhv_exit(&robot->bhv, &robot->cfg.bhv, &c, &out);
     apply_actuators(robot, &out);
 }
 

@@ -5,11 +5,11 @@
 
 #define FW_RANDOM_MANTISSA_SCALE (1.0f / 16777216.0f) /* 2^-24 */
 
-static uint32_t hal_next_u32(void *ctx) { return hal_random_u32((const hal_t *)ctx); }
+static uint32_t hal_next_u32(const void *ctx) { return hal_random_u32((const hal_t *)ctx); }
 
 fw_rng_t fw_rng_from_hal(const hal_t *hal)
 {
-    const fw_rng_t rng = { .next_u32 = hal_next_u32, .ctx = (void *)(uintptr_t)hal };
+    const fw_rng_t rng = { .next_u32 = hal_next_u32, .ctx = hal };
     return rng;
 }
 

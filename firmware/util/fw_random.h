@@ -11,8 +11,8 @@
 
 /* A source of uniformly distributed 32-bit words. */
 typedef struct fw_rng {
-    uint32_t (*next_u32)(void *ctx);
-    void *ctx;
+    uint32_t (*next_u32)(const void *ctx);
+    const void *ctx;
 } fw_rng_t;
 
 /* A source that draws from `hal`'s random_u32; valid while `hal` is. */

@@ -195,11 +195,35 @@ static void test_beacon_state_encodes_and_decodes_every_bit(void **state)
     assert_int_equal(line_beacon_state(LINE_CROSS_FWD, true, true), (int8_t)-57); /* 0xC7 = 199 = 256 − 57 */
 }
 
+/* Waiting its turn to dock (docking has its own bounds) does not count as
+ * standing on the spot: a docker that waited 100 s and then docks must not
+ * give up on its first docked tick. */
+static void test_waiting_to_dock_does_not_count_as_standing(void **state)
+{
+    (void)state;
+    fx_t f;
+    setup(&f, LINE_ALONG_Y, 1.0f);
+    mate(&f, 2u, 2.0f, 5.0f, LINE_HEAD_READY | LINE_BEACON_DIR_BIT, (int8_t)BHV_SWEEPING);
+    mate(&f, 3u, 2.0f, 3.0f, LINE_SEARCH, (int8_t)BHV_SWEEPING);
+    f.s.heading_rad = 0.5f * PI;
+    for (uint32_t t = 0u; t <= 100000u; t += 1000u) {
+        f.s.now_ms = t;
+        mate(&f, 2u, 2.0f, 5.0f, LINE_HEAD_READY | LINE_BEACON_DIR_BIT, (int8_t)BHV_SWEEPING);
+        mate(&f, 3u, 2.0f, 3.0f, LINE_SEARCH, (int8_t)BHV_SWEEPING);
+        f.st.dock.start_ms = t; /* the docking attempt's own timeout is not what is tested */
+        f.st.dock.best_ms = t;
+        tick(&f);
+        assert_int_equal(f.st.fsm, LINE_DOCKING);
+        assert_int_equal(f.st.stand_since_ms, t);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_defaults_and_headings),
         cmocka_unit_test(test_beacon_state_encodes_and_decodes_every_bit),
+        cmocka_unit_test(test_waiting_to_dock_does_not_count_as_standing),
         cmocka_unit_test(test_mirrored_the_head_has_the_greatest_coordinate_and_ranks_count_down),
         cmocka_unit_test(test_other_heuristics_and_backing_off_robots_are_not_groupmates),
         cmocka_unit_test(test_the_track_steers_back_to_the_line),
