@@ -6,7 +6,8 @@
 
 #include "standing.h"
 
-#define BHV_REPOSITORY_TEST_EXTRA(X) \
-    X(STANDING, standing, standing_config_t, standing_default_config, standing_state_t, bhv_standing_ops)
+#define BHV_REPOSITORY_TEST_EXTRA(X)                                                                   \
+    X(STANDING, standing, standing_config_t, standing_default_config, standing_state_t, bhv_standing_ops) \
+    X(LATCHING, latching, latching_config_t, latching_default_config, latching_state_t, bhv_latching_ops)
 
 #endif /* SWARMHH_TESTS_REPOSITORY_EXTRA_H */

@@ -16,7 +16,7 @@ static void test_one_line_registers_id_name_config_and_state(void **state)
 {
     (void)state;
     assert_int_equal(BHV_STANDING, 9);
-    assert_int_equal(BHV_COUNT, 10);
+    assert_int_equal(BHV_COUNT, 11); /* and Latching (below) */
     assert_string_equal(bhv_name(BHV_STANDING), "standing");
     assert_int_equal(bhv_from_name("standing"), BHV_STANDING);
     assert_true(bhv_implemented(BHV_STANDING));
@@ -47,11 +47,40 @@ static void test_a_robot_runs_it_and_applies_its_led(void **state)
     assert_float_equal(m->right_radps, 0.0f, 1e-6f);
 }
 
+/* A switch at an interval's end comes after the tick's step: when that step
+ * has just connected the gripper, the exit must see it connected (the HAL's
+ * state, not the tick's snapshot) and let go. */
+static void test_a_switch_at_an_interval_end_releases_a_gripper_connected_that_tick(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    robot_config_t cfg = robot_default_config();
+    cfg.controller = ROBOT_CTRL_RANDOM;
+    cfg.set = (bhv_set_t){ .ids = { BHV_LATCHING, BHV_STANDING }, .count = 2u };
+    const uint32_t words[2] = { 0u, 0xFFFFFFFFu }; /* init: Latching; the interval's end: Standing */
+    assert_true(hal_fake_script_random(&fake, words, 2u));
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    assert_int_equal(robot.bhv.id, BHV_LATCHING);
+    const uint32_t end_ms = cfg.reward.interval_ms;
+    robot.cfg.bhv.latching.connect_at_ms = end_ms; /* connects on the interval's last tick */
+    for (uint32_t t = cfg.control_period_ms; t <= end_ms; t += cfg.control_period_ms) {
+        fake.now_ms = t;
+        robot_step(&robot);
+    }
+    assert_int_equal(fake.connect_calls, 1);
+    assert_int_equal(robot.bhv.id, BHV_STANDING); /* switched in that same tick */
+    assert_int_equal(fake.disconnect_calls, 1);
+    assert_int_equal(fake.gripper, HAL_GRIPPER_OPEN);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_one_line_registers_id_name_config_and_state),
         cmocka_unit_test(test_a_robot_runs_it_and_applies_its_led),
+        cmocka_unit_test(test_a_switch_at_an_interval_end_releases_a_gripper_connected_that_tick),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
