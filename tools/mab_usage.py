@@ -4,9 +4,19 @@
 Runs, with the built simulator, every heuristic of Table 7.1 alone (the
 baseline) and each learner / control, on each environment, 5 robots, and
 prints per environment and controller: Spearman's rho between the heuristics'
-usage over intervals 26-50 (robot-intervals) and the baseline's team area, the
-baseline's top three's share of that usage, the two bridging heuristics' share,
-the team's cleaned area against the best single heuristic's, and falls.
+usage over intervals 26-50 (robot-intervals) and each of two yardsticks, the
+yardstick's top three's share of that usage, the two bridging heuristics'
+share, the team's cleaned area against the best single heuristic's, and falls.
+
+The two yardsticks:
+  alone     each heuristic run alone for the whole run (the single-heuristic
+            baseline): the team's area over the run.
+  in-seq    each heuristic inside a random sequence: the mean area a robot
+            cleans in an interval of intervals 26-50 in which it ran that
+            heuristic, over the Simple-Random-with-voting runs (the whole group
+            runs one heuristic per interval, as under a learner, and the
+            sequence is random, so no heuristic is favoured by what ran before
+            it). This is what a learner paid per interval can see.
 Runs already in --out are reused, so a second call only reports.
 
   tools/mab_usage.py --out runs/mab_usage --seeds 10 --baseline-seeds 3
@@ -28,6 +38,7 @@ HEURISTICS = ["bridging_h", "sweeping", "exploring", "flocking", "circling",
 CONTROLLERS = ["mab:rw:vote:9", "mab:gr:maxsum:9", "mab:sr:vote:9", "random:9",
                "mab:rw:vote:9:readings=v1:reward=gps", "mab:gr:maxsum:9:readings=v1:reward=gps"]
 SECOND_HALF_FROM = 25  # interval index: intervals 26-50
+SEQUENCE = "mab:sr:vote:9"  # the in-sequence yardstick's runs
 
 
 def run(sim, scenario, controller, seed, seconds, out):
@@ -65,19 +76,29 @@ def main():
     jobs = []
     for s in scenarios:
         jobs += [(s, "fixed:" + h, k) for h in HEURISTICS for k in range(1, a.baseline_seeds + 1)]
-        jobs += [(s, c, k) for c in controllers for k in range(1, a.seeds + 1)]
+        jobs += [(s, c, k) for c in dict.fromkeys(controllers + [SEQUENCE]) for k in range(1, a.seeds + 1)]
     with ThreadPoolExecutor(a.jobs) as pool:
         for f in [pool.submit(run, a.sim, s, c, k, a.seconds, folder(a.out, s, c, k)) for s, c, k in jobs]:
             f.result()
     for s in scenarios:
-        base = {h: statistics.mean(sum(float(r["cleaned_m2"]) for r in rows(folder(a.out, s, "fixed:" + h, k)))
-                                   for k in range(1, a.baseline_seeds + 1)) for h in HEURISTICS}
-        order = sorted(HEURISTICS, key=lambda h: -base[h])
-        best = base[order[0]]
-        print(f"{s}: baseline team area over {a.seconds:.0f} s [m²], {a.baseline_seeds} seeds: "
-              + ", ".join(f"{h} {base[h]:.0f}" for h in order))
-        print(f"  {'controller':40s} {'rho':>5s} {'top-3':>6s} {'bridging':>8s} {'team m²':>8s} {'of best':>7s} "
-              f"{'falls/run':>9s}  usage % ({', '.join(HEURISTICS)})")
+        alone = {h: statistics.mean(sum(float(r["cleaned_m2"]) for r in rows(folder(a.out, s, "fixed:" + h, k)))
+                                    for k in range(1, a.baseline_seeds + 1)) for h in HEURISTICS}
+        cells = {h: [] for h in HEURISTICS}
+        for k in range(1, a.seeds + 1):
+            for r in rows(folder(a.out, s, SEQUENCE, k)):
+                if int(r["interval"]) >= SECOND_HALF_FROM and r["heuristic"] in cells:
+                    cells[r["heuristic"]].append(float(r["cleaned_m2"]))
+        inseq = {h: statistics.mean(v) if v else 0.0 for h, v in cells.items()}
+        order_alone = sorted(HEURISTICS, key=lambda h: -alone[h])
+        order_seq = sorted(HEURISTICS, key=lambda h: -inseq[h])
+        best = alone[order_alone[0]]
+        print(f"{s}: alone: team area over {a.seconds:.0f} s [m²], {a.baseline_seeds} seeds: "
+              + ", ".join(f"{h} {alone[h]:.0f}" for h in order_alone))
+        print(f"{s}: in-seq: m² per robot-interval, intervals 26-50 of {SEQUENCE}, {a.seeds} seeds: "
+              + ", ".join(f"{h} {inseq[h]:.2f}" for h in order_seq))
+        print(f"  {'controller':40s} {'rho':>5s} {'top-3':>6s} {'rho':>5s} {'top-3':>6s} {'bridging':>8s} "
+              f"{'team m²':>8s} {'of best':>7s} {'falls/run':>9s}  usage %")
+        print(f"  {'':40s} {'alone':>12s} {'in-seq':>12s}  ({', '.join(HEURISTICS)})")
         for c in controllers:
             use = {h: 0 for h in HEURISTICS}
             team, falls = [], []
@@ -91,13 +112,16 @@ def main():
                         use[r["heuristic"]] += 1
             n = sum(use.values())
             share = {h: use[h] / n for h in HEURISTICS}
-            rho = spearmanr([base[h] for h in HEURISTICS], [share[h] for h in HEURISTICS]).statistic
-            top3 = sum(share[h] for h in order[:3])
+            usage = [share[h] for h in HEURISTICS]
+            rho_a = spearmanr([alone[h] for h in HEURISTICS], usage).statistic
+            rho_s = spearmanr([inseq[h] for h in HEURISTICS], usage).statistic
+            top3_a = sum(share[h] for h in order_alone[:3])
+            top3_s = sum(share[h] for h in order_seq[:3])
             bridging = share["bridging_h"] + share["bridging_v"]
-            print(f"  {c:40s} {rho:5.2f} {top3 * 100:5.1f}% {bridging * 100:7.1f}% {statistics.mean(team):8.1f} "
+            print(f"  {c:40s} {rho_a:5.2f} {top3_a * 100:5.1f}% {rho_s:5.2f} {top3_s * 100:5.1f}% "
+                  f"{bridging * 100:7.1f}% {statistics.mean(team):8.1f} "
                   f"{statistics.mean(team) / best * 100:6.1f}% {statistics.mean(falls):9.2f}  "
                   + " ".join(f"{share[h] * 100:.0f}" for h in HEURISTICS))
-
 
 if __name__ == "__main__":
     main()

@@ -11,7 +11,7 @@ ctrl_mab_config_t ctrl_mab_default_config(void)
         .decision = hh_decision_default_config(),
         .reward_scale_mps = CTRL_MAB_PERCENT_SCALE_MPS,
     };
-    ctrl_mab_apply_readings(&cfg, CTRL_MAB_READINGS_V2);
+    ctrl_mab_apply_readings(&cfg, CTRL_MAB_READINGS_V3);
     return cfg;
 }
 
@@ -22,14 +22,19 @@ static ctrl_mab_config_t readings_bundle(ctrl_mab_readings_t r)
     if (r == CTRL_MAB_READINGS_V1) {
         c.bandit = hh_bandit_legacy_config();
         c.reward_scale_mps = HAL_V_MAX_MPS; /* Table 3.1: f in [0, 1] */
-    } else {
-        c.bandit = hh_bandit_default_config();
+    } else if (r == CTRL_MAB_READINGS_V2) {
+        c.bandit = hh_bandit_v2_config();
         c.reward_scale_mps = CTRL_MAB_PERCENT_SCALE_MPS;
         /* §4.2.1 random ĥ_0 over the whole range of f: U[0, f_max), f_max =
          * V_max on fully dirty ground in percent units (50). */
         const float f_max = HAL_V_MAX_MPS / CTRL_MAB_PERCENT_SCALE_MPS;
         c.bandit.initial_score = 0.5f * f_max;
         c.bandit.initial_jitter = 0.5f * f_max;
+    } else {
+        /* v3: every ĥ_0 = 1.0 in percent units (hh_bandit.h), about what
+         * the worst heuristics earn per interval. */
+        c.bandit = hh_bandit_default_config();
+        c.reward_scale_mps = CTRL_MAB_PERCENT_SCALE_MPS;
     }
     return c;
 }
@@ -65,7 +70,7 @@ static bool mab_valid(const ctrl_env_t *env)
     return ctrl_set_valid(env->set);
 }
 
-/* Fresh scores over the set's heuristics (v1: all the same, §4.4.2; v2:
+/* Fresh scores over the set's heuristics (v1, v3: all the same, §4.4.2; v2:
  * random, §4.2.1, from the HAL's random word); the first heuristic is chosen
  * by the selection method (§4.2.1). */
 static bhv_id_t mab_init(void *state, const ctrl_env_t *env)

@@ -27,7 +27,7 @@ typedef struct ctrl_mab_config {
      * over this speed. Eq. 4.1 weighs f against the unit-free UCB term M
      * (Eq. 4.2) with Table 4.2's α = 0.99 and γ = 0.9, so the scale of f is a
      * reading of the thesis, not a free choice:
-     *  - v2 (the default) CTRL_MAB_PERCENT_SCALE_MPS: f = L_t · D_t with D_t
+     *  - v3 (the default) and v2, CTRL_MAB_PERCENT_SCALE_MPS: f = L_t · D_t with D_t
      *    as a percentage, Eq. 3.4 as the thesis's figures use it (its team
      *    rewards, e.g. 35.83 per 1 s iteration, §5.5.1, are 14 % of the
      *    ceiling 5 × 0.5 m/s × 100 = 250, as §4.5's ≈ 0.7 of 5 units per
@@ -46,11 +46,12 @@ typedef struct ctrl_mab_config {
 /* Eq. 3.4 with D_t in percent: f = L_t[m/s] · 100 D_t = f_mps / 0.01 m/s. */
 #define CTRL_MAB_PERCENT_SCALE_MPS 0.01f
 
-/* The bundles of readings a spec can name (`readings=v1|v2`, robot/
+/* The bundles of readings a spec can name (`readings=v1|v2|v3`, robot/
  * controller_spec.h); hh_bandit.h states and justifies each reading. */
 typedef enum ctrl_mab_readings {
     CTRL_MAB_READINGS_V1 = 0, /* every run before v2: Eq. 4.3's θ, M stored, ĥ_0 = 1, index ties, f / V_max */
-    CTRL_MAB_READINGS_V2,     /* the default: Alg. 3's θ, M at selection, ĥ_0 ~ U[0, f_max), random ties, f in % */
+    CTRL_MAB_READINGS_V2,     /* Alg. 3's θ, M at selection, ĥ_0 ~ U[0, f_max), random ties, f in % */
+    CTRL_MAB_READINGS_V3,     /* the default: Eq. 4.3's θ, M at selection, every ĥ_0 = 1, random ties, f in % */
     CTRL_MAB_READINGS_COUNT
 } ctrl_mab_readings_t;
 

@@ -10,6 +10,24 @@
 
 hh_bandit_config_t hh_bandit_default_config(void)
 {
+    /* The v3 readings of hh_bandit.h. */
+    return (hh_bandit_config_t){
+        .theta = 0.29f, /* Table 4.2 */
+        .alpha = 0.99f, /* Table 4.2 */
+        .beta = 0.01f,  /* Table 4.2 */
+        .gamma = 0.9f,  /* Table 4.2 */
+        /* §4.4.2: the same score for every heuristic; 1.0 ≈ γ M of a
+         * heuristic tried once early (γ √(2 ln 2) = 1.06). */
+        .initial_score = 1.0f,
+        .initial_jitter = 0.0f,
+        .theta_on_previous = false, /* Eq. 4.3 and its prose */
+        .ties_random = true,
+        .ucb_every_arm = true,      /* UCB1: M at selection */
+    };
+}
+
+hh_bandit_config_t hh_bandit_v2_config(void)
+{
     /* The v2 readings of hh_bandit.h, for an f in [0, 1]: ĥ_0 ~ U[0, 1)
      * (§4.2.1 random values over the objective's whole range). */
     return (hh_bandit_config_t){

@@ -5,9 +5,10 @@
  * header is included. No heap, no globals, no randomness of its own: every
  * random choice is made from a 32-bit word the caller passes.
  *
- * Two sets of readings of the thesis are kept (hh_bandit_default_config:
- * "v2", the default; hh_bandit_legacy_config: "v1", the readings every run
- * before v2 used, kept so those runs stay reproducible). Common to both:
+ * Three sets of readings of the thesis are kept (hh_bandit_default_config:
+ * "v3", the default; hh_bandit_v2_config: "v2"; hh_bandit_legacy_config:
+ * "v1", the readings every run before v2 used). Each older one stays so the
+ * runs made with it stay reproducible. Common to all:
  *  - Eq. 4.1's Σ is over the time steps of one interval; the caller passes
  *    their total (or rate) as the one objective value f of that interval, so
  *    h = α f + β f^ij + γ M for the arm that ran.
@@ -21,48 +22,57 @@
  *    interval) there is no pair and the term is 0.
  *  - Eq. 4.2 uses the natural logarithm (UCB1, [26]), counts taken after
  *    this use: n_i ≥ 1, so there is no division by zero.
- *  - Scores and the initial range are in the reward's unit, which is the
+ *  - Scores and the initial score are in the reward's unit, which is the
  *    caller's business (controller/mab.h says which unit the robot uses and
  *    why: it sets the weight of α f against the unit-free γ M).
  *
- * v2 readings (the default), each against what v1 did:
- *  - Eq. 4.3's θ as Alg. 3 line 8 writes it: ĥ = θ ĥ_prev + (1-θ) h, so
- *    with Table 4.2's θ = 0.29 an interval's h weighs 0.71. The thesis gives
- *    both forms (Eq. 4.3 puts θ on h, "higher θ favours recent knowledge");
- *    only this one lets a score reflect its heuristic within the chapter's
- *    horizon: 50 intervals over 9 heuristics are ~5.5 uses each, after which
- *    a prior keeps 0.29^5.5 ≈ 0.1 % of its weight here but 0.71^5.5 ≈ 15 %
- *    under Eq. 4.3's form. Table 4.2's θ was tuned (irace, §4.5) on those
- *    50-interval runs and Table 7.1 shows usage concentrated (the best
- *    heuristic ~40 %, bridging < 2 %), which Eq. 4.3's form cannot give in
- *    50 intervals. v1: Eq. 4.3 (θ on h).
- *  - Eq. 4.2's M enters at selection, not the stored score (ucb_every_arm,
- *    standard UCB1 [26]: the bonus is recomputed from the current counts for
- *    every heuristic, so it does not accumulate into the learnt value, and
- *    an untried heuristic is tried first — "unexplored heuristics are given
- *    more weight", §4.2.4). v1: M stored into the score of the arm that ran
- *    (whose first update has M = √(2 ln 1) = 0). Selectable on its own
- *    (ucb=ran|all in the controller spec).
- *  - Initial scores are random (§4.2.1: "when there is no prior knowledge,
- *    heuristic scores are initialised with random values"): ĥ_0 ~ U[0, f_max)
- *    over the whole range of the objective, f_max the best possible
- *    interval — no prior knowledge is uniform over what f can be. The
- *    range is positive (RW, Eq. 4.5, needs it), the values differ between
- *    heuristics and robots (so no order is favoured), and with Alg. 3's θ a
- *    prior keeps only 0.29 of its weight after the first use. Drawn from the
- *    caller's random word (the HAL's random source). v1: every score 1.0
- *    (§4.4.2's "the same score").
+ * v3 readings (the default):
+ *  - Eq. 4.3 as written: ĥ = θ h + (1-θ) ĥ_prev, θ = 0.29 (Table 4.2), so a
+ *    score is a slow average (an interval's h weighs 0.29) and "higher θ
+ *    values favour recent knowledge", as the prose under Eq. 4.3 says. Alg.
+ *    3 line 8 writes the θs the other way round; the equation and its prose
+ *    agree against the listing, and measured (docs/ch4, tools/mab_usage.py)
+ *    the slow average concentrates usage and cleans more than the listing's
+ *    form once the initial scores are equal.
+ *  - Every heuristic starts with the same score (§4.4.2: "the same score
+ *    ĥ_0^i for each heuristic ... the environment is unknown"), 1.0 in the
+ *    reward's unit: the size of the exploration term γ M of a heuristic
+ *    tried once early (γ √(2 ln 2) = 1.06), about what the worst heuristics
+ *    earn per interval in percent units (controller/mab.h), and positive,
+ *    which RW (Eq. 4.5) needs. A low prior: under Eq. 4.3 it keeps 0.71^n of
+ *    its weight after n uses, so a heuristic used often is valued by what it
+ *    earned and one tried once stays below it; no stale optimism keeps a
+ *    poor heuristic in the wheel.
+ *  - Eq. 4.2's M enters at selection (ucb_every_arm): every heuristic's γ M_i
+ *    is recomputed from the current counts when selecting and when a score
+ *    row is shared (standard UCB1 [26]; "unexplored heuristics are given
+ *    more weight", §4.2.4). An untried heuristic counts
+ *    HH_BANDIT_UNTRIED_VALUE, so each is tried once first.
  *  - Every argmax tie (GR, Eq. 4.4, and MAX-SUM / MAX-MIN in hh_group.h
  *    through hh_bandit_ties_random) is broken uniformly at random from the
  *    caller's random word, never by index: with ucb_every_arm every untried
  *    heuristic ties at HH_BANDIT_UNTRIED_VALUE, and a lowest-index rule would
- *    make the repository's order the exploration order. v1: lowest index.
+ *    make the repository's order the exploration order.
  *  - The scale of f against γ M is set by the caller (controller/mab.h: Eq.
  *    3.4 with D_t as a percentage, so one interval's f ranges [0, 50] and
- *    γ M ≈ 1 weighs like a few per cent of a good heuristic's f, as in the
- *    unit Table 4.2's α, γ were tuned in). v1: f over V_max, [0, 1], where
- *    γ M ≈ 1 outweighs every f a heuristic earns (0.01-0.33 on obstacles).
- */#ifndef SWARMHH_FIRMWARE_HH_HH_BANDIT_H
+ *    γ M ≈ 1 weighs like a few per cent of a good heuristic's f).
+ *
+ * v2 readings (the default between v1 and v3), as v3 except:
+ *  - Alg. 3 line 8's θ: ĥ = θ ĥ_prev + (1-θ) h, an interval's h weighs 0.71.
+ *  - Random initial scores (§4.2.1: "heuristic scores are initialised with
+ *    random values"), ĥ_0 ~ U[0, f_max) over the objective's whole range
+ *    (hh_bandit_v2_config for f in [0, 1]; the controller uses U[0, 50)).
+ *    Measured, these priors sit above every heuristic's mean f, and a
+ *    heuristic tried once keeps 0.29 of its prior, so poor heuristics come
+ *    back once the surface is partly cleaned (Bridging's share rises again
+ *    over intervals 26-50); the fast θ was what let scores escape them.
+ *
+ * v1 readings (every run before v2): Eq. 4.3's θ, M stored into the score of
+ * the arm that ran (whose first update has M = √(2 ln 1) = 0), every ĥ_0 =
+ * 1.0, ties to the lowest index, and (controller/mab.h) f over V_max, in
+ * [0, 1], where γ M ≈ 1 outweighs every f a heuristic earns.
+ */
+#ifndef SWARMHH_FIRMWARE_HH_HH_BANDIT_H
 #define SWARMHH_FIRMWARE_HH_HH_BANDIT_H
 
 #include <stdbool.h>
@@ -87,16 +97,16 @@ typedef struct hh_bandit_config {
     float gamma;          /* Eq. 4.1 weight of the UCB term M */
     float initial_score;  /* ĥ_0^i, reward unit (§4.4.2: the same for all) */
     float initial_jitter; /* ĥ_0^i += U[-j, +j] (§4.2.1 "random values"); 0: off */
-    /* Eq. 4.3 vs Alg. 3 line 8 (above). false (v1): ĥ = θ h + (1-θ) ĥ_prev;
+    /* Eq. 4.3 vs Alg. 3 line 8 (above). false (v3, v1): ĥ = θ h + (1-θ) ĥ_prev;
      * true (v2): ĥ = θ ĥ_prev + (1-θ) h. */
     bool theta_on_previous;
     /* Argmax ties (GR here; MAX-SUM / MAX-MIN through hh_bandit_ties_random):
-     * true (v2) uniformly at random from the caller's word, false (v1) to the
-     * lowest index. */
+     * true (v3, v2) uniformly at random from the caller's word, false (v1) to
+     * the lowest index. */
     bool ties_random;
     /* Where Eq. 4.2's M enters. false (v1): into the stored score of the
-     * heuristic that ran. true (v2, above): the stored score is
-     * θ(α f + β f^ij) + (1-θ) ĥ_prev, and every heuristic's γ·M_i is added
+     * heuristic that ran. true (v3, v2, above): h leaves γ M out of the
+     * stored score, and every heuristic's γ·M_i is added
      * when selecting and when a score row is shared (standard UCB1: "unexplored
      * heuristics are given more weight", §4.2.4); an untried heuristic counts
      * HH_BANDIT_UNTRIED_VALUE, so it is tried first. */
@@ -115,10 +125,14 @@ typedef struct hh_bandit {
     float gamma;                                           /* cfg's γ, at init */
 } hh_bandit_t;
 
+/* Table 4.2 values with the v3 readings (above): ĥ_0 = 1.0 for every
+ * heuristic, no jitter. */
+hh_bandit_config_t hh_bandit_default_config(void);
+
 /* Table 4.2 values with the v2 readings (above) for an f in [0, 1]
  * (ĥ_0 ~ U[0, 1)); a caller with another unit sets initial_score and
  * initial_jitter to half its f_max each. */
-hh_bandit_config_t hh_bandit_default_config(void);
+hh_bandit_config_t hh_bandit_v2_config(void);
 
 /* Table 4.2 values with the v1 readings: Eq. 4.3's θ, M stored into the
  * score of the arm that ran, every ĥ_0 = 1.0, ties to the lowest index. */

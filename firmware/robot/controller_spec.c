@@ -83,6 +83,7 @@ static const char *const reward_words[REWARD_MOTION_COUNT] = {
 static const char *const readings_words[CTRL_MAB_READINGS_COUNT] = {
     [CTRL_MAB_READINGS_V1] = "v1",
     [CTRL_MAB_READINGS_V2] = "v2",
+    [CTRL_MAB_READINGS_V3] = "v3",
 };
 
 /* The message of a SET that is none of the set forms, shared by random and mab. */
@@ -376,7 +377,7 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
         if (f->readings < 0) {
             text_str(why, "mab: '");
             text_mem(why, opt, n);
-            text_str(why, "': readings must be v1 or v2");
+            text_str(why, "': readings must be v1, v2 or v3");
             return false;
         }
     } else if (n >= gamma_len && memcmp(opt, SPEC_GAMMA, gamma_len) == 0) {
@@ -407,7 +408,7 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
             text_str(why, "mab: '");
             text_mem(why, opt, n);
             text_str(why, "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                          "heuristic set (" SPEC_SET_FORMS "), gamma=G, ucb=ran|all or readings=v1|v2");
+                          "heuristic set (" SPEC_SET_FORMS "), gamma=G, ucb=ran|all or readings=v1|v2|v3");
             return false;
         }
     }

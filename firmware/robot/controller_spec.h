@@ -16,20 +16,22 @@
  *                                            9 digits after the point
  *                     ucb=ran | ucb=all      where Eq. 4.2's M enters
  *                                            (hh_bandit.h)
- *                     readings=v1 | v2       the bandit's readings of the
+ *                     readings=v1|v2|v3      the bandit's readings of the
  *                                            thesis as one bundle
  *                                            (controller/mab.h,
  *                                            hh_bandit.h): v1 every run
  *                                            before v2 (θ on h, M stored,
  *                                            ĥ_0 = 1, index ties, f/V_max,
- *                                            ucb=ran), v2 the default (θ
- *                                            on ĥ_prev, ĥ_0 random, random
+ *                                            ucb=ran), v2 (θ on ĥ_prev,
+ *                                            ĥ_0 random, random ties, f in
+ *                                            %, ucb=all), v3 the default
+ *                                            (θ on h, ĥ_0 = 1, random
  *                                            ties, f in %, ucb=all); an
  *                                            explicit ucb= applies over it
  *                   in any order, each kind at most once. Defaults: rw,
  *                   vote, 9; γ, the readings and the UCB reading as the
  *                   caller's config had them (robot_default_config: Table
- *                   4.2, readings=v2 with ucb=all).
+ *                   4.2, readings=v3 with ucb=all).
  *   none            no firmware at all (the simulator's robots stand still
  *                   unless a test scripts them)
  *
@@ -83,7 +85,7 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
 
 /* Write cfg's controller as its canonical spec into out (capacity cap,
  * CONTROLLER_SPEC_TEXT_MAX always suffices): "fixed:NAME", "random:SET" or
- * "mab:SEL:DEC:SET:gamma=G:ucb=ran|all:readings=v1|v2", then ":reward=R" when the
+ * "mab:SEL:DEC:SET:gamma=G:ucb=ran|all:readings=v1|v2|v3", then ":reward=R" when the
  * reward reading is not reward_default_config()'s, a set as 9, 8 or 5 when it is that
  * table exactly, else a comma list; G the shortest decimal that parses back
  * to the same float. Parsing the text gives back the same controller fields.

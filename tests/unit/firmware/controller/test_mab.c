@@ -45,18 +45,24 @@ static ctrl_env_t env_of(fixture_t *f)
     return env;
 }
 
-static bhv_id_t setup(fixture_t *f, hh_decide_t decide)
+static bhv_id_t setup_readings(fixture_t *f, hh_decide_t decide, ctrl_mab_readings_t readings)
 {
     memset(f, 0, sizeof *f);
     hal_fake_init(&f->fake);
     f->fake.robot_id = 3u;
     f->cfg = ctrl_mab_default_config();
+    ctrl_mab_apply_readings(&f->cfg, readings);
     f->cfg.decision.decide = decide;
     f->set = bhv_set_repository_5();
     const ctrl_env_t env = env_of(f);
     bhv_id_t first = BHV_COUNT;
     assert_true(ctrl_init(&f->c, ROBOT_CTRL_MAB, &env, &first));
     return first;
+}
+
+static bhv_id_t setup(fixture_t *f, hh_decide_t decide)
+{
+    return setup_readings(f, decide, CTRL_MAB_READINGS_V3); /* the default */
 }
 
 static bool step(fixture_t *f, bool locked, bhv_id_t *next)
@@ -88,13 +94,28 @@ static proto_type_t last_sent(const fixture_t *f, proto_msg_t *msg)
     return (proto_type_t)hdr.type;
 }
 
-/* v2 readings (§4.2.1): random ĥ_0 over f's whole range, U[0, 50) in
- * percent units, not all equal (v1 had every score 1.0). */
-static void test_init_starts_a_heuristic_of_the_set_with_random_scores(void **state)
+/* v3 readings (the default, §4.4.2): every ĥ_0 the same, 1.0. */
+static void test_init_starts_a_heuristic_of_the_set_with_equal_scores(void **state)
 {
     (void)state;
     fixture_t f;
+    const ctrl_mab_config_t d = ctrl_mab_default_config();
+    assert_int_equal(ctrl_mab_readings_of(&d), CTRL_MAB_READINGS_V3);
     const bhv_id_t first = setup(&f, HH_DECIDE_VOTE);
+    assert_true(bhv_set_index_of(&f.set, first) >= 0);
+    assert_int_equal(hh_bandit_count(&f.c.state.mab.bandit), f.set.count);
+    for (uint8_t i = 0; i < f.set.count; ++i) {
+        assert_float_equal(hh_bandit_score(&f.c.state.mab.bandit, i), 1.0f, 0.0f);
+    }
+}
+
+/* v2 readings (§4.2.1): random ĥ_0 over f's whole range, U[0, 50) in
+ * percent units, not all equal (v1 and v3 have every score 1.0). */
+static void test_v2_init_starts_a_heuristic_of_the_set_with_random_scores(void **state)
+{
+    (void)state;
+    fixture_t f;
+    const bhv_id_t first = setup_readings(&f, HH_DECIDE_VOTE, CTRL_MAB_READINGS_V2);
     assert_true(bhv_set_index_of(&f.set, first) >= 0);
     assert_int_equal(hh_bandit_count(&f.c.state.mab.bandit), f.set.count);
     bool differ = false;
@@ -112,13 +133,12 @@ static void test_interval_end_scores_the_heuristic_that_ran_and_proposes(void **
     fixture_t f;
     (void)setup(&f, HH_DECIDE_VOTE);
     f.fake.now_ms = 40000u;
-    /* v2: f = 0.2 m/s in percent units (/ 0.01 m/s): 20. No pair yet and M
-     * is added at selection, not stored: h = α·20 = 19.8; Alg. 3 line 8,
-     * ĥ = θ ĥ_0 + (1-θ) h = 0.29 ĥ_0 + 0.71·19.8. */
+    /* v3: f = 0.2 m/s in percent units (/ 0.01 m/s): 20. No pair yet and M
+     * is added at selection, not stored: h = α·20 = 19.8; Eq. 4.3,
+     * ĥ = θ h + (1-θ) ĥ_0 = 0.29·19.8 + 0.71·1. */
     const int arm = bhv_set_index_of(&f.set, BHV_CIRCLING);
-    const float h0 = hh_bandit_score(&f.c.state.mab.bandit, (uint8_t)arm);
     interval_end(&f, BHV_CIRCLING, 0.2f, false);
-    assert_float_equal(hh_bandit_score(&f.c.state.mab.bandit, (uint8_t)arm), 0.29f * h0 + 0.71f * 19.8f, 1e-4f);
+    assert_float_equal(hh_bandit_score(&f.c.state.mab.bandit, (uint8_t)arm), 0.29f * 19.8f + 0.71f * 1.0f, 1e-4f);
     assert_int_equal(hh_bandit_uses(&f.c.state.mab.bandit, (uint8_t)arm), 1u);
     assert_float_equal(f.c.state.mab.weight, 20.0f, 1e-4f);
 
@@ -279,7 +299,8 @@ static void test_a_message_the_radio_refuses_is_counted(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_init_starts_a_heuristic_of_the_set_with_random_scores),
+        cmocka_unit_test(test_init_starts_a_heuristic_of_the_set_with_equal_scores),
+        cmocka_unit_test(test_v2_init_starts_a_heuristic_of_the_set_with_random_scores),
         cmocka_unit_test(test_interval_end_scores_the_heuristic_that_ran_and_proposes),
         cmocka_unit_test(test_a_lone_robot_applies_its_own_candidate_and_reports_it),
         cmocka_unit_test(test_an_agreed_heuristic_waits_while_the_running_one_is_locked),

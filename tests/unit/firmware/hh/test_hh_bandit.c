@@ -48,12 +48,22 @@ static void assert_binomial(unsigned count, unsigned n, double p)
 
 /* The tests from here to test_every_arm_ucb_... compute the v1 readings'
  * figures by hand (Eq. 4.3's θ on h, M stored, ĥ_0 = 1, index ties), so they
- * run on hh_bandit_legacy_config; the v2 readings have their own tests
- * below. */
-static void test_default_config_is_table_4_2_with_the_v2_readings(void **state)
+ * run on hh_bandit_legacy_config; the v2 and v3 readings have their own
+ * tests below. */
+static void test_default_config_is_table_4_2_with_the_v3_readings(void **state)
 {
     (void)state;
     const hh_bandit_config_t d = hh_bandit_default_config();
+    assert_true(d.theta == 0.29f && d.alpha == 0.99f && d.beta == 0.01f && d.gamma == 0.9f);
+    assert_false(d.theta_on_previous); /* Eq. 4.3 */
+    assert_true(d.ties_random && d.ucb_every_arm);
+    assert_true(d.initial_score == 1.0f && d.initial_jitter == 0.0f); /* §4.4.2: the same score */
+}
+
+static void test_v2_config_is_table_4_2_with_the_v2_readings(void **state)
+{
+    (void)state;
+    const hh_bandit_config_t d = hh_bandit_v2_config();
     assert_true(d.theta == 0.29f && d.alpha == 0.99f && d.beta == 0.01f && d.gamma == 0.9f);
     assert_true(d.theta_on_previous && d.ties_random && d.ucb_every_arm);
     assert_true(d.initial_score - d.initial_jitter == 0.0f); /* ĥ_0 ~ U[0, 1) */
@@ -406,7 +416,7 @@ static const uint8_t domain_reversed[DOMAIN_ARMS] = { 8, 7, 6, 5, 4, 3, 2, 1, 0 
 /* The v2 readings as controller/mab.c sets them for f in percent. */
 static hh_bandit_config_t domain_v2(void)
 {
-    hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_config_t c = hh_bandit_v2_config();
     c.initial_score = 25.0f; /* ĥ_0 ~ U[0, 50): f_max = 0.5 m/s · 100 % */
     c.initial_jitter = 25.0f;
     return c;
@@ -421,12 +431,17 @@ static void test_new_readings_concentrate_usage_within_50_pulls_and_old_do_not(v
     const domain_share_t rw2 = domain_run(&v2, HH_SELECT_RW, 50.0, domain_identity, 11u);
     const domain_share_t gr1 = domain_run(&v1, HH_SELECT_GR, 1.0, domain_identity, 12u);
     const domain_share_t gr2 = domain_run(&v2, HH_SELECT_GR, 50.0, domain_identity, 12u);
+    const hh_bandit_config_t v3 = hh_bandit_default_config(); /* ĥ_0 = 1 in percent units */
+    const domain_share_t rw3 = domain_run(&v3, HH_SELECT_RW, 50.0, domain_identity, 11u);
+    const domain_share_t gr3 = domain_run(&v3, HH_SELECT_GR, 50.0, domain_identity, 12u);
     print_message("pulls 26-50, mean of %u runs (uniform: best 0.111, top-3 0.333, bridging 0.222)\n",
                   DOMAIN_REPS);
     print_message("RW v1: best %.3f top-3 %.3f bridging %.3f | v2: best %.3f top-3 %.3f bridging %.3f\n",
                   rw1.best, rw1.top3, rw1.bridging, rw2.best, rw2.top3, rw2.bridging);
     print_message("GR v1: best %.3f top-3 %.3f bridging %.3f | v2: best %.3f top-3 %.3f bridging %.3f\n",
                   gr1.best, gr1.top3, gr1.bridging, gr2.best, gr2.top3, gr2.bridging);
+    print_message("v3: RW best %.3f top-3 %.3f bridging %.3f | GR best %.3f top-3 %.3f bridging %.3f\n",
+                  rw3.best, rw3.top3, rw3.bridging, gr3.best, gr3.top3, gr3.bridging);
     /* RW: p ∝ ĥ (Eq. 4.5) caps the best arm's share near its share of Σ f
      * (0.33 / 1.40 = 24 %, top three 57 %); the v2 readings must get most of
      * the way there within 50 pulls, v1 must not (it stays near uniform). */
@@ -441,9 +456,15 @@ static void test_new_readings_concentrate_usage_within_50_pulls_and_old_do_not(v
     assert_true(gr2.top3 >= 0.75);
     assert_true(gr2.bridging <= 0.05);
     assert_true(gr1.top3 < 0.70);
+    /* v3 (the default) as well as v2 on both methods. */
+    assert_true(rw3.best >= 0.17);
+    assert_true(rw3.top3 >= 0.45);
+    assert_true(rw3.bridging <= 0.12);
+    assert_true(gr3.top3 >= 0.75);
+    assert_true(gr3.bridging <= 0.05);
 }
 
-/* The same rewards per heuristic, the repository in reverse order: under v2
+/* The same rewards per heuristic, the repository in reverse order: under v2 and
  * usage per heuristic stays put (within 4 points, a few σ of 200 runs);
  * under v1 it moves with the order (ĥ_0 all 1.0, ties to the lowest index,
  * M = 0 on the first update: GR walks the repository in index order). */
@@ -451,18 +472,21 @@ static void test_permuting_the_arm_order_does_not_move_usage(void **state)
 {
     (void)state;
     const hh_bandit_config_t v1 = hh_bandit_legacy_config();
-    const hh_bandit_config_t v2 = domain_v2();
+    const hh_bandit_config_t now[2] = { domain_v2(), hh_bandit_default_config() };
     const hh_select_t sels[2] = { HH_SELECT_GR, HH_SELECT_RW };
-    for (unsigned s = 0; s < 2u; ++s) {
-        const domain_share_t a = domain_run(&v2, sels[s], 50.0, domain_identity, 21u);
-        const domain_share_t b = domain_run(&v2, sels[s], 50.0, domain_reversed, 22u);
-        double worst = 0.0;
-        for (unsigned h = 0; h < DOMAIN_ARMS; ++h) {
-            const double d = fabs(a.per_heuristic[h] - b.per_heuristic[h]);
-            worst = d > worst ? d : worst;
+    for (unsigned v = 0; v < 2u; ++v) {
+        for (unsigned s = 0; s < 2u; ++s) {
+            const domain_share_t a = domain_run(&now[v], sels[s], 50.0, domain_identity, 21u);
+            const domain_share_t b = domain_run(&now[v], sels[s], 50.0, domain_reversed, 22u);
+            double worst = 0.0;
+            for (unsigned h = 0; h < DOMAIN_ARMS; ++h) {
+                const double d = fabs(a.per_heuristic[h] - b.per_heuristic[h]);
+                worst = d > worst ? d : worst;
+            }
+            print_message("%s v%u: largest usage change on reversing the order %.3f\n",
+                          s == 0u ? "GR" : "RW", v + 2u, worst);
+            assert_true(worst <= 0.04);
         }
-        print_message("%s v2: largest usage change on reversing the order %.3f\n", s == 0u ? "GR" : "RW", worst);
-        assert_true(worst <= 0.04);
     }
     const domain_share_t a = domain_run(&v1, HH_SELECT_GR, 1.0, domain_identity, 21u);
     const domain_share_t b = domain_run(&v1, HH_SELECT_GR, 1.0, domain_reversed, 22u);
@@ -475,7 +499,7 @@ static void test_permuting_the_arm_order_does_not_move_usage(void **state)
     assert_true(worst > 0.10); /* the test tells the readings apart */
 }
 
-/* v2's GR takes each tied arm about equally often; v1's the lowest index. */
+/* v2's and v3's GR takes each tied arm about equally often; v1's the lowest index. */
 static void test_gr_breaks_ties_uniformly_at_random(void **state)
 {
     (void)state;
@@ -521,7 +545,7 @@ static void test_gr_breaks_ties_uniformly_at_random(void **state)
 static void test_v2_scores_follow_alg_3_line_8_by_hand(void **state)
 {
     (void)state;
-    hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_config_t c = hh_bandit_v2_config();
     c.initial_jitter = 0.0f; /* a known ĥ_0 = 0.5 */
     hh_bandit_t b;
     hh_bandit_init(&b, &c, 3u, 0u);
@@ -536,10 +560,36 @@ static void test_v2_scores_follow_alg_3_line_8_by_hand(void **state)
     assert_float_equal(hh_bandit_value(&b, 0u), HH_BANDIT_UNTRIED_VALUE, 0.0f);
 }
 
+/* Eq. 4.3 by hand with v3's equal ĥ_0 = 1: ĥ = θ(α f + β f^ij) + (1-θ) ĥ_prev,
+ * M at selection. */
+static void test_v3_scores_follow_eq_4_3_by_hand(void **state)
+{
+    (void)state;
+    hh_bandit_config_t c = hh_bandit_default_config();
+    hh_bandit_t b;
+    hh_bandit_init(&b, &c, 3u, 12345u);
+    for (uint8_t i = 0; i < 3u; ++i) {
+        assert_float_equal(hh_bandit_score(&b, i), 1.0f, 0.0f); /* whatever the word */
+    }
+    hh_bandit_update(&b, &c, 1u, 8.0f);
+    /* No previous heuristic: ĥ1 = .29·(.99·8) + .71·1 = 3.0068. */
+    assert_float_equal(hh_bandit_score(&b, 1u), 3.0068f, 1e-5f);
+    hh_bandit_update(&b, &c, 2u, 4.0f);
+    /* After arm 1: f^21 = 4; ĥ2 = .29·(.99·4 + .01·4) + .71·1 = 1.87. */
+    assert_float_equal(hh_bandit_score(&b, 2u), 1.87f, 1e-5f);
+    hh_bandit_update(&b, &c, 1u, 8.0f);
+    /* Arm 1 again after 2: f^12 = 8; ĥ1 = .29·(.99·8 + .01·8) + .71·3.0068. */
+    assert_float_equal(hh_bandit_score(&b, 1u), 0.29f * 8.0f + 0.71f * 3.0068f, 1e-4f);
+    /* Values add γ M with today's counts (3 uses): arm 2 used once. */
+    assert_float_equal(hh_bandit_value(&b, 2u), 1.87f + 0.9f * sqrtf(2.0f * logf(3.0f)), 1e-5f);
+    assert_float_equal(hh_bandit_value(&b, 0u), HH_BANDIT_UNTRIED_VALUE, 0.0f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_default_config_is_table_4_2_with_the_v2_readings),
+        cmocka_unit_test(test_default_config_is_table_4_2_with_the_v3_readings),
+        cmocka_unit_test(test_v2_config_is_table_4_2_with_the_v2_readings),
         cmocka_unit_test(test_legacy_config_is_table_4_2_with_the_v1_readings),
         cmocka_unit_test(test_init_gives_every_arm_the_same_score_and_no_uses),
         cmocka_unit_test(test_init_jitter_stays_within_bounds_and_follows_the_word),
@@ -552,6 +602,7 @@ int main(void)
         cmocka_unit_test(test_learner_solves_a_gaussian_four_armed_bandit),
         cmocka_unit_test(test_every_arm_ucb_tries_each_heuristic_first_and_adds_m_at_selection),
         cmocka_unit_test(test_v2_scores_follow_alg_3_line_8_by_hand),
+        cmocka_unit_test(test_v3_scores_follow_eq_4_3_by_hand),
         cmocka_unit_test(test_gr_breaks_ties_uniformly_at_random),
         cmocka_unit_test(test_new_readings_concentrate_usage_within_50_pulls_and_old_do_not),
         cmocka_unit_test(test_permuting_the_arm_order_does_not_move_usage),

@@ -113,7 +113,7 @@ static void assert_bandit_config_equal(const hh_bandit_config_t *a, const hh_ban
 }
 
 /* readings=v1 is every field of today's bandit (hh_bandit_legacy_config, f
- * over V_max, ucb=ran); v2 is the default; an explicit ucb= applies over the
+ * over V_max, ucb=ran); v3 is the default; an explicit ucb= applies over the
  * bundle whichever comes first. */
 static void test_readings_select_the_bundle_and_ucb_applies_over_it(void **state)
 {
@@ -126,12 +126,20 @@ static void test_readings_select_the_bundle_and_ucb_applies_over_it(void **state
     assert_bandit_config_equal(&cfg.mab.bandit, &v1);
     assert_true(cfg.mab.reward_scale_mps == HAL_V_MAX_MPS);
 
-    assert_int_equal(parse("mab", &cfg, why), CONTROLLER_SPEC_OK); /* the default is v2 */
+    assert_int_equal(parse("mab", &cfg, why), CONTROLLER_SPEC_OK); /* the default is v3 */
+    assert_int_equal(ctrl_mab_readings_of(&cfg.mab), CTRL_MAB_READINGS_V3);
+    const hh_bandit_config_t v3 = hh_bandit_default_config();
+    assert_bandit_config_equal(&cfg.mab.bandit, &v3);
+    assert_true(!cfg.mab.bandit.theta_on_previous && cfg.mab.bandit.ties_random && cfg.mab.bandit.ucb_every_arm);
+    assert_true(cfg.mab.reward_scale_mps == CTRL_MAB_PERCENT_SCALE_MPS);
+    assert_true(cfg.mab.bandit.initial_score == 1.0f && cfg.mab.bandit.initial_jitter == 0.0f);
+
+    assert_int_equal(parse("mab:readings=v2", &cfg, why), CONTROLLER_SPEC_OK);
     assert_int_equal(ctrl_mab_readings_of(&cfg.mab), CTRL_MAB_READINGS_V2);
     assert_true(cfg.mab.bandit.theta_on_previous && cfg.mab.bandit.ties_random && cfg.mab.bandit.ucb_every_arm);
     assert_true(cfg.mab.reward_scale_mps == CTRL_MAB_PERCENT_SCALE_MPS);
     assert_true(cfg.mab.bandit.initial_score == 25.0f && cfg.mab.bandit.initial_jitter == 25.0f);
-    assert_true(cfg.mab.bandit.theta == 0.29f && cfg.mab.bandit.gamma == 0.9f); /* Table 4.2 in both */
+    assert_true(cfg.mab.bandit.theta == 0.29f && cfg.mab.bandit.gamma == 0.9f); /* Table 4.2 in all */
 
     assert_int_equal(parse("mab:ucb=all:readings=v1", &cfg, why), CONTROLLER_SPEC_OK);
     assert_int_equal(ctrl_mab_readings_of(&cfg.mab), CTRL_MAB_READINGS_V1);
@@ -169,9 +177,9 @@ static void test_every_error_has_the_simulators_text(void **state)
     expect_error("random:7", "'7' is not a heuristic set (9, 8, 5 or a comma list of names)");
     expect_error("random:exploring,", "'exploring,' is not a heuristic set (9, 8, 5 or a comma list of names)");
     expect_error("mab:xx", "mab: 'xx' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                           "heuristic set (9, 8, 5 or a comma list of names), gamma=G, ucb=ran|all or readings=v1|v2");
+                           "heuristic set (9, 8, 5 or a comma list of names), gamma=G, ucb=ran|all or readings=v1|v2|v3");
     expect_error("mab:", "mab: '' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                         "heuristic set (9, 8, 5 or a comma list of names), gamma=G, ucb=ran|all or readings=v1|v2");
+                         "heuristic set (9, 8, 5 or a comma list of names), gamma=G, ucb=ran|all or readings=v1|v2|v3");
     expect_error("mab:rw:gr", "mab: two selection methods given ('gr')");
     expect_error("mab:vote:maxsum", "mab: two decision methods given ('maxsum')");
     expect_error("mab:9:5", "mab: two heuristic sets given ('5')");
@@ -179,8 +187,8 @@ static void test_every_error_has_the_simulators_text(void **state)
     expect_error("mab:ucb=all:ucb=ran", "mab: two ucb readings given ('ucb=ran')");
     expect_error("mab:gamma=1:gamma=2", "mab: two gammas given ('gamma=2')");
     expect_error("mab:readings=v1:readings=v2", "mab: two readings bundles given ('readings=v2')");
-    expect_error("mab:readings=v3", "mab: 'readings=v3': readings must be v1 or v2");
-    expect_error("mab:readings=", "mab: 'readings=': readings must be v1 or v2");
+    expect_error("mab:readings=v4", "mab: 'readings=v4': readings must be v1, v2 or v3");
+    expect_error("mab:readings=", "mab: 'readings=': readings must be v1, v2 or v3");
     expect_error("mab:gamma=-1", "mab: 'gamma=-1': gamma must be a number in [0, 10]");
     expect_error("mab:gamma=x", "mab: 'gamma=x': gamma must be a number in [0, 10]");
     expect_error("mab:gamma=", "mab: 'gamma=': gamma must be a number in [0, 10]");
@@ -209,7 +217,7 @@ static void test_spec_length_plus_extra_holds_any_message(void **state)
     assert_non_null(why);
     robot_config_t cfg = robot_default_config();
     assert_int_equal(controller_spec_parse(spec, &cfg, why, cap), CONTROLLER_SPEC_INVALID);
-    assert_non_null(strstr(why, "ucb=ran|all or readings=v1|v2")); /* the end arrived */
+    assert_non_null(strstr(why, "ucb=ran|all or readings=v1|v2|v3")); /* the end arrived */
     free(why);
 }
 
@@ -261,14 +269,16 @@ static void test_format_writes_the_canonical_spec(void **state)
     assert_int_equal(parse("random:circling,exploring", &cfg, why), CONTROLLER_SPEC_OK);
     expect_format(&cfg, "random:circling,exploring");
     assert_int_equal(parse("mab", &cfg, why), CONTROLLER_SPEC_OK);
-    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v2"); /* Table 4.2's γ, v2 */
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v3"); /* Table 4.2's γ, v3 */
     assert_int_equal(parse("mab:rw:vote:9:ucb=ran:gamma=0.5", &cfg, why), CONTROLLER_SPEC_OK);
-    expect_format(&cfg, "mab:rw:vote:9:gamma=0.5:ucb=ran:readings=v2");
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.5:ucb=ran:readings=v3");
+    assert_int_equal(parse("mab:rw:vote:9:readings=v2", &cfg, why), CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v2");
     assert_int_equal(parse("mab:gr:maxmin:8:gamma=10:readings=v1", &cfg, why), CONTROLLER_SPEC_OK);
     expect_format(&cfg, "mab:gr:maxmin:8:gamma=10:ucb=ran:readings=v1");
     assert_int_equal(parse("mab:sr:maxsum:exploring,circling,neighbourhood:gamma=0.000000001", &cfg, why),
                      CONTROLLER_SPEC_OK);
-    expect_format(&cfg, "mab:sr:maxsum:exploring,circling,neighbourhood:gamma=0.000000001:ucb=all:readings=v2");
+    expect_format(&cfg, "mab:sr:maxsum:exploring,circling,neighbourhood:gamma=0.000000001:ucb=all:readings=v3");
 }
 
 /* The controller fields the spec names compare equal after a round trip. */
@@ -298,7 +308,8 @@ static void test_parse_of_format_gives_back_the_controller(void **state)
                             "mab:gr:maxsum:9", "mab:rw:maxsum:5", "mab:gr:vote:8",
                             "mab:rw:vote:9:ucb=all:gamma=0.5", "mab:gamma=0.1", "mab:gamma=3.333333333",
                             "mab:gamma=9.999999999", "mab:gamma=0.000123457:flocking,circling",
-                            "mab:readings=v1", "mab:readings=v1:ucb=all", "mab:ucb=ran:readings=v2:gr" };
+                            "mab:readings=v1", "mab:readings=v1:ucb=all", "mab:ucb=ran:readings=v2:gr",
+                            "mab:readings=v3:ucb=ran" };
     for (size_t i = 0; i < sizeof specs / sizeof specs[0]; ++i) {
         robot_config_t first, again;
         char why[WHY_CAP], text[CONTROLLER_SPEC_TEXT_MAX], text_again[CONTROLLER_SPEC_TEXT_MAX];
@@ -405,9 +416,9 @@ static void test_every_controller_takes_a_trailing_reward_reading(void **state)
     assert_int_equal(cfg.controller, ROBOT_CTRL_MAB);
     assert_int_equal(cfg.mab.decision.select, HH_SELECT_GR);
     assert_int_equal(cfg.reward.motion, REWARD_MOTION_GPS_STEP);
-    expect_format(&cfg, "mab:gr:maxsum:9:gamma=0.9:ucb=all:readings=v2:reward=gps");
+    expect_format(&cfg, "mab:gr:maxsum:9:gamma=0.9:ucb=all:readings=v3:reward=gps");
     assert_int_equal(parse("mab:reward=odometry_gps", &cfg, why), CONTROLLER_SPEC_OK);
-    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v2"); /* the default is not written */
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v3"); /* the default is not written */
 
     /* Without the option the caller's reading stays. */
     cfg = robot_default_config();

@@ -390,7 +390,7 @@ static void test_mab_credits_a_heuristic_only_with_its_own_part_of_the_interval(
     if (robot.bhv.id != BHV_EXPLORING) {
         assert_true(robot_select_heuristic(&robot, BHV_EXPLORING));
     }
-    hh_bandit_set_score(&robot.ctrl.state.mab.bandit, 1u, 5.0f); /* Greedy will pick Neighbourhood Search (v2: untried, so first) */
+    hh_bandit_set_score(&robot.ctrl.state.mab.bandit, 1u, 5.0f); /* Greedy will pick Neighbourhood Search (v3: untried, so first) */
     /* The robot covers dirty ground at 0.5 m/s (f = V_max: 1.0 once
      * normalised) except while it runs Exploring in the second interval:
      * from the decision point (10 s) to the lone decision's end it stands. */
@@ -409,17 +409,17 @@ static void test_mab_credits_a_heuristic_only_with_its_own_part_of_the_interval(
     assert_true(switched_ms > 10000u && switched_ms <= 10500u); /* one 256 ms reply window, alone */
     assert_int_equal(hh_bandit_uses(&robot.ctrl.state.mab.bandit, 1u), 1u);
     /* Neighbourhood Search is credited with f over its own ~9.7 s, not over
-     * the whole interval (~0.97 of it). Under the default (v2) readings f is
+     * the whole interval (~0.97 of it). Under the default (v3) readings f is
      * Eq. 3.4 in percent (controller/mab.h): 0.5 m/s · 100 % = 50, and the
-     * score is Alg. 3 line 8 with M at selection, not stored:
-     * ĥ = 0.29·5 + 0.71·(α f + β f^ij), f^ij = f (its first time after
+     * score is Eq. 4.3 with M at selection, not stored:
+     * ĥ = 0.29·(α f + β f^ij) + 0.71·5, f^ij = f (its first time after
      * Exploring). (v1's expectation was 0.29·(α + β + γ M) + 0.71·5 with
      * f = 1.) */
     const float f = HAL_V_MAX_MPS / CTRL_MAB_PERCENT_SCALE_MPS;
-    const float want = 0.29f * 5.0f + 0.71f * (0.99f * f + 0.01f * f);
+    const float want = 0.29f * (0.99f * f + 0.01f * f) + 0.71f * 5.0f;
     assert_float_equal(hh_bandit_score(&robot.ctrl.state.mab.bandit, 1u), want, 0.1f);
     const float whole_f = f * (float)(20000u - switched_ms) / 10000.0f;
-    const float whole = 0.29f * 5.0f + 0.71f * whole_f;
+    const float whole = 0.29f * whole_f + 0.71f * 5.0f;
     assert_true(fabsf(hh_bandit_score(&robot.ctrl.state.mab.bandit, 1u) - whole) > 0.25f);
 }
 
