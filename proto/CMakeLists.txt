@@ -19,6 +19,7 @@ swarmhh_lcm_generate(swarmhh_proto_types
     telemetry/robot_led_t.lcm
     telemetry/robot_heuristic_t.lcm
     telemetry/interval_reward_t.lcm
-    telemetry/group_decision_t.lcm)
+    telemetry/group_decision_t.lcm
+    telemetry/group_lead_t.lcm)
 
 add_subdirectory(frame)

@@ -18,6 +18,7 @@ add_library(swarmhh_sim STATIC
   sim/sim_robot.cpp
   sim/world.cpp
   sim/interval_metrics.cpp
+  sim/decision_tracker.cpp
   sim/simulation.cpp
   ${PROJECT_SOURCE_DIR}/hal/sim/hal_sim.cpp
 )

@@ -37,14 +37,15 @@ typedef struct ctrl_env {
 
 /* A group decision as this robot saw it end, for the robot's telemetry
  * (swarmhh_telemetry_group_decision_t): the agreed heuristic, the method
- * (hh_decide_t), how the robot came to it (ROLE_*), the proposals made and
- * the time from its start to agreement. */
+ * (hh_decide_t), how the robot came to it (ROLE_*), the proposals made,
+ * the time from its start to agreement and whose decision it was. */
 typedef struct ctrl_decision {
     bhv_id_t heuristic;
     uint8_t method;
     uint8_t role;
-    uint8_t rounds;
+    uint16_t rounds;
     uint32_t consensus_ms;
+    uint16_t leader_id;
 } ctrl_decision_t;
 
 /* A controller's answer at a tick or an interval's end. */
@@ -53,6 +54,8 @@ typedef struct ctrl_answer {
     bhv_id_t next;
     bool decided;               /* a group decision ended: report `decision` */
     ctrl_decision_t decision;
+    bool lead_changed;          /* this robot began (leading) or stopped leading a group decision */
+    bool leading;
 } ctrl_answer_t;
 
 /* What a controller has done since init, for a console or a test. */

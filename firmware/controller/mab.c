@@ -79,6 +79,7 @@ static bhv_id_t mab_init(void *state, const ctrl_env_t *env)
     m->rx_refused = 0u;
     m->tx_failed = 0u;
     m->decisions = 0u;
+    m->leading = false;
     const uint8_t arm = hh_bandit_select(&m->bandit, env->mab->decision.select, hal_random_u32(env->hal));
     return env->set->ids[arm];
 }
@@ -150,7 +151,17 @@ static void mab_step(void *state, const ctrl_env_t *env, bool locked, uint32_t n
                                            .method = (uint8_t)env->mab->decision.decide,
                                            .role = (uint8_t)r.how,
                                            .rounds = r.rounds,
-                                           .consensus_ms = r.consensus_ms };
+                                           .consensus_ms = r.consensus_ms,
+                                           .leader_id = r.leader };
+    }
+    /* A lead begun at an interval end shows here at the next tick (unless it
+     * was given up within that tick); one still open at a run's end is a
+     * decision the run censored. */
+    const bool leading = hh_decision_state(&m->decision) == HH_DECISION_LEADING;
+    if (leading != m->leading) {
+        m->leading = leading;
+        out->lead_changed = true;
+        out->leading = leading;
     }
     if (m->pending && !locked) {
         m->pending = false;

@@ -71,6 +71,7 @@ typedef struct ctrl_mab {
     uint32_t rx_refused;          /* HH frames that were not for this set (or malformed) */
     uint32_t tx_failed;           /* messages the radio queue refused */
     uint32_t decisions;           /* results taken */
+    bool leading;                 /* leading a decision, as last reported (ctrl_answer_t.lead_changed) */
 } ctrl_mab_t;
 
 ctrl_mab_config_t ctrl_mab_default_config(void);

@@ -307,6 +307,7 @@ void hh_decision_start(hh_decision_t *d, const hh_bandit_t *b, float weight, uin
     d->finals_left = 0u;
     d->weight = hh_sanitise(weight);
     d->round = 1u;
+    d->forced = false;
     d->candidate = hh_bandit_select(b, d->cfg.select, random_word); /* H_c, Alg. 3 line 9 */
     hh_begin_round(d, b, now_ms);
     hh_push_lead(d, b);
@@ -374,6 +375,7 @@ static void hh_close_window(hh_decision_t *d, const hh_bandit_t *b, uint32_t now
          * max_rounds rejected rounds the candidate is forced. */
         if (hh_group_accepts(d->accepts, d->answers, d->cfg.delta) ||
             d->round >= d->cfg.max_rounds) {
+            d->forced = !hh_group_accepts(d->accepts, d->answers, d->cfg.delta);
             hh_decide(d, d->candidate, now_ms);
             return;
         }
@@ -439,11 +441,15 @@ bool hh_decision_take(hh_decision_t *d, hh_decision_result_t *r)
     const bool own = d->adopted_ranked && d->adopted_id == d->self_id;
     /* Score exchange counts the leader's own row among the answers. */
     const uint8_t peers = own && !hh_voting(d) && d->answers > 0u ? (uint8_t)(d->answers - 1u) : d->answers;
+    /* Forced only if it led this result (own) by the cap: Eq. 4.6 unmet
+     * over ≥ 1 reply (no replies at all meets it vacuously: ALONE). */
     r->how = !d->adopted_ranked ? HH_RESULT_ALONE
              : !own             ? HH_RESULT_ADOPTED
+             : d->forced        ? HH_RESULT_FORCED
              : peers > 0u       ? HH_RESULT_LED
                                 : HH_RESULT_ALONE;
     r->rounds = own ? (hh_voting(d) ? d->round : 1u) : 0u;
+    r->leader = d->adopted_id;
     return hh_decision_take_result(d, &r->heuristic, &r->consensus_ms);
 }
 
@@ -452,7 +458,7 @@ hh_decision_state_t hh_decision_state(const hh_decision_t *d)
     return d->state;
 }
 
-uint8_t hh_decision_round(const hh_decision_t *d)
+uint16_t hh_decision_round(const hh_decision_t *d)
 {
     return d->round;
 }

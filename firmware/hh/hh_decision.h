@@ -38,8 +38,9 @@
  *  - The leader collects answers for reply_window_ms (one answer per peer
  *    and round: duplicates don't count). VOTE: Eq. 4.6 accepts → FINAL; it
  *    rejects → re-select and PROPOSE again, a new round; after max_rounds
- *    rejected rounds the current candidate is forced (FINAL). No replies at
- *    all → Eq. 4.6 is vacuously met and the robot decides alone. Score modes:
+ *    rejected rounds the current candidate is forced (FINAL), and the result
+ *    says so (HH_RESULT_FORCED: the cap decided, not the group). No replies
+ *    at all → Eq. 4.6 is vacuously met and the robot decides alone. Score modes:
  *    Eq. 4.7 / 4.8 over the rows held (its own included) → FINAL. FINAL is
  *    broadcast final_repeats times, one per tick, against loss.
  *  - After a decision a robot settles for settle_ms: a FINAL of a different
@@ -104,7 +105,7 @@ typedef struct hh_decision_config {
     uint32_t reply_window_ms;  /* a leader's collection time per round */
     uint32_t give_up_ms;       /* follower: silence from the leader before falling back */
     uint32_t settle_ms;        /* after a result: only higher-ranked robots may change it */
-    uint8_t max_rounds;        /* VOTE rounds before the candidate is forced */
+    uint16_t max_rounds;       /* VOTE rounds before the candidate is forced, ≥ 1 */
     uint8_t final_repeats;     /* FINAL broadcasts, one per call, ≥ 1 */
 } hh_decision_config_t;
 
@@ -121,7 +122,8 @@ typedef struct hh_decision {
     hh_decision_state_t state;
     uint32_t started_ms;       /* this robot's start, or its first lead heard */
     /* Leading */
-    uint8_t round;             /* 1-based VOTE round */
+    uint16_t round;            /* 1-based VOTE round */
+    bool forced;               /* the last decision hit max_rounds with Eq. 4.6 unmet */
     uint8_t candidate;
     float weight;              /* own weight, sanitised */
     uint32_t deadline_ms;      /* end of the current reply window */
@@ -177,11 +179,15 @@ void hh_decision_tick(hh_decision_t *d, const hh_bandit_t *b, uint32_t now_ms,
 /* Next outbound message, oldest first; false when none. */
 bool hh_decision_pop(hh_decision_t *d, hh_msg_t *out);
 
-/* How a robot came to a result (for the consensus times of Table 7.3). */
+/* How a robot came to a result (for the consensus times of Table 7.3). The
+ * values are the telemetry's group_decision_t ROLE_* (robot layer). */
 typedef enum hh_result_how {
-    HH_RESULT_LED = 0,   /* it led and heard at least one peer */
+    HH_RESULT_LED = 0,   /* it led, heard at least one peer and the group agreed:
+                            Eq. 4.6 met (VOTE) or Eq. 4.7 / 4.8 over ≥ 1 peer row */
     HH_RESULT_ADOPTED,   /* it adopted a peer's FINAL */
     HH_RESULT_ALONE,     /* it led and heard nobody, or a wait timed out into its own selection */
+    HH_RESULT_FORCED,    /* VOTE: it led, max_rounds rounds were rejected, and the
+                            last candidate was imposed; not an agreement */
     HH_RESULT_HOW_COUNT
 } hh_result_how_t;
 
@@ -189,7 +195,9 @@ typedef struct hh_decision_result {
     uint8_t heuristic;
     uint32_t consensus_ms;   /* from this robot's start (or first lead heard) to the result */
     hh_result_how_t how;
-    uint8_t rounds;          /* VOTE rounds this robot led (1 for score exchange, 0 if it followed) */
+    uint16_t rounds;         /* VOTE rounds this robot led (1 for score exchange, 0 if it followed) */
+    uint16_t leader;         /* whose decision: its own id when it led or fell back
+                                (ALONE), the FINAL's sender when it adopted */
 } hh_decision_result_t;
 
 /* The result as hh_decision_take_result gives it, with how it came about. */
@@ -201,7 +209,7 @@ bool hh_decision_take(hh_decision_t *d, hh_decision_result_t *r);
 bool hh_decision_take_result(hh_decision_t *d, uint8_t *heuristic, uint32_t *consensus_ms);
 
 hh_decision_state_t hh_decision_state(const hh_decision_t *d);
-uint8_t hh_decision_round(const hh_decision_t *d);     /* VOTE round while leading */
+uint16_t hh_decision_round(const hh_decision_t *d);    /* VOTE round while leading */
 uint32_t hh_decision_dropped(const hh_decision_t *d);  /* outbox overflows */
 
 #endif /* SWARMHH_FIRMWARE_HH_HH_DECISION_H */

@@ -76,6 +76,8 @@ static const char *const reward_words[REWARD_MOTION_COUNT] = {
 #define SPEC_UCB_RAN "ucb=ran"
 #define SPEC_READINGS "readings="
 #define SPEC_GAMMA "gamma="
+#define SPEC_ROUNDS "rounds="
+#define SPEC_ROUNDS_MAX 65535u /* hh_decision_config_t.max_rounds is a uint16_t */
 #define SPEC_GAMMA_MAX 10.0f        /* γ's range is [0, SPEC_GAMMA_MAX] */
 #define SPEC_DECIMALS_MAX 9u        /* digits after a decimal point */
 #define SPEC_MANTISSA_MAX 100000000000ull /* 10^11: above it, any decimal exceeds SPEC_GAMMA_MAX */
@@ -296,6 +298,7 @@ typedef struct spec_fields {
     ctrl_mab_config_t mab;
     int readings; /* a ctrl_mab_readings_t, or -1: not given */
     int ucb_all;  /* 1 ucb=all, 0 ucb=ran, -1 not given: applied over readings */
+    uint32_t rounds; /* rounds=N: voting's cap, 1..SPEC_ROUNDS_MAX; 0 not given */
 } spec_fields_t;
 
 static bool parse_fixed(const char *name, spec_fields_t *f, spec_text_t *why)
@@ -379,6 +382,28 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
             text_str(why, "': readings must be v1 or v2");
             return false;
         }
+    } else if (n >= strlen(SPEC_ROUNDS) && memcmp(opt, SPEC_ROUNDS, strlen(SPEC_ROUNDS)) == 0) {
+        bool had = f->rounds != 0u;
+        if (!once(&had, "rounds cap", opt, n, why)) {
+            return false;
+        }
+        /* Digits only, no sign or spaces; the value bounds the digits read. */
+        uint32_t r = 0u;
+        size_t i = strlen(SPEC_ROUNDS);
+        bool ok = i < n;
+        for (; ok && i < n; ++i) {
+            ok = opt[i] >= '0' && opt[i] <= '9';
+            r = ok ? r * 10u + (uint32_t)(opt[i] - '0') : r;
+            ok = ok && r <= SPEC_ROUNDS_MAX;
+        }
+        if (!ok || r < 1u) {
+            text_str(why, "mab: '");
+            text_mem(why, opt, n);
+            text_str(why, "': rounds (voting's cap on rejected rounds before the candidate is forced) "
+                          "must be a whole number in [1, 65535]");
+            return false;
+        }
+        f->rounds = r;
     } else if (n >= gamma_len && memcmp(opt, SPEC_GAMMA, gamma_len) == 0) {
         if (!once(&have[HAVE_GAMMA], "gamma", opt, n, why)) {
             return false;
@@ -407,7 +432,7 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
             text_str(why, "mab: '");
             text_mem(why, opt, n);
             text_str(why, "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                          "heuristic set (" SPEC_SET_FORMS "), gamma=G, ucb=ran|all or readings=v1|v2");
+                          "heuristic set (" SPEC_SET_FORMS "), gamma=G, ucb=ran|all, readings=v1|v2 or rounds=N");
             return false;
         }
     }
@@ -437,6 +462,13 @@ static bool parse_mab(const char *options, spec_fields_t *f, spec_text_t *why)
     }
     if (f->ucb_all >= 0) {
         f->mab.bandit.ucb_every_arm = f->ucb_all == 1;
+    }
+    if (f->rounds != 0u) { /* only voting has rounds (§4.2.4); score exchange has one window */
+        if (f->mab.decision.decide != HH_DECIDE_VOTE) {
+            text_str(why, "mab: rounds=N caps voting's rounds; maxsum and maxmin decide in one window");
+            return false;
+        }
+        f->mab.decision.max_rounds = (uint16_t)f->rounds;
     }
     if (f->set.count > HH_BANDIT_ARMS_MAX) {
         text_str(why, "mab: a set of more than 16 heuristics");
@@ -554,6 +586,21 @@ bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
             if (ok) {
                 text_str(&t, ":" SPEC_READINGS);
                 text_str(&t, readings_words[r]);
+            }
+        }
+        /* Voting's rounds cap, when it is not the default. */
+        if (ok && d->decide == HH_DECIDE_VOTE && d->max_rounds != hh_decision_default_config().max_rounds) {
+            char digits[8];
+            size_t k = sizeof digits;
+            uint32_t v = d->max_rounds;
+            ok = v >= 1u;
+            do {
+                digits[--k] = (char)('0' + v % 10u);
+                v /= 10u;
+            } while (v > 0u && k > 0u);
+            if (ok) {
+                text_str(&t, ":" SPEC_ROUNDS);
+                text_mem(&t, digits + k, sizeof digits - k);
             }
         }
     }

@@ -26,6 +26,12 @@
  *                                            on ĥ_prev, ĥ_0 random, random
  *                                            ties, f in %, ucb=all); an
  *                                            explicit ucb= applies over it
+ *                     rounds=N               vote only: rejected rounds
+ *                                            before the candidate is forced
+ *                                            (hh_decision.h max_rounds), a
+ *                                            whole number in [1, 65535];
+ *                                            default 32, written back only
+ *                                            when not 32
  *                   in any order, each kind at most once. Defaults: rw,
  *                   vote, 9; γ, the readings and the UCB reading as the
  *                   caller's config had them (robot_default_config: Table
@@ -59,8 +65,9 @@
 
 /* Longest canonical text controller_spec_format writes, NUL included:
  * "mab:" "rw:" "maxsum:", a set of BHV_SET_MAX names with commas,
- * ":gamma=10.123456789", ":ucb=ran", ":readings=v1" and ":reward=odometry_gps". */
-#define CONTROLLER_SPEC_TEXT_MAX (4u + 3u + 7u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 19u + 8u + 12u + 20u + 1u)
+ * ":gamma=10.123456789", ":ucb=ran", ":readings=v1", ":rounds=65535" and
+ * ":reward=odometry_gps". */
+#define CONTROLLER_SPEC_TEXT_MAX (4u + 3u + 7u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 19u + 8u + 12u + 14u + 20u + 1u)
 
 typedef enum controller_spec_result {
     CONTROLLER_SPEC_OK = 0,     /* cfg's controller fields hold the spec */

@@ -193,8 +193,10 @@ static void switch_to(robot_t *robot, bhv_id_t next, const bhv_ctx_t *ctx, uint3
 static void apply_answer(robot_t *robot, const ctrl_answer_t *a, const bhv_ctx_t *ctx, uint32_t now_ms)
 {
     if (a->decided) {
-        telemetry_group_decision(robot->hal, now_ms, a->decision.heuristic, a->decision.method, a->decision.role,
-                                 a->decision.rounds, a->decision.consensus_ms);
+        telemetry_group_decision(robot->hal, now_ms, &a->decision);
+    }
+    if (a->lead_changed) {
+        telemetry_group_lead(robot->hal, now_ms, robot->cfg.mab.decision.decide, a->leading);
     }
     if (a->apply) {
         switch_to(robot, a->next, ctx, now_ms);

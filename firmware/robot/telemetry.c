@@ -3,6 +3,7 @@
 
 #include "swarmhh/proto/payload.h"
 #include "swarmhh_telemetry_group_decision_t.h"
+#include "swarmhh_telemetry_group_lead_t.h"
 #include "swarmhh_telemetry_interval_reward_t.h"
 #include "swarmhh_telemetry_robot_heuristic_t.h"
 #include "swarmhh/proto/frame.h"
@@ -44,17 +45,28 @@ void telemetry_interval_reward(const hal_t *hal, const reward_interval_t *done)
     emit(hal, PROTO_TYPE_INTERVAL_REWARD, &m);
 }
 
-void telemetry_group_decision(const hal_t *hal, uint32_t now_ms, bhv_id_t id, uint8_t method, uint8_t role,
-                              uint8_t rounds, uint32_t consensus_ms)
+void telemetry_group_decision(const hal_t *hal, uint32_t now_ms, const ctrl_decision_t *d)
 {
     swarmhh_telemetry_group_decision_t m = {
         .time_ms = (int64_t)now_ms,
         .robot_id = (int16_t)hal_robot_id(hal),
-        .heuristic = (int8_t)id,
-        .method = (int8_t)method,
-        .role = (int8_t)role,
-        .rounds = (int8_t)(rounds > 127u ? 127u : rounds),
-        .consensus_ms = (int32_t)(consensus_ms > 0x7FFFFFFFu ? 0x7FFFFFFFu : consensus_ms),
+        .heuristic = (int8_t)d->heuristic,
+        .method = (int8_t)d->method,
+        .role = (int8_t)d->role,
+        .rounds = (int16_t)(d->rounds > 0x7FFFu ? 0x7FFFu : d->rounds),
+        .consensus_ms = (int32_t)(d->consensus_ms > 0x7FFFFFFFu ? 0x7FFFFFFFu : d->consensus_ms),
+        .leader_id = (int16_t)d->leader_id,
     };
     emit(hal, PROTO_TYPE_GROUP_DECISION, &m);
+}
+
+void telemetry_group_lead(const hal_t *hal, uint32_t now_ms, uint8_t method, bool leading)
+{
+    swarmhh_telemetry_group_lead_t m = {
+        .time_ms = (int64_t)now_ms,
+        .robot_id = (int16_t)hal_robot_id(hal),
+        .method = (int8_t)method,
+        .leading = leading ? 1 : 0,
+    };
+    emit(hal, PROTO_TYPE_GROUP_LEAD, &m);
 }

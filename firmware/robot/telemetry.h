@@ -7,6 +7,7 @@
 #include <stdint.h>
 
 #include "behaviours/heuristic.h"
+#include "controller/controller_ops.h"
 #include "robot/reward.h"
 #include "swarmhh/hal/hal.h"
 
@@ -19,8 +20,11 @@ void telemetry_interval_reward(const hal_t *hal, const reward_interval_t *done);
 /* A group decision as this robot saw it end
  * (swarmhh_telemetry_group_decision_t): the agreed heuristic, the decision
  * method (hh_decide_t), how the robot came to it (ROLE_*), the proposals
- * made and the time from its start to agreement. */
-void telemetry_group_decision(const hal_t *hal, uint32_t now_ms, bhv_id_t id, uint8_t method, uint8_t role,
-                              uint8_t rounds, uint32_t consensus_ms);
+ * made, the time from its start to agreement and whose decision it was. */
+void telemetry_group_decision(const hal_t *hal, uint32_t now_ms, const ctrl_decision_t *d);
+
+/* This robot began or stopped leading a group decision
+ * (swarmhh_telemetry_group_lead_t). */
+void telemetry_group_lead(const hal_t *hal, uint32_t now_ms, uint8_t method, bool leading);
 
 #endif /* SWARMHH_FIRMWARE_ROBOT_TELEMETRY_H */

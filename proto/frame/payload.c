@@ -22,7 +22,8 @@
     X(PROTO_TYPE_INTERVAL_REWARD, swarmhh_telemetry_interval_reward_t, interval_reward,            \
       PROTO_CHANNEL_COUNT)                                                                         \
     X(PROTO_TYPE_GROUP_DECISION, swarmhh_telemetry_group_decision_t, group_decision,               \
-      PROTO_CHANNEL_COUNT)
+      PROTO_CHANNEL_COUNT)                                                                         \
+    X(PROTO_TYPE_GROUP_LEAD, swarmhh_telemetry_group_lead_t, group_lead, PROTO_CHANNEL_COUNT)
 
 #define COUNT_ONE(id, ctype, member, channel) +1
 static_assert(0 PROTO_TYPE_TABLE(COUNT_ONE) == PROTO_TYPE_COUNT, "PROTO_TYPE_TABLE lists every proto_type_t");
@@ -121,7 +122,12 @@ static bool validate_interval_reward(const swarmhh_telemetry_interval_reward_t *
 static bool validate_group_decision(const swarmhh_telemetry_group_decision_t *m)
 {
     return m->role >= SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_LED &&
-           m->role <= SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_ALONE;
+           m->role <= SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_FORCED && m->rounds >= 0;
+}
+
+static bool validate_group_lead(const swarmhh_telemetry_group_lead_t *m)
+{
+    return is_bool(m->leading);
 }
 
 /* ---- Type properties -------------------------------------------------------- */

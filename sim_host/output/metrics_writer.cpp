@@ -15,7 +15,7 @@ std::string MetricsWriter::robot_csv_header()
 std::string MetricsWriter::team_csv_header()
 {
     return "interval,end_s,team_cleaned_m2,team_cleaned_total_m2,team_cleaned_units,falls_total,msgs_sent,msgs_dropped,"
-           "team_reward,decisions,consensus_s\n";
+           "team_reward,decisions,consensus_s,agreed,forced,alone,fallbacks,apply_s,censored,apply_censored\n";
 }
 
 std::string MetricsWriter::robot_csv_rows(const IntervalRow &row)
@@ -46,8 +46,10 @@ std::string MetricsWriter::team_csv_row(const IntervalRow &row)
            fmt_double(row.team_cleaned_total_m2) + ',' + fmt_double(row.team_cleaned_m2 / kUnitArea_m2) + ',' +
            std::to_string(row.falls_total) + ',' + std::to_string(row.msgs_sent) + ',' +
            std::to_string(row.msgs_dropped) + ',' + fmt_float(team_reward(row)) + ',' +
-           std::to_string(row.decisions) + ',' + (row.decisions > 0 ? fmt_double(row.consensus_s) : std::string()) +
-           '\n';
+           std::to_string(row.decisions) + ',' + (row.agreed > 0 ? fmt_double(row.consensus_s) : std::string()) +
+           ',' + std::to_string(row.agreed) + ',' + std::to_string(row.forced) + ',' + std::to_string(row.alone) +
+           ',' + std::to_string(row.fallbacks) + ',' + (row.applies > 0 ? fmt_double(row.apply_s) : std::string()) +
+           ',' + std::to_string(row.censored) + ',' + std::to_string(row.apply_censored) + '\n';
 }
 
 void MetricsWriter::on_start(const Simulation &sim)
@@ -115,7 +117,14 @@ void MetricsWriter::on_interval(const Simulation &, const IntervalRow &row)
                                     {"msgs_dropped", row.msgs_dropped},
                                     {"reward", json_float(team_reward(row))},
                                     {"decisions", row.decisions},
-                                    {"consensus_s", row.decisions > 0 ? json_double(row.consensus_s) : Json()}}},
+                                    {"consensus_s", row.agreed > 0 ? json_double(row.consensus_s) : Json()},
+                                    {"agreed", row.agreed},
+                                    {"forced", row.forced},
+                                    {"alone", row.alone},
+                                    {"fallbacks", row.fallbacks},
+                                    {"apply_s", row.applies > 0 ? json_double(row.apply_s) : Json()},
+                                    {"censored", row.censored},
+                                    {"apply_censored", row.apply_censored}}},
                               {"robots", std::move(robots)}});
 }
 

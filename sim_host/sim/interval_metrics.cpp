@@ -29,13 +29,20 @@ void IntervalMetrics::close(double end_s, const std::vector<std::unique_ptr<SimR
         cleaned = 0.0;
     }
     row_.falls_total = falls_total;
-    row_.decisions = static_cast<int>(consensus_s_.size());
-    if (!consensus_s_.empty()) {
+    const DecisionTracker::Counts c = decisions_.take();
+    row_.agreed = c.agreed;
+    row_.forced = c.forced;
+    row_.alone = c.alone;
+    row_.fallbacks = c.fallbacks;
+    row_.decisions = c.agreed + c.forced + c.alone;
+    const auto mean = [](const std::vector<double> &v) {
         double sum = 0.0;
-        for (double t : consensus_s_) sum += t;
-        row_.consensus_s = sum / static_cast<double>(consensus_s_.size());
-    }
-    consensus_s_.clear();
+        for (double t : v) sum += t;
+        return v.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(v.size());
+    };
+    row_.consensus_s = mean(c.consensus_s);
+    row_.applies = static_cast<int>(c.apply_s.size());
+    row_.apply_s = mean(c.apply_s);
     row_.msgs_sent = radio.stats().sent;
     row_.msgs_dropped = radio.stats().dropped_total();
     pending_ = true;
@@ -47,6 +54,10 @@ const IntervalRow &IntervalMetrics::take(const std::vector<std::unique_ptr<SimRo
     for (size_t i = 0; i < robots.size(); ++i) {
         const RobotMind &m = robots[i]->mind();
         row_.robots[i].reward = m.last_interval == row_.interval ? m.last_reward : 0.0f;
+    }
+    if (final_) {  // the run's last row: what its end cut short
+        row_.censored = decisions_.censored();
+        row_.apply_censored = decisions_.apply_censored();
     }
     pending_ = false;
     return row_;

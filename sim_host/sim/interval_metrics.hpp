@@ -8,6 +8,8 @@
 #include <memory>
 #include <vector>
 
+#include "sim/decision_tracker.hpp"
+
 namespace swarmhh::sim {
 
 class RadioChannel;
@@ -31,10 +33,24 @@ struct IntervalRow {
     double team_cleaned_total_m2 = 0.0;
     int falls_total = 0;
     // Group decisions (MAB controller) that ended in this interval, counted
-    // at the robot that led each (group_decision_t ROLE_LED), and their mean
-    // time from proposal to agreement [s] (Table 7.3); NaN with none.
+    // once at the robot that led each (decision_tracker.hpp): decisions =
+    // agreed + forced + alone; fallbacks (followers that gave up) apart.
+    // consensus_s: mean time from proposal to agreement over the agreed
+    // ones [s] (Table 7.3); apply_s: mean time from the leader's request to
+    // the last taker running the heuristic, over the decisions whose apply
+    // completed in this interval [s]; NaN with none. censored and
+    // apply_censored: decisions (leads) and applies still open at the run's
+    // end, on the last row only.
     int decisions = 0;
+    int agreed = 0;
+    int forced = 0;
+    int alone = 0;
+    int fallbacks = 0;
     double consensus_s = std::numeric_limits<double>::quiet_NaN();
+    int applies = 0;
+    double apply_s = std::numeric_limits<double>::quiet_NaN();
+    int censored = 0;
+    int apply_censored = 0;
     uint64_t msgs_sent = 0;
     uint64_t msgs_dropped = 0;
 };
@@ -45,13 +61,14 @@ struct IntervalRow {
 class IntervalMetrics {
 public:
     IntervalMetrics() = default;
-    explicit IntervalMetrics(int robots) : cleaned_m2_(static_cast<size_t>(robots), 0.0) {}
+    explicit IntervalMetrics(int robots) : cleaned_m2_(static_cast<size_t>(robots), 0.0), decisions_(robots) {}
 
     // Ground truth: robot i cleaned m2 this tick.
     void add_cleaned(int robot, double m2) { cleaned_m2_[static_cast<size_t>(robot)] += m2; }
-    // A group decision that one of the robots led has ended, taking
-    // consensus_s from proposal to agreement.
-    void add_decision(double consensus_s) { consensus_s_.push_back(consensus_s); }
+    // The group decisions seen through the robots' telemetry.
+    DecisionTracker &decisions() { return decisions_; }
+    // The run ends at the next close: count what is still open.
+    void set_final() { final_ = true; }
 
     // Close the interval that ends at end_s; the row waits for the rewards.
     void close(double end_s, const std::vector<std::unique_ptr<SimRobot>> &robots, const RadioChannel &radio,
@@ -66,7 +83,8 @@ private:
     int interval_ = 0;
     bool pending_ = false;
     std::vector<double> cleaned_m2_;   // per robot, since the last close
-    std::vector<double> consensus_s_;  // led decisions ended since the last close
+    DecisionTracker decisions_;
+    bool final_ = false;
     IntervalRow row_;
 };
 

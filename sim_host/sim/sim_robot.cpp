@@ -143,9 +143,22 @@ void SimRobot::hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len
         } else if (type_id == PROTO_TYPE_INTERVAL_REWARD) {
             mind_.last_interval = m.interval_reward.interval;
             mind_.last_reward = m.interval_reward.reward;
-        } else if (type_id == PROTO_TYPE_GROUP_DECISION &&
-                   m.group_decision.role == SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_LED) {
-            sim_.metrics_.add_decision(static_cast<double>(m.group_decision.consensus_ms) / 1000.0);
+        } else if (type_id == PROTO_TYPE_GROUP_DECISION) {
+            const swarmhh_telemetry_group_decision_t &d = m.group_decision;
+            // The robots that hear this robot now (for a decision it led).
+            std::vector<bool> in_range(sim_.robots_.size(), false);
+            const float range2 = sim_.cfg_.radio.range_m * sim_.cfg_.radio.range_m;
+            for (size_t i = 0; i < sim_.robots_.size(); ++i) {
+                const SimRobot &o = *sim_.robots_[i];
+                if (!o.alive_ || o.failed_) continue;
+                const Vec2 dp = o.pose().p - pose().p;
+                in_range[i] = dp.x * dp.x + dp.y * dp.y <= range2;
+            }
+            const int leader = static_cast<int>(static_cast<uint16_t>(d.leader_id)) - 1;  // id → index
+            sim_.metrics_.decisions().on_result(index_, d.time_ms, d.heuristic, d.role, d.rounds, d.consensus_ms,
+                                                leader, in_range);
+        } else if (type_id == PROTO_TYPE_GROUP_LEAD) {
+            sim_.metrics_.decisions().on_lead(index_, m.group_lead.leading != 0);
         }
     }
     sim_.emit(index_, type_id, payload, len);

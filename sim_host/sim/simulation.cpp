@@ -170,6 +170,11 @@ void Simulation::tick()
         else if (r->has_fw_) robot_step(&r->fw_);
     }
     emit_led_changes();
+    {  // what each robot runs now, for the decisions' apply times
+        std::vector<int> running(robots_.size());
+        for (size_t i = 0; i < robots_.size(); ++i) running[i] = robots_[i]->mind().heuristic;
+        metrics_.decisions().after_tick(static_cast<int64_t>(now_us_ / 1000), running);
+    }
     if (metrics_.pending()) report_interval();  // the firmware has now reported the closed interval
 
     // 3. Physics: wheels to body twist (inverse of Eq. 3.1, 3.2), 60 Hz.
@@ -219,6 +224,7 @@ void Simulation::run()
 
 void Simulation::finish()
 {
+    metrics_.set_final();  // the last row counts what the run's end left open
     if (tick_ % interval_ticks_ != 0) close_interval();  // a partial last interval
     if (metrics_.pending()) {
         // Let the firmware report the interval just closed (no physics).

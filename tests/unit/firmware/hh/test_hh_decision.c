@@ -57,7 +57,7 @@ typedef struct swarm {
     uint8_t result[ROBOTS_MAX];
     uint32_t consensus_ms[ROBOTS_MAX];
     hh_result_how_t how[ROBOTS_MAX];
-    uint8_t rounds[ROBOTS_MAX];
+    uint16_t rounds[ROBOTS_MAX];
     uint32_t result_at_ms[ROBOTS_MAX];
     int sent[HH_MSG_KIND_COUNT][ROBOTS_MAX];
     uint8_t proposed[ROBOTS_MAX][64]; /* candidates of each PROPOSE, in order */

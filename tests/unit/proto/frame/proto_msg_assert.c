@@ -99,6 +99,15 @@ void proto_assert_msg_equal(proto_type_t type, const proto_msg_t *want, const pr
         ASSERT_FIELD_EQUAL(a, b, role);
         ASSERT_FIELD_EQUAL(a, b, rounds);
         ASSERT_FIELD_EQUAL(a, b, consensus_ms);
+        ASSERT_FIELD_EQUAL(a, b, leader_id);
+        return;
+    }
+    case PROTO_TYPE_GROUP_LEAD: {
+        const swarmhh_telemetry_group_lead_t *a = &want->group_lead, *b = &got->group_lead;
+        ASSERT_FIELD_EQUAL(a, b, time_ms);
+        ASSERT_FIELD_EQUAL(a, b, robot_id);
+        ASSERT_FIELD_EQUAL(a, b, method);
+        ASSERT_FIELD_EQUAL(a, b, leading);
         return;
     }
     case PROTO_TYPE_COUNT:

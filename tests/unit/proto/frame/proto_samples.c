@@ -111,9 +111,18 @@ void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
         m->robot_id = id;
         m->heuristic = (int8_t)(3 + v);
         m->method = (int8_t)(variant % 3u);
-        m->role = (int8_t)(variant % 3u);
-        m->rounds = (int8_t)(1 + v);
+        m->role = (int8_t)(variant % 4u);
+        m->rounds = (int16_t)(0x0101 + v);
         m->consensus_ms = (int32_t)(0x00030201 + (int32_t)variant);
+        m->leader_id = (int16_t)(id + 1);
+        break;
+    }
+    case PROTO_TYPE_GROUP_LEAD: {
+        swarmhh_telemetry_group_lead_t *m = &out->group_lead;
+        m->time_ms = time_ms;
+        m->robot_id = id;
+        m->method = (int8_t)(variant % 3u);
+        m->leading = (int8_t)(variant % 2u);
         break;
     }
     case PROTO_TYPE_COUNT:
@@ -134,6 +143,7 @@ const char *proto_sample_type_name(proto_type_t type)
     case PROTO_TYPE_ROBOT_HEURISTIC: return "robot_heuristic";
     case PROTO_TYPE_INTERVAL_REWARD: return "interval_reward";
     case PROTO_TYPE_GROUP_DECISION: return "group_decision";
+    case PROTO_TYPE_GROUP_LEAD: return "group_lead";
     case PROTO_TYPE_COUNT: break;
     }
     return "unknown";

@@ -22,6 +22,7 @@
 #include "swarmhh_radio_q_score_t.h"
 #include "swarmhh_radio_voting_t.h"
 #include "swarmhh_telemetry_group_decision_t.h"
+#include "swarmhh_telemetry_group_lead_t.h"
 #include "swarmhh_telemetry_interval_reward_t.h"
 #include "swarmhh_telemetry_robot_heuristic_t.h"
 #include "swarmhh_telemetry_robot_led_t.h"
@@ -45,6 +46,7 @@ typedef enum proto_type {
     PROTO_TYPE_ROBOT_HEURISTIC,  /* swarmhh_telemetry_robot_heuristic_t */
     PROTO_TYPE_INTERVAL_REWARD,  /* swarmhh_telemetry_interval_reward_t */
     PROTO_TYPE_GROUP_DECISION,   /* swarmhh_telemetry_group_decision_t */
+    PROTO_TYPE_GROUP_LEAD,       /* swarmhh_telemetry_group_lead_t */
     PROTO_TYPE_COUNT
 } proto_type_t;
 
@@ -75,6 +77,7 @@ typedef union proto_msg {
     swarmhh_telemetry_robot_heuristic_t robot_heuristic;
     swarmhh_telemetry_interval_reward_t interval_reward;
     swarmhh_telemetry_group_decision_t group_decision;
+    swarmhh_telemetry_group_lead_t group_lead;
 } proto_msg_t;
 
 /* True for the types that travel in radio frames. */
