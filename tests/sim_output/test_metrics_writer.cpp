@@ -76,11 +76,19 @@ static void test_robot_rows_follow_the_intervals_and_add_up(void **)
         assert_near(num(team[k][8]), reward, 1e-4);
         // A fixed heuristic makes no group decisions: none counted, no time.
         assert_string_equal(team[k][9].c_str(), "0");
-        assert_true(team[k].size() == 10 || team[k][10].empty());
+        assert_true(team[k][10].empty());
+        for (size_t col = 11; col <= 14; ++col) assert_string_equal(team[k][col].c_str(), "0");
+        assert_true(team[k][15].empty());  // no apply time
+        assert_string_equal(team[k][16].c_str(), "0");
+        assert_string_equal(team[k][17].c_str(), "0");
     }
     assert_string_equal(team[0][8].c_str(), "team_reward");
     assert_string_equal(team[0][9].c_str(), "decisions");
     assert_string_equal(team[0][10].c_str(), "consensus_s");
+    assert_string_equal(split(read_file(dir / "team.csv"), '\n')[0].c_str(),
+                        "interval,end_s,team_cleaned_m2,team_cleaned_total_m2,team_cleaned_units,falls_total,msgs_sent,"
+                        "msgs_dropped,team_reward,decisions,consensus_s,agreed,forced,alone,fallbacks,apply_s,censored,"
+                        "apply_censored");
     assert_near(team_total, sim.team_cleaned_m2(), 1e-5);
 }
 
@@ -225,10 +233,113 @@ static void test_same_inputs_give_identical_files_and_another_seed_differs(void 
     assert_true(read_file(a / "metrics.csv") != read_file(other / "metrics.csv"));
 }
 
+
+// A run's decision columns summed over its team.csv rows.
+struct DecisionTotals {
+    int decisions = 0, agreed = 0, forced = 0, alone = 0, fallbacks = 0, censored = 0, apply_censored = 0;
+    double consensus_mean_s = 0.0;  // mean of the rows' means, rows with agreed decisions
+    double apply_mean_s = 0.0;      // likewise for apply_s
+    double apply_min_s = 1e9;
+};
+
+static DecisionTotals mab_run(const std::string &controller, int robots, double seconds, float loss,
+                              uint32_t latency_ms, uint64_t seed)
+{
+    ScratchDir dir;
+    SimConfig c = quiet_config("empty", robots, seconds);
+    c.controller = controller;
+    c.seed = seed;
+    c.radio.loss_prob = loss;
+    c.radio.latency_ms = latency_ms;
+    Simulation sim(c);
+    MetricsWriter w(dir.str());
+    sim.add_observer(&w);
+    sim.run();
+    const auto team = read_csv(dir / "team.csv");
+    DecisionTotals t;
+    int nc = 0, na = 0;
+    for (size_t k = 1; k < team.size(); ++k) {
+        const auto &r = team[k];
+        const int d = std::stoi(r[9]), a = std::stoi(r[11]), f = std::stoi(r[12]), al = std::stoi(r[13]);
+        assert_int_equal(d, a + f + al);  // every decision led is one of the three
+        assert_true(r[10].empty() == (a == 0));  // consensus_s over agreed ones only
+        t.decisions += d;
+        t.agreed += a;
+        t.forced += f;
+        t.alone += al;
+        t.fallbacks += std::stoi(r[14]);
+        if (a > 0) { t.consensus_mean_s += num(r[10]); nc++; }
+        if (!r[15].empty()) {
+            t.apply_mean_s += num(r[15]);
+            t.apply_min_s = std::min(t.apply_min_s, num(r[15]));
+            na++;
+        }
+        if (k + 1 < team.size()) {  // open decisions are counted on the last row only
+            assert_string_equal(r[16].c_str(), "0");
+            assert_string_equal(r[17].c_str(), "0");
+        }
+    }
+    t.censored = std::stoi(team.back()[16]);
+    t.apply_censored = std::stoi(team.back()[17]);
+    if (nc > 0) t.consensus_mean_s /= nc;
+    if (na > 0) t.apply_mean_s /= na;
+    return t;
+}
+
+static void test_voting_decisions_split_into_agreed_forced_and_alone(void **)
+{
+    // A cap of one round forces every rejected proposal: forced decisions
+    // appear and are not counted as agreed; the default cap forces fewer.
+    const DecisionTotals one = mab_run("mab:rw:vote:9:rounds=1", 10, 400.0, 0.0f, 5u, 3u);
+    assert_true(one.decisions >= 8);
+    assert_true(one.forced > 0);
+    assert_true(one.forced > one.agreed);  // with 9 heuristics under RW draws, one round rarely agrees
+    const DecisionTotals deflt = mab_run("mab:rw:vote:9", 10, 400.0, 0.0f, 5u, 3u);
+    assert_true(deflt.forced < one.forced);
+    assert_true(deflt.agreed > one.agreed);
+    // Score exchange has no rounds to cap: all agreed with ten robots.
+    const DecisionTotals ms = mab_run("mab:rw:maxsum:9", 10, 400.0, 0.0f, 5u, 3u);
+    assert_int_equal(ms.forced, 0);
+    assert_int_equal(ms.alone, 0);
+    assert_int_equal(ms.agreed, ms.decisions);
+    assert_int_equal(ms.censored, 0);
+}
+
+static void test_apply_time_grows_with_radio_latency_and_loss_not_consensus(void **)
+{
+    // MAX-SUM's consensus time is its reply window (256 ms, 300 ms at 50 ms
+    // ticks) whatever the radio does; the time until the last taker runs
+    // the result is not: the FINAL's latency and lost FINALs add to it.
+    const DecisionTotals base = mab_run("mab:rw:maxsum:9", 10, 400.0, 0.0f, 5u, 4u);
+    const DecisionTotals slow = mab_run("mab:rw:maxsum:9", 10, 400.0, 0.0f, 150u, 4u);
+    const DecisionTotals lossy = mab_run("mab:rw:maxsum:9", 10, 400.0, 0.4f, 5u, 4u);
+    assert_near(base.consensus_mean_s, 0.300, 1e-9);
+    assert_near(slow.consensus_mean_s, 0.300, 1e-9);
+    assert_true(base.apply_min_s >= 0.300);  // at least the window
+    assert_true(base.apply_mean_s < slow.apply_mean_s);
+    assert_true(slow.apply_mean_s >= base.apply_mean_s + 0.100);  // 150 ms more air time, in 50 ms ticks
+    assert_true(lossy.apply_min_s >= 0.300);
+    assert_true(lossy.apply_mean_s > base.apply_mean_s);
+    assert_true(lossy.fallbacks > 0);  // followers that missed every FINAL gave up
+}
+
+static void test_a_decision_open_at_the_end_is_counted_censored(void **)
+{
+    // With no cap to speak of, ten robots drawing among nine heuristics
+    // rarely meet Eq. 4.6; a run of 60 s ends while one robot still leads.
+    const DecisionTotals t = mab_run("mab:rw:vote:9:rounds=65535", 10, 60.0, 0.0f, 5u, 5u);
+    assert_int_equal(t.forced, 0);
+    assert_int_equal(t.decisions, 0);
+    assert_int_equal(t.censored, 1);  // one leader per connected swarm, not ten
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_robot_rows_follow_the_intervals_and_add_up),
+        cmocka_unit_test(test_voting_decisions_split_into_agreed_forced_and_alone),
+        cmocka_unit_test(test_apply_time_grows_with_radio_latency_and_loss_not_consensus),
+        cmocka_unit_test(test_a_decision_open_at_the_end_is_counted_censored),
         cmocka_unit_test(test_a_shorter_interval_reports_the_firmware_reward_of_each),
         cmocka_unit_test(test_json_holds_config_layout_rows_totals_and_version),
         cmocka_unit_test(test_a_fall_is_recorded_with_robot_id_and_time),

@@ -321,6 +321,65 @@ static void test_rejections_stop_after_max_rounds_with_the_candidate_forced(void
     assert_int_equal(sw.sent[HH_MSG_PROPOSE][0], 4);
     assert_true(swarm_agrees());
     assert_int_equal(sw.result[1], 0);
+    /* The cap decided, not the group: forced, never reported as led (an
+     * agreement) nor as alone (it heard both peers every round). */
+    assert_int_equal(sw.how[0], HH_RESULT_FORCED);
+    assert_int_not_equal(sw.how[0], HH_RESULT_LED);
+    assert_int_equal(sw.rounds[0], 4u);
+    assert_int_equal(sw.consensus_ms[0], 4u * 300u); /* four windows of 300 ms */
+    for (int i = 1; i < 3; ++i) {
+        assert_int_equal(sw.how[i], HH_RESULT_ADOPTED);
+        assert_int_equal(sw.rounds[i], 0u);
+    }
+}
+
+/* Eq. 4.6 met in the very round the cap would end is an agreement: led,
+ * not forced. */
+static void test_agreement_in_the_last_allowed_round_is_led_not_forced(void **state)
+{
+    (void)state;
+    swarm_init(3, HH_DECIDE_VOTE, HH_SELECT_RW, 3u);
+    hh_decision_config_t dc = hh_decision_default_config();
+    dc.max_rounds = 2u;
+    swarm_config(dc);
+    set_scores(0, 1.0f, 1.0f, 0.0f, 0.0f); /* draws 0 (word 0), then 1 (all ones) */
+    set_scores(1, 0.0f, 1.0f, 0.0f, 0.0f); /* peers accept only 1 */
+    set_scores(2, 0.0f, 1.0f, 0.0f, 0.0f);
+    sw.fixed_word[0] = true;
+    sw.word[0] = 0u;
+    swarm_start(0);
+    swarm_collect();
+    sw.word[0] = 0xFFFFFFFFu;
+    swarm_run_ms(3000u);
+    assert_true(swarm_agrees());
+    assert_int_equal(sw.result[0], 1);
+    assert_int_equal(sw.rounds[0], 2u);
+    assert_int_equal(sw.how[0], HH_RESULT_LED);
+}
+
+/* A cap past 255 rounds (max_rounds is 16 bits): 300 rejected rounds, then
+ * forced, with the round count reported whole. */
+static void test_a_cap_above_255_rounds_is_kept_and_reported(void **state)
+{
+    (void)state;
+    swarm_init(2, HH_DECIDE_VOTE, HH_SELECT_GR, 3u);
+    hh_decision_config_t dc = hh_decision_default_config();
+    dc.select = HH_SELECT_GR;
+    dc.max_rounds = 300u;
+    swarm_config(dc);
+    set_scores(0, 1.0f, 0.0f, 0.0f, 0.0f);
+    set_scores(1, 0.0f, 1.0f, 0.0f, 0.0f);
+    swarm_start(0);
+    swarm_collect();
+    swarm_run_ms(299u * 300u);
+    assert_int_equal(sw.results[0], 0); /* still proposing at round 300 */
+    assert_int_equal(hh_decision_round(&sw.dec[0]), 300u);
+    swarm_run_ms(1000u);
+    assert_int_equal(sw.results[0], 1);
+    assert_int_equal(sw.sent[HH_MSG_PROPOSE][0], 300);
+    assert_int_equal(sw.rounds[0], 300u);
+    assert_int_equal(sw.how[0], HH_RESULT_FORCED);
+    assert_int_equal(sw.consensus_ms[0], 300u * 300u);
 }
 
 static void test_lone_robot_decides_alone_after_the_window(void **state)
@@ -609,6 +668,8 @@ int main(void)
         cmocka_unit_test(test_equal_weights_resolve_to_the_lowest_id),
         cmocka_unit_test(test_rejected_candidate_is_reproposed_until_accepted),
         cmocka_unit_test(test_rejections_stop_after_max_rounds_with_the_candidate_forced),
+        cmocka_unit_test(test_agreement_in_the_last_allowed_round_is_led_not_forced),
+        cmocka_unit_test(test_a_cap_above_255_rounds_is_kept_and_reported),
         cmocka_unit_test(test_lone_robot_decides_alone_after_the_window),
         cmocka_unit_test(test_followers_give_up_when_the_proposer_vanishes),
         cmocka_unit_test(test_leader_that_missed_the_winner_is_corrected_by_its_final),

@@ -430,6 +430,74 @@ static void test_every_controller_takes_a_trailing_reward_reading(void **state)
     assert_int_equal(parse("mab:reward=gps:gr", &cfg, why), CONTROLLER_SPEC_INVALID);
 }
 
+/* rounds=N sets voting's cap (hh_decision.h max_rounds) in [1, 65535], is
+ * refused with the reason for anything else or for a score-exchange method,
+ * and is written back only when it is not the default 32 (older specs keep
+ * their text). */
+static void test_rounds_sets_votings_cap_within_its_limits(void **state)
+{
+    (void)state;
+    robot_config_t cfg;
+    char why[WHY_CAP];
+    assert_int_equal(hh_decision_default_config().max_rounds, 32u);
+    assert_int_equal(parse("mab:rw:vote:9", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.mab.decision.max_rounds, 32u);
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v2");
+    assert_int_equal(parse("mab:rw:vote:9:rounds=4096", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.mab.decision.max_rounds, 4096u);
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v2:rounds=4096");
+    assert_int_equal(parse("mab:rounds=65535:gr", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.mab.decision.max_rounds, 65535u);
+    assert_int_equal(cfg.mab.decision.select, HH_SELECT_GR);
+    expect_format(&cfg, "mab:gr:vote:9:gamma=0.9:ucb=all:readings=v2:rounds=65535");
+    assert_int_equal(parse("mab:rounds=1:reward=gps", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.mab.decision.max_rounds, 1u);
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v2:rounds=1:reward=gps");
+    /* format∘parse gives the cap back */
+    char text[CONTROLLER_SPEC_TEXT_MAX];
+    assert_int_equal(parse("mab:vote:rounds=777", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_true(controller_spec_format(&cfg, text, sizeof text));
+    robot_config_t again;
+    assert_int_equal(parse(text, &again, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(again.mab.decision.max_rounds, 777u);
+
+    static const char *const bad[] = { "mab:rounds=0", "mab:rounds=65536", "mab:rounds=", "mab:rounds=-3",
+                                       "mab:rounds=12x", "mab:rounds= 5", "mab:rounds=99999999999" };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
+        char expected[WHY_CAP];
+        snprintf(expected, sizeof expected,
+                 "mab: '%s': rounds (voting's cap on rejected rounds before the candidate is forced) "
+                 "must be a whole number in [1, 65535]",
+                 bad[i] + strlen("mab:"));
+        expect_error(bad[i], expected);
+    }
+    expect_error("mab:rounds=5:rounds=6", "mab: two rounds caps given ('rounds=6')");
+    expect_error("mab:maxsum:rounds=64", "mab: rounds=N caps voting's rounds; maxsum and maxmin decide in one window");
+    expect_error("mab:rounds=64:maxmin", "mab: rounds=N caps voting's rounds; maxsum and maxmin decide in one window");
+}
+
+/* The longest canonical voting spec (every heuristic, rounds=65535 and a
+ * reward reading) fits CONTROLLER_SPEC_TEXT_MAX. */
+static void test_the_longest_voting_spec_with_rounds_fits_text_max(void **state)
+{
+    (void)state;
+    robot_config_t cfg = robot_default_config();
+    cfg.controller = ROBOT_CTRL_MAB;
+    cfg.mab.decision.decide = HH_DECIDE_VOTE;
+    cfg.mab.decision.max_rounds = 65535u;
+    cfg.mab.bandit.gamma = 7.123456789f;
+    cfg.reward.motion = REWARD_MOTION_ODOMETRY_GPS == reward_default_config().motion ? REWARD_MOTION_ODOMETRY
+                                                                                    : REWARD_MOTION_ODOMETRY_GPS;
+    cfg.set.count = 0u;
+    for (unsigned i = 0; i < BHV_COUNT; ++i) {
+        cfg.set.ids[cfg.set.count++] = (bhv_id_t)i;
+    }
+    char text[CONTROLLER_SPEC_TEXT_MAX];
+    assert_true(controller_spec_format(&cfg, text, sizeof text));
+    assert_non_null(strstr(text, ":rounds=65535"));
+    assert_true(strlen(text) < CONTROLLER_SPEC_TEXT_MAX);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -448,6 +516,8 @@ int main(void)
         cmocka_unit_test(test_readings_select_the_bundle_and_ucb_applies_over_it),
         cmocka_unit_test(test_format_refuses_what_has_no_spec),
         cmocka_unit_test(test_the_longest_spec_fits_text_max),
+        cmocka_unit_test(test_rounds_sets_votings_cap_within_its_limits),
+        cmocka_unit_test(test_the_longest_voting_spec_with_rounds_fits_text_max),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
