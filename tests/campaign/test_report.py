@@ -69,7 +69,10 @@ def test_smoke_campaign_end_to_end_produces_tables_figures_and_index(tmp_path, s
 
 def test_consensus_and_usage_heat_maps_appear_when_the_runs_carry_them(tmp_path, sim):
     # A wrapper makes the outputs look like a learner's: robots alternate two
-    # heuristics by interval, and team.csv gains a consensus_s column.
+    # heuristics by interval, and team.csv's decision columns get values:
+    # interval 0 one forced decision (no consensus time), intervals 1-3 one
+    # agreed each (0.25, 0.5, 0.75 s; applied by all at 0.35, 0.6, 0.85 s),
+    # and a lead open at the end.
     post = r'''
 import csv
 rows = list(csv.reader(open(out / "metrics.csv")))
@@ -77,11 +80,16 @@ h = rows[0].index("heuristic")
 for r in rows[1:]:
     r[h] = "exploring" if int(r[0]) % 2 == 0 else "circling"
 csv.writer(open(out / "metrics.csv", "w", newline="")).writerows(rows)
-team = list(csv.reader(open(out / "team.csv")))
-team[0].append("consensus_s")
-for i, r in enumerate(team[1:]):
-    r.append("" if i == 0 else str(0.25 * i))
-csv.writer(open(out / "team.csv", "w", newline="")).writerows(team)
+team = list(csv.DictReader(open(out / "team.csv")))
+fields = list(team[0].keys())
+for i, r in enumerate(team):
+    r.update(decisions="1", agreed="0" if i == 0 else "1", forced="1" if i == 0 else "0", alone="0",
+             fallbacks="0", consensus_s="" if i == 0 else str(0.25 * i),
+             apply_s="" if i == 0 else str(0.1 + 0.25 * i), censored="0", apply_censored="0")
+team[-1]["censored"] = "1"
+w = csv.DictWriter(open(out / "team.csv", "w", newline=""), fieldnames=fields)
+w.writeheader()
+w.writerows(team)
 '''
     wrapper = make_wrapper(tmp_path, sim, tmp_path / "calls.log", postprocess=post)
     camp = tiny_campaign(tmp_path, seeds=2, seconds=160, scenarios='["empty"]',
@@ -94,9 +102,15 @@ csv.writer(open(out / "team.csv", "w", newline="")).writerows(team)
     assert "| Environment: strategy | H2 exploring | H4 circling |" in md
     assert "| empty: fixed:exploring | 50.00 | 50.00 |" in md
     assert (out / "report" / "figures" / "usage_empty__fixed-exploring.png").read_bytes()[:8] == PNG_MAGIC
-    # Consensus per run: mean of 0.25, 0.5, 0.75 = 0.5 s in both seeds.
-    assert "| empty | fixed:exploring | 0.500 ± 0.000 | 6 |" in md
+    # 8 decisions over two seeds: 6 agreed, 2 forced; consensus over the
+    # agreed ones only (0.5 s in both seeds, the forced one not in it);
+    # apply 0.6 s; one censored lead per run.
+    assert ("| empty | fixed:exploring | 8 | 75.0 % | 25.0 % | 0.0 % | 0.500 ± 0.000 | 0.600 ± 0.000 | 0 | 2 | 0 |"
+            in md)
     assert "no consensus data" not in md
+    table = (out / "report" / "tables" / "consensus.csv").read_text().splitlines()
+    assert table[0].startswith("scenario,strategy,runs,decisions,agreed,forced,alone,fallbacks,censored")
+    assert table[1].startswith("empty,fixed:exploring,2,8,6,2,0,0,2,0,")
 
 
 def test_report_into_another_folder_is_self_contained(tmp_path, sim):

@@ -601,6 +601,9 @@ def _consensus(doc, data, d, rep):
                  "its collective decisions take.")
         return
     doc.heading(1, "Time to reach consensus")
+    if all(r.decisions is not None for c in has for r in d.runs(c)):
+        _consensus_shares(doc, d, rep, has)
+        return
     doc.para("Mean ± sd across seeds of each run's mean time to reach a collective decision [s] "
              "(the form of Table 7.3).")
     rows, csvrows = [], []
@@ -615,6 +618,58 @@ def _consensus(doc, data, d, rep):
               align_left_cols=2)
     _write_csv(rep / "tables" / "consensus.csv",
                ["scenario", "strategy", "runs", "mean_s", "sd_s", "decisions"], csvrows)
+
+
+def _share(part, whole):
+    return f"{100.0 * part / whole:.1f} %" if whole > 0 else "–"
+
+
+def _consensus_shares(doc, d, rep, has):
+    """Table 7.3 with how the decisions came about (team.csv's decision columns)."""
+    doc.para("Every group decision is counted once, at the robot that led it: **agreed** (voting: Eq. 4.6 "
+             "met over at least one reply; MAX-SUM / MAX-MIN: Eq. 4.7 / 4.8 over at least one peer's row), "
+             "**forced** (voting only: every round up to the cap `rounds=` rejected, the last candidate "
+             "imposed; not an agreement) or **alone** (the leader heard nobody). Shares are of all decisions "
+             "of the condition's runs. Followers that gave up on a silent leader led no decision and are "
+             "counted apart (*fallbacks*). **consensus time**: the leader's time from its first proposal / "
+             "request to its result, over agreed decisions only: mean ± sd across seeds of each run's mean "
+             "(the form of Table 7.3). For MAX-SUM / MAX-MIN it is the configured reply window (256 ms, "
+             "ended at the next 50 ms tick: 0.300 s) by construction. **apply time**: from the leader's first "
+             "proposal / request to the tick at which the last robot that took the decision runs the decided "
+             "heuristic (radio latency, lost FINALs and locked heuristics included), over every decision "
+             "led, mean ± sd across seeds. **censored**: decisions still under way when a run ended (leads "
+             "open at the end), not in any share or time; *apply open*: decisions whose takers had not all "
+             "switched by the end.")
+    rows, csvrows = [], []
+    for c in has:
+        runs = d.runs(c)
+        tot = {k: int(sum(np.nansum(r.decisions[k]) for r in runs))
+               for k in ("decisions", "agreed", "forced", "alone", "fallbacks")}
+        censored = sum(r.decisions["censored"] for r in runs)
+        apply_open = sum(r.decisions["apply_censored"] for r in runs)
+        per_run_cons = []
+        for r in runs:  # the run's mean over its agreed decisions (rows weighted by their count)
+            w = np.nan_to_num(r.decisions["agreed"])
+            ok = (w > 0) & ~np.isnan(r.consensus)
+            if np.any(ok):
+                per_run_cons.append(float(np.sum(r.consensus[ok] * w[ok]) / np.sum(w[ok])))
+        per_run_apply = [float(np.nanmean(r.decisions["apply_s"])) for r in runs
+                         if np.any(~np.isnan(r.decisions["apply_s"]))]
+        sc, sa = stats.summarize(per_run_cons), stats.summarize(per_run_apply)
+        n = tot["decisions"]
+        rows.append([c["factors"]["scenario"], c["variant"], str(n), _share(tot["agreed"], n),
+                     _share(tot["forced"], n), _share(tot["alone"], n),
+                     _pm(sc, 3) if per_run_cons else "–", _pm(sa, 3) if per_run_apply else "–",
+                     str(tot["fallbacks"]), str(censored), str(apply_open)])
+        csvrows.append([c["factors"]["scenario"], c["variant"], len(runs), n, tot["agreed"], tot["forced"],
+                        tot["alone"], tot["fallbacks"], censored, apply_open, sc.n, sc.mean, sc.sd,
+                        sa.n, sa.mean, sa.sd])
+    doc.table(["Environment", "Strategy", "decisions", "agreed", "forced", "alone", "consensus time [s]",
+               "apply time [s]", "fallbacks", "censored", "apply open"], rows, align_left_cols=2)
+    _write_csv(rep / "tables" / "consensus.csv",
+               ["scenario", "strategy", "runs", "decisions", "agreed", "forced", "alone", "fallbacks", "censored",
+                "apply_open", "consensus_runs", "consensus_mean_s", "consensus_sd_s", "apply_runs",
+                "apply_mean_s", "apply_sd_s"], csvrows)
 
 
 def _snapshots(doc, data, d, rep, wanted):

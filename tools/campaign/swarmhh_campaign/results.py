@@ -19,6 +19,7 @@ from . import store
 # Columns of team.csv that carry the time a collective decision took [s]
 # (Table 7.3); none exists yet: the section appears once one does.
 CONSENSUS_COLUMN = re.compile(r"^consensus(_time)?(_s)?$")
+DECISION_COLUMNS = ("decisions", "agreed", "forced", "alone", "fallbacks", "apply_s")
 SNAPSHOT_TIME = re.compile(r"^snapshot_(\d+)(?:\.(\d+))?s\.png$")
 
 
@@ -38,6 +39,12 @@ class RunData:
     final_png: Path | None
     layout: dict = field(default_factory=dict)   # metrics.json "layout"
     dirt_initial_m2: float = math.nan
+    # team.csv's group-decision columns, when it has them (the simulator's
+    # sim/decision_tracker.hpp says what each counts): per interval arrays
+    # "decisions", "agreed", "forced", "alone", "fallbacks" (counts) and
+    # "apply_s" [s, NaN: none], and the run's "censored" and
+    # "apply_censored" (its last row); None for older runs.
+    decisions: dict | None = None
 
     @property
     def n_intervals(self) -> int:
@@ -79,6 +86,11 @@ def load_run(run_dir: Path, run_id: str, condition: str, seed: int) -> RunData:
         col = next((c for c in rows[0] if CONSENSUS_COLUMN.match(c)), None)
         if col:
             consensus = np.array([_float(r[col]) for r in rows])
+    decisions = None
+    if rows and all(k in rows[0] for k in DECISION_COLUMNS):
+        decisions = {k: np.array([_float(r[k]) for r in rows]) for k in DECISION_COLUMNS}
+        decisions["censored"] = int(_float(rows[-1].get("censored")) or 0)
+        decisions["apply_censored"] = int(_float(rows[-1].get("apply_censored")) or 0)
     usage = [Counter() for _ in rows]
     with open(run_dir / "metrics.csv", newline="", encoding="utf-8") as f:
         for r in csv.DictReader(f):
@@ -96,7 +108,8 @@ def load_run(run_dir: Path, run_id: str, condition: str, seed: int) -> RunData:
                    units=units, cum_units=cum, falls=falls, usage=usage, consensus=consensus,
                    snapshots=snaps, final_png=final if final.exists() else None,
                    layout=meta.get("layout") or {},
-                   dirt_initial_m2=_float((meta.get("totals") or {}).get("dirt_initial_m2")))
+                   dirt_initial_m2=_float((meta.get("totals") or {}).get("dirt_initial_m2")),
+                   decisions=decisions)
 
 
 def load(out_dir) -> CampaignData:
