@@ -592,7 +592,9 @@ def _usage(doc, data, d, rep, rspec):
 
 
 def _consensus(doc, data, d, rep):
-    has = [c for c in d.conds if any(r.consensus is not None and np.any(~np.isnan(r.consensus))
+    has = [c for c in d.conds if any((r.consensus is not None and np.any(~np.isnan(r.consensus))) or
+                                     (r.decisions is not None and
+                                      (np.nansum(r.decisions["decisions"]) > 0 or r.decisions["censored"] > 0))
                                      for r in d.runs(c))]
     if not has:
         doc.heading(1, "Time to reach consensus")
@@ -601,7 +603,7 @@ def _consensus(doc, data, d, rep):
                  "its collective decisions take.")
         return
     doc.heading(1, "Time to reach consensus")
-    if all(r.decisions is not None for c in has for r in d.runs(c)):
+    if all(r.decisions is not None for c in has for r in d.runs(c)):  # team.csv's decision columns
         _consensus_shares(doc, d, rep, has)
         return
     doc.para("Mean ± sd across seeds of each run's mean time to reach a collective decision [s] "

@@ -227,6 +227,10 @@ static void control_start_2(proto_msg_t *m) { m->control.start = 2; }
 static void control_direction_2(proto_msg_t *m) { m->control.direction = 2; }
 static void heuristic_locked_2(proto_msg_t *m) { m->robot_heuristic.locked = -1; }
 
+static void decision_role_4(proto_msg_t *m) { m->group_decision.role = 4; } /* past ROLE_FORCED */
+static void decision_rounds_negative(proto_msg_t *m) { m->group_decision.rounds = -1; }
+static void lead_leading_2(proto_msg_t *m) { m->group_lead.leading = 2; }
+
 static const bad_field_t bad_fields[] = {
     {"voting.verdict = 3", PROTO_TYPE_VOTING, voting_verdict_3},
     {"voting.verdict = -1", PROTO_TYPE_VOTING, voting_verdict_negative},
@@ -247,6 +251,9 @@ static const bad_field_t bad_fields[] = {
     {"control.start = 2", PROTO_TYPE_CONTROL, control_start_2},
     {"control.direction = 2", PROTO_TYPE_CONTROL, control_direction_2},
     {"robot_heuristic.locked = -1", PROTO_TYPE_ROBOT_HEURISTIC, heuristic_locked_2},
+    {"group_decision.role = 4", PROTO_TYPE_GROUP_DECISION, decision_role_4},
+    {"group_decision.rounds = -1", PROTO_TYPE_GROUP_DECISION, decision_rounds_negative},
+    {"group_lead.leading = 2", PROTO_TYPE_GROUP_LEAD, lead_leading_2},
 };
 
 /* Raw LCM encoding, bypassing the codec's validation, as a faulty or hostile
@@ -261,6 +268,9 @@ static int lcm_encode_raw(proto_type_t type, const proto_msg_t *m, uint8_t *buf,
     case PROTO_TYPE_CONTROL: return swarmhh_radio_control_t_encode(buf, 0, cap, &m->control);
     case PROTO_TYPE_ROBOT_HEURISTIC:
         return swarmhh_telemetry_robot_heuristic_t_encode(buf, 0, cap, &m->robot_heuristic);
+    case PROTO_TYPE_GROUP_DECISION:
+        return swarmhh_telemetry_group_decision_t_encode(buf, 0, cap, &m->group_decision);
+    case PROTO_TYPE_GROUP_LEAD: return swarmhh_telemetry_group_lead_t_encode(buf, 0, cap, &m->group_lead);
     default: break;
     }
     fail_msg("lcm_encode_raw: no case for type %d", (int)type);
@@ -310,6 +320,12 @@ static void test_boundary_field_values_are_accepted(void **state)
     m.heuristic_score.count = 2;
     m.heuristic_score.scores[2] = NAN;
     assert_int_equal(proto_payload_validate(PROTO_TYPE_HEURISTIC_SCORE, &m), PROTO_FRAME_OK);
+
+    /* A forced voting decision is a role of its own (ROLE_FORCED, the last). */
+    proto_sample(PROTO_TYPE_GROUP_DECISION, 0, &m);
+    m.group_decision.role = SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_FORCED;
+    m.group_decision.rounds = 0x7FFF;
+    assert_int_equal(proto_payload_validate(PROTO_TYPE_GROUP_DECISION, &m), PROTO_FRAME_OK);
 
     /* Telemetry reports what happened, NaN included. */
     proto_sample(PROTO_TYPE_ROBOT_POSE, 0, &m);
