@@ -36,6 +36,7 @@ runs=(
   "mab_sr_maxmin_empty|--scenario empty --controller mab:sr:maxmin:9 --seconds 1200 --seed 6"
   "mab_ucb_all_random|--scenario random --controller mab:rw:vote:9:ucb=all:gamma=0.5 --seconds 1200 --seed 7"
   "mab_set5_fail_loss|--scenario gaps --controller mab:rw:maxsum:5 --seconds 600 --seed 8 --fail 2@300 --radio-loss 0.2"
+  "mab_v2_obstacles|--scenario obstacles --controller mab:rw:vote:9:readings=v2 --seconds 600 --seed 10"
   "mab_10_robots|--scenario gaps_obstacles --robots 10 --controller mab:gr:vote:8 --seconds 500 --seed 9"
   "none_empty|--scenario empty --controller none --seconds 200 --seed 1"
 )

@@ -433,7 +433,7 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
             text_str(why, "mab: '");
             text_mem(why, opt, n);
             text_str(why, "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                          "heuristic set (" SPEC_SET_FORMS "), gamma=G, ucb=ran|all or readings=v1|v2|v3");
+                          "heuristic set (" SPEC_SET_FORMS "), gamma=G, rounds=N, ucb=ran|all or readings=v1|v2|v3");
             return false;
         }
     }

@@ -177,9 +177,9 @@ static void test_every_error_has_the_simulators_text(void **state)
     expect_error("random:7", "'7' is not a heuristic set (9, 8, 5 or a comma list of names)");
     expect_error("random:exploring,", "'exploring,' is not a heuristic set (9, 8, 5 or a comma list of names)");
     expect_error("mab:xx", "mab: 'xx' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                           "heuristic set (9, 8, 5 or a comma list of names), gamma=G, ucb=ran|all or readings=v1|v2|v3");
+                           "heuristic set (9, 8, 5 or a comma list of names), gamma=G, rounds=N, ucb=ran|all or readings=v1|v2|v3");
     expect_error("mab:", "mab: '' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                         "heuristic set (9, 8, 5 or a comma list of names), gamma=G, ucb=ran|all or readings=v1|v2|v3");
+                         "heuristic set (9, 8, 5 or a comma list of names), gamma=G, rounds=N, ucb=ran|all or readings=v1|v2|v3");
     expect_error("mab:rw:gr", "mab: two selection methods given ('gr')");
     expect_error("mab:vote:maxsum", "mab: two decision methods given ('maxsum')");
     expect_error("mab:9:5", "mab: two heuristic sets given ('5')");
@@ -453,17 +453,17 @@ static void test_rounds_sets_votings_cap_within_its_limits(void **state)
     assert_int_equal(hh_decision_default_config().max_rounds, 32u);
     assert_int_equal(parse("mab:rw:vote:9", &cfg, why), CONTROLLER_SPEC_OK);
     assert_int_equal(cfg.mab.decision.max_rounds, 32u);
-    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v2");
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v3");
     assert_int_equal(parse("mab:rw:vote:9:rounds=4096", &cfg, why), CONTROLLER_SPEC_OK);
     assert_int_equal(cfg.mab.decision.max_rounds, 4096u);
-    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v2:rounds=4096");
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v3:rounds=4096");
     assert_int_equal(parse("mab:rounds=65535:gr", &cfg, why), CONTROLLER_SPEC_OK);
     assert_int_equal(cfg.mab.decision.max_rounds, 65535u);
     assert_int_equal(cfg.mab.decision.select, HH_SELECT_GR);
-    expect_format(&cfg, "mab:gr:vote:9:gamma=0.9:ucb=all:readings=v2:rounds=65535");
+    expect_format(&cfg, "mab:gr:vote:9:gamma=0.9:ucb=all:readings=v3:rounds=65535");
     assert_int_equal(parse("mab:rounds=1:reward=gps", &cfg, why), CONTROLLER_SPEC_OK);
     assert_int_equal(cfg.mab.decision.max_rounds, 1u);
-    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v2:rounds=1:reward=gps");
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v3:rounds=1:reward=gps");
     /* format∘parse gives the cap back */
     char text[CONTROLLER_SPEC_TEXT_MAX];
     assert_int_equal(parse("mab:vote:rounds=777", &cfg, why), CONTROLLER_SPEC_OK);
