@@ -19,7 +19,7 @@ The two yardsticks:
             it). This is what a learner paid per interval can see.
 Runs already in --out are reused, so a second call only reports.
 
-  tools/mab_usage.py --out runs/mab_usage --seeds 10 --baseline-seeds 3
+  tools/mab_usage.py --out runs/mab_usage --seeds 20 --baseline-seeds 3
 
 Uniform usage gives a top-three share of 33 % and a bridging share of 22 %.
 """
@@ -36,6 +36,7 @@ from scipy.stats import spearmanr
 HEURISTICS = ["bridging_h", "sweeping", "exploring", "flocking", "circling",
               "raster_h", "raster_v", "neighbourhood", "bridging_v"]
 CONTROLLERS = ["mab:rw:vote:9", "mab:gr:maxsum:9", "mab:sr:vote:9", "random:9",
+               "mab:rw:vote:9:readings=v2", "mab:gr:maxsum:9:readings=v2",
                "mab:rw:vote:9:readings=v1:reward=gps", "mab:gr:maxsum:9:readings=v1:reward=gps"]
 SECOND_HALF_FROM = 25  # interval index: intervals 26-50
 SEQUENCE = "mab:sr:vote:9"  # the in-sequence yardstick's runs
@@ -58,13 +59,65 @@ def folder(out, scenario, controller, seed):
     return os.path.join(out, scenario, controller.replace(":", "_").replace("=", "-"), str(seed))
 
 
+def run_all(sim, out, scenarios, controllers, seeds, baseline_seeds, seconds, jobs):
+    """Every run the measurement needs that is not in `out` yet."""
+    work = []
+    for s in scenarios:
+        work += [(s, "fixed:" + h, k) for h in HEURISTICS for k in range(1, baseline_seeds + 1)]
+        work += [(s, c, k) for c in dict.fromkeys(list(controllers) + [SEQUENCE]) for k in range(1, seeds + 1)]
+    with ThreadPoolExecutor(jobs) as pool:
+        for f in [pool.submit(run, sim, s, c, k, seconds, folder(out, s, c, k)) for s, c, k in work]:
+            f.result()
+
+
+def yardsticks(out, scenario, seeds, baseline_seeds):
+    """(alone, inseq): per heuristic, the team's area over a run alone, and the
+    mean m² per robot-interval in intervals 26-50 of the SR + voting runs."""
+    alone = {h: statistics.mean(sum(float(r["cleaned_m2"]) for r in rows(folder(out, scenario, "fixed:" + h, k)))
+                                for k in range(1, baseline_seeds + 1)) for h in HEURISTICS}
+    cells = {h: [] for h in HEURISTICS}
+    for k in range(1, seeds + 1):
+        for r in rows(folder(out, scenario, SEQUENCE, k)):
+            if int(r["interval"]) >= SECOND_HALF_FROM and r["heuristic"] in cells:
+                cells[r["heuristic"]].append(float(r["cleaned_m2"]))
+    inseq = {h: statistics.mean(v) if v else 0.0 for h, v in cells.items()}
+    return alone, inseq
+
+
+def usage(out, scenario, controller, seeds):
+    """(share per heuristic over intervals 26-50, team m² per run, falls per run)."""
+    use = {h: 0 for h in HEURISTICS}
+    team, falls = [], []
+    for k in range(1, seeds + 1):
+        rs = rows(folder(out, scenario, controller, k))
+        team.append(sum(float(r["cleaned_m2"]) for r in rs))
+        last = max(int(r["interval"]) for r in rs)
+        falls.append(sum(1 for r in rs if int(r["interval"]) == last and r["fallen"] in ("1", "true")))
+        for r in rs:
+            if int(r["interval"]) >= SECOND_HALF_FROM and r["heuristic"] in use:
+                use[r["heuristic"]] += 1
+    n = sum(use.values())
+    return {h: use[h] / n for h in HEURISTICS}, team, falls
+
+
+def follows(share, yardstick):
+    """(Spearman rho of usage against the yardstick, the yardstick's top three's share)."""
+    order = sorted(HEURISTICS, key=lambda h: -yardstick[h])
+    rho = spearmanr([yardstick[h] for h in HEURISTICS], [share[h] for h in HEURISTICS]).statistic
+    return rho, sum(share[h] for h in order[:3])
+
+
+def bridging(share):
+    return share["bridging_h"] + share["bridging_v"]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sim", default="build/release/sim_host/swarmhh-sim")
     ap.add_argument("--out", required=True, help="folder for the runs (reused)")
     ap.add_argument("--scenarios", default="obstacles,empty")
     ap.add_argument("--controllers", default=",".join(CONTROLLERS), help="comma list; ';' inside none")
-    ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--baseline-seeds", type=int, default=3)
     ap.add_argument("--seconds", type=float, default=2000.0)
     ap.add_argument("--jobs", type=int, default=2)
@@ -73,55 +126,26 @@ def main():
         sys.exit(f"mab_usage: no simulator at {a.sim} (build the release preset, or pass --sim)")
     scenarios = a.scenarios.split(",")
     controllers = a.controllers.split(",")
-    jobs = []
+    run_all(a.sim, a.out, scenarios, controllers, a.seeds, a.baseline_seeds, a.seconds, a.jobs)
     for s in scenarios:
-        jobs += [(s, "fixed:" + h, k) for h in HEURISTICS for k in range(1, a.baseline_seeds + 1)]
-        jobs += [(s, c, k) for c in dict.fromkeys(controllers + [SEQUENCE]) for k in range(1, a.seeds + 1)]
-    with ThreadPoolExecutor(a.jobs) as pool:
-        for f in [pool.submit(run, a.sim, s, c, k, a.seconds, folder(a.out, s, c, k)) for s, c, k in jobs]:
-            f.result()
-    for s in scenarios:
-        alone = {h: statistics.mean(sum(float(r["cleaned_m2"]) for r in rows(folder(a.out, s, "fixed:" + h, k)))
-                                    for k in range(1, a.baseline_seeds + 1)) for h in HEURISTICS}
-        cells = {h: [] for h in HEURISTICS}
-        for k in range(1, a.seeds + 1):
-            for r in rows(folder(a.out, s, SEQUENCE, k)):
-                if int(r["interval"]) >= SECOND_HALF_FROM and r["heuristic"] in cells:
-                    cells[r["heuristic"]].append(float(r["cleaned_m2"]))
-        inseq = {h: statistics.mean(v) if v else 0.0 for h, v in cells.items()}
-        order_alone = sorted(HEURISTICS, key=lambda h: -alone[h])
-        order_seq = sorted(HEURISTICS, key=lambda h: -inseq[h])
-        best = alone[order_alone[0]]
+        alone, inseq = yardsticks(a.out, s, a.seeds, a.baseline_seeds)
+        best = max(alone.values())
         print(f"{s}: alone: team area over {a.seconds:.0f} s [m²], {a.baseline_seeds} seeds: "
-              + ", ".join(f"{h} {alone[h]:.0f}" for h in order_alone))
+              + ", ".join(f"{h} {alone[h]:.0f}" for h in sorted(HEURISTICS, key=lambda h: -alone[h])))
         print(f"{s}: in-seq: m² per robot-interval, intervals 26-50 of {SEQUENCE}, {a.seeds} seeds: "
-              + ", ".join(f"{h} {inseq[h]:.2f}" for h in order_seq))
+              + ", ".join(f"{h} {inseq[h]:.2f}" for h in sorted(HEURISTICS, key=lambda h: -inseq[h])))
         print(f"  {'controller':40s} {'rho':>5s} {'top-3':>6s} {'rho':>5s} {'top-3':>6s} {'bridging':>8s} "
               f"{'team m²':>8s} {'of best':>7s} {'falls/run':>9s}  usage %")
         print(f"  {'':40s} {'alone':>12s} {'in-seq':>12s}  ({', '.join(HEURISTICS)})")
         for c in controllers:
-            use = {h: 0 for h in HEURISTICS}
-            team, falls = [], []
-            for k in range(1, a.seeds + 1):
-                rs = rows(folder(a.out, s, c, k))
-                team.append(sum(float(r["cleaned_m2"]) for r in rs))
-                last = max(int(r["interval"]) for r in rs)
-                falls.append(sum(1 for r in rs if int(r["interval"]) == last and r["fallen"] in ("1", "true")))
-                for r in rs:
-                    if int(r["interval"]) >= SECOND_HALF_FROM and r["heuristic"] in use:
-                        use[r["heuristic"]] += 1
-            n = sum(use.values())
-            share = {h: use[h] / n for h in HEURISTICS}
-            usage = [share[h] for h in HEURISTICS]
-            rho_a = spearmanr([alone[h] for h in HEURISTICS], usage).statistic
-            rho_s = spearmanr([inseq[h] for h in HEURISTICS], usage).statistic
-            top3_a = sum(share[h] for h in order_alone[:3])
-            top3_s = sum(share[h] for h in order_seq[:3])
-            bridging = share["bridging_h"] + share["bridging_v"]
+            share, team, falls = usage(a.out, s, c, a.seeds)
+            rho_a, top3_a = follows(share, alone)
+            rho_s, top3_s = follows(share, inseq)
             print(f"  {c:40s} {rho_a:5.2f} {top3_a * 100:5.1f}% {rho_s:5.2f} {top3_s * 100:5.1f}% "
-                  f"{bridging * 100:7.1f}% {statistics.mean(team):8.1f} "
+                  f"{bridging(share) * 100:7.1f}% {statistics.mean(team):8.1f} "
                   f"{statistics.mean(team) / best * 100:6.1f}% {statistics.mean(falls):9.2f}  "
                   + " ".join(f"{share[h] * 100:.0f}" for h in HEURISTICS))
+
 
 if __name__ == "__main__":
     main()

@@ -10,3 +10,12 @@ foreach(name sensors falling cleaning radio world determinism scenario_files beh
 endforeach()
 # Scenario files the tests load (tests/sil/scenarios).
 target_compile_definitions(test_sil_wide_gaps PRIVATE SIL_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+# Usage follows what the heuristics pay (tests/sil/mab_usage_check.py): 39
+# runs of 2000 s, so only in the optimised gcc build, whose runs the bounds
+# were set on (the runs are deterministic per build).
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_test(NAME mab_usage_follows_the_yardsticks
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mab_usage_check.py $<TARGET_FILE:swarmhh-sim>)
+  set_tests_properties(mab_usage_follows_the_yardsticks PROPERTIES LABELS "sil" TIMEOUT 900
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
