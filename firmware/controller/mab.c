@@ -54,10 +54,10 @@ ctrl_mab_readings_t ctrl_mab_readings_of(const ctrl_mab_config_t *cfg)
 {
     for (int r = 0; r < (int)CTRL_MAB_READINGS_COUNT; ++r) {
         const ctrl_mab_config_t c = readings_bundle((ctrl_mab_readings_t)r);
+        /* The initial scores are not compared: a spec's h0= may set them
+         * over any bundle. */
         if (cfg->bandit.theta_on_previous == c.bandit.theta_on_previous &&
             cfg->bandit.ties_random == c.bandit.ties_random &&
-            cfg->bandit.initial_score == c.bandit.initial_score &&
-            cfg->bandit.initial_jitter == c.bandit.initial_jitter &&
             cfg->reward_scale_mps == c.reward_scale_mps) {
             return (ctrl_mab_readings_t)r;
         }

@@ -27,15 +27,20 @@ typedef struct ctrl_mab_config {
      * over this speed. Eq. 4.1 weighs f against the unit-free UCB term M
      * (Eq. 4.2) with Table 4.2's α = 0.99 and γ = 0.9, so the scale of f is a
      * reading of the thesis, not a free choice:
-     *  - v3 (the default) and v2, CTRL_MAB_PERCENT_SCALE_MPS: f = L_t · D_t with D_t
-     *    as a percentage, Eq. 3.4 as the thesis's figures use it (its team
+     *  - v3 (the default) and v2, CTRL_MAB_PERCENT_SCALE_MPS: f = L_t · D_t
+     *    with D_t as a percentage, Eq. 3.4 as the thesis's figures use it (its team
      *    rewards, e.g. 35.83 per 1 s iteration, §5.5.1, are 14 % of the
      *    ceiling 5 × 0.5 m/s × 100 = 250, as §4.5's ≈ 0.7 of 5 units per
      *    iteration is; no reading in m² fits both chapters). One robot's f
-     *    is in [0, 50); on `obstacles` the heuristics earn 0.5-17 (the
-     *    baseline's rates, docs/baseline), so γ M ≈ 1 is a bonus the size of
-     *    the worst heuristic's f, and a few per cent of the best's: M steers
-     *    among close or untried heuristics and does not flatten the rest.
+     *    is in [0, 50); measured on `obstacles` inside random group
+     *    sequences (SR + voting, 20 seeds), a robot's mean f per interval
+     *    is 7.6-8.9 for the three weakest heuristics and 17.7-24.3 for the
+     *    best three over intervals 1-9, and 3.2-3.8 against 6.8-9.3 over
+     *    intervals 26-50. γ M is 1.9 for a heuristic
+     *    tried once after the first nine intervals, 2.5 by interval 50, and
+     *    shrinks as a heuristic is used: a bonus that matters against the
+     *    weak heuristics' f late in a run and steers among close ones,
+     *    while a heuristic used often is ranked by its f.
      *  - v1 HAL_V_MAX_MPS: f over V_max, in [0, 1], the fraction of the
      *    maximum cleaning rate. There γ M ≈ 1 outweighs every f a heuristic
      *    earns (0.01-0.33 on `obstacles`), and the scores stay within ~7 %
@@ -59,8 +64,8 @@ typedef enum ctrl_mab_readings {
  * bundle r (Table 4.2's α, β, γ, θ values are untouched). */
 void ctrl_mab_apply_readings(ctrl_mab_config_t *cfg, ctrl_mab_readings_t r);
 
-/* Which bundle cfg holds, ucb_every_arm aside (the spec's ucb= may override
- * it); CTRL_MAB_READINGS_COUNT if neither. */
+/* Which bundle cfg holds, ucb_every_arm and the initial scores aside (the
+ * spec's ucb= and h0= may override them); CTRL_MAB_READINGS_COUNT if none. */
 ctrl_mab_readings_t ctrl_mab_readings_of(const ctrl_mab_config_t *cfg);
 
 typedef struct ctrl_mab {

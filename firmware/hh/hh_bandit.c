@@ -16,8 +16,8 @@ hh_bandit_config_t hh_bandit_default_config(void)
         .alpha = 0.99f, /* Table 4.2 */
         .beta = 0.01f,  /* Table 4.2 */
         .gamma = 0.9f,  /* Table 4.2 */
-        /* §4.4.2: the same score for every heuristic; 1.0 ≈ γ M of a
-         * heuristic tried once early (γ √(2 ln 2) = 1.06). */
+        /* §4.4.2: the same score for every heuristic; 1.0, v1's value, a
+         * pessimistic prior (hh_bandit.h). */
         .initial_score = 1.0f,
         .initial_jitter = 0.0f,
         .theta_on_previous = false, /* Eq. 4.3 and its prose */
@@ -157,15 +157,15 @@ void hh_bandit_update(hh_bandit_t *b, const hh_bandit_config_t *cfg, uint8_t use
         /* Alg. 3 line 8: ĥ_t = θ ĥ_{t-1} + (1 - θ) h_t (v2). */
         b->score[used] = cfg->theta * b->score[used] + (1.0f - cfg->theta) * h;
     } else {
-        /* Eq. 4.3: ĥ_t = θ h_t + (1 - θ) ĥ_{t-1} (v1). */
+        /* Eq. 4.3: ĥ_t = θ h_t + (1 - θ) ĥ_{t-1} (v1, v3). */
         b->score[used] = cfg->theta * h + (1.0f - cfg->theta) * b->score[used];
     }
     b->previous = used;
 }
 
 /* Eq. 4.4: H_c = argmax Ĥ. A tie goes to one of the tied arms drawn
- * uniformly from random_word under ties_random (v2), else to the lowest
- * index (v1). NaN scores never win. */
+ * uniformly from random_word under ties_random (v2, v3), else to the
+ * lowest index (v1). NaN scores never win. */
 static uint8_t hh_bandit_greedy(const hh_bandit_t *b, uint32_t random_word)
 {
     uint8_t best = 0u;

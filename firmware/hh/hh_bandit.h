@@ -12,9 +12,10 @@
  *  - Eq. 4.1's Σ is over the time steps of one interval; the caller passes
  *    their total (or rate) as the one objective value f of that interval, so
  *    h = α f + β f^ij + γ M for the arm that ran.
- *  - Only the arm that ran is updated: f is observed for it alone and Eq. 4.2
- *    defines M for "the index of the current heuristic". Other arms keep
- *    their score until they are used again.
+ *  - Only the stored score of the arm that ran is updated: f is observed
+ *    for it alone. Other arms keep their score until they are used again
+ *    (under ucb_every_arm their exploration term is recomputed at selection;
+ *    the stored score is not).
  *  - f^ij (Eq. 4.1, "heuristic i given the previous heuristic j") is the
  *    running mean of f over every interval in which i ran right after j,
  *    this one included. A mean, not the last value, because β weighs the
@@ -31,41 +32,46 @@
  *    score is a slow average (an interval's h weighs 0.29) and "higher θ
  *    values favour recent knowledge", as the prose under Eq. 4.3 says. Alg.
  *    3 line 8 writes the θs the other way round; the equation and its prose
- *    agree against the listing, and measured (docs/ch4, tools/mab_usage.py)
- *    the slow average concentrates usage and cleans more than the listing's
- *    form once the initial scores are equal.
+ *    agree against the listing. Measured (docs/ch4, tools/mab_usage.py),
+ *    with equal initial scores this form concentrates usage more than the
+ *    listing's; the area cleaned does not differ significantly.
  *  - Every heuristic starts with the same score (§4.4.2: "the same score
- *    ĥ_0^i for each heuristic ... the environment is unknown"), 1.0 in the
- *    reward's unit: the size of the exploration term γ M of a heuristic
- *    tried once early (γ √(2 ln 2) = 1.06), about what the worst heuristics
- *    earn per interval in percent units (controller/mab.h), and positive,
- *    which RW (Eq. 4.5) needs. A low prior: under Eq. 4.3 it keeps 0.71^n of
- *    its weight after n uses, so a heuristic used often is valued by what it
- *    earned and one tried once stays below it; no stale optimism keeps a
- *    poor heuristic in the wheel.
+ *    ĥ_0^i for each heuristic ... the environment is unknown"; §4.2.1 says
+ *    "random values" instead, so the thesis is not consistent here), 1.0
+ *    in the reward's unit. The value is not the thesis's (it gives none);
+ *    it is v1's, and it acts as a pessimistic prior: ĥ_0 never enters a
+ *    selection (an untried heuristic counts HH_BANDIT_UNTRIED_VALUE), and
+ *    after n uses it keeps 0.71^n of its weight, so a heuristic tried once
+ *    scores 0.29 f + 0.71 and one used often is valued by what it earned.
+ *    That shrinkage favours heuristics already used (usage concentrates;
+ *    under Greedy a run can settle on one good heuristic for good). It is
+ *    positive, which RW (Eq. 4.5) needs.
  *  - Eq. 4.2's M enters at selection (ucb_every_arm): every heuristic's γ M_i
  *    is recomputed from the current counts when selecting and when a score
- *    row is shared (standard UCB1 [26]; "unexplored heuristics are given
- *    more weight", §4.2.4). An untried heuristic counts
- *    HH_BANDIT_UNTRIED_VALUE, so each is tried once first.
+ *    row is shared, standard UCB1 [26]. This departs from Alg. 3 lines 7-8,
+ *    which store γ M of the current heuristic inside h; it follows the
+ *    thesis's stated intent ("to compensate for heuristics that are
+ *    unexplored", "unexplored heuristics are given more weight", §4.2.4),
+ *    which a term stored only into the heuristic that ran cannot give. An
+ *    untried heuristic counts HH_BANDIT_UNTRIED_VALUE, so each is tried once
+ *    first.
  *  - Every argmax tie (GR, Eq. 4.4, and MAX-SUM / MAX-MIN in hh_group.h
  *    through hh_bandit_ties_random) is broken uniformly at random from the
  *    caller's random word, never by index: with ucb_every_arm every untried
  *    heuristic ties at HH_BANDIT_UNTRIED_VALUE, and a lowest-index rule would
  *    make the repository's order the exploration order.
- *  - The scale of f against γ M is set by the caller (controller/mab.h: Eq.
- *    3.4 with D_t as a percentage, so one interval's f ranges [0, 50] and
- *    γ M ≈ 1 weighs like a few per cent of a good heuristic's f).
+ *  - The scale of f against γ M is set by the caller (controller/mab.h says
+ *    which it uses).
  *
  * v2 readings (the default between v1 and v3), as v3 except:
  *  - Alg. 3 line 8's θ: ĥ = θ ĥ_prev + (1-θ) h, an interval's h weighs 0.71.
  *  - Random initial scores (§4.2.1: "heuristic scores are initialised with
  *    random values"), ĥ_0 ~ U[0, f_max) over the objective's whole range
  *    (hh_bandit_v2_config for f in [0, 1]; the controller uses U[0, 50)).
- *    Measured, these priors sit above every heuristic's mean f, and a
- *    heuristic tried once keeps 0.29 of its prior, so poor heuristics come
- *    back once the surface is partly cleaned (Bridging's share rises again
- *    over intervals 26-50); the fast θ was what let scores escape them.
+ *    Measured (controller/mab.h), such priors sit above most heuristics'
+ *    mean f and a heuristic tried once keeps 0.29 of its prior, so weak
+ *    heuristics come back into use late in a run; the fast θ was what let
+ *    scores escape their priors at all.
  *
  * v1 readings (every run before v2): Eq. 4.3's θ, M stored into the score of
  * the arm that ran (whose first update has M = √(2 ln 1) = 0), every ĥ_0 =
@@ -143,7 +149,9 @@ hh_bandit_config_t hh_bandit_legacy_config(void);
 void hh_bandit_init(hh_bandit_t *b, const hh_bandit_config_t *cfg, uint8_t k,
                     uint32_t random_word);
 
-/* End of an interval in which heuristic `used` ran and earned objective f:
+/* End of an interval in which heuristic `used` ran and earned objective f
+ * (cfg: the one b was initialised with; θ, α, β and the θ form are read
+ * from it here, γ and the UCB and tie readings were kept at init):
  * n_used += 1, Eq. 4.2, 4.1, 4.3 for that arm; `used` becomes the previous
  * heuristic. An index ≥ k or a non-finite f is ignored (no change). */
 void hh_bandit_update(hh_bandit_t *b, const hh_bandit_config_t *cfg, uint8_t used, float f);

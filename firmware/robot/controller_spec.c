@@ -76,6 +76,7 @@ static const char *const reward_words[REWARD_MOTION_COUNT] = {
 #define SPEC_UCB_RAN "ucb=ran"
 #define SPEC_READINGS "readings="
 #define SPEC_GAMMA "gamma="
+#define SPEC_H0 "h0="               /* every heuristic's initial score, [0, SPEC_GAMMA_MAX] */
 #define SPEC_ROUNDS "rounds="
 #define SPEC_ROUNDS_MAX 65535u /* hh_decision_config_t.max_rounds is a uint16_t */
 #define SPEC_GAMMA_MAX 10.0f        /* γ's range is [0, SPEC_GAMMA_MAX] */
@@ -300,6 +301,7 @@ typedef struct spec_fields {
     int readings; /* a ctrl_mab_readings_t, or -1: not given */
     int ucb_all;  /* 1 ucb=all, 0 ucb=ran, -1 not given: applied over readings */
     uint32_t rounds; /* rounds=N: voting's cap, 1..SPEC_ROUNDS_MAX; 0 not given */
+    float h0;        /* h0=X: every initial score X, no jitter; < 0 not given */
 } spec_fields_t;
 
 static bool parse_fixed(const char *name, spec_fields_t *f, spec_text_t *why)
@@ -350,9 +352,10 @@ static bool once(bool *have, const char *kind, const char *opt, size_t n, spec_t
 }
 
 /* One mab option, the n bytes at opt. */
-static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool have[6], spec_text_t *why)
+static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool have[7], spec_text_t *why)
 {
-    enum { HAVE_SELECT, HAVE_DECIDE, HAVE_SET, HAVE_GAMMA, HAVE_UCB, HAVE_READINGS };
+    enum { HAVE_SELECT, HAVE_DECIDE, HAVE_SET, HAVE_GAMMA, HAVE_UCB, HAVE_READINGS, HAVE_H0 };
+    const size_t h0_len = strlen(SPEC_H0);
     const size_t readings_len = strlen(SPEC_READINGS);
     const int select = word_index(select_words, HH_SELECT_COUNT, opt, n);
     const int decide = word_index(decide_words, HH_DECIDE_COUNT, opt, n);
@@ -405,6 +408,19 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
             return false;
         }
         f->rounds = r;
+    } else if (n >= h0_len && memcmp(opt, SPEC_H0, h0_len) == 0) {
+        if (!once(&have[HAVE_H0], "initial score", opt, n, why)) {
+            return false;
+        }
+        float h = 0.0f;
+        if (!parse_decimal(opt + h0_len, n - h0_len, &h) || !(h >= 0.0f && h <= SPEC_GAMMA_MAX)) {
+            text_str(why, "mab: '");
+            text_mem(why, opt, n);
+            text_str(why, "': h0 (every heuristic's initial score, in the reward's unit) must be a number in "
+                          "[0, 10]");
+            return false;
+        }
+        f->h0 = h;
     } else if (n >= gamma_len && memcmp(opt, SPEC_GAMMA, gamma_len) == 0) {
         if (!once(&have[HAVE_GAMMA], "gamma", opt, n, why)) {
             return false;
@@ -433,7 +449,7 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
             text_str(why, "mab: '");
             text_mem(why, opt, n);
             text_str(why, "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                          "heuristic set (" SPEC_SET_FORMS "), gamma=G, rounds=N, ucb=ran|all or readings=v1|v2|v3");
+                          "heuristic set (" SPEC_SET_FORMS "), gamma=G, h0=X, rounds=N, ucb=ran|all or readings=v1|v2|v3");
             return false;
         }
     }
@@ -447,7 +463,7 @@ static bool parse_mab(const char *options, spec_fields_t *f, spec_text_t *why)
     f->set = bhv_set_table_7_1();
     f->mab.decision.select = HH_SELECT_RW;
     f->mab.decision.decide = HH_DECIDE_VOTE;
-    bool have[6] = { false, false, false, false, false, false };
+    bool have[7] = { false, false, false, false, false, false, false };
     const char *at = options;
     while (*at != '\0') { /* at a ':' */
         const char *opt = at + 1;
@@ -463,6 +479,10 @@ static bool parse_mab(const char *options, spec_fields_t *f, spec_text_t *why)
     }
     if (f->ucb_all >= 0) {
         f->mab.bandit.ucb_every_arm = f->ucb_all == 1;
+    }
+    if (f->h0 >= 0.0f) { /* over the bundle's initial scores, v2's random ones too */
+        f->mab.bandit.initial_score = f->h0;
+        f->mab.bandit.initial_jitter = 0.0f;
     }
     if (f->rounds != 0u) { /* only voting has rounds (§4.2.4); score exchange has one window */
         if (f->mab.decision.decide != HH_DECIDE_VOTE) {
@@ -521,6 +541,7 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
         .mab = cfg->mab,
         .readings = -1,
         .ucb_all = -1,
+        .h0 = -1.0f,
     };
     bool ok = false;
     if (starts_with(spec, "fixed:")) {
@@ -587,6 +608,19 @@ bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
             if (ok) {
                 text_str(&t, ":" SPEC_READINGS);
                 text_str(&t, readings_words[r]);
+            }
+            /* Initial scores other than the bundle's: h0=X (equal, no jitter). */
+            ctrl_mab_config_t bundle = cfg->mab;
+            if (ok) {
+                ctrl_mab_apply_readings(&bundle, r);
+            }
+            if (ok && (cfg->mab.bandit.initial_score != bundle.bandit.initial_score ||
+                       cfg->mab.bandit.initial_jitter != bundle.bandit.initial_jitter)) {
+                ok = cfg->mab.bandit.initial_jitter == 0.0f;
+                if (ok) {
+                    text_str(&t, ":" SPEC_H0);
+                    ok = format_decimal(&t, cfg->mab.bandit.initial_score);
+                }
             }
         }
         /* Voting's rounds cap, when it is not the default. */

@@ -28,6 +28,11 @@
  *                                            (θ on h, ĥ_0 = 1, random
  *                                            ties, f in %, ucb=all); an
  *                                            explicit ucb= applies over it
+ *                     h0=X                   every heuristic's initial
+ *                                            score, equal, no jitter (over
+ *                                            any bundle's), a decimal in
+ *                                            [0, 10]; written back only
+ *                                            when not the bundle's
  *                     rounds=N               vote only: rejected rounds
  *                                            before the candidate is forced
  *                                            (hh_decision.h max_rounds), a
@@ -67,9 +72,10 @@
 
 /* Longest canonical text controller_spec_format writes, NUL included:
  * "mab:" "rw:" "maxsum:", a set of BHV_SET_MAX names with commas,
- * ":gamma=10.123456789", ":ucb=ran", ":readings=v1", ":rounds=65535" and
- * ":reward=odometry_gps". */
-#define CONTROLLER_SPEC_TEXT_MAX (4u + 3u + 7u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 19u + 8u + 12u + 14u + 20u + 1u)
+ * ":gamma=10.123456789", ":ucb=ran", ":readings=v1", ":h0=10.123456789",
+ * ":rounds=65535" and ":reward=odometry_gps". */
+#define CONTROLLER_SPEC_TEXT_MAX                                                                  \
+    (4u + 3u + 7u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 19u + 8u + 12u + 16u + 14u + 20u + 1u)
 
 typedef enum controller_spec_result {
     CONTROLLER_SPEC_OK = 0,     /* cfg's controller fields hold the spec */

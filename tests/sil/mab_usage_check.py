@@ -47,7 +47,7 @@ def check(out, sim):
     print("alone, last three: " + ", ".join(f"{h} {alone[h]:.0f} m²" for h in last3))
     failures = []
     for c in LEARNERS + [mu.SEQUENCE]:
-        share, _, _ = mu.usage(out, SCENARIO, c, SEEDS)
+        share, _, _, _ = mu.usage(out, SCENARIO, c, SEEDS)
         rho, top3 = mu.follows(share, inseq)
         br = mu.bridging(share)
         low = sum(share[h] for h in last3)

@@ -148,9 +148,16 @@ static void test_readings_select_the_bundle_and_ucb_applies_over_it(void **state
     assert_int_equal(ctrl_mab_readings_of(&cfg.mab), CTRL_MAB_READINGS_V2);
     assert_false(cfg.mab.bandit.ucb_every_arm);
 
-    /* Neither bundle: no spec can name it. */
+    /* Initial scores with a jitter no bundle has: still v2 (the initial
+     * scores are not part of the bundle's identity), but no spec can name
+     * them (h0= sets equal scores only). */
     cfg.mab.bandit.initial_jitter = 1.0f;
     char text[CONTROLLER_SPEC_TEXT_MAX];
+    assert_int_equal(ctrl_mab_readings_of(&cfg.mab), CTRL_MAB_READINGS_V2);
+    assert_false(controller_spec_format(&cfg, text, sizeof text));
+    /* No bundle at all: v1's f scale with random ties. */
+    assert_int_equal(parse("mab:readings=v1", &cfg, why), CONTROLLER_SPEC_OK);
+    cfg.mab.bandit.ties_random = true;
     assert_int_equal(ctrl_mab_readings_of(&cfg.mab), CTRL_MAB_READINGS_COUNT);
     assert_false(controller_spec_format(&cfg, text, sizeof text));
 }
@@ -177,9 +184,9 @@ static void test_every_error_has_the_simulators_text(void **state)
     expect_error("random:7", "'7' is not a heuristic set (9, 8, 5 or a comma list of names)");
     expect_error("random:exploring,", "'exploring,' is not a heuristic set (9, 8, 5 or a comma list of names)");
     expect_error("mab:xx", "mab: 'xx' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                           "heuristic set (9, 8, 5 or a comma list of names), gamma=G, rounds=N, ucb=ran|all or readings=v1|v2|v3");
+                           "heuristic set (9, 8, 5 or a comma list of names), gamma=G, h0=X, rounds=N, ucb=ran|all or readings=v1|v2|v3");
     expect_error("mab:", "mab: '' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                         "heuristic set (9, 8, 5 or a comma list of names), gamma=G, rounds=N, ucb=ran|all or readings=v1|v2|v3");
+                         "heuristic set (9, 8, 5 or a comma list of names), gamma=G, h0=X, rounds=N, ucb=ran|all or readings=v1|v2|v3");
     expect_error("mab:rw:gr", "mab: two selection methods given ('gr')");
     expect_error("mab:vote:maxsum", "mab: two decision methods given ('maxsum')");
     expect_error("mab:9:5", "mab: two heuristic sets given ('5')");
@@ -376,6 +383,8 @@ static void assert_same_spec_fields(const robot_config_t *a, const robot_config_
     assert_int_equal(a->mab.decision.decide, b->mab.decision.decide);
     assert_memory_equal(&a->mab.bandit.gamma, &b->mab.bandit.gamma, sizeof a->mab.bandit.gamma);
     assert_int_equal(a->mab.bandit.ucb_every_arm, b->mab.bandit.ucb_every_arm);
+    assert_memory_equal(&a->mab.bandit.initial_score, &b->mab.bandit.initial_score, sizeof(float));
+    assert_memory_equal(&a->mab.bandit.initial_jitter, &b->mab.bandit.initial_jitter, sizeof(float));
     assert_int_equal(a->reward.interval_ms, b->reward.interval_ms);
     assert_int_equal(a->reward.motion, b->reward.motion);
     assert_int_equal(a->reward.check_updates, b->reward.check_updates);
@@ -497,6 +506,7 @@ static void test_the_longest_voting_spec_with_rounds_fits_text_max(void **state)
     cfg.mab.decision.decide = HH_DECIDE_VOTE;
     cfg.mab.decision.max_rounds = 65535u;
     cfg.mab.bandit.gamma = 7.123456789f;
+    cfg.mab.bandit.initial_score = 9.123456789f; /* h0=, the longest */
     cfg.reward.motion = REWARD_MOTION_ODOMETRY_GPS == reward_default_config().motion ? REWARD_MOTION_ODOMETRY
                                                                                     : REWARD_MOTION_ODOMETRY_GPS;
     cfg.set.count = 0u;
@@ -506,7 +516,45 @@ static void test_the_longest_voting_spec_with_rounds_fits_text_max(void **state)
     char text[CONTROLLER_SPEC_TEXT_MAX];
     assert_true(controller_spec_format(&cfg, text, sizeof text));
     assert_non_null(strstr(text, ":rounds=65535"));
+    assert_non_null(strstr(text, ":h0=9.12345"));
     assert_true(strlen(text) < CONTROLLER_SPEC_TEXT_MAX);
+}
+
+/* h0=X sets every heuristic's initial score to X with no jitter, over any
+ * bundle (v2's random scores too); format writes it back only when the
+ * initial scores are not the bundle's. */
+static void test_h0_sets_every_initial_score_over_the_bundle(void **state)
+{
+    (void)state;
+    robot_config_t cfg;
+    char why[WHY_CAP];
+    assert_int_equal(parse("mab:h0=4", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_true(cfg.mab.bandit.initial_score == 4.0f && cfg.mab.bandit.initial_jitter == 0.0f);
+    assert_int_equal(ctrl_mab_readings_of(&cfg.mab), CTRL_MAB_READINGS_V3); /* still v3 */
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v3:h0=4");
+    assert_int_equal(parse("mab:h0=0.25:readings=v2:gr", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_true(cfg.mab.bandit.initial_score == 0.25f && cfg.mab.bandit.initial_jitter == 0.0f);
+    assert_true(cfg.mab.bandit.theta_on_previous); /* v2's θ, h0's scores */
+    expect_format(&cfg, "mab:gr:vote:9:gamma=0.9:ucb=all:readings=v2:h0=0.25");
+    assert_int_equal(parse("mab:h0=1", &cfg, why), CONTROLLER_SPEC_OK); /* v3's own value */
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=all:readings=v3");
+    assert_int_equal(parse("mab:readings=v1:h0=0", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_true(cfg.mab.bandit.initial_score == 0.0f);
+    expect_format(&cfg, "mab:rw:vote:9:gamma=0.9:ucb=ran:readings=v1:h0=0");
+    /* A bandit initialised from it starts every heuristic at X. */
+    hh_bandit_t b;
+    assert_int_equal(parse("mab:readings=v2:h0=7.5", &cfg, why), CONTROLLER_SPEC_OK);
+    hh_bandit_init(&b, &cfg.mab.bandit, 9u, 0xDEADBEEFu);
+    for (uint8_t i = 0; i < 9u; ++i) {
+        assert_float_equal(hh_bandit_score(&b, i), 7.5f, 0.0f);
+    }
+    expect_error("mab:h0=11", "mab: 'h0=11': h0 (every heuristic's initial score, in the reward's unit) must be "
+                              "a number in [0, 10]");
+    expect_error("mab:h0=-1", "mab: 'h0=-1': h0 (every heuristic's initial score, in the reward's unit) must be "
+                              "a number in [0, 10]");
+    expect_error("mab:h0=", "mab: 'h0=': h0 (every heuristic's initial score, in the reward's unit) must be "
+                            "a number in [0, 10]");
+    expect_error("mab:h0=1:h0=2", "mab: two initial scores given ('h0=2')");
 }
 
 int main(void)
@@ -528,6 +576,7 @@ int main(void)
         cmocka_unit_test(test_format_refuses_what_has_no_spec),
         cmocka_unit_test(test_the_longest_spec_fits_text_max),
         cmocka_unit_test(test_rounds_sets_votings_cap_within_its_limits),
+        cmocka_unit_test(test_h0_sets_every_initial_score_over_the_bundle),
         cmocka_unit_test(test_the_longest_voting_spec_with_rounds_fits_text_max),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
