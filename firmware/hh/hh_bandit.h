@@ -74,7 +74,7 @@
  *    scores escape their priors at all.
  *
  * v1 readings (every run before v2): Eq. 4.3's θ, M stored into the score of
- * the arm that ran (whose first update has M = √(2 ln 1) = 0), every ĥ_0 =
+ * the arm that ran (the run's first update has M = √(2 ln 1) = 0), every ĥ_0 =
  * 1.0, ties to the lowest index, and (controller/mab.h) f over V_max, in
  * [0, 1], where γ M ≈ 1 outweighs every f a heuristic earns.
  */
