@@ -113,6 +113,184 @@ static int word_index(const char *const *words, int count, const char *p, size_t
     return -1;
 }
 
+/* ---- Names a user can discover ----------------------------------------- */
+
+/* Edit distance (Levenshtein) between the n bytes at a and the name b, both
+ * read to at most CONTROLLER_SPEC_NAME_MAX - 1 bytes: one bounded row on the
+ * stack, no heap. */
+static size_t edit_distance(const char *a, size_t na, const char *b)
+{
+    size_t nb = strlen(b);
+    if (na >= CONTROLLER_SPEC_NAME_MAX) {
+        na = CONTROLLER_SPEC_NAME_MAX - 1u;
+    }
+    if (nb >= CONTROLLER_SPEC_NAME_MAX) {
+        nb = CONTROLLER_SPEC_NAME_MAX - 1u;
+    }
+    size_t row[CONTROLLER_SPEC_NAME_MAX];
+    for (size_t j = 0; j <= nb; ++j) {
+        row[j] = j;
+    }
+    for (size_t i = 1; i <= na; ++i) {
+        size_t diag = row[0]; /* row[i-1][j-1] */
+        row[0] = i;
+        for (size_t j = 1; j <= nb; ++j) {
+            const size_t up = row[j];
+            const size_t sub = diag + (a[i - 1u] == b[j - 1u] ? 0u : 1u);
+            const size_t del = up + 1u, ins = row[j - 1u] + 1u;
+            size_t best = sub < del ? sub : del;
+            best = best < ins ? best : ins;
+            row[j] = best;
+            diag = up;
+        }
+    }
+    return row[nb];
+}
+
+/* Bytes the n bytes at p share with the start of name. */
+static size_t common_prefix(const char *p, size_t n, const char *name)
+{
+    size_t k = 0u;
+    while (k < n && name[k] != '\0' && name[k] == p[k]) {
+        ++k;
+    }
+    return k;
+}
+
+/* A name is close to a word when it is within a third of the word's length
+ * in edits (at least one), or starts with most of the word (two thirds, at
+ * least SPEC_HINT_PREFIX_MIN bytes): "circlng" → "circling", "raster" →
+ * "raster_h", "explore" → "exploring"; "teleporting" and "foo" are close to
+ * nothing. */
+#define SPEC_HINT_PREFIX_MIN 4u
+
+/* The implemented heuristic nearest to the n bytes at p (fewest edits,
+ * ties the first in id order), or NULL when none is close. */
+static const char *closest_heuristic(const char *p, size_t n)
+{
+    const size_t limit = n / 3u > 1u ? n / 3u : 1u;
+    const size_t prefix = 2u * n / 3u > SPEC_HINT_PREFIX_MIN ? 2u * n / 3u : SPEC_HINT_PREFIX_MIN;
+    const char *best = NULL;
+    size_t best_d = (size_t)-1;
+    for (int i = 0; i < (int)BHV_COUNT; ++i) {
+        const char *name = bhv_name((bhv_id_t)i);
+        if (name == NULL || !bhv_implemented((bhv_id_t)i)) {
+            continue;
+        }
+        const size_t d = edit_distance(p, n, name);
+        const bool close = d <= limit || common_prefix(p, n, name) >= prefix;
+        if (close && d < best_d) {
+            best_d = d;
+            best = name;
+        }
+    }
+    return best;
+}
+
+/* "no heuristic named 'X' (did you mean 'Y'?); heuristic names: A, B, ..."
+ * for the n bytes at p (quoted cut to CONTROLLER_SPEC_NAME_MAX - 1). */
+static void text_unknown_heuristic(spec_text_t *why, const char *p, size_t n)
+{
+    text_str(why, "no heuristic named '");
+    text_mem(why, p, n < CONTROLLER_SPEC_NAME_MAX ? n : CONTROLLER_SPEC_NAME_MAX - 1u);
+    text_str(why, "'");
+    const char *close = closest_heuristic(p, n);
+    if (close != NULL) {
+        text_str(why, " (did you mean '");
+        text_str(why, close);
+        text_str(why, "'?)");
+    }
+    text_str(why, "; heuristic names:");
+    bool first = true;
+    for (int i = 0; i < (int)BHV_COUNT; ++i) {
+        const char *name = bhv_name((bhv_id_t)i);
+        if (name != NULL && bhv_implemented((bhv_id_t)i)) {
+            text_str(why, first ? " " : ", ");
+            text_str(why, name);
+            first = false;
+        }
+    }
+}
+
+static void text_uint(spec_text_t *t, unsigned v)
+{
+    char digits[12];
+    size_t n = 0u;
+    do {
+        digits[n++] = (char)('0' + (char)(v % 10u));
+        v /= 10u;
+    } while (v != 0u && n < sizeof digits);
+    while (n > 0u) {
+        text_mem(t, &digits[--n], 1u);
+    }
+}
+
+/* Does the n bytes at p read as a comma list of names (a letter, '_' or a
+ * comma in it), rather than a table number such as "7"? */
+static bool looks_like_name_list(const char *p, size_t n)
+{
+    for (size_t i = 0; i < n; ++i) {
+        const char c = p[i];
+        if (c == ',' || c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* Why the comma list at p (n bytes) is not a set, as bhv_set_parse reads
+ * it: ": " and the first problem, naming the item. Writes nothing when it
+ * finds none. */
+static void text_set_problem(spec_text_t *why, const char *p, size_t n)
+{
+    bhv_id_t seen[BHV_SET_MAX];
+    unsigned count = 0u;
+    size_t at = 0u;
+    for (;;) {
+        size_t len = 0u;
+        while (at + len < n && p[at + len] != ',') {
+            ++len;
+        }
+        const char *item = p + at;
+        if (len == 0u) {
+            text_str(why, ": an empty name (a comma too many?)");
+            return;
+        }
+        if (count >= BHV_SET_MAX) {
+            text_str(why, ": more than ");
+            text_uint(why, BHV_SET_MAX);
+            text_str(why, " names");
+            return;
+        }
+        bhv_id_t id = BHV_COUNT;
+        if (len < CONTROLLER_SPEC_NAME_MAX) {
+            char name[CONTROLLER_SPEC_NAME_MAX];
+            memcpy(name, item, len);
+            name[len] = '\0';
+            id = bhv_from_name(name);
+        }
+        if (id == BHV_COUNT) {
+            text_str(why, ": ");
+            text_unknown_heuristic(why, item, len);
+            return;
+        }
+        for (unsigned k = 0u; k < count; ++k) {
+            if (seen[k] == id) {
+                text_str(why, ": '");
+                text_mem(why, item, len);
+                text_str(why, "' is named twice");
+                return;
+            }
+        }
+        seen[count++] = id;
+        at += len;
+        if (at >= n) {
+            return;
+        }
+        ++at; /* the comma */
+    }
+}
+
 /* ---- Decimals ----------------------------------------------------------- */
 
 static uint64_t pow10_u64(unsigned e)
@@ -307,9 +485,7 @@ static bool parse_fixed(const char *name, spec_fields_t *f, spec_text_t *why)
     f->controller = ROBOT_CTRL_FIXED;
     f->heuristic = bhv_from_name(name);
     if (f->heuristic == BHV_COUNT) {
-        text_str(why, "no heuristic named '");
-        text_str(why, name);
-        text_str(why, "'");
+        text_unknown_heuristic(why, name, strlen(name));
         return false;
     }
     if (!bhv_implemented(f->heuristic)) {
@@ -328,6 +504,9 @@ static bool parse_random(const char *set, spec_fields_t *f, spec_text_t *why)
         text_str(why, "'");
         text_str(why, set);
         text_str(why, "' is not a heuristic set (" SPEC_SET_FORMS ")");
+        if (looks_like_name_list(set, strlen(set))) {
+            text_set_problem(why, set, strlen(set));
+        }
         return false;
     }
     return set_implemented(&f->set, "random", why);
@@ -429,11 +608,24 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
             set[n] = '\0';
             ok = bhv_set_parse(set, &f->set);
         }
+        if (!ok && memchr(opt, ',', n) != NULL) { /* a comma list: a set, say what is wrong in it */
+            text_str(why, "mab: '");
+            text_mem(why, opt, n);
+            text_str(why, "' is not a heuristic set (" SPEC_SET_FORMS ")");
+            text_set_problem(why, opt, n);
+            return false;
+        }
         if (!ok) {
             text_str(why, "mab: '");
             text_mem(why, opt, n);
             text_str(why, "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
                           "heuristic set (" SPEC_SET_FORMS "), gamma=G, rounds=N, ucb=ran|all or readings=v1|v2|v3");
+            const char *close = closest_heuristic(opt, n);
+            if (close != NULL) { /* a one-name set mistyped */
+                text_str(why, " (did you mean the heuristic '");
+                text_str(why, close);
+                text_str(why, "'?)");
+            }
             return false;
         }
     }

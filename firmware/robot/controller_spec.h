@@ -59,8 +59,12 @@
 
 /* A message buffer of strlen(spec) + CONTROLLER_SPEC_WHY_EXTRA bytes holds
  * any parse error whole (a message quotes at most the spec, or one part of
- * it, and one heuristic name). */
-#define CONTROLLER_SPEC_WHY_EXTRA 256u
+ * it, one name from it cut to CONTROLLER_SPEC_NAME_MAX - 1 bytes, the
+ * closest heuristic name and the list of every heuristic name). An unknown
+ * heuristic name is answered with the closest implemented one ("no
+ * heuristic named 'explore' (did you mean 'exploring'?); heuristic names:
+ * ...") and a set that is a comma list with the item that is wrong in it. */
+#define CONTROLLER_SPEC_WHY_EXTRA 384u
 
 /* Heuristic names are shorter than this (bhv_set_parse reads no longer). */
 #define CONTROLLER_SPEC_NAME_MAX 32u

@@ -14,6 +14,9 @@
 
 #define WHY_CAP 512u
 
+/* Every implemented heuristic, as an unknown name's message lists them. */
+#define NAMES "; heuristic names: bridging_h, sweeping, exploring, flocking, circling, raster_h, raster_v, neighbourhood, bridging_v"
+
 /* Parse spec into a default config; returns the result, with the message. */
 static controller_spec_result_t parse(const char *spec, robot_config_t *cfg, char why[WHY_CAP])
 {
@@ -171,11 +174,12 @@ static void test_every_error_has_the_simulators_text(void **state)
     expect_error("teleport", "'teleport' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
     expect_error("", "'' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
     expect_error("mabx", "'mabx' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
-    expect_error("fixed:teleporting", "no heuristic named 'teleporting'");
-    expect_error("fixed:", "no heuristic named ''");
+    expect_error("fixed:teleporting", "no heuristic named 'teleporting'" NAMES);
+    expect_error("fixed:", "no heuristic named ''" NAMES);
     expect_error("random:", "'' is not a heuristic set (9, 8, 5 or a comma list of names)");
     expect_error("random:7", "'7' is not a heuristic set (9, 8, 5 or a comma list of names)");
-    expect_error("random:exploring,", "'exploring,' is not a heuristic set (9, 8, 5 or a comma list of names)");
+    expect_error("random:exploring,", "'exploring,' is not a heuristic set (9, 8, 5 or a comma list of names): "
+                                      "an empty name (a comma too many?)");
     expect_error("mab:xx", "mab: 'xx' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
                            "heuristic set (9, 8, 5 or a comma list of names), gamma=G, rounds=N, ucb=ran|all or readings=v1|v2|v3");
     expect_error("mab:", "mab: '' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
@@ -194,6 +198,43 @@ static void test_every_error_has_the_simulators_text(void **state)
     expect_error("mab:gamma=", "mab: 'gamma=': gamma must be a number in [0, 10]");
     expect_error("mab:gamma=10.5", "mab: 'gamma=10.5': gamma must be a number in [0, 10]");
     expect_error("mab:gamma=0.1234567891", "mab: 'gamma=0.1234567891': gamma must be a number in [0, 10]");
+}
+
+static void test_an_unknown_name_is_answered_with_the_closest_and_every_name(void **state)
+{
+    (void)state;
+    expect_error("fixed:explore", "no heuristic named 'explore' (did you mean 'exploring'?)" NAMES);
+    expect_error("fixed:raster", "no heuristic named 'raster' (did you mean 'raster_h'?)" NAMES);
+    expect_error("fixed:Circling", "no heuristic named 'Circling' (did you mean 'circling'?)" NAMES);
+    /* In a set: the item that is wrong is named, not only the whole list. */
+    expect_error("random:exploring,foo", "'exploring,foo' is not a heuristic set (9, 8, 5 or a comma list of "
+                                         "names): no heuristic named 'foo'" NAMES);
+    expect_error("random:exploring,circlng", "'exploring,circlng' is not a heuristic set (9, 8, 5 or a comma list "
+                                             "of names): no heuristic named 'circlng' (did you mean 'circling'?)" NAMES);
+    expect_error("random:exploring,exploring", "'exploring,exploring' is not a heuristic set (9, 8, 5 or a comma "
+                                               "list of names): 'exploring' is named twice");
+    expect_error("mab:rw:exploring,foo", "mab: 'exploring,foo' is not a heuristic set (9, 8, 5 or a comma list of "
+                                         "names): no heuristic named 'foo'" NAMES);
+    expect_error("mab:explore", "mab: 'explore' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
+                                "heuristic set (9, 8, 5 or a comma list of names), gamma=G, rounds=N, ucb=ran|all or "
+                                "readings=v1|v2|v3 (did you mean the heuristic 'exploring'?)");
+}
+
+static void test_a_long_unknown_name_is_quoted_cut_and_the_message_fits(void **state)
+{
+    (void)state;
+    /* 40 letters: quoted to CONTROLLER_SPEC_NAME_MAX - 1, and the longest
+     * set message still arrives whole in strlen(spec) + WHY_EXTRA. */
+    const char *spec = "mab:rw:exploring,sweeping,aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa";
+    const size_t cap = strlen(spec) + CONTROLLER_SPEC_WHY_EXTRA;
+    char *why = malloc(cap);
+    assert_non_null(why);
+    robot_config_t cfg = robot_default_config();
+    assert_int_equal(controller_spec_parse(spec, &cfg, why, cap), CONTROLLER_SPEC_INVALID);
+    assert_non_null(strstr(why, "no heuristic named 'aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa'")); /* 31 */
+    assert_non_null(strstr(why, "neighbourhood, bridging_v")); /* the end arrived */
+    assert_true(strlen(why) + 1u < cap);
+    free(why);
 }
 
 static void test_a_long_message_is_cut_to_the_buffer_and_terminated(void **state)
@@ -519,6 +560,8 @@ int main(void)
         cmocka_unit_test(test_mab_options_in_any_order),
         cmocka_unit_test(test_none_runs_no_firmware_and_leaves_the_config),
         cmocka_unit_test(test_every_error_has_the_simulators_text),
+        cmocka_unit_test(test_an_unknown_name_is_answered_with_the_closest_and_every_name),
+        cmocka_unit_test(test_a_long_unknown_name_is_quoted_cut_and_the_message_fits),
         cmocka_unit_test(test_a_long_message_is_cut_to_the_buffer_and_terminated),
         cmocka_unit_test(test_spec_length_plus_extra_holds_any_message),
         cmocka_unit_test(test_gamma_is_the_float_strtof_gives),
