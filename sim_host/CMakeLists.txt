@@ -32,6 +32,7 @@ target_link_libraries(swarmhh_sim
 # telemetry log, cairo pictures, the progress bar; all written atomically.
 add_library(swarmhh_sim_output STATIC
   output/atomic_file.cpp
+  output/run_folder.cpp
   output/format.cpp
   output/run_info.cpp
   output/metrics_writer.cpp

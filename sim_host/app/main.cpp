@@ -3,11 +3,14 @@
 // then runs with the metrics writer, telemetry log, pictures and progress
 // bar attached, and prints a one-line summary.
 //
-// Exit status: 0 done; 2 a wrong flag, value, scenario or configuration
-// (nothing written); 1 a failure while running or writing (no output file
-// is left looking complete: see output/atomic_file.hpp).
+// Exit status: 0 done; 2 a wrong flag, value, scenario or configuration, or
+// an --out that holds files (without --replace) or cannot be written
+// (nothing written); 1 a failure while running or writing; 128 + the signal
+// when SIGINT or SIGTERM stopped the run (nothing written). --out is one
+// consistent set of files or untouched: output/run_folder.hpp.
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -20,9 +23,15 @@
 #include "output/map_picture.hpp"
 #include "output/metrics_writer.hpp"
 #include "output/progress_bar.hpp"
+#include "output/run_folder.hpp"
 #include "output/run_info.hpp"
 #include "output/telemetry_log.hpp"
 #include "sim/simulation.hpp"
+
+extern "C" {
+#include "behaviours/heuristic.h"
+#include "behaviours/heuristic_set.h"
+}
 
 namespace {
 
@@ -31,6 +40,22 @@ namespace out = swarmhh::sim::output;
 
 constexpr int kExitUsage = 2;
 constexpr int kExitFailure = 1;
+constexpr int kExitSignalBase = 128;  // the shell's convention: 128 + the signal
+
+// Set by SIGINT / SIGTERM (async-signal-safe: the handler only stores); the
+// run stops before its next tick and removes what it wrote.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+void catch_stop_signals()
+{
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+}
 
 struct Options {
     std::string scenario = "empty";
@@ -39,6 +64,7 @@ struct Options {
     std::vector<std::string> failures;
     bool trajectories = false;
     bool quiet = false;
+    bool replace = false;
     int image_px = out::map_default_style().longer_side_px;
     std::string dirt;
     float width_m = 0.0f, height_m = 0.0f;
@@ -80,11 +106,36 @@ const CLI::Validator kNonNegative(
     },
     ">= 0");
 // CLI11 would wrap "-1" into a huge unsigned value.
+const CLI::Validator kAtLeastOne(
+    [](std::string &v) {
+        char *end = nullptr;
+        const long x = std::strtol(v.c_str(), &end, 10);
+        return end != v.c_str() && *end == '\0' && x >= 1 ? std::string() : "must be a whole number >= 1, not '" + v + "'";
+    },
+    ">= 1");
 const CLI::Validator kUnsigned(
     [](std::string &v) {
         return v.find('-') == std::string::npos ? std::string() : "must not be negative, not '" + v + "'";
     },
     "");
+
+// "bridging_h, sweeping, ..." of the implemented heuristics, in id order.
+std::string heuristic_names()
+{
+    std::string s;
+    for (int i = 0; i < static_cast<int>(BHV_COUNT); ++i) {
+        const char *name = bhv_name(static_cast<bhv_id_t>(i));
+        if (name != nullptr && bhv_implemented(static_cast<bhv_id_t>(i))) s += (s.empty() ? "" : ", ") + std::string(name);
+    }
+    return s;
+}
+
+std::string set_names(const bhv_set_t &set)
+{
+    std::string s;
+    for (uint8_t i = 0; i < set.count; ++i) s += (s.empty() ? "" : ",") + std::string(bhv_name(set.ids[i]));
+    return s;
+}
 
 int fail_usage(const std::string &msg)
 {
@@ -106,7 +157,7 @@ int run(int argc, char **argv)
 
     app.add_option("--scenario", o.scenario,
                    "Preset (" + join(scenario_preset_names()) + ") or a scenario file ending in .toml or .json");
-    app.add_option("--robots", cfg.robots, "Number of robots");
+    app.add_option("--robots", cfg.robots, "Number of robots")->check(kAtLeastOne);
     app.add_option("--controller", cfg.controller,
                    "fixed:NAME (one heuristic forever, e.g. fixed:exploring), random[:SET] (a random heuristic of "
                    "SET = 9, 8, 5 or a comma list of names every interval), mab[:OPT...] (bandit learner with a group "
@@ -120,10 +171,16 @@ int run(int argc, char **argv)
                    "e.g. mab:gr:maxsum:5), or none (no firmware); any of them may end in :reward=R, how the "
                    "firmware measures Eq. 3.4's distance L_t: odometry_gps (default: commanded wheel speeds, bounded "
                    "by GPS over 1 s), odometry, or gps (fix-to-fix GPS steps, the reading of earlier runs), e.g. "
-                   "fixed:circling:reward=gps");
+                   "fixed:circling:reward=gps. Heuristic names: " + heuristic_names() +
+                       ". Sets: 9 = Table 7.1 (" + set_names(bhv_set_table_7_1()) + "), 8 = Table 7.2 (" +
+                       set_names(bhv_set_table_7_2()) + "), 5 = " + set_names(bhv_set_repository_5()));
     app.add_option("--seconds", cfg.seconds, "Simulated time to run [s]")->check(kPositive);
     app.add_option("--seed", cfg.seed, "Seed: a run is a pure function of its flags and seed")->check(kUnsigned);
-    app.add_option("--out", o.out_dir, "Output folder (created; files in it are replaced)");
+    app.add_option("--out", o.out_dir,
+                   "Output folder: created whole when the run is complete (with complete.json last); one that "
+                   "holds files is refused unless --replace");
+    app.add_flag("--replace", o.replace,
+                 "Replace a non-empty --out whole (atomically, once the new run is complete)");
     app.add_option("--snapshot", o.snapshots_s,
                    "Picture times [s], comma separated, e.g. 200,600,1000: snapshot_<t>s.png")
         ->default_str("none")
@@ -160,7 +217,9 @@ int run(int argc, char **argv)
         ->default_str("scenario's")
         ->check(CLI::IsMember({"uniform", "patchy"}));
     app.add_flag("--quiet", o.quiet, "No progress bar (it is drawn only when stderr is a terminal)");
-    app.footer("Exit status: 0 done, 2 bad flags or configuration (nothing written), 1 failure while running.\n"
+    app.footer("Exit status: 0 done, 2 bad flags or configuration, or an --out that holds files or cannot be written "
+               "(nothing written), 1 failure while running, 128 + N stopped by signal N (SIGINT, SIGTERM: nothing "
+               "written).\n"
                "Example: swarmhh-sim --scenario gaps --robots 5 --seconds 2000 --seed 1 --snapshot 600,1200 "
                "--out runs/gaps");
 
@@ -210,6 +269,7 @@ int run(int argc, char **argv)
         }
     }
     if (o.out_dir.empty()) return fail_usage("--out: must not be empty");
+    if (const std::string why = out::run_folder_problem(o.out_dir, o.replace); !why.empty()) return fail_usage(why);
 
     std::unique_ptr<Simulation> sim;
     try {
@@ -223,20 +283,40 @@ int run(int argc, char **argv)
         return kExitFailure;
     }
 
+    // From here a stop signal ends the run at the next tick; the temporary
+    // folder goes, and --out stays as it was.
+    catch_stop_signals();
+    std::unique_ptr<out::RunFolder> folder;
     try {
-        std::filesystem::create_directories(o.out_dir);
-        out::MapStyle style = out::map_default_style();
-        style.longer_side_px = o.image_px;
-        style.trajectories = o.trajectories;
-        out::MetricsWriter metrics(o.out_dir);
-        out::TelemetryLog telemetry(o.out_dir);
-        out::MapPictures pictures(o.out_dir, style, o.snapshots_s);
-        out::ProgressBar progress(stderr, out::progress_bar_wanted(o.quiet));
-        sim->add_observer(&metrics);
-        sim->add_observer(&telemetry);
-        sim->add_observer(&pictures);
-        sim->add_observer(&progress);
-        sim->run();
+        folder = std::make_unique<out::RunFolder>(o.out_dir, o.replace);
+    } catch (const out::RunFolderError &e) {
+        return fail_usage(e.what());
+    }
+    try {
+        bool complete = false;
+        {
+            out::MapStyle style = out::map_default_style();
+            style.longer_side_px = o.image_px;
+            style.trajectories = o.trajectories;
+            out::MetricsWriter metrics(folder->temp_dir());
+            out::TelemetryLog telemetry(folder->temp_dir());
+            out::MapPictures pictures(folder->temp_dir(), style, o.snapshots_s);
+            out::ProgressBar progress(stderr, out::progress_bar_wanted(o.quiet));
+            sim->add_observer(&metrics);
+            sim->add_observer(&telemetry);
+            sim->add_observer(&pictures);
+            sim->add_observer(&progress);
+            complete = sim->run(&g_stop_signal);
+        }  // the writers close (an uncommitted file is removed) before the folder moves
+        if (!complete) {
+            folder->discard();
+            const int sig = static_cast<int>(g_stop_signal);
+            std::fprintf(stderr, "\nswarmhh-sim: stopped by signal %d (%s) at t = %g s; nothing was written to %s\n",
+                         sig, sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "?", sim->time_s(),
+                         o.out_dir.c_str());
+            return kExitSignalBase + sig;
+        }
+        folder->commit();
 
         const RadioStats &radio = sim->radio().stats();
         const double team = sim->team_cleaned_m2();

@@ -89,7 +89,8 @@ void MetricsWriter::on_interval(const Simulation &, const IntervalRow &row)
 {
     robots_csv_->write(robot_csv_rows(row));
     team_csv_->write(team_csv_row(row));
-    // Flushed every interval: a run that dies keeps its rows in the .partial files.
+    // Flushed every interval: a run killed outright keeps its rows in the .partial
+    // files of its hidden temporary folder (output/run_folder.hpp).
     robots_csv_->flush();
     team_csv_->flush();
 

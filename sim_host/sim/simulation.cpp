@@ -216,10 +216,14 @@ void Simulation::tick()
     for (RunObserver *o : observers_) o->on_tick(*this);
 }
 
-void Simulation::run()
+bool Simulation::run(const volatile std::sig_atomic_t *stop)
 {
-    while (tick_ < total_ticks_) tick();
+    while (tick_ < total_ticks_) {
+        if (stop != nullptr && *stop != 0) return false;
+        tick();
+    }
     finish();
+    return true;
 }
 
 void Simulation::finish()

@@ -4,6 +4,7 @@
 // interval metrics (interval_metrics.hpp) for the observers.
 #pragma once
 
+#include <csignal>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -61,8 +62,10 @@ public:
 
     // One control tick: firmware, physics, cleaning, falling, schedule.
     void tick();
-    // Run to cfg.seconds (or until stop() is requested), then finish().
-    void run();
+    // Run to cfg.seconds, then finish(); true. With `stop`, it is read
+    // before each tick: once it is non-zero (a signal handler's flag) the
+    // run stops there without finish() and returns false.
+    bool run(const volatile std::sig_atomic_t *stop = nullptr);
     // Flush the last interval and tell the observers.
     void finish();
 

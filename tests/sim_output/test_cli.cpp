@@ -1,9 +1,14 @@
 // Tests of sim_host/app/main.cpp: the swarmhh-sim command, run as a child
 // process. Wrong flags, values, scenarios and configurations exit 2 naming
-// what is wrong and write nothing; a real run writes every output; runs are
+// what is wrong and write nothing; a real run writes every output and its
+// completion marker; --out is refused when it holds files and replaced whole
+// with --replace; a run stopped by SIGTERM leaves --out as it was; runs are
 // reproducible; the progress bar shows only on a terminal.
 #include <fcntl.h>
+#include <poll.h>
 #include <pty.h>
+#include <signal.h>
+#include <sys/inotify.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,9 +18,11 @@
 #error "SWARMHH_SIM_EXE: the path of swarmhh-sim, from the build"
 #endif
 
+#include "output/format.hpp"
 #include "output_support.hpp"
 
 using namespace out_test;
+using swarmhh::sim::output::Json;
 
 namespace {
 
@@ -160,6 +167,168 @@ static void test_an_invalid_configuration_is_explained_and_exits_2(void **)
     expect_usage_error({"--scenario", "gaps", "--width", "3"}, "gaps");  // four gaps cannot fit in 3 m
 }
 
+static void test_a_negative_robot_count_is_one_error_naming_the_flag(void **)
+{
+    ScratchDir scratch;
+    const Result r = run_sim({"--robots", "-3", "--out", scratch / "run"}, scratch);
+    assert_int_equal(r.status, 2);
+    if (!contains(r.err, "--robots: must be a whole number >= 1, not '-3'")) fail_msg("stderr: %s", r.err.c_str());
+    assert_false(contains(r.err, "robot_controllers"));  // no second error caused by the first
+    assert_false(exists(scratch / "run"));
+}
+
+static void test_unknown_heuristic_names_are_answered_with_the_names(void **)
+{
+    expect_usage_error({"--controller", "fixed:explore"}, "did you mean 'exploring'?");
+    expect_usage_error({"--controller", "fixed:explore"}, "heuristic names: bridging_h, sweeping, exploring");
+    expect_usage_error({"--controller", "random:exploring,foo"}, "no heuristic named 'foo'");
+}
+
+static void test_an_out_that_cannot_be_written_exits_2_with_a_sentence(void **)
+{
+    ScratchDir scratch;
+    const std::string file = scratch / "a_file";
+    std::ofstream(file) << "not a folder\n";
+    const Result under = run_sim({"--seconds", "1", "--out", file + "/run"}, scratch);
+    assert_int_equal(under.status, 2);
+    if (!contains(under.err, "--out: cannot create the folder " + file) || !contains(under.err, "choose another --out"))
+        fail_msg("stderr: %s", under.err.c_str());
+    const Result onto = run_sim({"--seconds", "1", "--out", file}, scratch);
+    assert_int_equal(onto.status, 2);
+    if (!contains(onto.err, "--out: " + file + " exists and is not a folder")) fail_msg("stderr: %s", onto.err.c_str());
+    assert_true(read_file(file) == "not a folder\n");
+}
+
+// Every file of `dir` with its bytes.
+std::vector<std::pair<std::string, std::string>> snapshot_of(const std::string &dir)
+{
+    std::vector<std::pair<std::string, std::string>> v;
+    for (const auto &f : list_dir(dir)) v.emplace_back(f, read_file(dir + "/" + f));
+    return v;
+}
+
+static void test_a_non_empty_out_is_refused_naming_replace(void **)
+{
+    ScratchDir scratch;
+    const std::string dir = scratch / "run";
+    assert_int_equal(run_sim(with_out(kShortRun, dir), scratch).status, 0);
+    const auto before = snapshot_of(dir);
+    // A second run into the same folder, without the snapshot: it would
+    // have left the first run's snapshot beside its own metrics.
+    const Result r = run_sim({"--seconds", "60", "--seed", "2", "--out", dir}, scratch);
+    assert_int_equal(r.status, 2);
+    if (!contains(r.err, "--out: " + dir + " already holds files") || !contains(r.err, "pass --replace"))
+        fail_msg("stderr: %s", r.err.c_str());
+    assert_true(snapshot_of(dir) == before);
+    // An empty folder is taken as it is.
+    fs::create_directory(scratch / "empty");
+    assert_int_equal(run_sim({"--seconds", "40", "--out", scratch / "empty"}, scratch).status, 0);
+    assert_true(exists(scratch / "empty/complete.json"));
+}
+
+static void test_replace_swaps_in_the_whole_new_folder(void **)
+{
+    ScratchDir scratch;
+    const std::string dir = scratch / "run";
+    assert_int_equal(run_sim(with_out(kShortRun, dir), scratch).status, 0);
+    const std::string old_csv = read_file(dir + "/metrics.csv");
+    const Result r = run_sim({"--seconds", "80", "--seed", "2", "--replace", "--out", dir}, scratch);
+    assert_int_equal(r.status, 0);
+    // Only the new run's files: the old snapshot is gone, nothing is mixed.
+    const std::vector<std::string> want = {"complete.json", "final.png", "metrics.csv",
+                                           "metrics.json",  "team.csv",  "telemetry.lcmlog"};
+    assert_true(list_dir(dir) == want);
+    assert_true(read_file(dir + "/metrics.csv") != old_csv);
+    assert_int_equal(read_csv(dir + "/team.csv").size(), 1 + 2);
+    // The marker lists exactly the other files, with their sizes.
+    const Json marker = Json::parse(read_file(dir + "/complete.json"));
+    assert_true(marker["complete"].get<bool>());
+    assert_int_equal(marker["files"].size(), want.size() - 1);
+    for (const auto &f : want)
+        if (f != "complete.json") assert_int_equal(marker["files"][f].get<uintmax_t>(), fs::file_size(dir + "/" + f));
+    assert_true(list_dir(scratch.str()) == std::vector<std::string>{"run"});  // no temporary sibling left
+}
+
+// Start swarmhh-sim with `args` (output to /dev/null) and return its pid.
+pid_t start_sim(const std::vector<std::string> &args)
+{
+    std::vector<std::string> argv_s = {SWARMHH_SIM_EXE};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char *> argv;
+    for (auto &a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const int null = open("/dev/null", O_RDWR);
+        if (null < 0) _exit(127);
+        dup2(null, 0);
+        dup2(null, 1);
+        dup2(null, 2);
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
+// Block until the run in `parent` has written interval rows into its
+// temporary folder (inotify: a write under the hidden sibling), at most 60 s.
+void wait_until_rows_are_written(const std::string &parent)
+{
+    const int fd = inotify_init1(IN_CLOEXEC);
+    if (fd < 0) fail_msg("inotify_init1 failed");
+    if (inotify_add_watch(fd, parent.c_str(), IN_CREATE) < 0) fail_msg("inotify_add_watch failed");
+    bool watching_partial = false;
+    for (int events = 0; events < 100000; ++events) {
+        struct pollfd p = {fd, POLLIN, 0};
+        if (poll(&p, 1, 60000) != 1) fail_msg("no output from the run within 60 s");
+        alignas(struct inotify_event) char buf[4096];
+        const ssize_t n = read(fd, buf, sizeof buf);
+        for (ssize_t at = 0; at < n;) {
+            const auto *ev = reinterpret_cast<const struct inotify_event *>(buf + at);
+            const std::string name = ev->len > 0 ? ev->name : "";
+            if (!watching_partial && name.find(".partial-") != std::string::npos) {
+                inotify_add_watch(fd, (parent + "/" + name).c_str(), IN_MODIFY);
+                watching_partial = true;
+            } else if (watching_partial && (ev->mask & IN_MODIFY) && name == ".metrics.csv.partial") {
+                close(fd);
+                return;  // a row was flushed: the run is mid-way
+            }
+            at += static_cast<ssize_t>(sizeof(struct inotify_event) + ev->len);
+        }
+    }
+    fail_msg("too many file events without a metrics row");
+}
+
+int stop_with_sigterm(pid_t pid)
+{
+    kill(pid, SIGTERM);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static void test_sigterm_mid_run_leaves_nothing_half_written(void **)
+{
+    ScratchDir scratch;
+    const std::string dir = scratch / "run";
+    // A fresh --out: afterwards it does not exist, and nothing else does.
+    const pid_t pid = start_sim({"--seconds", "100000", "--robots", "20", "--quiet", "--out", dir});
+    wait_until_rows_are_written(scratch.str());
+    assert_int_equal(stop_with_sigterm(pid), 128 + SIGTERM);
+    assert_false(exists(dir));
+    assert_true(list_dir(scratch.str()).empty());  // no .partial folder or files
+
+    // A --replace run stopped mid-way leaves the earlier run whole.
+    assert_int_equal(run_sim(with_out(kShortRun, dir), scratch).status, 0);
+    const auto before = snapshot_of(dir);
+    const pid_t again = start_sim({"--seconds", "100000", "--robots", "20", "--quiet", "--replace", "--out", dir});
+    wait_until_rows_are_written(scratch.str());
+    assert_int_equal(stop_with_sigterm(again), 128 + SIGTERM);
+    assert_true(snapshot_of(dir) == before);
+    assert_true(exists(dir + "/complete.json"));
+    assert_true(list_dir(scratch.str()) == std::vector<std::string>{"run"});
+}
+
 static void test_help_documents_every_flag(void **)
 {
     ScratchDir scratch;
@@ -171,6 +340,13 @@ static void test_help_documents_every_flag(void **)
                              "--interval", "--width", "--height", "--dirt", "--quiet", "--image-px", "--version"})
         if (!contains(r.out, flag)) fail_msg("--help does not mention %s", flag);
     assert_true(contains(r.out, "gaps_obstacles"));  // the preset names
+    assert_true(contains(r.out, "--replace"));
+    // The names a controller spec takes, and what each set holds.
+    assert_true(contains(r.out, "Heuristic names: bridging_h, sweeping, exploring, flocking, circling, raster_h, "
+                                "raster_v, neighbourhood, bridging_v"));
+    assert_true(contains(r.out, "8 = Table 7.2 (bridging_h,raster_h,circling,neighbourhood,raster_v,flocking,"
+                                "sweeping,exploring)"));
+    assert_true(contains(r.out, "5 = bridging_h,sweeping,exploring,flocking,circling"));
 }
 
 static void test_a_short_run_writes_every_output_and_a_summary(void **)
@@ -180,7 +356,7 @@ static void test_a_short_run_writes_every_output_and_a_summary(void **)
     const Result r = run_sim(with_out(kShortRun, dir), scratch);
     assert_int_equal(r.status, 0);
     assert_true(r.err.empty());  // not a terminal: no progress bar
-    const std::vector<std::string> want = {"final.png",   "metrics.csv",           "metrics.json",
+    const std::vector<std::string> want = {"complete.json", "final.png",   "metrics.csv",           "metrics.json",
                                            "snapshot_0000060s.png", "team.csv", "telemetry.lcmlog"};
     assert_true(list_dir(dir) == want);  // and no temporary files
     for (const auto &f : want) assert_true(fs::file_size(dir + "/" + f) > 100);
@@ -204,7 +380,7 @@ static void test_the_same_flags_give_identical_files_and_another_seed_differs(vo
     other.insert(other.end(), {"--seed", "2"});
     assert_int_equal(run_sim(with_out(other, c), scratch).status, 0);
     const auto files = list_dir(a);
-    assert_int_equal(files.size(), 6);
+    assert_int_equal(files.size(), 7);
     assert_true(files == list_dir(b));
     for (const auto &f : files)
         if (read_file(a + "/" + f) != read_file(b + "/" + f)) fail_msg("%s differs between identical runs", f.c_str());
@@ -239,6 +415,12 @@ int main(void)
         cmocka_unit_test(test_an_unknown_preset_is_named_and_exits_2),
         cmocka_unit_test(test_a_bad_scenario_file_is_named_and_exits_2),
         cmocka_unit_test(test_an_invalid_configuration_is_explained_and_exits_2),
+        cmocka_unit_test(test_a_negative_robot_count_is_one_error_naming_the_flag),
+        cmocka_unit_test(test_unknown_heuristic_names_are_answered_with_the_names),
+        cmocka_unit_test(test_an_out_that_cannot_be_written_exits_2_with_a_sentence),
+        cmocka_unit_test(test_a_non_empty_out_is_refused_naming_replace),
+        cmocka_unit_test(test_replace_swaps_in_the_whole_new_folder),
+        cmocka_unit_test(test_sigterm_mid_run_leaves_nothing_half_written),
         cmocka_unit_test(test_help_documents_every_flag),
         cmocka_unit_test(test_a_short_run_writes_every_output_and_a_summary),
         cmocka_unit_test(test_the_same_flags_give_identical_files_and_another_seed_differs),
