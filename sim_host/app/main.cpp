@@ -137,6 +137,29 @@ std::string set_names(const bhv_set_t &set)
     return s;
 }
 
+// After "the obstacles do not fit": the smallest arena, a metre larger at a
+// time on both sides, on which this run's layout (its seed, its robots)
+// does fit, as flags to pass; "" if none within kFitSearchSteps_m metres.
+constexpr int kFitSearchSteps_m = 20;
+std::string fitting_size(const SimConfig &cfg)
+{
+    for (int grow = 1; grow <= kFitSearchSteps_m; ++grow) {
+        SimConfig c = cfg;
+        c.scenario.width_m = std::ceil(cfg.scenario.width_m) + static_cast<float>(grow);
+        c.scenario.height_m = std::ceil(cfg.scenario.height_m) + static_cast<float>(grow);
+        try {
+            Simulation probe(c);
+        } catch (const std::exception &) {
+            continue;
+        }
+        char msg[128];
+        std::snprintf(msg, sizeof msg, "; --width %g --height %g fits this run (its seed and robots)", static_cast<double>(c.scenario.width_m),
+                      static_cast<double>(c.scenario.height_m));
+        return msg;
+    }
+    return "";
+}
+
 int fail_usage(const std::string &msg)
 {
     std::fprintf(stderr, "swarmhh-sim: %s\n", msg.c_str());
@@ -275,6 +298,7 @@ int run(int argc, char **argv)
     try {
         sim = std::make_unique<Simulation>(cfg);
     } catch (const ScenarioError &e) {
+        if (std::string(e.what()).rfind("obstacles:", 0) == 0) return fail_usage(e.what() + fitting_size(cfg));
         return fail_usage(e.what());
     } catch (const std::invalid_argument &e) {
         return fail_usage(e.what());

@@ -183,9 +183,15 @@ std::vector<Vec2> place_obstacles(const Layout &l, int count, float robot_radius
     }
     if (static_cast<int>(out.size()) < count) {
         std::ostringstream m;
+        // What no longer fits is the obstacles beside the start area the
+        // team needs (place_robots grows it with the team), so say so.
         m << "obstacles: only " << out.size() << " of " << count << " obstacles of radius " << r
-          << " m fit on a " << l.width_m << " m x " << l.height_m
-          << " m arena with a robot-wide passage between them; enlarge the arena or lower the count";
+          << " m fit on a " << l.width_m << " m x " << l.height_m << " m arena with a robot-wide passage between them";
+        if (!keep_clear.empty())
+            m << " once the start area of " << keep_clear.size() << " robots (radius " << std::round(l.start_radius_m * 10.0f) / 10.0f
+              << " m) is kept clear";
+        m << "; make the arena larger (--width and --height, or width_m and height_m in a scenario file), use fewer "
+             "robots, or lower the count (obstacles in a scenario file)";
         throw ScenarioError(m.str());
     }
     return out;

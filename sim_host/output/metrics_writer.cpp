@@ -9,13 +9,14 @@ MetricsWriter::MetricsWriter(std::string dir) : dir_(std::move(dir)) {}
 
 std::string MetricsWriter::robot_csv_header()
 {
-    return "interval,end_s,robot,cleaned_m2,cleaned_total_m2,cleaned_units,reward,heuristic,fallen,msgs_sent,msgs_dropped\n";
+    return "interval,end_s,robot,cleaned_m2,cleaned_total_m2,cleaned_units,reward,heuristic,fallen,msgs_sent,msgs_dropped,"
+           "failed,partial\n";
 }
 
 std::string MetricsWriter::team_csv_header()
 {
     return "interval,end_s,team_cleaned_m2,team_cleaned_total_m2,team_cleaned_units,falls_total,msgs_sent,msgs_dropped,"
-           "team_reward,decisions,consensus_s,agreed,forced,alone,fallbacks,apply_s,censored,apply_censored\n";
+           "team_reward,decisions,consensus_s,agreed,forced,alone,fallbacks,apply_s,censored,apply_censored,partial\n";
 }
 
 std::string MetricsWriter::robot_csv_rows(const IntervalRow &row)
@@ -27,7 +28,8 @@ std::string MetricsWriter::robot_csv_rows(const IntervalRow &row)
                fmt_double(r.cleaned_m2) + ',' + fmt_double(r.cleaned_total_m2) + ',' +
                fmt_double(r.cleaned_m2 / kUnitArea_m2) + ',' + fmt_float(r.reward) + ',' +
                heuristic_label(r.heuristic) + ',' + (r.fallen ? "1" : "0") + ',' + std::to_string(r.msgs_sent) +
-               ',' + std::to_string(r.msgs_dropped) + '\n';
+               ',' + std::to_string(r.msgs_dropped) + ',' + (r.failed ? "1" : "0") + ',' + (row.partial ? "1" : "0") +
+               '\n';
     }
     return out;
 }
@@ -49,7 +51,8 @@ std::string MetricsWriter::team_csv_row(const IntervalRow &row)
            std::to_string(row.decisions) + ',' + (row.agreed > 0 ? fmt_double(row.consensus_s) : std::string()) +
            ',' + std::to_string(row.agreed) + ',' + std::to_string(row.forced) + ',' + std::to_string(row.alone) +
            ',' + std::to_string(row.fallbacks) + ',' + (row.applies > 0 ? fmt_double(row.apply_s) : std::string()) +
-           ',' + std::to_string(row.censored) + ',' + std::to_string(row.apply_censored) + '\n';
+           ',' + std::to_string(row.censored) + ',' + std::to_string(row.apply_censored) + ',' +
+           (row.partial ? "1" : "0") + '\n';
 }
 
 void MetricsWriter::on_start(const Simulation &sim)
@@ -104,11 +107,13 @@ void MetricsWriter::on_interval(const Simulation &, const IntervalRow &row)
                               {"reward", json_float(r.reward)},
                               {"heuristic", heuristic_label(r.heuristic)},
                               {"fallen", r.fallen},
+                              {"failed", r.failed},
                               {"msgs_sent", r.msgs_sent},
                               {"msgs_dropped", r.msgs_dropped}});
     }
     intervals_.push_back(Json{{"interval", row.interval},
                               {"end_s", json_double(row.end_s)},
+                              {"partial", row.partial},
                               {"team",
                                Json{{"cleaned_m2", json_double(row.team_cleaned_m2)},
                                     {"cleaned_total_m2", json_double(row.team_cleaned_total_m2)},

@@ -13,12 +13,16 @@ void IntervalMetrics::close(double end_s, const std::vector<std::unique_ptr<SimR
     row_ = IntervalRow{};
     row_.interval = interval_;
     row_.end_s = end_s;
+    row_.partial = partial_;
+    partial_ = false;
     for (const auto &r : robots) {
         IntervalRow::PerRobot pr;
         double &cleaned = cleaned_m2_[static_cast<size_t>(r->index())];
         pr.cleaned_m2 = cleaned;
         pr.cleaned_total_m2 = r->cleaned_m2();
-        pr.heuristic = r->mind().heuristic;
+        pr.failed = r->failed();
+        // A failed robot runs nothing: its last telemetry would still name a heuristic.
+        pr.heuristic = pr.failed ? -1 : r->mind().heuristic;
         pr.fallen = r->fallen();
         const RadioStats &st = radio.stats_of(r->index());
         pr.msgs_sent = st.sent;

@@ -19,12 +19,16 @@ class SimRobot;
 struct IntervalRow {
     int interval = 0;
     double end_s = 0.0;
+    // The run's last interval, cut short because the run's length is not a
+    // multiple of T: its figures cover less than T.
+    bool partial = false;
     struct PerRobot {
         double cleaned_m2 = 0.0;      // ground truth, this interval
         double cleaned_total_m2 = 0.0;
         float reward = 0.0f;          // the firmware's own, this interval
-        int heuristic = -1;
+        int heuristic = -1;           // what its telemetry says it runs; -1 (none) once failed
         bool fallen = false;
+        bool failed = false;          // stopped by SimConfig::failures (--fail) by the interval's end
         uint64_t msgs_sent = 0;       // cumulative
         uint64_t msgs_dropped = 0;    // cumulative, at this robot as receiver or sender
     };
@@ -69,6 +73,8 @@ public:
     DecisionTracker &decisions() { return decisions_; }
     // The run ends at the next close: count what is still open.
     void set_final() { final_ = true; }
+    // The next close ends an interval shorter than T (the run's end).
+    void set_partial() { partial_ = true; }
 
     // Close the interval that ends at end_s; the row waits for the rewards.
     void close(double end_s, const std::vector<std::unique_ptr<SimRobot>> &robots, const RadioChannel &radio,
@@ -85,6 +91,7 @@ private:
     std::vector<double> cleaned_m2_;   // per robot, since the last close
     DecisionTracker decisions_;
     bool final_ = false;
+    bool partial_ = false;
     IntervalRow row_;
 };
 

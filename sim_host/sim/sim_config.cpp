@@ -50,7 +50,7 @@ std::vector<std::string> sim_config_problems(const SimConfig &c)
     if (c.radio.range_m < 0.0f) p.push_back("radio range: must be >= 0");
     if (c.radio.bandwidth_Bps == 0) p.push_back("radio bandwidth: must be > 0");
     for (const SimConfig::Failure &f : c.failures) {
-        if (f.robot_id < 1 || f.robot_id > c.robots)
+        if (c.robots >= 1 && (f.robot_id < 1 || f.robot_id > c.robots))
             p.push_back("failures: robot " + std::to_string(f.robot_id) + " is not one of 1.." + std::to_string(c.robots));
         if (!(f.at_s >= 0.0)) p.push_back("failures: a failure time must be >= 0 s");
     }
@@ -59,7 +59,7 @@ std::vector<std::string> sim_config_problems(const SimConfig &c)
     robot_config_t rc;
     std::string why;
     if (!firmware_config(c, rc, why)) p.push_back("controller: " + why);
-    if (static_cast<int>(c.robot_controllers.size()) > c.robots) p.push_back("robot_controllers: more than one per robot");
+    if (c.robots >= 1 && static_cast<int>(c.robot_controllers.size()) > c.robots) p.push_back("robot_controllers: more than one per robot");
     for (size_t i = 0; i < c.robot_controllers.size(); ++i) {
         if (c.robot_controllers[i].empty()) continue;
         SimConfig one = c;

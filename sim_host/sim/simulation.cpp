@@ -229,11 +229,14 @@ bool Simulation::run(const volatile std::sig_atomic_t *stop)
 void Simulation::finish()
 {
     metrics_.set_final();  // the last row counts what the run's end left open
-    if (tick_ % interval_ticks_ != 0) close_interval();  // a partial last interval
+    if (tick_ % interval_ticks_ != 0) {  // a partial last interval
+        metrics_.set_partial();
+        close_interval();
+    }
     if (metrics_.pending()) {
         // Let the firmware report the interval just closed (no physics).
         for (auto &r : robots_) {
-            if (r->alive_ && r->has_fw_ && !r->script_) robot_step(&r->fw_);
+            if (r->alive_ && !r->failed_ && r->has_fw_ && !r->script_) robot_step(&r->fw_);
         }
         emit_led_changes();
         report_interval();

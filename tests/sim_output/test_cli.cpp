@@ -167,6 +167,21 @@ static void test_an_invalid_configuration_is_explained_and_exits_2(void **)
     expect_usage_error({"--scenario", "gaps", "--width", "3"}, "gaps");  // four gaps cannot fit in 3 m
 }
 
+static void test_obstacles_that_no_longer_fit_beside_the_team_say_how_to_resize(void **)
+{
+    // The start area grows with the team; at 30 robots the 50 pillars of
+    // the 20 m preset no longer fit beside it. The message says so, names
+    // the flags, and gives a size that fits this run.
+    const std::vector<std::string> args = {"--scenario", "obstacles", "--robots", "30"};
+    expect_usage_error(args, "once the start area of 30 robots (radius 3.4 m) is kept clear");
+    expect_usage_error(args, "make the arena larger (--width and --height");
+    expect_usage_error(args, "; --width 21 --height 21 fits this run");
+    ScratchDir scratch;
+    std::vector<std::string> fits = args;
+    fits.insert(fits.end(), {"--width", "21", "--height", "21", "--seconds", "1", "--out", scratch / "run"});
+    assert_int_equal(run_sim(fits, scratch).status, 0);
+}
+
 static void test_a_negative_robot_count_is_one_error_naming_the_flag(void **)
 {
     ScratchDir scratch;
@@ -415,6 +430,7 @@ int main(void)
         cmocka_unit_test(test_an_unknown_preset_is_named_and_exits_2),
         cmocka_unit_test(test_a_bad_scenario_file_is_named_and_exits_2),
         cmocka_unit_test(test_an_invalid_configuration_is_explained_and_exits_2),
+        cmocka_unit_test(test_obstacles_that_no_longer_fit_beside_the_team_say_how_to_resize),
         cmocka_unit_test(test_a_negative_robot_count_is_one_error_naming_the_flag),
         cmocka_unit_test(test_unknown_heuristic_names_are_answered_with_the_names),
         cmocka_unit_test(test_an_out_that_cannot_be_written_exits_2_with_a_sentence),

@@ -8,6 +8,7 @@
 #include "output_support.hpp"
 
 using namespace out_test;
+using swarmhh::sim::output::Json;
 using swarmhh::sim::output::MetricsWriter;
 
 namespace {
@@ -33,13 +34,14 @@ static void test_robot_rows_follow_the_intervals_and_add_up(void **)
 
     const auto rows = read_csv(dir / "metrics.csv");
     assert_string_equal(split(read_file(dir / "metrics.csv"), '\n')[0].c_str(),
-                        "interval,end_s,robot,cleaned_m2,cleaned_total_m2,cleaned_units,reward,heuristic,fallen,msgs_sent,msgs_dropped");
+                        "interval,end_s,robot,cleaned_m2,cleaned_total_m2,cleaned_units,reward,heuristic,fallen,msgs_sent,msgs_dropped,"
+                        "failed,partial");
     assert_int_equal(rows.size(), 1 + 3 * 3);
     const double end_s[] = {40.0, 80.0, 100.0};
     double total[3] = {0, 0, 0};
     for (size_t k = 1; k < rows.size(); ++k) {
         const auto &r = rows[k];
-        assert_int_equal(r.size(), 11);
+        assert_int_equal(r.size(), 13);
         const int interval = static_cast<int>((k - 1) / 3);
         const int robot = static_cast<int>((k - 1) % 3);
         assert_int_equal(std::atoi(r[0].c_str()), interval);
@@ -54,6 +56,8 @@ static void test_robot_rows_follow_the_intervals_and_add_up(void **)
         assert_string_equal(r[8].c_str(), "0");
         assert_string_equal(r[9].c_str(), "0");
         assert_string_equal(r[10].c_str(), "0");
+        assert_string_equal(r[11].c_str(), "0");                       // no robot failed
+        assert_string_equal(r[12].c_str(), interval == 2 ? "1" : "0");  // 80..100 s is shorter than T
     }
     for (int i = 0; i < 3; ++i) {
         assert_true(total[i] > 0.5);  // every robot cleaned something
@@ -81,6 +85,7 @@ static void test_robot_rows_follow_the_intervals_and_add_up(void **)
         assert_true(team[k][15].empty());  // no apply time
         assert_string_equal(team[k][16].c_str(), "0");
         assert_string_equal(team[k][17].c_str(), "0");
+        assert_string_equal(team[k][18].c_str(), k == 3 ? "1" : "0");  // the partial last interval
     }
     assert_string_equal(team[0][8].c_str(), "team_reward");
     assert_string_equal(team[0][9].c_str(), "decisions");
@@ -88,8 +93,39 @@ static void test_robot_rows_follow_the_intervals_and_add_up(void **)
     assert_string_equal(split(read_file(dir / "team.csv"), '\n')[0].c_str(),
                         "interval,end_s,team_cleaned_m2,team_cleaned_total_m2,team_cleaned_units,falls_total,msgs_sent,"
                         "msgs_dropped,team_reward,decisions,consensus_s,agreed,forced,alone,fallbacks,apply_s,censored,"
-                        "apply_censored");
+                        "apply_censored,partial");
     assert_near(team_total, sim.team_cleaned_m2(), 1e-5);
+}
+
+static void test_a_failed_robot_is_marked_and_runs_no_heuristic(void **)
+{
+    // Robot 2 fails at 50 s: from interval 1 (40..80 s) on its rows say
+    // failed = 1 and heuristic none, though its last telemetry named
+    // exploring; it stops cleaning and earns no reward afterwards.
+    ScratchDir dir;
+    SimConfig c = quiet_config("empty_small", 3, 120.0);
+    c.failures.push_back({2, 50.0});
+    Simulation sim(c);
+    MetricsWriter w(dir.str());
+    sim.add_observer(&w);
+    sim.run();
+    const auto rows = read_csv(dir / "metrics.csv");
+    assert_int_equal(rows.size(), 1 + 3 * 3);
+    for (size_t k = 1; k < rows.size(); ++k) {
+        const int interval = static_cast<int>((k - 1) / 3), robot = static_cast<int>((k - 1) % 3) + 1;
+        const bool failed = robot == 2 && interval >= 1;
+        assert_string_equal(rows[k][11].c_str(), failed ? "1" : "0");
+        assert_string_equal(rows[k][7].c_str(), failed ? "none" : "exploring");
+        assert_string_equal(rows[k][12].c_str(), "0");  // 120 s is three whole intervals
+        if (robot == 2 && interval == 2) {
+            assert_near(num(rows[k][3]), 0.0, 1e-12);  // a failed robot cleans nothing
+            assert_near(num(rows[k][6]), 0.0, 1e-12);  // and reports no reward
+        }
+    }
+    const Json j = Json::parse(read_file(dir / "metrics.json"));
+    assert_true(j["intervals"][2]["robots"][1]["failed"].get<bool>());
+    assert_false(j["intervals"][0]["robots"][1]["failed"].get<bool>());
+    assert_false(j["intervals"][2]["partial"].get<bool>());
 }
 
 static void test_a_shorter_interval_reports_the_firmware_reward_of_each(void **)
@@ -341,6 +377,7 @@ int main(void)
         cmocka_unit_test(test_apply_time_grows_with_radio_latency_and_loss_not_consensus),
         cmocka_unit_test(test_a_decision_open_at_the_end_is_counted_censored),
         cmocka_unit_test(test_a_shorter_interval_reports_the_firmware_reward_of_each),
+        cmocka_unit_test(test_a_failed_robot_is_marked_and_runs_no_heuristic),
         cmocka_unit_test(test_json_holds_config_layout_rows_totals_and_version),
         cmocka_unit_test(test_a_fall_is_recorded_with_robot_id_and_time),
         cmocka_unit_test(test_files_appear_only_when_the_run_finishes),
