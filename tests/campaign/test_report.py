@@ -90,6 +90,13 @@ team[-1]["censored"] = "1"
 w = csv.DictWriter(open(out / "team.csv", "w", newline=""), fieldnames=fields)
 w.writeheader()
 w.writerows(team)
+del w  # closes team.csv
+# The outputs stand in for a learner's, so their completion marker must too.
+import json
+m = json.loads((out / "complete.json").read_text())
+for n in ("metrics.csv", "team.csv"):
+    m["files"][n] = (out / n).stat().st_size
+(out / "complete.json").write_text(json.dumps(m))
 '''
     wrapper = make_wrapper(tmp_path, sim, tmp_path / "calls.log", postprocess=post)
     camp = tiny_campaign(tmp_path, seeds=2, seconds=160, scenarios='["empty"]',

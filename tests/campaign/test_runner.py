@@ -246,3 +246,69 @@ def test_a_second_runner_on_the_same_folder_is_refused(tmp_path, sim):
     assert p.returncode == 0, e
     assert Counter(_done_ids(out)) == Counter({rid: 1 for rid in planned_ids(out)})
     events.close()
+
+
+def test_a_run_without_the_completion_marker_is_not_done(tmp_path, sim):
+    # A simulator that exits 0 but leaves no complete.json (or one that does
+    # not list what the folder holds) has not finished a run: it is failed,
+    # retried, and never recorded as done.
+    log = tmp_path / "calls.log"
+    no_marker = make_wrapper(tmp_path, sim, log, postprocess="(out / 'complete.json').unlink()")
+    camp = tiny_campaign(tmp_path, seeds=1, scenarios='["empty"]')
+    out = tmp_path / "out"
+    p = cli("run", camp, "--out", out, "--simulator", no_marker, "--jobs", "1", check=1)
+    assert "output missing: complete.json" in p.stderr, p.stderr
+    assert _done_ids(out) == []
+    mixed = make_wrapper(tmp_path, sim, log, postprocess="(out / 'metrics.csv').write_text('another run')")
+    out2 = tmp_path / "out2"
+    p = cli("run", camp, "--out", out2, "--simulator", mixed, "--jobs", "1", check=1)
+    assert "the outputs differ from what complete.json lists" in p.stderr, p.stderr
+    assert _done_ids(out2) == []
+
+
+def test_a_done_run_that_loses_its_marker_is_rerun_and_older_runs_stay_done(tmp_path, sim):
+    camp = tiny_campaign(tmp_path, seeds=2, scenarios='["empty"]')
+    out = tmp_path / "out"
+    cli("run", camp, "--out", out, "--simulator", sim, "--jobs", "2", check=0)
+    runs = out / "runs" / "empty__fixed-exploring"
+    assert (runs / "seed-0001" / "complete.json").is_file()
+    (runs / "seed-0001" / "complete.json").unlink()
+    # seed 2 as a campaign recorded before markers: none in its folder,
+    # run.json or manifest entry; its checksums still hold.
+    (runs / "seed-0002" / "complete.json").unlink()
+    rj = runs / "seed-0002" / "run.json"
+    info = json.loads(rj.read_text())
+    del info["files"]["complete.json"]
+    rj.write_text(json.dumps(info))
+    lines = []
+    for ln in (out / "manifest.jsonl").read_text().splitlines():
+        ev = json.loads(ln)
+        if ev["run"].endswith("seed-0002") and ev["event"] == "done":
+            del ev["files"]["complete.json"]
+        lines.append(json.dumps(ev))
+    (out / "manifest.jsonl").write_text("\n".join(lines) + "\n")
+    # A simulator killed outright leaves its hidden temporary folder.
+    (runs / ".seed-0003.tmp-1.partial-2").mkdir()
+
+    st = cli("status", out)
+    assert "1 of 2 runs done" in st.stdout and "1 broken" in st.stdout, st.stdout
+    assert "broken empty__fixed-exploring/seed-0001: file missing: complete.json" in st.stdout
+    assert "1 half-written" in st.stdout
+    assert "1 done run(s) were recorded before the simulator wrote complete.json" in st.stdout
+    p = cli("run", camp, "--out", out, "--simulator", sim, "--jobs", "2", check=0)
+    assert "rerun empty__fixed-exploring/seed-0001" in p.stderr
+    assert "rerun empty__fixed-exploring/seed-0002" not in p.stderr
+    assert not (runs / ".seed-0003.tmp-1.partial-2").exists()
+    assert (runs / "seed-0001" / "complete.json").is_file()
+
+
+def test_status_verbose_lists_every_run_with_its_state(tmp_path, sim):
+    camp = tiny_campaign(tmp_path, seeds=2, scenarios='["empty"]')
+    out = tmp_path / "out"
+    cli("run", camp, "--out", out, "--simulator", sim, "--jobs", "2", check=0)
+    (out / "runs" / "empty__fixed-exploring" / "seed-0002" / "team.csv").unlink()
+    short = cli("status", out).stdout
+    verbose = cli("status", out, "-v").stdout
+    assert verbose != short and verbose.startswith(short)
+    assert "    done     empty__fixed-exploring/seed-0001  attempt 1, " in verbose
+    assert "    broken   empty__fixed-exploring/seed-0002: file missing: team.csv" in verbose

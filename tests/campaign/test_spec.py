@@ -112,6 +112,33 @@ def test_controller_the_simulator_rejects_fails_validation_and_nothing_runs(tmp_
     assert cli("validate", f, "--simulator", sim).returncode == 2
 
 
+def test_several_mistakes_are_all_reported_in_one_round_with_their_keys(tmp_path, sim):
+    # Four mistakes of different stages (a key, the report, a scenario flag
+    # and a controller the simulator refuses): one round names all four.
+    f = write_campaign(tmp_path / "many.toml", """
+        name = "many"
+        seconds = 80
+        seeds = 2
+        repeats = 3
+        scenarios = ["empty", { name = "crowd", scenario = "empty", flags = { robots = -3 } }]
+        controllers = ["fixed:exploring", "fixed:explore"]
+        [report]
+        intervals = [1, 5]
+    """)
+    with pytest.raises(spec.CampaignError) as e:
+        spec.load(f, simulator=sim, dry_check=True, jobs=2)
+    text = "\n".join(e.value.errors)
+    assert len(e.value.errors) == 4, text
+    for needle in (f"{f}: repeats: unknown key",
+                   f"{f}: report.intervals: [5] are after the last interval",
+                   f"{f}: scenarios[1]: swarmhh-sim refuses 2 condition(s)",
+                   "--robots: must be a whole number >= 1, not '-3'",
+                   f"{f}: controllers[1]: swarmhh-sim refuses 1 condition(s)",
+                   "did you mean 'exploring'?"):
+        assert needle in text, f"missing {needle!r} in:\n{text}"
+    assert "Run with --help" not in text
+
+
 def test_shipped_campaigns_are_valid(sim):
     for name in ("smoke.toml", "baseline_single_heuristic.toml", "random_selection.toml"):
         c = spec.load(ROOT / "campaigns" / name, simulator=sim, dry_check=True, jobs=2)

@@ -65,7 +65,8 @@ def _parser():
 
     s = sub.add_parser("status", help="what is done, failed, broken or left in a campaign folder")
     s.add_argument("dir", type=Path)
-    s.add_argument("--verbose", "-v", action="store_true", help="list every run that is not done")
+    s.add_argument("--verbose", "-v", action="store_true",
+                   help="list every run with its state (done: attempt, wall time, host; not done; broken)")
 
     rp = sub.add_parser("report", help="report.md, tables and figures from a campaign folder")
     rp.add_argument("dir", type=Path)
@@ -163,9 +164,26 @@ def cmd_status(args):
         print(f"  half-written {d.relative_to(Path(args.dir).resolve())}")
     for w_ in sc.warnings:
         print(f"  warning: {w_}")
+    if sc.legacy:
+        print(f"  note: {len(sc.legacy)} done run(s) were recorded before the simulator wrote "
+              f"{store.COMPLETE_MARKER}; they stand on their checksums")
     if args.verbose:
-        for rid in sc.missing:
-            print(f"  not done {rid}")
+        broken = dict(sc.invalid)
+        print("  runs:")
+        for r in planned:
+            rid = r["id"]
+            if rid in sc.done:
+                ev = sc.done[rid]
+                wall = ev.get("wall_s")
+                print(f"    done     {rid}  attempt {ev.get('attempt', 1)}"
+                      + (f", {wall:.1f} s" if isinstance(wall, (int, float)) else "")
+                      + (f", on {ev['host']}" if ev.get("host") else "")
+                      + (", no completion marker (older run)" if rid in sc.legacy else ""))
+            elif rid in broken:
+                print(f"    broken   {rid}: {broken[rid]}")
+            else:
+                tries = sc.failures.get(rid, [])
+                print(f"    not done {rid}" + (f" ({len(tries)} failed attempt(s))" if tries else ""))
     return 0 if len(sc.done) == len(planned) else 1
 
 

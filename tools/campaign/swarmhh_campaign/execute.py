@@ -72,6 +72,9 @@ def execute_run(task: dict, register=None) -> dict:
 
     def fail(reason, exit_code=None, stderr="", stdout=""):
         store.remove_tree(tmp)
+        # A simulator killed outright (timeout) leaves its own temporary folder.
+        for d in tmp.parent.glob(f".{tmp.name}.partial-*"):
+            store.remove_tree(d)
         result.update(reason=reason, exit=exit_code, stderr=_tail(stderr), stdout=_tail(stdout, 2000),
                       wall_s=round(time.monotonic() - t0, 3), finished=store.now_iso())
         return result
@@ -114,7 +117,7 @@ def execute_run(task: dict, register=None) -> dict:
     for f in sorted(tmp.iterdir()):
         if f.is_file():
             files[f.name] = {"sha256": store.sha256_file(f), "bytes": f.stat().st_size}
-    problem = store.output_problem(files, task["argv"])
+    problem = store.output_problem(files, task["argv"]) or store.marker_problem(tmp, files)
     if problem:
         return fail(f"swarmhh-sim exited 0 but: {problem}", 0, err, out)
     wall_s = round(time.monotonic() - t0, 3)

@@ -1,6 +1,13 @@
 """Loading a campaign's finished, verified runs for analysis: per-interval
 team performance (team.csv), per-robot heuristics (metrics.csv), consensus
-times when a controller reports them, and the run's pictures."""
+times when a controller reports them, and the run's pictures.
+
+Rows the simulator flags are read as it states them (README, "outputs"): a
+row with partial = 1 (the last interval of a run whose length is not a
+multiple of T, shorter than T) is left out of the per-interval series; a
+robot row with failed = 1 (a --fail robot, heuristic none) is not counted
+in heuristic usage. Runs written before those columns existed have neither
+and are read as before."""
 
 from __future__ import annotations
 
@@ -76,11 +83,13 @@ def load_run(run_dir: Path, run_id: str, condition: str, seed: int) -> RunData:
     meta = json.loads((run_dir / "metrics.json").read_text(encoding="utf-8"))
     unit = float(meta.get("unit_area_m2") or 2.98)
     with open(run_dir / "team.csv", newline="", encoding="utf-8") as f:
-        rows = list(csv.DictReader(f))
+        all_rows = list(csv.DictReader(f))
+    rows = [r for r in all_rows if r.get("partial") != "1"]
     end_s = np.array([_float(r["end_s"]) for r in rows])
     units = np.array([_float(r["team_cleaned_units"]) for r in rows])
     cum = np.array([_float(r["team_cleaned_total_m2"]) for r in rows]) / unit
-    falls = int(_float(rows[-1]["falls_total"])) if rows and rows[-1].get("falls_total") else 0
+    last = all_rows[-1] if all_rows else {}  # the run's end: cumulative and end-of-run columns
+    falls = int(_float(last["falls_total"])) if last.get("falls_total") else 0
     consensus = None
     if rows:
         col = next((c for c in rows[0] if CONSENSUS_COLUMN.match(c)), None)
@@ -89,11 +98,13 @@ def load_run(run_dir: Path, run_id: str, condition: str, seed: int) -> RunData:
     decisions = None
     if rows and all(k in rows[0] for k in DECISION_COLUMNS):
         decisions = {k: np.array([_float(r[k]) for r in rows]) for k in DECISION_COLUMNS}
-        decisions["censored"] = int(_float(rows[-1].get("censored")) or 0)
-        decisions["apply_censored"] = int(_float(rows[-1].get("apply_censored")) or 0)
+        decisions["censored"] = int(_float(last.get("censored")) or 0)
+        decisions["apply_censored"] = int(_float(last.get("apply_censored")) or 0)
     usage = [Counter() for _ in rows]
     with open(run_dir / "metrics.csv", newline="", encoding="utf-8") as f:
         for r in csv.DictReader(f):
+            if r.get("failed") == "1" or r.get("partial") == "1":
+                continue
             i = int(r["interval"])
             if 0 <= i < len(usage):
                 usage[i][r["heuristic"]] += 1

@@ -28,6 +28,7 @@ PROBE_TIMEOUT_S = 60.0
 # "  --radio-loss FLOAT:FLOAT in [0 - 1]=0" or "  -h,--help  Print ...".
 _HELP_FLAG = re.compile(r"^\s*(?:-\w,)?--([a-z0-9][a-z0-9-]*)(?:\s+(\S+))?")
 _VALUE_TYPES = ("TEXT", "INT", "UINT", "FLOAT", "NUMBER")
+_HELP_HINT = re.compile(r"^Run with --help( or --help-all)? for more information\.?$")
 
 
 class SimulatorError(Exception):
@@ -126,6 +127,8 @@ def dry_check(sim: Path, argv_tails: list, jobs: int) -> list:
             if p.returncode == 0:
                 return None
             msg = (p.stderr or p.stdout).strip()
+            # CLI11's pointer to --help means nothing inside a campaign file.
+            msg = "\n".join(ln for ln in msg.splitlines() if not _HELP_HINT.match(ln.strip())).strip()
             for prefix in (f"{sim}:", f"{Path(sim).name}:"):
                 msg = msg.removeprefix(prefix).strip()
             return DryResult(i, p.returncode, msg or f"exit status {p.returncode}")

@@ -482,7 +482,8 @@ def load(path, simulator=None, dry_check=True, jobs=1) -> Campaign:
         err.add("record.trajectories", "must be true or false")
         trajectories = False
 
-    err.check()  # the design must be sound before conditions and the report are checked
+    # Every stage below runs on what the stages before it accepted, so one
+    # round reports every problem of the file (err.check() once, at the end).
 
     # Conditions: scenarios x controllers x grid, in file order.
     grid_keys = list(grid)
@@ -512,7 +513,6 @@ def load(path, simulator=None, dry_check=True, jobs=1) -> Campaign:
         seen_ids[cid] = label
         conditions.append(Condition(index=len(conditions), id=cid, label=label, factors=factors,
                                     keys=keys, argv=tuple(argv), identity=tuple(identity)))
-    err.check()
 
     # Runs: conditions x seeds.
     rec_argv = []
@@ -521,7 +521,7 @@ def load(path, simulator=None, dry_check=True, jobs=1) -> Campaign:
     if trajectories:
         rec_argv.append("--trajectories")
     runs = []
-    for c in conditions:
+    for c in (conditions if seconds is not None else []):
         for s in seeds:
             argv = (*c.argv, "--seconds", fmt_value(seconds), "--seed", str(s), *rec_argv, "--quiet")
             ident = (*c.identity, "--seconds", fmt_value(seconds), "--seed", str(s), *rec_argv)
@@ -533,6 +533,8 @@ def load(path, simulator=None, dry_check=True, jobs=1) -> Campaign:
         else float(flags.get("interval", DEFAULT_INTERVAL_S))
     report = _report_spec(err, data.get("report", {}), scenarios, controllers, grid,
                           seconds, interval_s)
+    if dry_check and conditions:
+        _dry_check(err, conditions, seeds[0] if seeds else 1, info, jobs)
     err.check()
 
     camp = Campaign(path=path, name=name, description=description, simulator=info.path,
@@ -540,9 +542,6 @@ def load(path, simulator=None, dry_check=True, jobs=1) -> Campaign:
                     grid=grid, flags=flags, snapshots=snapshots, trajectories=trajectories,
                     report=report, source_text=path.read_text(encoding="utf-8"),
                     conditions=conditions, runs=runs, sim_info=info)
-    if dry_check:
-        _dry_check(err, camp, jobs)
-        err.check()
     return camp
 
 
@@ -580,7 +579,7 @@ def _report_spec(err, raw, scenarios, controllers, grid, seconds, interval_s) ->
                 or not all(isinstance(x, int) and not isinstance(x, bool) and x >= 1 for x in iv)):
             err.add("report.intervals", "must be a non-empty list of iteration numbers (1 = the first interval)")
         else:
-            late = [x for x in iv if x > n_intervals]
+            late = [x for x in iv if x > n_intervals] if seconds else []
             if late:
                 err.add("report.intervals", f"{late} are after the last interval ({n_intervals} intervals "
                                             f"of {interval_s:g} s in {seconds:g} s)")
@@ -619,23 +618,29 @@ def _report_spec(err, raw, scenarios, controllers, grid, seconds, interval_s) ->
     return spec
 
 
-def _dry_check(err, camp: Campaign, jobs: int):
+def _dry_check(err, conditions, seed, sim_info, jobs: int):
     """Ask the simulator about every condition; group refusals by message and
-    name the file key they all share when there is one."""
-    tails = [[*c.argv, "--seed", str(camp.seeds[0])] for c in camp.conditions]
-    refused = simmod.dry_check(camp.sim_info.path, tails, jobs)
+    name the file key they share: the first key of theirs whose conditions
+    all hold it and are all refused (a condition refused for another reason
+    first, e.g. a bad scenario flag beside a bad controller, does not hide
+    the key); else every key of the first such condition."""
+    tails = [[*c.argv, "--seed", str(seed)] for c in conditions]
+    refused = simmod.dry_check(sim_info.path, tails, jobs)
+    refused_ids = {conditions[r.index].id for r in refused}
     by_msg = {}
     for r in refused:
-        by_msg.setdefault(r.message, []).append(camp.conditions[r.index])
+        by_msg.setdefault(r.message, []).append(conditions[r.index])
     for msg, conds in by_msg.items():
         failing = {c.id for c in conds}
         key = ""
         for factor in conds[0].keys:
             k = conds[0].keys[factor]
-            having = {c.id for c in camp.conditions if c.keys.get(factor) == k}
-            if having == failing:
+            having = {c.id for c in conditions if c.keys.get(factor) == k}
+            if failing <= having <= refused_ids:
                 key = k
                 break
+        if not key:
+            key = " x ".join(conds[0].keys.values())
         shown = ", ".join(c.label for c in conds[:3])
         more = f" and {len(conds) - 3} more" if len(conds) > 3 else ""
         what = f"swarmhh-sim refuses {len(conds)} condition(s) ({shown}{more})"

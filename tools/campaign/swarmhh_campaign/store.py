@@ -8,6 +8,13 @@ broken and what is left.
     DIR/plan.json       every planned run: id, flags, config hash
     DIR/manifest.jsonl  one event per line: done, failed, invalid
     DIR/runs/<condition>/seed-NNNN/   the simulator's outputs + run.json
+
+The simulator writes its completion marker (complete.json, listing every
+file it wrote with its size) last, and moves its folder into place only
+then; a run whose outputs lack it, or whose files differ from what it
+lists, is not done. Runs recorded before the simulator wrote a marker (their
+manifest entry lists none) stay done on their checksums alone: resuming an
+older campaign does not redo them.
 """
 
 from __future__ import annotations
@@ -31,9 +38,13 @@ RUNS = "runs"
 LOCK = ".lock"
 RUN_JSON = "run.json"
 # What every successful swarmhh-sim run leaves in --out (besides snapshots).
+COMPLETE_MARKER = "complete.json"
 REQUIRED_OUTPUTS = ("metrics.csv", "team.csv", "metrics.json", "telemetry.lcmlog", "final.png")
 SNAPSHOT_RE = re.compile(r"^snapshot_.*s\.png$")
 TMP_RE = re.compile(r"\.tmp-\d+$")
+# The simulator's own temporary folder beside its --out (.<name>.partial-<pid>),
+# left only by a simulator killed outright.
+SIM_PARTIAL_RE = re.compile(r"^\..+\.partial-\d+(\.old)?$")
 
 
 def sha256_file(path: Path) -> str:
@@ -86,9 +97,26 @@ def expected_snapshots(argv) -> int:
     return 0
 
 
-def output_problem(files: dict, argv) -> str | None:
+def marker_problem(run_dir: Path, files: dict) -> str | None:
+    """None when run_dir's completion marker lists exactly the other files
+    of `files` with their sizes."""
+    try:
+        marker = json.loads((run_dir / COMPLETE_MARKER).read_text(encoding="utf-8"))
+        listed = marker["files"]
+        if marker.get("complete") is not True or not isinstance(listed, dict):
+            raise ValueError
+    except (OSError, ValueError, KeyError, TypeError):
+        return f"{COMPLETE_MARKER} missing or unreadable: the simulator did not finish this run"
+    outputs = {n: m.get("bytes") for n, m in files.items() if n not in (COMPLETE_MARKER, RUN_JSON)}
+    if listed != outputs:
+        return f"the outputs differ from what {COMPLETE_MARKER} lists (files of another run mixed in?)"
+    return None
+
+
+def output_problem(files: dict, argv, require_marker=True) -> str | None:
     """What is missing from a run's output listing, or None."""
-    missing = [n for n in REQUIRED_OUTPUTS if n not in files]
+    required = REQUIRED_OUTPUTS + ((COMPLETE_MARKER,) if require_marker else ())
+    missing = [n for n in required if n not in files]
     if missing:
         return f"output missing: {', '.join(missing)}"
     snaps = sum(1 for n in files if SNAPSHOT_RE.match(n))
@@ -214,7 +242,10 @@ def verify_run(run_dir: Path, entry: dict, argv) -> str | None:
         return "run.json's configuration differs from the manifest's"
     if files != entry.get("files"):
         return "run.json's file list or checksums differ from the manifest's"
-    problem = output_problem(files, argv)
+    # An entry without the marker was recorded before the simulator wrote
+    # one: its checksums below are its proof of completeness.
+    legacy = COMPLETE_MARKER not in (entry.get("files") or {})
+    problem = output_problem(files, argv, require_marker=not legacy)
     if problem:
         return problem
     present = {p.name for p in run_dir.iterdir()}
@@ -236,7 +267,8 @@ def verify_run(run_dir: Path, entry: dict, argv) -> str | None:
 class Scan:
     done: dict = field(default_factory=dict)        # run id -> manifest done event
     invalid: list = field(default_factory=list)     # (run id, reason)
-    leftovers: list = field(default_factory=list)   # half-written *.tmp-<pid> folders
+    leftovers: list = field(default_factory=list)   # half-written *.tmp-<pid> and .*.partial-<pid> folders
+    legacy: list = field(default_factory=list)      # done runs recorded before completion markers
     missing: list = field(default_factory=list)     # planned, never finished
     failures: dict = field(default_factory=dict)    # run id -> [failed events], all history
     conflicts: list = field(default_factory=list)   # (run id, manifest hash, planned hash)
@@ -270,6 +302,8 @@ def scan(out_dir: Path, runs, manifest: Manifest) -> Scan:
             reason = verify_run(d, ev, r.argv)
             if reason is None:
                 s.done[r.id] = ev
+                if COMPLETE_MARKER not in (ev.get("files") or {}):
+                    s.legacy.append(r.id)
             else:
                 s.invalid.append((r.id, reason))
         elif d.exists():
@@ -283,7 +317,7 @@ def scan(out_dir: Path, runs, manifest: Manifest) -> Scan:
                 continue
             for d in sorted(cond.iterdir()):
                 rid = f"{cond.name}/{d.name}"
-                if TMP_RE.search(d.name):
+                if TMP_RE.search(d.name) or SIM_PARTIAL_RE.match(d.name):
                     s.leftovers.append(d)
                 elif rid not in planned:
                     s.foreign.append(d)
