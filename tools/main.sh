@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build the optimised host tree and
 # the Cortex-M4 image, boot the image under QEMU (mps2-an386) showing what
-# the firmware reports over semihosting, then run a short simulator demo
-# (five robots exploring the gaps preset) that writes metrics and pictures
-# into runs/demo.
+# the firmware reports over semihosting, then run a 600 s simulator demo
+# (five robots with the MAB hyper-heuristic -- Roulette Wheel selection,
+# voting, the nine heuristics -- on the gaps preset) that writes metrics, a
+# telemetry log and pictures into runs/demo, replacing an earlier demo whole.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -22,5 +23,5 @@ timeout 60 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none -
 
 echo "=== run: a 600 s simulator demo into runs/demo"
 build/release/sim_host/swarmhh-sim --scenario gaps --robots 5 --controller mab:rw:vote:9 \
-  --seconds 600 --seed 1 --snapshot 120,300 --trajectories --out runs/demo
+  --seconds 600 --seed 1 --snapshot 120,300 --trajectories --replace --out runs/demo
 ls -l runs/demo

@@ -205,7 +205,8 @@ int run(int argc, char **argv)
     app.add_flag("--replace", o.replace,
                  "Replace a non-empty --out whole (atomically, once the new run is complete)");
     app.add_option("--snapshot", o.snapshots_s,
-                   "Picture times [s], comma separated, e.g. 200,600,1000: snapshot_<t>s.png")
+                   "Picture times [s], comma separated, e.g. 200,600,1000: snapshot_<t>s.png, <t> in seven "
+                   "digits (snapshot_0000600s.png; snapshot_0000012.500s.png for 12.5)")
         ->default_str("none")
         ->delimiter(',')
         ->check(kNonNegative);
