@@ -196,7 +196,7 @@ static void apply_answer(robot_t *robot, const ctrl_answer_t *a, const bhv_ctx_t
         telemetry_group_decision(robot->hal, now_ms, &a->decision);
     }
     if (a->lead_changed) {
-        telemetry_group_lead(robot->hal, now_ms, robot->cfg.mab.decision.decide, a->leading);
+        telemetry_group_lead(robot->hal, now_ms, (uint8_t)robot->cfg.mab.decision.decide, a->leading);
     }
     if (a->apply) {
         switch_to(robot, a->next, ctx, now_ms);
