@@ -53,6 +53,8 @@ bool exchange_paths(const std::string &a, const std::string &b)
 std::string run_folder_problem(const std::string &out, bool replace)
 {
     const fs::path p = normal(out);
+    if (p.filename() == "." || p.filename() == "..")
+        return "--out: " + out + " is not a folder a run can replace; name a folder (e.g. runs/latest)";
     std::error_code ec;
     const fs::file_status st = fs::symlink_status(p, ec);
     if (ec || !fs::exists(st)) return "";
