@@ -20,7 +20,8 @@ learner, over SEEDS seeds of 2000 s, 5 robots:
     33 %).
 The control must miss the middle two by far (top three < 42 %, bridging >
 15 %), so the check tells learning from no learning. (The v2 readings fail
-it on bridging: 17.6 % under RW + voting, 11.6 % under GR + MAX-SUM.)
+it on bridging over the same 10 seeds: 17.6 % under RW + voting, 11.6 % under
+GR + MAX-SUM.)
 
   tests/sil/mab_usage_check.py build/release/sim_host/swarmhh-sim [--out DIR]
 """
