@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Does the MAB learner follow the single-heuristic baseline? (issue 11's check)
+"""Does the MAB learner follow the single-heuristic baseline?
 
 Runs, with the built simulator, every heuristic of Table 7.1 alone (the
 baseline) and each learner / control, on each environment, 5 robots, and

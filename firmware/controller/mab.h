@@ -44,7 +44,7 @@ typedef struct ctrl_mab_config {
      *  - v1 HAL_V_MAX_MPS: f over V_max, in [0, 1], the fraction of the
      *    maximum cleaning rate. There γ M ≈ 1 outweighs every f a heuristic
      *    earns (0.01-0.33 on `obstacles`), and the scores stay within ~7 %
-     *    of each other over 50 intervals (issue 11). */
+     *    of each other over 50 intervals (measured on `obstacles`). */
     float reward_scale_mps;
 } ctrl_mab_config_t;
 

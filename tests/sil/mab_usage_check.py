@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""SIL check (issue 11, item 3): on `obstacles` the MAB swarm's usage over
+"""SIL check: on `obstacles` the MAB swarm's usage over
 intervals 26-50 follows what the heuristics pay, for both defaults (RW +
 voting, GR + MAX-SUM), and Simple Random with voting — the same swarm without
 learning — does not.
