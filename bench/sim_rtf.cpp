@@ -69,7 +69,7 @@ int main(int argc, char **argv)
         std::printf("%8d %10.0f %10.2f %10.2f %14.1f %16.0f\n", n, r.sim_s, r.setup_s, r.wall_s, rtf, steps);
         std::fflush(stdout);
     }
-    std::printf("# targets (issue 3): >= 2000x for 5 robots, >= 10x for 1000 robots;\n");
+    std::printf("# targets: >= 2000x for 5 robots, >= 10x for 1000 robots;\n");
     std::printf("# for scale, ARGoS ran 1000 foot-bots at 3.9x real time on one core.\n");
     return 0;
 }
