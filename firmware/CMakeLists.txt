@@ -27,6 +27,7 @@ add_library(swarmhh_firmware STATIC
   behaviours/sweeping.c
   perception/sense.c
   perception/neighbours.c
+  perception/q_state.c
   controller/controller.c
   controller/fixed.c
   controller/random.c
