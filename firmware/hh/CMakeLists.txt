@@ -4,6 +4,7 @@
 add_library(swarmhh_hh STATIC
   hh_random.c
   hh_bandit.c
+  hh_qtable.c
   hh_group.c
   hh_decision.c
 )

@@ -63,18 +63,6 @@ hh_bandit_config_t hh_bandit_legacy_config(void)
     };
 }
 
-/* A 32-bit mixer (lowbias32) to spread one caller word over k arms; it is a
- * pure function of its input, not a randomness source. */
-static uint32_t hh_bandit_mix(uint32_t x)
-{
-    x ^= x >> 16;
-    x *= 0x7FEB352Du;
-    x ^= x >> 15;
-    x *= 0x846CA68Bu;
-    x ^= x >> 16;
-    return x;
-}
-
 static float hh_bandit_unit(uint32_t word)
 {
     return (float)(word >> 8) * HH_BANDIT_UNIT_SCALE;
@@ -99,7 +87,7 @@ void hh_bandit_init(hh_bandit_t *b, const hh_bandit_config_t *cfg, uint8_t k,
         if (i < k) {
             s = cfg->initial_score;
             if (cfg->initial_jitter > 0.0f) { /* §4.2.1: random initial scores */
-                const uint32_t w = hh_bandit_mix(random_word + 0x9E3779B9u * (uint32_t)(i + 1u));
+                const uint32_t w = hh_random_mix(random_word + 0x9E3779B9u * (uint32_t)(i + 1u));
                 s += cfg->initial_jitter * (2.0f * hh_bandit_unit(w) - 1.0f);
             }
         }

@@ -12,4 +12,9 @@
  * one, so the bias is below count / 2^32. count must be ≥ 1. */
 uint8_t hh_random_select(uint32_t random_word, uint8_t count);
 
+/* A 32-bit mixer (lowbias32, a bijection) that spreads one caller word
+ * into another, so one random word can feed two choices (say an ε coin
+ * from its top bits, then an index). A pure function, not a source. */
+uint32_t hh_random_mix(uint32_t x);
+
 #endif /* SWARMHH_FIRMWARE_HH_HH_RANDOM_H */
