@@ -31,8 +31,8 @@ static ctrl_mab_config_t readings_bundle(ctrl_mab_readings_t r)
         c.bandit.initial_score = 0.5f * f_max;
         c.bandit.initial_jitter = 0.5f * f_max;
     } else {
-        /* v3: every ĥ_0 = 1.0 in percent units (hh_bandit.h), about what
-         * the worst heuristics earn per interval. */
+        /* v3: every ĥ_0 = 1.0 in f's percent units, a pessimistic prior
+         * (hh_bandit.h). */
         c.bandit = hh_bandit_default_config();
         c.reward_scale_mps = CTRL_MAB_PERCENT_SCALE_MPS;
     }
