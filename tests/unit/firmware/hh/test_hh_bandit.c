@@ -10,41 +10,8 @@
 #include <math.h>
 
 #include "hh_bandit.h"
+#include "rng_for_tests.h"
 
-
-/* The test's own generator (xorshift32, Marsaglia 2003), not the firmware's. */
-static uint32_t xorshift32(uint32_t *s)
-{
-    uint32_t x = *s;
-    x ^= x << 13;
-    x ^= x >> 17;
-    x ^= x << 5;
-    *s = x;
-    return x;
-}
-
-static double unit01(uint32_t *s)
-{
-    return (double)xorshift32(s) / 4294967296.0;
-}
-
-/* Standard normal by Irwin-Hall: the sum of 12 uniforms minus 6. */
-static double normal01(uint32_t *s)
-{
-    double z = -6.0;
-    for (int i = 0; i < 12; ++i) {
-        z += unit01(s);
-    }
-    return z;
-}
-
-/* |count - n p| ≤ 4.5 σ of Binomial(n, p): a false failure has p ≈ 7e-6 per arm. */
-static void assert_binomial(unsigned count, unsigned n, double p)
-{
-    const double mean = (double)n * p;
-    const double sd = sqrt((double)n * p * (1.0 - p));
-    assert_true(fabs((double)count - mean) <= 4.5 * sd + 1e-9);
-}
 
 /* The tests from here to test_every_arm_ucb_... compute the v1 readings'
  * figures by hand (Eq. 4.3's θ on h, M stored, ĥ_0 = 1, index ties), so they

@@ -10,21 +10,11 @@
 #include <string.h>
 
 #include "hh_decision.h"
+#include "rng_for_tests.h"
 
 #define ROBOTS_MAX 8
 #define TICK_MS 50u
 #define NET_MAX 2048
-
-/* The test's own generator (xorshift32), not the firmware's. */
-static uint32_t xorshift32(uint32_t *s)
-{
-    uint32_t x = *s;
-    x ^= x << 13;
-    x ^= x >> 17;
-    x ^= x << 5;
-    *s = x;
-    return x;
-}
 
 typedef struct net_item {
     hh_msg_t m;

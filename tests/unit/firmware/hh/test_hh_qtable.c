@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "hh_qtable.h"
+#include "rng_for_tests.h"
 
 #define K8 8u
 
@@ -21,40 +22,6 @@
  * storage; a test is the caller). One table at a time. */
 static float g_q[HH_QTABLE_VALUES(HH_QTABLE_HEURISTICS_MAX)];
 static uint16_t g_visits[HH_QTABLE_STATES];
-
-/* The test's own generator (xorshift32, Marsaglia 2003), not the firmware's. */
-static uint32_t xorshift32(uint32_t *s)
-{
-    uint32_t x = *s;
-    x ^= x << 13;
-    x ^= x >> 17;
-    x ^= x << 5;
-    *s = x;
-    return x;
-}
-
-static double unit01(uint32_t *s)
-{
-    return (double)xorshift32(s) / 4294967296.0;
-}
-
-/* Standard normal by Irwin-Hall: the sum of 12 uniforms minus 6. */
-static double normal01(uint32_t *s)
-{
-    double z = -6.0;
-    for (int i = 0; i < 12; ++i) {
-        z += unit01(s);
-    }
-    return z;
-}
-
-/* |count - n p| ≤ 4.5 σ of Binomial(n, p): a false failure has p ≈ 7e-6 per count. */
-static void assert_binomial(unsigned count, unsigned n, double p)
-{
-    const double mean = (double)n * p;
-    const double sd = sqrt((double)n * p * (1.0 - p));
-    assert_true(fabs((double)count - mean) <= 4.5 * sd + 1e-9);
-}
 
 static void init_table(hh_qtable_t *t, const hh_qtable_config_t *cfg, uint8_t k)
 {
