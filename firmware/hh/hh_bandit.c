@@ -28,39 +28,27 @@ hh_bandit_config_t hh_bandit_default_config(void)
 
 hh_bandit_config_t hh_bandit_v2_config(void)
 {
-    /* The v2 readings of hh_bandit.h, for an f in [0, 1]: ĥ_0 ~ U[0, 1)
-     * (§4.2.1 random values over the objective's whole range). */
-    return (hh_bandit_config_t){
-        .theta = 0.29f, /* Table 4.2 */
-        .alpha = 0.99f, /* Table 4.2 */
-        .beta = 0.01f,  /* Table 4.2 */
-        .gamma = 0.9f,  /* Table 4.2 */
-        .initial_score = 0.5f,  /* centre of [0, f_max), f_max = 1 */
-        .initial_jitter = 0.5f, /* half of it: U[0, f_max) */
-        .theta_on_previous = true, /* Alg. 3 line 8 */
-        .ties_random = true,
-        .ucb_every_arm = true,     /* UCB1: M at selection */
-    };
+    /* The v2 readings of hh_bandit.h: v3's with Alg. 3 line 8's θ and, for
+     * an f in [0, 1], ĥ_0 ~ U[0, 1) (§4.2.1 random values over the
+     * objective's whole range). */
+    hh_bandit_config_t c = hh_bandit_default_config();
+    c.theta_on_previous = true; /* Alg. 3 line 8 */
+    c.initial_score = 0.5f;     /* centre of [0, f_max), f_max = 1 */
+    c.initial_jitter = 0.5f;    /* half of it: U[0, f_max) */
+    return c;
 }
 
 hh_bandit_config_t hh_bandit_legacy_config(void)
 {
-    /* initial_score (v1): §4.4.2 starts every heuristic with the same score.
-     * 1.0 is the size of the exploration term γ M that a freshly tried
-     * heuristic earns in the first intervals (γ √(2 ln 2) = 1.06 at N = 2,
-     * n = 1), so an untried heuristic competes with tried ones under GR, and
-     * it is positive, which RW (Eq. 4.5) needs. */
-    return (hh_bandit_config_t){
-        .theta = 0.29f, /* Table 4.2 */
-        .alpha = 0.99f, /* Table 4.2 */
-        .beta = 0.01f,  /* Table 4.2 */
-        .gamma = 0.9f,  /* Table 4.2 */
-        .initial_score = 1.0f,
-        .initial_jitter = 0.0f, /* §4.4.2: no prior knowledge, equal scores */
-        .theta_on_previous = false, /* Eq. 4.3 */
-        .ties_random = false,
-        .ucb_every_arm = false,
-    };
+    /* The v1 readings: v3's θ and equal ĥ_0 = 1.0 (v1's value first: 1.0 is
+     * the size of the exploration term γ M that a freshly tried heuristic
+     * earns in the first intervals, γ √(2 ln 2) = 1.06 at N = 2, n = 1), with
+     * ties to the lowest index and M stored into the score of the arm that
+     * ran. */
+    hh_bandit_config_t c = hh_bandit_default_config();
+    c.ties_random = false;
+    c.ucb_every_arm = false;
+    return c;
 }
 
 static float hh_bandit_unit(uint32_t word)
