@@ -33,6 +33,8 @@ add_library(swarmhh_firmware STATIC
   controller/random.c
   controller/group_radio.c
   controller/mab.c
+  controller/q_radio.c
+  controller/q.c
   robot/reward.c
   robot/telemetry.c
   robot/robot.c

@@ -14,12 +14,14 @@ swarmhh_lcm_generate(swarmhh_proto_types
     radio/q_score_t.lcm
     radio/control_t.lcm
     radio/beacon_t.lcm
+    radio/team_t.lcm
     # Telemetry for the host.
     telemetry/robot_pose_t.lcm
     telemetry/robot_led_t.lcm
     telemetry/robot_heuristic_t.lcm
     telemetry/interval_reward_t.lcm
     telemetry/group_decision_t.lcm
-    telemetry/group_lead_t.lcm)
+    telemetry/group_lead_t.lcm
+    telemetry/q_iteration_t.lcm)
 
 add_subdirectory(frame)

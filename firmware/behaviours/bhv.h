@@ -94,12 +94,15 @@ typedef struct bhv_ctx {
 #define BHV_FLAG_TURNS_ON_SPOT 0x02u    /* its turns are on the spot: no Alg. 4 while v = 0 */
 #define BHV_FLAG_BEACON 0x04u           /* broadcast our position every tick (teammates need it) */
 #define BHV_FLAG_SELF_ASSEMBLING 0x08u  /* uses the gripper: a line heuristic (line.h) */
+/* Acts together with the robots running the same heuristic (flocking's
+ * flock, a line's members): the Q-learner's teams form over these (§5.2). */
+#define BHV_FLAG_COOPERATIVE 0x10u
 
 /* One heuristic's operations. `st` is its own state, `cfg` its own
  * configuration (the types its header declares). Only `step` is required;
  * a NULL enter does nothing, a NULL exit releases the gripper if it is
  * connected, a NULL locked is never locked, a NULL roaming is always
- * roaming, a NULL blocked ignores a stall. */
+ * roaming, a NULL blocked ignores a stall, a NULL organism is never one. */
 typedef struct bhv_ops {
     uint32_t flags;
     void (*enter)(void *st, const void *cfg, const bhv_ctx_t *ctx);
@@ -113,6 +116,9 @@ typedef struct bhv_ops {
     bool (*roaming)(const void *st);
     /* The stall watch found it wedged: choose anew. */
     void (*blocked)(void *st, const void *cfg, const bhv_ctx_t *ctx);
+    /* Organism mode (Table 5.1's connection bit): physically part of a
+     * line now, holding or held. NULL: never. */
+    bool (*organism)(const void *st);
 } bhv_ops_t;
 
 #endif /* SWARMHH_FIRMWARE_BEHAVIOURS_BHV_H */

@@ -268,6 +268,7 @@ static void leave(void *st, const void *cfg, const bhv_ctx_t *ctx, bhv_output_t 
 
 static bool locked(const void *st) { return line_locked(st); /* §5.4.2 condition 8 */ }
 static bool roaming(const void *st) { return line_roaming(st); }
+static bool organism(const void *st) { return line_organism(st); }
 
 static void blocked(void *st, const void *cfg, const bhv_ctx_t *ctx)
 {
@@ -275,17 +276,19 @@ static void blocked(void *st, const void *cfg, const bhv_ctx_t *ctx)
     line_blocked(st, ctx);
 }
 
-const bhv_ops_t bhv_bridging_h_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_SELF_ASSEMBLING,
+const bhv_ops_t bhv_bridging_h_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_SELF_ASSEMBLING | BHV_FLAG_COOPERATIVE,
                                        .enter = enter_h,
                                        .step = step,
                                        .exit = leave,
                                        .locked = locked,
                                        .roaming = roaming,
-                                       .blocked = blocked };
-const bhv_ops_t bhv_bridging_v_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_SELF_ASSEMBLING,
+                                       .blocked = blocked,
+                                       .organism = organism };
+const bhv_ops_t bhv_bridging_v_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_SELF_ASSEMBLING | BHV_FLAG_COOPERATIVE,
                                        .enter = enter_v,
                                        .step = step,
                                        .exit = leave,
                                        .locked = locked,
                                        .roaming = roaming,
-                                       .blocked = blocked };
+                                       .blocked = blocked,
+                                       .organism = organism };

@@ -155,7 +155,8 @@ static void ops_blocked(void *st, const void *cfg, const bhv_ctx_t *ctx)
     flocking_blocked(st, ctx->rng, ctx->sense);
 }
 
-const bhv_ops_t bhv_flocking_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_TURNS_ON_SPOT | BHV_FLAG_BEACON,
+const bhv_ops_t bhv_flocking_ops = {
+    .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_TURNS_ON_SPOT | BHV_FLAG_BEACON | BHV_FLAG_COOPERATIVE,
     .enter = ops_enter,
     .step = ops_step,
     .blocked = ops_blocked };

@@ -150,3 +150,15 @@ bool bhv_locked(const bhv_state_t *st)
     const bhv_ops_t *ops = bhv_ops_of(st->id);
     return ops != NULL && ops->locked != NULL && ops->locked(&st->u);
 }
+
+bool bhv_cooperative(bhv_id_t id)
+{
+    const bhv_ops_t *ops = bhv_ops_of(id);
+    return ops != NULL && (ops->flags & BHV_FLAG_COOPERATIVE) != 0u;
+}
+
+bool bhv_organism(const bhv_state_t *st)
+{
+    const bhv_ops_t *ops = bhv_ops_of(st->id);
+    return ops != NULL && ops->organism != NULL && ops->organism(&st->u);
+}

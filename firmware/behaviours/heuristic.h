@@ -111,4 +111,11 @@ void bhv_exit(bhv_state_t *st, const bhv_config_t *cfg, const bhv_ctx_t *ctx, bh
  * over a gap, §5.4.2). */
 bool bhv_locked(const bhv_state_t *st);
 
+/* Whether heuristic `id` is cooperative (BHV_FLAG_COOPERATIVE). */
+bool bhv_cooperative(bhv_id_t id);
+
+/* Whether the running heuristic has the robot in organism mode (its ops'
+ * organism; the gripper alone cannot tell: a line's head holds nobody). */
+bool bhv_organism(const bhv_state_t *st);
+
 #endif /* SWARMHH_FIRMWARE_BEHAVIOURS_HEURISTIC_H */

@@ -62,6 +62,11 @@ bool line_fsm_connected(int8_t fsm)
            fsm == LINE_MOVE_BACK || fsm == LINE_CROSS_FWD || fsm == LINE_CROSS_BACK;
 }
 
+bool line_organism(const line_state_t *st)
+{
+    return st->holding || st->fsm == LINE_DOCKED || line_fsm_moving((int8_t)st->fsm);
+}
+
 float line_axis_heading_rad(line_axis_t axis)
 {
     return axis == LINE_ALONG_X ? FW_PI : -0.5f * FW_PI; /* facing the head: −x or −y */

@@ -210,6 +210,10 @@ void line_exit(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out);
 /* Condition 8: a member of the organism is over a gap (H0, H8). */
 bool line_locked(const line_state_t *st);
 
+/* Organism mode (Table 5.1's connection bit): docked to the robot ahead,
+ * or in a line that moves (its head included, which holds nobody). */
+bool line_organism(const line_state_t *st);
+
 /* Alone on Alg. 6's straight runs (search or back-off): the stall watch
  * and edge escape apply. */
 bool line_roaming(const line_state_t *st);

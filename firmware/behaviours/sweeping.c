@@ -208,6 +208,7 @@ static void leave(void *st, const void *cfg, const bhv_ctx_t *ctx, bhv_output_t 
 /* Never locked: the head comes apart at a gap instead of crossing it. */
 static bool locked(const void *st) { return line_locked(&((const sweeping_state_t *)st)->line); }
 static bool roaming(const void *st) { return line_roaming(&((const sweeping_state_t *)st)->line); }
+static bool organism(const void *st) { return line_organism(&((const sweeping_state_t *)st)->line); }
 
 static void wedged(void *st, const void *cfg, const bhv_ctx_t *ctx)
 {
@@ -215,10 +216,11 @@ static void wedged(void *st, const void *cfg, const bhv_ctx_t *ctx)
     line_blocked(&((sweeping_state_t *)st)->line, ctx);
 }
 
-const bhv_ops_t bhv_sweeping_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_SELF_ASSEMBLING,
+const bhv_ops_t bhv_sweeping_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_SELF_ASSEMBLING | BHV_FLAG_COOPERATIVE,
                                      .enter = enter,
                                      .step = step,
                                      .exit = leave,
                                      .locked = locked,
                                      .roaming = roaming,
-                                     .blocked = wedged };
+                                     .blocked = wedged,
+                                     .organism = organism };

@@ -41,7 +41,9 @@ bool ctrl_init(ctrl_t *c, robot_controller_t kind, const ctrl_env_t *env, bhv_id
 
 static ctrl_answer_t no_answer(void)
 {
-    return (ctrl_answer_t){ .apply = false, .next = BHV_COUNT, .decided = false, .lead_changed = false };
+    return (ctrl_answer_t){
+        .apply = false, .next = BHV_COUNT, .decided = false, .lead_changed = false, .iterated = false
+    };
 }
 
 void ctrl_step(ctrl_t *c, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)

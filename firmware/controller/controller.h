@@ -40,6 +40,7 @@
 #include "controller/controller_ops.h"
 #include "controller/fixed.h"
 #include "controller/mab.h"
+#include "controller/q.h"
 #include "controller/random.h"
 
 /* Every controller, once: X(KIND, name) for ROBOT_CTRL_KIND, the state
@@ -49,7 +50,8 @@
 #define CTRL_LIST(X)                                                                \
     X(FIXED, fixed)   /* fixed:NAME: cfg.heuristic forever */                       \
     X(RANDOM, random) /* random: Simple Random over cfg.set every interval (§4.5.3) */ \
-    X(MAB, mab)       /* mab: bandit scores + group decision over cfg.set (§4.2, §4.4) */
+    X(MAB, mab)       /* mab: bandit scores + group decision over cfg.set (§4.2, §4.4) */ \
+    X(Q, q)           /* q: tabular Q over cfg.set, teaming, advising (§5.2, §5.3) */
 
 /* robot_config_t's `controller` (the name is the robot's: the field and
  * its values predate the seam). */

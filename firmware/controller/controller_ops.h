@@ -5,15 +5,19 @@
 #define SWARMHH_FIRMWARE_CONTROLLER_CONTROLLER_OPS_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "behaviours/heuristic.h"
 #include "behaviours/heuristic_set.h"
 #include "hh/hh_bandit.h"
+#include "perception/neighbours.h"
+#include "perception/sense.h"
 #include "swarmhh/hal/hal.h"
 #include "swarmhh/proto/frame.h"
 
 struct ctrl_mab_config;
+struct ctrl_q_config;
 
 /* The robot's radio as a controller sends on it: the robot frames the
  * message with its id and its next sequence number and queues it on the
@@ -24,15 +28,31 @@ typedef struct ctrl_radio {
     hal_status_t (*send)(void *owner, proto_type_t type, const proto_msg_t *msg);
 } ctrl_radio_t;
 
+/* Memory the platform gives a controller that needs more than its state in
+ * ctrl_t (the Q table: hh/hh_qtable.h). Empty (NULL, 0) when none is given;
+ * a controller that needs it is then not valid. */
+typedef struct ctrl_storage {
+    float *values;
+    size_t values_len;            /* elements of values */
+    uint16_t *counts;
+    size_t counts_len;            /* elements of counts */
+} ctrl_storage_t;
+
 /* What a controller is given on every call: the HAL (random source, robot
- * id, the hyper-heuristic channel's receive queue), the radio port, and
- * its part of robot_config_t (views of the robot's fields of those names). */
+ * id, the hyper-heuristic channel's receive queue), the radio port, its
+ * part of robot_config_t (views of the robot's fields of those names), and
+ * what the robot perceives this tick (the learners' state, Table 5.1). */
 typedef struct ctrl_env {
     const hal_t *hal;
     ctrl_radio_t radio;
     bhv_id_t heuristic;           /* FIXED: the heuristic run */
-    const bhv_set_t *set;         /* RANDOM, MAB: the heuristics chosen among */
+    const bhv_set_t *set;         /* RANDOM, MAB, Q: the heuristics chosen among */
     const struct ctrl_mab_config *mab; /* MAB: Table 4.2, selection, decision (controller/mab.h) */
+    const struct ctrl_q_config *q;     /* Q: Table 5.2, teaming, advising (controller/q.h) */
+    const sense_t *sense;         /* this tick's snapshot */
+    const neighbours_t *neighbours;
+    bool organism;                /* the running heuristic has the robot in a line (bhv_organism) */
+    ctrl_storage_t storage;       /* Q: the table's memory */
 } ctrl_env_t;
 
 /* A group decision as this robot saw it end, for the robot's telemetry
@@ -48,6 +68,25 @@ typedef struct ctrl_decision {
     uint16_t leader_id;
 } ctrl_decision_t;
 
+/* One learning iteration as a learning controller (q) saw it, for the
+ * robot's telemetry (swarmhh_telemetry_q_iteration_t). */
+typedef struct ctrl_iteration {
+    uint32_t iteration;           /* 0 for the first update */
+    uint16_t state;               /* s: the state the heuristic ran from */
+    uint16_t next_state;          /* s' */
+    uint8_t heuristic;            /* h that ran, its set index */
+    uint8_t chosen;               /* the next heuristic, its set index */
+    float r_u;                    /* local reward */
+    float r;                      /* reward learnt from (r_a or r_u) */
+    uint8_t team;                 /* teammates whose share was averaged */
+    uint8_t members;              /* team members when the iteration ended */
+    bool asked;                   /* advice requested for s' */
+    uint8_t answers;              /* advice answers received */
+    bool advised;                 /* the choice was made over the answers */
+    bool locked;                  /* the running heuristic was kept: locked */
+    float epsilon;                /* ε after the update */
+} ctrl_iteration_t;
+
 /* A controller's answer at a tick or an interval's end. */
 typedef struct ctrl_answer {
     bool apply;                 /* run `next` now (a no-op if it runs already) */
@@ -56,6 +95,8 @@ typedef struct ctrl_answer {
     ctrl_decision_t decision;
     bool lead_changed;          /* this robot began (leading) or stopped leading a group decision */
     bool leading;
+    bool iterated;              /* a learning iteration ended: report `iteration` */
+    ctrl_iteration_t iteration;
 } ctrl_answer_t;
 
 /* What a controller has done since init, for a console or a test. */

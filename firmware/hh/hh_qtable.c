@@ -6,6 +6,8 @@
 
 #include "hh_random.h"
 
+_Static_assert(HH_QTABLE_BYTES(8) == 278528u, "2^13 states x 8 heuristics: 272 KiB");
+
 #define HH_QTABLE_UNIT_SCALE (1.0f / 16777216.0f) /* 2^-24: top 24 bits → [0, 1) */
 
 hh_qtable_config_t hh_qtable_default_config(void)

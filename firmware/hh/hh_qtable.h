@@ -78,7 +78,6 @@
 #define HH_QTABLE_BYTES(k) \
     (HH_QTABLE_VALUES(k) * sizeof(float) + (size_t)HH_QTABLE_STATES * sizeof(uint16_t))
 
-_Static_assert(HH_QTABLE_BYTES(8) == 278528u, "2^13 states x 8 heuristics: 272 KiB");
 
 /* How ε falls after every epsilon_period-th iteration (readings above). */
 typedef enum hh_qtable_decay {

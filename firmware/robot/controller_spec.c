@@ -12,6 +12,9 @@
 #include <stdint.h>
 #include <string.h>
 
+_Static_assert(2u + 18u + 18u + 20u + 16u + 10u + 6u + 7u >= 4u + 3u + 7u + 19u + 8u + 12u + 16u + 14u,
+               "q's longest options are longer than mab's");
+
 /* ---- Bounded text ------------------------------------------------------- */
 
 /* Text written into a caller's buffer, truncated to fit and always
@@ -480,6 +483,7 @@ typedef struct spec_fields {
     int ucb_all;  /* 1 ucb=all, 0 ucb=ran, -1 not given: applied over readings */
     uint32_t rounds; /* rounds=N: voting's cap, 1..SPEC_ROUNDS_MAX; 0 not given */
     float h0;        /* h0=X: every initial score X, no jitter; < 0 not given */
+    ctrl_q_config_t q;
 } spec_fields_t;
 
 static bool parse_fixed(const char *name, spec_fields_t *f, spec_text_t *why)
@@ -690,6 +694,164 @@ static bool parse_mab(const char *options, spec_fields_t *f, spec_text_t *why)
     return set_implemented(&f->set, "mab", why);
 }
 
+/* ---- q ------------------------------------------------------------------ */
+
+#define SPEC_Q_ADVISE "advise"
+#define SPEC_Q_ALONE "alone"
+#define SPEC_Q_ALPHA "alpha="
+#define SPEC_Q_GAMMA "gamma="
+#define SPEC_Q_EPSILON "epsilon="
+#define SPEC_Q_Q0 "q0="
+#define SPEC_Q_DECAY_SUB "decay=sub"
+#define SPEC_Q_DECAY_MUL "decay=mul"
+
+/* "q: 'OPT': WHAT must be a number in [LO, HI]" style messages. */
+static void text_q_bad(spec_text_t *why, const char *opt, size_t n, const char *what)
+{
+    text_str(why, "q: '");
+    text_mem(why, opt, n);
+    text_str(why, "': ");
+    text_str(why, what);
+}
+
+/* A decimal option "NAME=X" (NAME= is `prefix`) into *out when it lies in
+ * [lo, hi] (open at hi when hi_open); false with the message otherwise. */
+static bool q_decimal(const char *opt, size_t n, const char *prefix, float lo, float hi, bool hi_open,
+                      const char *what, float *out, spec_text_t *why)
+{
+    const size_t k = strlen(prefix);
+    float v = 0.0f;
+    if (!parse_decimal(opt + k, n - k, &v) || !(v >= lo && (hi_open ? v < hi : v <= hi))) {
+        text_q_bad(why, opt, n, what);
+        return false;
+    }
+    *out = v;
+    return true;
+}
+
+static bool has_prefix(const char *opt, size_t n, const char *prefix)
+{
+    const size_t k = strlen(prefix);
+    return n >= k && memcmp(opt, prefix, k) == 0;
+}
+
+/* One q option, the n bytes at opt; have[] as parse_mab_option's. */
+static bool parse_q_option(const char *opt, size_t n, spec_fields_t *f, bool have[8], spec_text_t *why)
+{
+    enum { HAVE_ADVISE, HAVE_ALONE, HAVE_ALPHA, HAVE_GAMMA, HAVE_EPSILON, HAVE_Q0, HAVE_DECAY, HAVE_SET };
+    hh_qtable_config_t *t = &f->q.table;
+    int kind = HAVE_SET;
+    if (token_is(opt, n, SPEC_Q_ADVISE)) {
+        kind = HAVE_ADVISE;
+    } else if (token_is(opt, n, SPEC_Q_ALONE)) {
+        kind = HAVE_ALONE;
+    } else if (has_prefix(opt, n, SPEC_Q_ALPHA)) {
+        kind = HAVE_ALPHA;
+    } else if (has_prefix(opt, n, SPEC_Q_GAMMA)) {
+        kind = HAVE_GAMMA;
+    } else if (has_prefix(opt, n, SPEC_Q_EPSILON)) {
+        kind = HAVE_EPSILON;
+    } else if (has_prefix(opt, n, SPEC_Q_Q0)) {
+        kind = HAVE_Q0;
+    } else if (token_is(opt, n, SPEC_Q_DECAY_SUB) || token_is(opt, n, SPEC_Q_DECAY_MUL)) {
+        kind = HAVE_DECAY;
+    }
+    if (have[kind]) {
+        text_str(why, "q: '");
+        text_mem(why, opt, n);
+        text_str(why, "' is given twice (or a second heuristic set)");
+        return false;
+    }
+    have[kind] = true;
+    switch (kind) {
+    case HAVE_ADVISE:
+        f->q.advising = true;
+        return true;
+    case HAVE_ALONE:
+        f->q.teaming = false;
+        return true;
+    case HAVE_ALPHA:
+        if (!q_decimal(opt, n, SPEC_Q_ALPHA, 0.0f, 1.0f, false, "alpha (the learning rate) must be a number in (0, 1]",
+                       &t->alpha, why)) {
+            return false;
+        }
+        if (t->alpha <= 0.0f) {
+            text_q_bad(why, opt, n, "alpha (the learning rate) must be a number in (0, 1]");
+            return false;
+        }
+        return true;
+    case HAVE_GAMMA:
+        return q_decimal(opt, n, SPEC_Q_GAMMA, 0.0f, 1.0f, true, "gamma (the discount factor) must be a number in [0, 1)",
+                         &t->gamma, why);
+    case HAVE_EPSILON:
+        if (!q_decimal(opt, n, SPEC_Q_EPSILON, 0.0f, 1.0f, false,
+                       "epsilon (the initial exploration factor) must be a number in [0, 1]", &t->epsilon0, why)) {
+            return false;
+        }
+        t->epsilon_min = t->epsilon_min > t->epsilon0 ? t->epsilon0 : t->epsilon_min;
+        return true;
+    case HAVE_Q0:
+        return q_decimal(opt, n, SPEC_Q_Q0, 0.0f, SPEC_GAMMA_MAX, false,
+                         "q0 (every Q's initial value, in the reward's unit) must be a number in [0, 10]",
+                         &t->q_initial, why);
+    case HAVE_DECAY:
+        t->decay = token_is(opt, n, SPEC_Q_DECAY_SUB) ? HH_QTABLE_DECAY_SUBTRACTIVE : HH_QTABLE_DECAY_MULTIPLICATIVE;
+        return true;
+    default:
+        break;
+    }
+    char set[BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX];
+    bool ok = n > 0u && n < sizeof set;
+    if (ok) {
+        memcpy(set, opt, n);
+        set[n] = '\0';
+        ok = bhv_set_parse(set, &f->set);
+    }
+    if (!ok) {
+        text_str(why, "q: '");
+        text_mem(why, opt, n);
+        text_str(why, "' is not advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub or a heuristic "
+                      "set (" SPEC_SET_FORMS ")");
+        if (memchr(opt, ',', n) != NULL) {
+            text_set_problem(why, opt, n);
+        } else {
+            const char *close = closest_heuristic(opt, n);
+            if (close != NULL) {
+                text_str(why, " (did you mean the heuristic '");
+                text_str(why, close);
+                text_str(why, "'?)");
+            }
+        }
+        return false;
+    }
+    return true;
+}
+
+/* `options` is "" or ":OPT[:OPT...]"; the defaults are Table 5.2's and
+ * Table 7.2's eight heuristics, teaming on, advising off. */
+static bool parse_q(const char *options, spec_fields_t *f, spec_text_t *why)
+{
+    f->controller = ROBOT_CTRL_Q;
+    f->set = bhv_set_table_7_2();
+    f->q = ctrl_q_default_config();
+    bool have[8] = { false, false, false, false, false, false, false, false };
+    const char *at = options;
+    while (*at != '\0') { /* at a ':' */
+        const char *opt = at + 1;
+        const char *colon = strchr(opt, ':');
+        const size_t n = colon != NULL ? (size_t)(colon - opt) : strlen(opt);
+        at = opt + n;
+        if (!parse_q_option(opt, n, f, have, why)) {
+            return false;
+        }
+    }
+    if (f->set.count > HH_QTABLE_HEURISTICS_MAX) {
+        text_str(why, "q: a set of more than 16 heuristics");
+        return false;
+    }
+    return set_implemented(&f->set, "q", why);
+}
+
 controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t *cfg,
                                                char *why, size_t why_cap)
 {
@@ -734,6 +896,7 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
         .readings = -1,
         .ucb_all = -1,
         .h0 = -1.0f,
+        .q = cfg->q,
     };
     bool ok = false;
     if (starts_with(spec, "fixed:")) {
@@ -744,10 +907,12 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
         ok = parse_random(spec + strlen("random:"), &f, &msg);
     } else if (strcmp(spec, "mab") == 0 || starts_with(spec, "mab:")) {
         ok = parse_mab(spec + strlen("mab"), &f, &msg);
+    } else if (strcmp(spec, "q") == 0 || starts_with(spec, "q:")) {
+        ok = parse_q(spec + strlen("q"), &f, &msg);
     } else {
         text_str(&msg, "'");
         text_str(&msg, spec);
-        text_str(&msg, "' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
+        text_str(&msg, "' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], none");
     }
     if (!ok) {
         return CONTROLLER_SPEC_INVALID;
@@ -756,11 +921,57 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
     cfg->heuristic = f.heuristic;
     cfg->set = f.set;
     cfg->mab = f.mab;
+    cfg->q = f.q;
     cfg->reward.motion = motion;
     return CONTROLLER_SPEC_OK;
 }
 
 /* ---- Formatting --------------------------------------------------------- */
+
+/* "q:SET:alpha=A:gamma=G:epsilon=E", then ":q0=X", ":decay=sub", ":alone",
+ * ":advise" when they are not the defaults. Thresholds, windows and the
+ * ε schedule's period and rate have no spec words: they must be the
+ * defaults. */
+static bool format_q(spec_text_t *t, const robot_config_t *cfg)
+{
+    const ctrl_q_config_t *q = &cfg->q;
+    const ctrl_q_config_t d = ctrl_q_default_config();
+    const hh_qtable_config_t *qt = &q->table;
+    if (qt->epsilon_decay != d.table.epsilon_decay || qt->epsilon_period != d.table.epsilon_period ||
+        qt->epsilon_min != (qt->epsilon0 < d.table.epsilon_min ? qt->epsilon0 : d.table.epsilon_min) ||
+        (unsigned)qt->decay >= HH_QTABLE_DECAY_COUNT ||
+        !(qt->q_initial >= 0.0f && qt->q_initial <= SPEC_GAMMA_MAX)) {
+        return false;
+    }
+    text_str(t, "q:");
+    bool ok = format_set(t, &cfg->set);
+    if (ok) {
+        text_str(t, ":" SPEC_Q_ALPHA);
+        ok = format_decimal(t, qt->alpha);
+    }
+    if (ok) {
+        text_str(t, ":" SPEC_Q_GAMMA);
+        ok = format_decimal(t, qt->gamma);
+    }
+    if (ok) {
+        text_str(t, ":" SPEC_Q_EPSILON);
+        ok = format_decimal(t, qt->epsilon0);
+    }
+    if (ok && qt->q_initial != 0.0f) {
+        text_str(t, ":" SPEC_Q_Q0);
+        ok = format_decimal(t, qt->q_initial);
+    }
+    if (ok && qt->decay == HH_QTABLE_DECAY_SUBTRACTIVE) {
+        text_str(t, ":" SPEC_Q_DECAY_SUB);
+    }
+    if (ok && !q->teaming) {
+        text_str(t, ":" SPEC_Q_ALONE);
+    }
+    if (ok && q->advising) {
+        text_str(t, ":" SPEC_Q_ADVISE);
+    }
+    return ok;
+}
 
 bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
 {
@@ -830,6 +1041,9 @@ bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
                 text_mem(&t, digits + k, sizeof digits - k);
             }
         }
+    }
+    if (cfg->controller == ROBOT_CTRL_Q) {
+        ok = format_q(&t, cfg);
     }
     /* The reward reading, when it is not the default one. */
     if (ok && cfg->reward.motion != reward_default_config().motion) {

@@ -43,6 +43,23 @@
  *                   vote, 9; γ, the readings and the UCB reading as the
  *                   caller's config had them (robot_default_config: Table
  *                   4.2, readings=v3 with ucb=all).
+ *   q[:OPT...]      the Q controller (§5.2, §5.3, controller/q.h); each
+ *                   OPT is one of
+ *                     SET                    as for random; default 8
+ *                                            (Table 7.2's eight)
+ *                     advise                 importance advising (§5.3)
+ *                     alone                  no teams: every robot learns
+ *                                            from its own r_u
+ *                     alpha=A                Eq. 5.6's α, in (0, 1]
+ *                     gamma=G                Eq. 5.6's γ, in [0, 1)
+ *                     epsilon=E              ε's initial value, in [0, 1]
+ *                     q0=X                   every Q's initial value, in
+ *                                            [0, 10] (default 0)
+ *                     decay=mul|sub          ε's schedule (hh_qtable.h)
+ *                   in any order, each at most once; the rest Table 5.2.
+ *                   The iteration is the robot's reward interval
+ *                   (reward.interval_ms), which the spec leaves as the
+ *                   caller has it: a run of q sets 1 s (§5.5.1).
  *   none            no firmware at all (the simulator's robots stand still
  *                   unless a test scripts them)
  *
@@ -74,13 +91,15 @@
 /* Heuristic names are shorter than this (bhv_set_parse reads no longer). */
 #define CONTROLLER_SPEC_NAME_MAX 32u
 
-/* Longest canonical text controller_spec_format writes, NUL included:
- * "mab:" "rw:" "maxsum:", a set of BHV_SET_MAX names with commas,
- * ":gamma=10.123456789", ":ucb=ran", ":readings=v1", ":h0=10.123456789",
- * ":rounds=65535" and ":reward=odometry_gps". */
+/* Longest canonical text controller_spec_format writes, NUL included: the
+ * longer of mab's ("mab:" "rw:" "maxsum:", a set of BHV_SET_MAX names with
+ * commas, ":gamma=10.123456789", ":ucb=ran", ":readings=v1",
+ * ":h0=10.123456789", ":rounds=65535") and q's ("q:", the set,
+ * ":alpha=0.123456789", ":gamma=0.123456789", ":epsilon=0.123456789",
+ * ":q0=10.123456789", ":decay=sub", ":alone", ":advise"), then
+ * ":reward=odometry_gps". */
 #define CONTROLLER_SPEC_TEXT_MAX                                                                  \
-    (4u + 3u + 7u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 19u + 8u + 12u + 16u + 14u + 20u + 1u)
-
+    (2u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 18u + 18u + 20u + 16u + 10u + 6u + 7u + 20u + 1u)
 typedef enum controller_spec_result {
     CONTROLLER_SPEC_OK = 0,     /* cfg's controller fields hold the spec */
     CONTROLLER_SPEC_NONE,       /* "none": run no firmware; cfg untouched */

@@ -20,6 +20,7 @@ robot_config_t robot_default_config(void)
         .heuristic = BHV_EXPLORING,
         .set = bhv_set_table_7_1(),
         .mab = ctrl_mab_default_config(),
+        .q = ctrl_q_default_config(),
         .collision_avoidance = true,
         .gap_avoidance = true,
         .control_period_ms = 50u, /* 20 Hz control */
@@ -166,13 +167,18 @@ static hal_status_t send_hh(void *owner, proto_type_t type, const proto_msg_t *m
 }
 
 /* What the controller sees of this robot (controller/controller.h). */
-static ctrl_env_t make_ctrl_env(robot_t *robot)
+static ctrl_env_t make_ctrl_env(robot_t *robot, const sense_t *s)
 {
     const ctrl_env_t env = { .hal = robot->hal,
                              .radio = { .owner = robot, .send = send_hh },
                              .heuristic = robot->cfg.heuristic,
                              .set = &robot->cfg.set,
-                             .mab = &robot->cfg.mab };
+                             .mab = &robot->cfg.mab,
+                             .q = &robot->cfg.q,
+                             .sense = s,
+                             .neighbours = &robot->neighbours,
+                             .organism = bhv_organism(&robot->bhv),
+                             .storage = robot->storage };
     return env;
 }
 
@@ -198,14 +204,27 @@ static void apply_answer(robot_t *robot, const ctrl_answer_t *a, const bhv_ctx_t
     if (a->lead_changed) {
         telemetry_group_lead(robot->hal, now_ms, (uint8_t)robot->cfg.mab.decision.decide, a->leading);
     }
+    if (a->iterated) {
+        telemetry_q_iteration(robot->hal, now_ms, &robot->cfg.set, &a->iteration);
+    }
     if (a->apply) {
         switch_to(robot, a->next, ctx, now_ms);
     }
 }
 
+size_t robot_q_storage_values(uint8_t k) { return HH_QTABLE_VALUES(k); }
+size_t robot_q_storage_counts(void) { return HH_QTABLE_STATES; }
+
 bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
 {
+    return robot_init_with(robot, hal, cfg, NULL);
+}
+
+bool robot_init_with(robot_t *robot, const hal_t *hal, const robot_config_t *cfg, const ctrl_storage_t *storage)
+{
     robot->hal = hal;
+    robot->storage = storage != NULL ? *storage
+                                     : (ctrl_storage_t){ .values = NULL, .values_len = 0u, .counts = NULL, .counts_len = 0u };
     robot->rng = fw_rng_from_hal(hal);
     robot->cfg = *cfg;
     robot->gripper_refused = 0u;
@@ -223,12 +242,13 @@ bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
     robot->last_interval = (reward_interval_t){ .interval = -1, .end_ms = 0u, .f_mps = 0.0f,
                                                   .credited_f_mps = 0.0f, .cleaned_m2 = 0.0f };
 
-    const ctrl_env_t env = make_ctrl_env(robot);
+    sense_t s;
+    sense_read(hal, &s);
+    robot->bhv.id = BHV_COUNT; /* no heuristic yet: not in organism mode */
+    const ctrl_env_t env = make_ctrl_env(robot, &s);
     if (!ctrl_valid(cfg->controller, &env)) {
         return false;
     }
-    sense_t s;
-    sense_read(hal, &s);
     reward_init(&robot->reward, s.now_ms);
     const bhv_ctx_t ctx = make_ctx(robot, &s);
     bhv_id_t first;
@@ -250,7 +270,7 @@ void robot_step(robot_t *robot)
     receive_control(robot, s.now_ms);
 
     const bhv_ctx_t ctx = make_ctx(robot, &s);
-    const ctrl_env_t env = make_ctrl_env(robot);
+    ctrl_env_t env = make_ctrl_env(robot, &s);
     ctrl_answer_t answer;
     ctrl_step(&robot->ctrl, &env, bhv_locked(&robot->bhv), s.now_ms, &answer);
     apply_answer(robot, &answer, &ctx, s.now_ms);
@@ -292,6 +312,7 @@ void robot_step(robot_t *robot)
     if (reward_update(&robot->reward, &cfg->reward, &s, wheels, &done)) {
         robot->last_interval = done;
         telemetry_interval_reward(hal, &done);
+        env.organism = bhv_organism(&robot->bhv); /* after this tick's step: the state s' */
         /* A decision point (T, Table 4.2), with the reward credited to the
          * heuristic that ran; a locked heuristic (an organism over a gap) is
          * kept until it unlocks. */

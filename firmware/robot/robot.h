@@ -33,6 +33,7 @@ typedef struct robot_config {
     bhv_id_t heuristic;                 /* ROBOT_CTRL_FIXED: the heuristic run */
     bhv_set_t set;                      /* ROBOT_CTRL_RANDOM, _MAB: the heuristics chosen among */
     ctrl_mab_config_t mab;              /* ROBOT_CTRL_MAB: Table 4.2, selection, decision */
+    ctrl_q_config_t q;                  /* ROBOT_CTRL_Q: Table 5.2, teaming, advising */
     bool collision_avoidance;           /* Alg. 4 on (tests may turn it off) */
     bool gap_avoidance;                 /* Alg. 5 on (tests may turn it off) */
     uint32_t control_period_ms;         /* one control tick */
@@ -59,6 +60,7 @@ typedef struct robot {
     body_twist_t last_cmd;              /* body twist commanded at the last tick */
     reward_interval_t last_interval;    /* the last finished interval */
     ctrl_t ctrl;                        /* the controller's state (cfg.controller's kind) */
+    ctrl_storage_t storage;             /* the platform's memory for the controller (robot_init_with) */
     bool locked_reported;               /* the lock as last reported in telemetry */
 } robot_t;
 
@@ -70,6 +72,17 @@ robot_config_t robot_default_config(void);
  * (cfg->heuristic, or a random one of cfg->set). Returns false, with the
  * robot unusable, if a heuristic it could run is not implemented. */
 bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg);
+
+/* robot_init with the platform's memory for the controller: the Q
+ * controller's table (robot_q_storage_values / _counts elements, for cfg's
+ * set), which must outlive the robot. robot_init is this with no storage;
+ * a controller that needs storage is then refused. */
+bool robot_init_with(robot_t *robot, const hal_t *hal, const robot_config_t *cfg, const ctrl_storage_t *storage);
+
+/* The elements of ctrl_storage_t.values and .counts the Q controller needs
+ * for a set of k heuristics (hh/hh_qtable.h). */
+size_t robot_q_storage_values(uint8_t k);
+size_t robot_q_storage_counts(void);
 
 /* One control tick. */
 void robot_step(robot_t *robot);

@@ -70,3 +70,31 @@ void telemetry_group_lead(const hal_t *hal, uint32_t now_ms, uint8_t method, boo
     };
     emit(hal, PROTO_TYPE_GROUP_LEAD, &m);
 }
+
+/* A count for an int8 field, saturated. */
+static int8_t count8(uint8_t n) { return (int8_t)(n > 127u ? 127u : n); }
+
+void telemetry_q_iteration(const hal_t *hal, uint32_t now_ms, const bhv_set_t *set, const ctrl_iteration_t *it)
+{
+    const bhv_id_t ran = it->heuristic < set->count ? set->ids[it->heuristic] : BHV_COUNT;
+    const bhv_id_t chosen = it->chosen < set->count ? set->ids[it->chosen] : BHV_COUNT;
+    swarmhh_telemetry_q_iteration_t m = {
+        .time_ms = (int64_t)now_ms,
+        .robot_id = (int16_t)hal_robot_id(hal),
+        .iteration = (int32_t)(it->iteration > 0x7FFFFFFFu ? 0x7FFFFFFFu : it->iteration),
+        .state = (int16_t)it->state,
+        .next_state = (int16_t)it->next_state,
+        .heuristic = (int8_t)ran,
+        .chosen = (int8_t)chosen,
+        .reward_local = it->r_u,
+        .reward = it->r,
+        .team = count8(it->team),
+        .members = count8(it->members),
+        .asked = it->asked ? 1 : 0,
+        .answers = count8(it->answers),
+        .advised = it->advised ? 1 : 0,
+        .locked = it->locked ? 1 : 0,
+        .epsilon = it->epsilon,
+    };
+    emit(hal, PROTO_TYPE_Q_ITERATION, &m);
+}

@@ -15,6 +15,7 @@
     X(PROTO_TYPE_Q_SCORE, swarmhh_radio_q_score_t, q_score, PROTO_CHANNEL_HH)                      \
     X(PROTO_TYPE_CONTROL, swarmhh_radio_control_t, control, PROTO_CHANNEL_CONTROL)                 \
     X(PROTO_TYPE_BEACON, swarmhh_radio_beacon_t, beacon, PROTO_CHANNEL_CONTROL)                    \
+    X(PROTO_TYPE_TEAM, swarmhh_radio_team_t, team, PROTO_CHANNEL_HH)                               \
     X(PROTO_TYPE_ROBOT_POSE, swarmhh_telemetry_robot_pose_t, robot_pose, PROTO_CHANNEL_COUNT)      \
     X(PROTO_TYPE_ROBOT_LED, swarmhh_telemetry_robot_led_t, robot_led, PROTO_CHANNEL_COUNT)         \
     X(PROTO_TYPE_ROBOT_HEURISTIC, swarmhh_telemetry_robot_heuristic_t, robot_heuristic,            \
@@ -23,7 +24,8 @@
       PROTO_CHANNEL_COUNT)                                                                         \
     X(PROTO_TYPE_GROUP_DECISION, swarmhh_telemetry_group_decision_t, group_decision,               \
       PROTO_CHANNEL_COUNT)                                                                         \
-    X(PROTO_TYPE_GROUP_LEAD, swarmhh_telemetry_group_lead_t, group_lead, PROTO_CHANNEL_COUNT)
+    X(PROTO_TYPE_GROUP_LEAD, swarmhh_telemetry_group_lead_t, group_lead, PROTO_CHANNEL_COUNT)      \
+    X(PROTO_TYPE_Q_ITERATION, swarmhh_telemetry_q_iteration_t, q_iteration, PROTO_CHANNEL_COUNT)
 
 #define COUNT_ONE(id, ctype, member, channel) +1
 static_assert(0 PROTO_TYPE_TABLE(COUNT_ONE) == PROTO_TYPE_COUNT, "PROTO_TYPE_TABLE lists every proto_type_t");
@@ -83,6 +85,16 @@ static bool validate_q_score(const swarmhh_radio_q_score_t *m)
            is_finite(m->reward);
 }
 
+static bool validate_team(const swarmhh_radio_team_t *m)
+{
+    const bool join = m->kind == SWARMHH_RADIO_TEAM_T_KIND_JOIN;
+    const bool known = m->kind == SWARMHH_RADIO_TEAM_T_KIND_CALL || join ||
+                       m->kind == SWARMHH_RADIO_TEAM_T_KIND_SHARE || m->kind == SWARMHH_RADIO_TEAM_T_KIND_LEAVE;
+    /* A JOIN names its caller; every other kind goes to everyone (-1). */
+    return known && m->heuristic >= 0 && (join ? m->recipient != -1 : m->recipient == -1) &&
+           is_finite(m->reward);
+}
+
 static bool validate_control(const swarmhh_radio_control_t *m)
 {
     return is_bool(m->start) && (m->direction == SWARMHH_RADIO_CONTROL_T_DIRECTION_FORWARD ||
@@ -128,6 +140,11 @@ static bool validate_group_decision(const swarmhh_telemetry_group_decision_t *m)
 static bool validate_group_lead(const swarmhh_telemetry_group_lead_t *m)
 {
     return is_bool(m->leading);
+}
+
+static bool validate_q_iteration(const swarmhh_telemetry_q_iteration_t *m)
+{
+    return is_bool(m->asked) && is_bool(m->advised) && is_bool(m->locked);
 }
 
 /* ---- Type properties -------------------------------------------------------- */

@@ -192,7 +192,11 @@ int run(int argc, char **argv)
                    "ucb=ran; v2 -- theta on the previous score, random initial scores, random ties, f in percent, "
                    "ucb=all; v3 -- theta on h, equal initial scores, random ties, f in percent, ucb=all); "
                    "defaults rw, vote, 9, gamma 0.9, readings=v3 (ucb=all); "
-                   "e.g. mab:gr:maxsum:5), or none (no firmware); any of them may end in :reward=R, how the "
+                   "e.g. mab:gr:maxsum:5), q[:OPT...] (tabular Q-learning over heuristics with teams and reward "
+                   "sharing, one iteration per interval; OPT: a SET (default 8), advise (importance advising), alone "
+                   "(no teams), alpha=A, gamma=G, epsilon=E (Table 5.2: 0.01, 0.7, 0.5), q0=X (initial Q, default "
+                   "0), decay=mul|sub (the epsilon schedule's reading, default mul); e.g. q:advise), "
+                   "or none (no firmware); any of them may end in :reward=R, how the "
                    "firmware measures Eq. 3.4's distance L_t: odometry_gps (default: commanded wheel speeds, bounded "
                    "by GPS over 1 s), odometry, or gps (fix-to-fix GPS steps, the reading of earlier runs), e.g. "
                    "fixed:circling:reward=gps. Heuristic names: " + heuristic_names() +
@@ -230,7 +234,9 @@ int run(int argc, char **argv)
         ->check(kPositive);
     app.add_option("--radio-range", cfg.radio.range_m, "Radio: range [m]")->check(kNonNegative);
     app.add_option("--physics", cfg.physics, "Physics backend: box2d");
-    app.add_option("--interval", cfg.interval_s, "Metrics and reward interval T [s] (Table 4.2)")
+    app.add_option("--interval", cfg.interval_s,
+                   "Metrics and reward interval T [s]: a learner's iteration (Table 4.2: 40 s; q: 1 s, §5.5.1)")
+        ->default_str("40, or 1 for q")
         ->check(kPositive);
     app.add_option("--width", o.width_m, "Override the scenario's arena width [m]")
         ->default_str("scenario's")

@@ -43,7 +43,7 @@ Json config_json(const SimConfig &c)
     j["seconds"] = json_double(c.seconds);
     j["control_hz"] = c.control_hz;
     j["physics_substeps"] = c.physics_substeps;
-    j["interval_s"] = json_double(c.interval_s);
+    j["interval_s"] = json_double(sim_interval_s(c));
     j["pose_log_period_s"] = json_double(c.pose_log_period_s);
     j["collision_avoidance"] = c.collision_avoidance;
     j["gap_avoidance"] = c.gap_avoidance;

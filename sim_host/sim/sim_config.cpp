@@ -19,6 +19,14 @@ const std::string &robot_controller(const SimConfig &c, int i)
     return k < c.robot_controllers.size() && !c.robot_controllers[k].empty() ? c.robot_controllers[k] : c.controller;
 }
 
+double sim_interval_s(const SimConfig &c)
+{
+    if (c.interval_s > 0.0) return c.interval_s;
+    const std::string &spec = c.controller;
+    const bool q = spec == "q" || spec.rfind("q:", 0) == 0;
+    return q ? 1.0 : 40.0;  // §5.5.1; Table 4.2
+}
+
 bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why)
 {
     rc = robot_default_config();
@@ -27,7 +35,7 @@ bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why)
     rc.control_period_ms = static_cast<uint32_t>(1000 / std::max(1, c.control_hz));
     // The firmware's reward interval T is the metrics interval, so each
     // row's reward is the firmware's own for that interval.
-    rc.reward.interval_ms = static_cast<uint32_t>(std::llround(c.interval_s * 1000.0));
+    rc.reward.interval_ms = static_cast<uint32_t>(std::llround(sim_interval_s(c) * 1000.0));
     // "none" leaves rc as it is: the caller runs no firmware.
     std::vector<char> message(c.controller.size() + CONTROLLER_SPEC_WHY_EXTRA);
     if (controller_spec_parse(c.controller.c_str(), &rc, message.data(), message.size()) == CONTROLLER_SPEC_INVALID) {
@@ -45,7 +53,7 @@ std::vector<std::string> sim_config_problems(const SimConfig &c)
     if (c.control_hz < 1 || c.control_hz > 1000 || 1000000 % c.control_hz != 0)
         p.push_back("control_hz: must divide 1e6 and be in [1, 1000]");
     if (c.physics_substeps < 1 || c.physics_substeps > 100) p.push_back("physics_substeps: must be in [1, 100]");
-    if (!(c.interval_s > 0.0)) p.push_back("interval_s: must be > 0");
+    if (!(c.interval_s >= 0.0)) p.push_back("interval_s: must be > 0 (or 0: the controller's)");
     if (c.radio.loss_prob < 0.0f || c.radio.loss_prob > 1.0f) p.push_back("radio loss: must be in [0, 1]");
     if (c.radio.range_m < 0.0f) p.push_back("radio range: must be >= 0");
     if (c.radio.bandwidth_Bps == 0) p.push_back("radio bandwidth: must be > 0");
@@ -63,6 +71,7 @@ std::vector<std::string> sim_config_problems(const SimConfig &c)
     for (size_t i = 0; i < c.robot_controllers.size(); ++i) {
         if (c.robot_controllers[i].empty()) continue;
         SimConfig one = c;
+        one.interval_s = sim_interval_s(c);
         one.controller = c.robot_controllers[i];
         const bool none = one.controller == "none";
         if (none || !firmware_config(one, rc, why))

@@ -36,7 +36,7 @@ struct SimConfig {
     PhysicsParams physics_params;
     int control_hz = 20;             // firmware ticks per second
     int physics_substeps = 3;        // physics steps per tick: 60 Hz
-    double interval_s = 40.0;        // metrics interval (Table 4.2: T)
+    double interval_s = 0.0;         // metrics and reward interval T; 0: the controller's (sim_interval_s)
     SensorNoise noise;
     RobotGeometry geometry;
     RobotBodyDef body;               // pose ignored
@@ -65,6 +65,11 @@ struct SimConfig {
 // The firmware configuration for c's controller; false with `why` if the
 // controller string is not valid for this firmware.
 bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why);
+
+// The run's interval T [s]: c.interval_s when it is set, else the
+// controller's: 1 s for q (§5.5.1: "each time interval is 1 second"), 40 s
+// for every other (Table 4.2). One T for every robot of a run.
+double sim_interval_s(const SimConfig &c);
 
 // The controller robot i runs: its override, or c.controller.
 const std::string &robot_controller(const SimConfig &c, int i);

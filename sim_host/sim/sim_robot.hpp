@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "core/rng.hpp"
 #include "hal_sim.hpp"
@@ -85,6 +86,8 @@ private:
     hal_t hal_{};
     robot_t fw_{};
     bool has_fw_ = false;
+    std::vector<float> table_values_;     // the Q controller's table (robot_init_with's storage)
+    std::vector<uint16_t> table_counts_;
     ScriptFn script_;
     Rng sensor_rng_;
     Rng fw_rng_;

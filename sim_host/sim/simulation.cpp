@@ -41,7 +41,7 @@ Simulation::Simulation(const SimConfig &cfg)
         throw std::invalid_argument(msg);
     }
     total_ticks_ = static_cast<uint64_t>(std::llround(cfg_.seconds * 1e6 / static_cast<double>(tick_us_)));
-    interval_ticks_ = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(cfg_.interval_s * 1e6 / static_cast<double>(tick_us_))));
+    interval_ticks_ = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(sim_interval_s(cfg_) * 1e6 / static_cast<double>(tick_us_))));
     pose_log_ticks_ = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(cfg_.pose_log_period_s * 1e6 / static_cast<double>(tick_us_))));
     radio_ = RadioChannel(cfg_.radio, cfg_.robots, cfg_.seed);
     metrics_ = IntervalMetrics(cfg_.robots);
@@ -56,11 +56,21 @@ Simulation::Simulation(const SimConfig &cfg)
     if (cfg_.controller != "none") {
         for (auto &r : robots_) {
             SimConfig one = cfg_;
+            one.interval_s = sim_interval_s(cfg_);  // the run's T, whatever this robot runs
             one.controller = robot_controller(cfg_, r->index_);
             robot_config_t rc;
             std::string why;
             firmware_config(one, rc, why);  // validated above
-            if (!robot_init(&r->fw_, &r->hal_, &rc)) throw std::invalid_argument("firmware refused the controller");
+            // The Q controller's table: the platform's memory (no heap in firmware).
+            ctrl_storage_t storage{nullptr, 0, nullptr, 0};
+            if (rc.controller == ROBOT_CTRL_Q) {
+                r->table_values_.assign(robot_q_storage_values(rc.set.count), 0.0f);
+                r->table_counts_.assign(robot_q_storage_counts(), 0);
+                storage = {r->table_values_.data(), r->table_values_.size(), r->table_counts_.data(),
+                           r->table_counts_.size()};
+            }
+            if (!robot_init_with(&r->fw_, &r->hal_, &rc, &storage))
+                throw std::invalid_argument("firmware refused the controller");
             r->has_fw_ = true;
         }
     }

@@ -66,7 +66,7 @@ Scores measure(const std::string &reward_token)
         assert_true(t.reward_n > 0);
         out.reward[h] = t.reward_sum / t.reward_n;
         out.cleaned[h] = t.cleaned_m2 / static_cast<double>(kSeeds);
-        est += t.reward_sum * SimConfig{}.interval_s * (HAL_CLEAN_RATE_MAX_M2PS / HAL_V_MAX_MPS);
+        est += t.reward_sum * sim_interval_s(SimConfig{}) * (HAL_CLEAN_RATE_MAX_M2PS / HAL_V_MAX_MPS);
         truth += t.cleaned_m2;
     }
     out.estimate_ratio = est / truth;

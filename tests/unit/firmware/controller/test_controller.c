@@ -23,7 +23,7 @@ static hal_status_t no_send(void *owner, proto_type_t type, const proto_msg_t *m
 static void test_every_listed_controller_has_a_complete_ops_table(void **state)
 {
     (void)state;
-    const char *const names[] = { "fixed", "random", "mab" }; /* DESIGN.md's controller table */
+    const char *const names[] = { "fixed", "random", "mab", "q" }; /* DESIGN.md's controller table */
     assert_int_equal(ROBOT_CTRL_COUNT, sizeof names / sizeof names[0]);
     for (int k = 0; k < (int)ROBOT_CTRL_COUNT; ++k) {
         const ctrl_ops_t *ops = ctrl_ops_for((robot_controller_t)k);

@@ -178,9 +178,9 @@ static void test_none_runs_no_firmware_and_leaves_the_config(void **state)
 static void test_every_error_has_the_simulators_text(void **state)
 {
     (void)state;
-    expect_error("teleport", "'teleport' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
-    expect_error("", "'' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
-    expect_error("mabx", "'mabx' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
+    expect_error("teleport", "'teleport' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], none");
+    expect_error("", "'' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], none");
+    expect_error("mabx", "'mabx' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], none");
     expect_error("fixed:teleporting", "no heuristic named 'teleporting'" NAMES);
     expect_error("fixed:", "no heuristic named ''" NAMES);
     expect_error("random:", "'' is not a heuristic set (9, 8, 5 or a comma list of names)");
@@ -427,6 +427,11 @@ static void assert_same_spec_fields(const robot_config_t *a, const robot_config_
     assert_memory_equal(&a->mab.bandit.initial_score, &b->mab.bandit.initial_score, sizeof(float));
     assert_memory_equal(&a->mab.bandit.initial_jitter, &b->mab.bandit.initial_jitter, sizeof(float));
     assert_int_equal(a->reward.interval_ms, b->reward.interval_ms);
+    assert_int_equal(a->q.teaming, b->q.teaming);
+    assert_int_equal(a->q.advising, b->q.advising);
+    assert_true(a->q.table.alpha == b->q.table.alpha && a->q.table.gamma == b->q.table.gamma);
+    assert_true(a->q.table.epsilon0 == b->q.table.epsilon0 && a->q.table.q_initial == b->q.table.q_initial);
+    assert_int_equal(a->q.table.decay, b->q.table.decay);
     assert_int_equal(a->reward.motion, b->reward.motion);
     assert_int_equal(a->reward.check_updates, b->reward.check_updates);
     assert_int_equal(a->reward.credit_min_ms, b->reward.credit_min_ms);
@@ -486,7 +491,7 @@ static void test_every_controller_takes_a_trailing_reward_reading(void **state)
     expect_error("fixed:circling:reward=wheels",
                  "'reward=wheels': the reward reading is one of gps, odometry, odometry_gps");
     expect_error("fixed:circling:reward=", "'reward=': the reward reading is one of gps, odometry, odometry_gps");
-    expect_error("fixed:reward=gps", "'fixed' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], none");
+    expect_error("fixed:reward=gps", "'fixed' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], none");
     /* Only as the last part: elsewhere it is no mab option. */
     assert_int_equal(parse("mab:reward=gps:gr", &cfg, why), CONTROLLER_SPEC_INVALID);
 }
@@ -598,11 +603,67 @@ static void test_h0_sets_every_initial_score_over_the_bundle(void **state)
     expect_error("mab:h0=1:h0=2", "mab: two initial scores given ('h0=2')");
 }
 
+static void test_q_alone_is_table_5_2_over_table_7_2_with_teams(void **state)
+{
+    (void)state;
+    robot_config_t cfg;
+    char why[WHY_CAP];
+    assert_int_equal(parse("q", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_Q);
+    const bhv_set_t t72 = bhv_set_table_7_2();
+    assert_int_equal(cfg.set.count, t72.count);
+    assert_memory_equal(cfg.set.ids, t72.ids, t72.count * sizeof t72.ids[0]);
+    assert_int_equal(cfg.reward.interval_ms, 40000); /* the caller's: the run sets 1 s (§5.5.1) */
+    assert_true(cfg.q.teaming);
+    assert_false(cfg.q.advising);
+    assert_true(cfg.q.table.alpha == 0.01f && cfg.q.table.gamma == 0.7f && cfg.q.table.epsilon0 == 0.5f);
+    expect_format(&cfg, "q:8:alpha=0.01:gamma=0.7:epsilon=0.5");
+}
+
+static void test_q_options_in_any_order_and_back(void **state)
+{
+    (void)state;
+    robot_config_t cfg, again;
+    char why[WHY_CAP];
+    assert_int_equal(parse("q:advise:exploring,circling:gamma=0.9:alpha=0.1:alone:epsilon=0.25:q0=2.5:decay=sub",
+                           &cfg, why),
+                     CONTROLLER_SPEC_OK);
+    assert_true(cfg.q.advising);
+    assert_false(cfg.q.teaming);
+    assert_int_equal(cfg.set.count, 2);
+    assert_true(cfg.q.table.alpha == 0.1f && cfg.q.table.gamma == 0.9f && cfg.q.table.epsilon0 == 0.25f);
+    assert_true(cfg.q.table.q_initial == 2.5f);
+    assert_int_equal(cfg.q.table.decay, HH_QTABLE_DECAY_SUBTRACTIVE);
+    const char *canon = "q:exploring,circling:alpha=0.1:gamma=0.9:epsilon=0.25:q0=2.5:decay=sub:alone:advise";
+    expect_format(&cfg, canon);
+    assert_int_equal(parse(canon, &again, why), CONTROLLER_SPEC_OK);
+    assert_same_spec_fields(&cfg, &again);
+    assert_int_equal(parse("q:9:reward=gps", &cfg, why), CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "q:9:alpha=0.01:gamma=0.7:epsilon=0.5:reward=gps");
+}
+
+static void test_q_errors_name_the_option(void **state)
+{
+    (void)state;
+    expect_error("q:alpha=0", "q: 'alpha=0': alpha (the learning rate) must be a number in (0, 1]");
+    expect_error("q:alpha=1.5", "q: 'alpha=1.5': alpha (the learning rate) must be a number in (0, 1]");
+    expect_error("q:gamma=1", "q: 'gamma=1': gamma (the discount factor) must be a number in [0, 1)");
+    expect_error("q:epsilon=x", "q: 'epsilon=x': epsilon (the initial exploration factor) must be a number in [0, 1]");
+    expect_error("q:q0=11", "q: 'q0=11': q0 (every Q's initial value, in the reward's unit) must be a number in [0, 10]");
+    expect_error("q:advise:advise", "q: 'advise' is given twice (or a second heuristic set)");
+    expect_error("q:circlng",
+                 "q: 'circlng' is not advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub or a heuristic "
+                 "set (9, 8, 5 or a comma list of names) (did you mean the heuristic 'circling'?)");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fixed_name_runs_that_heuristic),
         cmocka_unit_test(test_every_controller_takes_a_trailing_reward_reading),
+        cmocka_unit_test(test_q_alone_is_table_5_2_over_table_7_2_with_teams),
+        cmocka_unit_test(test_q_options_in_any_order_and_back),
+        cmocka_unit_test(test_q_errors_name_the_option),
         cmocka_unit_test(test_random_defaults_to_table_7_1_and_takes_a_set),
         cmocka_unit_test(test_mab_alone_is_rw_vote_nine_with_the_callers_gamma_and_ucb),
         cmocka_unit_test(test_mab_options_in_any_order),

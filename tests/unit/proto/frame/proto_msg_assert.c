@@ -57,6 +57,15 @@ void proto_assert_msg_equal(proto_type_t type, const proto_msg_t *want, const pr
         ASSERT_FIELD_EQUAL(a, b, heading_rad);
         return;
     }
+    case PROTO_TYPE_TEAM: {
+        const swarmhh_radio_team_t *a = &want->team, *b = &got->team;
+        ASSERT_FIELD_EQUAL(a, b, sender_id);
+        ASSERT_FIELD_EQUAL(a, b, kind);
+        ASSERT_FIELD_EQUAL(a, b, heuristic);
+        ASSERT_FIELD_EQUAL(a, b, recipient);
+        ASSERT_FIELD_EQUAL(a, b, reward);
+        return;
+    }
     case PROTO_TYPE_ROBOT_POSE: {
         const swarmhh_telemetry_robot_pose_t *a = &want->robot_pose, *b = &got->robot_pose;
         ASSERT_FIELD_EQUAL(a, b, time_ms);
@@ -108,6 +117,26 @@ void proto_assert_msg_equal(proto_type_t type, const proto_msg_t *want, const pr
         ASSERT_FIELD_EQUAL(a, b, robot_id);
         ASSERT_FIELD_EQUAL(a, b, method);
         ASSERT_FIELD_EQUAL(a, b, leading);
+        return;
+    }
+    case PROTO_TYPE_Q_ITERATION: {
+        const swarmhh_telemetry_q_iteration_t *a = &want->q_iteration, *b = &got->q_iteration;
+        ASSERT_FIELD_EQUAL(a, b, time_ms);
+        ASSERT_FIELD_EQUAL(a, b, robot_id);
+        ASSERT_FIELD_EQUAL(a, b, iteration);
+        ASSERT_FIELD_EQUAL(a, b, state);
+        ASSERT_FIELD_EQUAL(a, b, next_state);
+        ASSERT_FIELD_EQUAL(a, b, heuristic);
+        ASSERT_FIELD_EQUAL(a, b, chosen);
+        ASSERT_FIELD_EQUAL(a, b, reward_local);
+        ASSERT_FIELD_EQUAL(a, b, reward);
+        ASSERT_FIELD_EQUAL(a, b, team);
+        ASSERT_FIELD_EQUAL(a, b, members);
+        ASSERT_FIELD_EQUAL(a, b, asked);
+        ASSERT_FIELD_EQUAL(a, b, answers);
+        ASSERT_FIELD_EQUAL(a, b, advised);
+        ASSERT_FIELD_EQUAL(a, b, locked);
+        ASSERT_FIELD_EQUAL(a, b, epsilon);
         return;
     }
     case PROTO_TYPE_COUNT:

@@ -72,6 +72,17 @@ void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
         m->heading_rad = sample_float(variant, 5u);
         break;
     }
+    case PROTO_TYPE_TEAM: {
+        swarmhh_radio_team_t *m = &out->team;
+        static const int8_t kinds[] = {SWARMHH_RADIO_TEAM_T_KIND_CALL, SWARMHH_RADIO_TEAM_T_KIND_JOIN,
+                                       SWARMHH_RADIO_TEAM_T_KIND_SHARE, SWARMHH_RADIO_TEAM_T_KIND_LEAVE};
+        m->sender_id = id;
+        m->kind = kinds[variant % 4u];
+        m->heuristic = (int8_t)(8 - v);
+        m->recipient = m->kind == SWARMHH_RADIO_TEAM_T_KIND_JOIN ? (int16_t)(0x2345 + v) : (int16_t)-1;
+        m->reward = sample_float(variant, 6u);
+        break;
+    }
     case PROTO_TYPE_ROBOT_POSE: {
         swarmhh_telemetry_robot_pose_t *m = &out->robot_pose;
         m->time_ms = time_ms;
@@ -125,6 +136,26 @@ void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
         m->leading = (int8_t)(variant % 2u);
         break;
     }
+    case PROTO_TYPE_Q_ITERATION: {
+        swarmhh_telemetry_q_iteration_t *m = &out->q_iteration;
+        m->time_ms = time_ms;
+        m->robot_id = id;
+        m->iteration = (int32_t)(0x00010203 + (int32_t)variant);
+        m->state = (int16_t)(8191 - 7 * v);
+        m->next_state = (int16_t)(4095 + v);
+        m->heuristic = (int8_t)(variant % 9u);
+        m->chosen = (int8_t)(8 - variant % 9u);
+        m->reward_local = sample_float(variant, 80u);
+        m->reward = sample_float(variant, 81u);
+        m->team = (int8_t)(1 + v);
+        m->members = (int8_t)(2 + v);
+        m->asked = (int8_t)(variant % 2u);
+        m->answers = (int8_t)(3 + v);
+        m->advised = (int8_t)(variant % 2u == 0u);
+        m->locked = (int8_t)(variant % 2u);
+        m->epsilon = sample_float(variant, 82u);
+        break;
+    }
     case PROTO_TYPE_COUNT:
         break;
     }
@@ -138,12 +169,14 @@ const char *proto_sample_type_name(proto_type_t type)
     case PROTO_TYPE_Q_SCORE: return "q_score";
     case PROTO_TYPE_CONTROL: return "control";
     case PROTO_TYPE_BEACON: return "beacon";
+    case PROTO_TYPE_TEAM: return "team";
     case PROTO_TYPE_ROBOT_POSE: return "robot_pose";
     case PROTO_TYPE_ROBOT_LED: return "robot_led";
     case PROTO_TYPE_ROBOT_HEURISTIC: return "robot_heuristic";
     case PROTO_TYPE_INTERVAL_REWARD: return "interval_reward";
     case PROTO_TYPE_GROUP_DECISION: return "group_decision";
     case PROTO_TYPE_GROUP_LEAD: return "group_lead";
+    case PROTO_TYPE_Q_ITERATION: return "q_iteration";
     case PROTO_TYPE_COUNT: break;
     }
     return "unknown";

@@ -65,12 +65,14 @@ static void test_every_type_has_an_lcm_size_that_fits_a_frame(void **state)
         [PROTO_TYPE_Q_SCORE] = 8 + 2 + 2 + 1 + 16 * 4 + 4,
         [PROTO_TYPE_CONTROL] = 8 + 2 + 1 + 1 + 1 + 2,
         [PROTO_TYPE_BEACON] = 8 + 2 + 1 + 1 + 3 * 4,
+        [PROTO_TYPE_TEAM] = 8 + 2 + 1 + 1 + 2 + 4,
         [PROTO_TYPE_ROBOT_POSE] = 8 + 8 + 2 + 3 * 4,
         [PROTO_TYPE_ROBOT_LED] = 8 + 8 + 2 + 1,
         [PROTO_TYPE_ROBOT_HEURISTIC] = 8 + 8 + 2 + 1 + 1,
         [PROTO_TYPE_INTERVAL_REWARD] = 8 + 8 + 2 + 4 + 4 + 4,
         [PROTO_TYPE_GROUP_DECISION] = 8 + 8 + 2 + 1 + 1 + 1 + 2 + 4 + 2,
         [PROTO_TYPE_GROUP_LEAD] = 8 + 8 + 2 + 1 + 1,
+        [PROTO_TYPE_Q_ITERATION] = 8 + 8 + 2 + 4 + 2 + 2 + 1 + 1 + 4 + 4 + 6 * 1 + 4,
     };
     for (int t = 0; t < (int)PROTO_TYPE_COUNT; t++) {
         assert_int_equal(proto_payload_size((proto_type_t)t), expected[t]);
@@ -89,6 +91,7 @@ static void test_radio_types_travel_on_their_table_3_2_channel(void **state)
     assert_int_equal(proto_type_channel(PROTO_TYPE_Q_SCORE), PROTO_CHANNEL_HH);
     assert_int_equal(proto_type_channel(PROTO_TYPE_CONTROL), PROTO_CHANNEL_CONTROL);
     assert_int_equal(proto_type_channel(PROTO_TYPE_BEACON), PROTO_CHANNEL_CONTROL);
+    assert_int_equal(proto_type_channel(PROTO_TYPE_TEAM), PROTO_CHANNEL_HH);
     for (int t = 0; t < (int)PROTO_TYPE_COUNT; t++) {
         const bool radio = t < (int)PROTO_TYPE_RADIO_COUNT;
         assert_int_equal(proto_type_is_radio((proto_type_t)t), radio);
@@ -223,6 +226,19 @@ static void q_score_inf(proto_msg_t *m)
     m->q_score.q_scores[0] = INFINITY;
 }
 static void q_reward_nan(proto_msg_t *m) { m->q_score.reward = NAN; }
+static void team_kind_4(proto_msg_t *m) { m->team.kind = 4; }
+static void team_heuristic_negative(proto_msg_t *m) { m->team.heuristic = -1; }
+static void team_join_to_everyone(proto_msg_t *m)
+{
+    m->team.kind = SWARMHH_RADIO_TEAM_T_KIND_JOIN;
+    m->team.recipient = -1;
+}
+static void team_share_to_one(proto_msg_t *m)
+{
+    m->team.kind = SWARMHH_RADIO_TEAM_T_KIND_SHARE;
+    m->team.recipient = 7;
+}
+static void team_reward_nan(proto_msg_t *m) { m->team.reward = NAN; }
 static void control_start_2(proto_msg_t *m) { m->control.start = 2; }
 static void control_direction_2(proto_msg_t *m) { m->control.direction = 2; }
 static void heuristic_locked_2(proto_msg_t *m) { m->robot_heuristic.locked = -1; }
@@ -230,6 +246,8 @@ static void heuristic_locked_2(proto_msg_t *m) { m->robot_heuristic.locked = -1;
 static void decision_role_4(proto_msg_t *m) { m->group_decision.role = 4; } /* past ROLE_FORCED */
 static void decision_rounds_negative(proto_msg_t *m) { m->group_decision.rounds = -1; }
 static void lead_leading_2(proto_msg_t *m) { m->group_lead.leading = 2; }
+static void q_iteration_asked_2(proto_msg_t *m) { m->q_iteration.asked = 2; }
+static void q_iteration_locked_negative(proto_msg_t *m) { m->q_iteration.locked = -1; }
 
 static const bad_field_t bad_fields[] = {
     {"voting.verdict = 3", PROTO_TYPE_VOTING, voting_verdict_3},
@@ -248,12 +266,19 @@ static const bad_field_t bad_fields[] = {
     {"q_score.count = -128", PROTO_TYPE_Q_SCORE, q_count_negative},
     {"q_score.q_scores[0] = inf", PROTO_TYPE_Q_SCORE, q_score_inf},
     {"q_score.reward = NaN", PROTO_TYPE_Q_SCORE, q_reward_nan},
+    {"team.kind = 4", PROTO_TYPE_TEAM, team_kind_4},
+    {"team.heuristic = -1", PROTO_TYPE_TEAM, team_heuristic_negative},
+    {"team JOIN to everyone", PROTO_TYPE_TEAM, team_join_to_everyone},
+    {"team SHARE to one robot", PROTO_TYPE_TEAM, team_share_to_one},
+    {"team.reward = NaN", PROTO_TYPE_TEAM, team_reward_nan},
     {"control.start = 2", PROTO_TYPE_CONTROL, control_start_2},
     {"control.direction = 2", PROTO_TYPE_CONTROL, control_direction_2},
     {"robot_heuristic.locked = -1", PROTO_TYPE_ROBOT_HEURISTIC, heuristic_locked_2},
     {"group_decision.role = 4", PROTO_TYPE_GROUP_DECISION, decision_role_4},
     {"group_decision.rounds = -1", PROTO_TYPE_GROUP_DECISION, decision_rounds_negative},
     {"group_lead.leading = 2", PROTO_TYPE_GROUP_LEAD, lead_leading_2},
+    {"q_iteration.asked = 2", PROTO_TYPE_Q_ITERATION, q_iteration_asked_2},
+    {"q_iteration.locked = -1", PROTO_TYPE_Q_ITERATION, q_iteration_locked_negative},
 };
 
 /* Raw LCM encoding, bypassing the codec's validation, as a faulty or hostile
@@ -266,11 +291,13 @@ static int lcm_encode_raw(proto_type_t type, const proto_msg_t *m, uint8_t *buf,
         return swarmhh_radio_heuristic_score_t_encode(buf, 0, cap, &m->heuristic_score);
     case PROTO_TYPE_Q_SCORE: return swarmhh_radio_q_score_t_encode(buf, 0, cap, &m->q_score);
     case PROTO_TYPE_CONTROL: return swarmhh_radio_control_t_encode(buf, 0, cap, &m->control);
+    case PROTO_TYPE_TEAM: return swarmhh_radio_team_t_encode(buf, 0, cap, &m->team);
     case PROTO_TYPE_ROBOT_HEURISTIC:
         return swarmhh_telemetry_robot_heuristic_t_encode(buf, 0, cap, &m->robot_heuristic);
     case PROTO_TYPE_GROUP_DECISION:
         return swarmhh_telemetry_group_decision_t_encode(buf, 0, cap, &m->group_decision);
     case PROTO_TYPE_GROUP_LEAD: return swarmhh_telemetry_group_lead_t_encode(buf, 0, cap, &m->group_lead);
+    case PROTO_TYPE_Q_ITERATION: return swarmhh_telemetry_q_iteration_t_encode(buf, 0, cap, &m->q_iteration);
     default: break;
     }
     fail_msg("lcm_encode_raw: no case for type %d", (int)type);

@@ -20,9 +20,11 @@
 #include "swarmhh_radio_beacon_t.h"
 #include "swarmhh_radio_heuristic_score_t.h"
 #include "swarmhh_radio_q_score_t.h"
+#include "swarmhh_radio_team_t.h"
 #include "swarmhh_radio_voting_t.h"
 #include "swarmhh_telemetry_group_decision_t.h"
 #include "swarmhh_telemetry_group_lead_t.h"
+#include "swarmhh_telemetry_q_iteration_t.h"
 #include "swarmhh_telemetry_interval_reward_t.h"
 #include "swarmhh_telemetry_robot_heuristic_t.h"
 #include "swarmhh_telemetry_robot_led_t.h"
@@ -41,12 +43,14 @@ typedef enum proto_type {
     PROTO_TYPE_Q_SCORE,          /* swarmhh_radio_q_score_t, Table 3.2 */
     PROTO_TYPE_CONTROL,          /* swarmhh_radio_control_t, Table 3.2 */
     PROTO_TYPE_BEACON,           /* swarmhh_radio_beacon_t: position for flocking and bridging */
+    PROTO_TYPE_TEAM,             /* swarmhh_radio_team_t: Q-learning teaming, reward sharing (§5.2) */
     PROTO_TYPE_ROBOT_POSE,       /* swarmhh_telemetry_robot_pose_t */
     PROTO_TYPE_ROBOT_LED,        /* swarmhh_telemetry_robot_led_t */
     PROTO_TYPE_ROBOT_HEURISTIC,  /* swarmhh_telemetry_robot_heuristic_t */
     PROTO_TYPE_INTERVAL_REWARD,  /* swarmhh_telemetry_interval_reward_t */
     PROTO_TYPE_GROUP_DECISION,   /* swarmhh_telemetry_group_decision_t */
     PROTO_TYPE_GROUP_LEAD,       /* swarmhh_telemetry_group_lead_t */
+    PROTO_TYPE_Q_ITERATION,      /* swarmhh_telemetry_q_iteration_t */
     PROTO_TYPE_COUNT
 } proto_type_t;
 
@@ -56,7 +60,7 @@ typedef enum proto_type {
 #define PROTO_PAYLOAD_MAX 116u
 
 /* Number of radio types; they are the ids below this one. */
-#define PROTO_TYPE_RADIO_COUNT 5u
+#define PROTO_TYPE_RADIO_COUNT 6u
 
 /* The two logical radio channels (§3.2.3), same values as hal_radio_channel_t. */
 typedef enum proto_channel {
@@ -72,12 +76,14 @@ typedef union proto_msg {
     swarmhh_radio_q_score_t q_score;
     swarmhh_radio_control_t control;
     swarmhh_radio_beacon_t beacon;
+    swarmhh_radio_team_t team;
     swarmhh_telemetry_robot_pose_t robot_pose;
     swarmhh_telemetry_robot_led_t robot_led;
     swarmhh_telemetry_robot_heuristic_t robot_heuristic;
     swarmhh_telemetry_interval_reward_t interval_reward;
     swarmhh_telemetry_group_decision_t group_decision;
     swarmhh_telemetry_group_lead_t group_lead;
+    swarmhh_telemetry_q_iteration_t q_iteration;
 } proto_msg_t;
 
 /* True for the types that travel in radio frames. */

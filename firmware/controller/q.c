@@ -1,0 +1,266 @@
+/* The Q controller: tabular Q over heuristics with teaming and advising on
+ * the robot (see controller/q.h). */
+#include "controller/q.h"
+
+#include <string.h>
+
+#include "controller/mab.h"
+#include "controller/q_radio.h"
+
+ctrl_q_config_t ctrl_q_default_config(void)
+{
+    const ctrl_q_config_t cfg = {
+        .table = hh_qtable_default_config(),
+        .state = q_state_default_config(),
+        .teaming = true,
+        .team = hh_team_default_config(),
+        .share_window_ms = 150u, /* three control ticks; not in the thesis */
+        .advising = false,
+        .advice = hh_advice_default_config(),
+        .reward_scale_mps = CTRL_MAB_PERCENT_SCALE_MPS, /* Eq. 3.4 in percent, as the MAB's */
+    };
+    return cfg;
+}
+
+ctrl_q_counters_t ctrl_q_counts(const ctrl_q_t *q) { return q->counters; }
+
+static bool q_valid(const ctrl_env_t *env)
+{
+    if (env->q == NULL || !ctrl_set_valid(env->set) || env->set->count > HH_QTABLE_HEURISTICS_MAX) {
+        return false;
+    }
+    const ctrl_storage_t *st = &env->storage;
+    return st->values != NULL && st->counts != NULL && st->values_len >= HH_QTABLE_VALUES(env->set->count) &&
+           st->counts_len >= HH_QTABLE_STATES && env->sense != NULL && env->neighbours != NULL;
+}
+
+static uint16_t observe(const ctrl_env_t *env)
+{
+    return q_state_encode(&env->q->state, env->sense, env->neighbours, env->organism); /* Table 5.1 */
+}
+
+static void send(ctrl_q_t *q, const ctrl_env_t *env, proto_type_t type, const proto_msg_t *msg)
+{
+    if (env->radio.send(env->radio.owner, type, msg) != HAL_OK) {
+        q->tx_failed++;
+    }
+}
+
+static void transmit_team(ctrl_q_t *q, const ctrl_env_t *env)
+{
+    hh_team_msg_t m;
+    while (hh_team_pop(&q->team, &m)) {
+        proto_msg_t msg;
+        if (!q_radio_team_message(&m, env->set, q->self, &msg)) {
+            q->tx_failed++;
+            continue;
+        }
+        send(q, env, PROTO_TYPE_TEAM, &msg);
+    }
+}
+
+/* The team for the heuristic now chosen (leaving any other, §5.2). */
+static void team_follow(ctrl_q_t *q, const ctrl_env_t *env, uint32_t now_ms)
+{
+    if (env->q->teaming) {
+        hh_team_set(&q->team, q->running, bhv_cooperative(env->set->ids[q->running]), now_ms);
+    }
+}
+
+static bhv_id_t q_init(void *state, const ctrl_env_t *env)
+{
+    ctrl_q_t *q = state;
+    memset(q, 0, sizeof *q);
+    const uint8_t k = env->set->count;
+    (void)hh_qtable_init(&q->table, &env->q->table, k, env->storage.values, env->storage.values_len,
+                         env->storage.counts, env->storage.counts_len); /* sizes checked by valid */
+    q->self = hal_robot_id(env->hal);
+    hh_team_init(&q->team, &env->q->team, q->self);
+    q->state = observe(env);
+    q->running = hh_qtable_select(&q->table, q->state, hal_random_u32(env->hal)); /* Alg. 11 lines 4-8 */
+    team_follow(q, env, env->sense->now_ms);
+    transmit_team(q, env);
+    return env->set->ids[q->running];
+}
+
+/* Alg. 11 lines 11-17 and the choice of the next heuristic (lines 4-8, or
+ * Alg. 12's over advice); the running one while it is locked. */
+static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
+{
+    q->waiting = false;
+    uint8_t n = 0u;
+    float r = q->r_u;
+    if (q->shared) {
+        r = hh_team_average(&q->team, q->r_u, now_ms, &n); /* line 13 */
+    }
+    const uint16_t s = q->state;
+    const uint16_t s_next = q->next_state;
+    (void)hh_qtable_update(&q->table, s, q->ran, r, s_next); /* Eq. 5.6, line 14 or 16 */
+    q->counters.iterations++;
+    if (n > 0u) {
+        q->counters.team_updates++;
+    }
+
+    const bool asked = q->request.open;
+    const uint8_t answers = q->request.answers;
+    bool advised = false;
+    uint8_t next;
+    const uint32_t word = hal_random_u32(env->hal);
+    if (locked) {
+        next = q->ran; /* §5.4.2: an organism over a gap keeps its heuristic */
+        q->request.open = false;
+        q->counters.locked_kept++;
+    } else if (asked) {
+        next = hh_advice_choose(&q->request, &q->table, word, &advised); /* Alg. 12 lines 12-24 */
+    } else {
+        next = hh_qtable_select(&q->table, s_next, word); /* Alg. 11 lines 4-8 */
+    }
+    if (advised) {
+        q->counters.advised++;
+    }
+    q->state = s_next;
+    q->running = next;
+    q->decisions++;
+    team_follow(q, env, now_ms);
+
+    out->apply = true;
+    out->next = env->set->ids[next];
+    out->iterated = true;
+    out->iteration = (ctrl_iteration_t){ .iteration = q->counters.iterations - 1u,
+                                         .state = s,
+                                         .next_state = s_next,
+                                         .heuristic = q->ran,
+                                         .chosen = next,
+                                         .r_u = q->r_u,
+                                         .r = r,
+                                         .team = n,
+                                         .members = hh_team_size(&q->team),
+                                         .asked = asked,
+                                         .answers = answers,
+                                         .advised = advised,
+                                         .locked = locked,
+                                         .epsilon = hh_qtable_epsilon(&q->table) };
+}
+
+/* An iteration ended (Alg. 11 line 10): observe s' and r_u, share r_u with
+ * the team, maybe ask for advice; finish now unless something is awaited. */
+static void q_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
+                           uint32_t now_ms, ctrl_answer_t *out)
+{
+    ctrl_q_t *q = state;
+    if (q->waiting) {
+        finish(q, env, locked, now_ms, out); /* a window longer than the interval: close it first */
+    }
+    const int h = bhv_set_index_of(env->set, ran);
+    q->ran = h >= 0 ? (uint8_t)h : q->running;
+    q->r_u = f_mps / env->q->reward_scale_mps;
+    q->next_state = observe(env);
+    uint32_t wait_ms = 0u;
+    q->shared = env->q->teaming && q->team.heuristic == q->ran && hh_team_share(&q->team, q->r_u, now_ms);
+    if (q->shared) {
+        wait_ms = env->q->share_window_ms;
+    }
+    q->request.open = false;
+    if (env->q->advising && !locked && q_state_neighbours(q->next_state) > 0u &&
+        hh_advice_should_ask(&env->q->advice, hh_qtable_visits(&q->table, q->next_state),
+                             hal_random_u32(env->hal))) {
+        hh_advice_open(&q->request, &env->q->advice, q->next_state, now_ms); /* Alg. 12 lines 4-10 */
+        proto_msg_t msg;
+        q_radio_advice_message(q->self, q->next_state, NULL, 0u, &msg);
+        send(q, env, PROTO_TYPE_Q_SCORE, &msg);
+        q->counters.asked++;
+        wait_ms = env->q->advice.reply_window_ms > wait_ms ? env->q->advice.reply_window_ms : wait_ms;
+    }
+    transmit_team(q, env);
+    if (wait_ms == 0u) {
+        finish(q, env, locked, now_ms, out);
+        transmit_team(q, env);
+        return;
+    }
+    q->waiting = true;
+    q->wait_until_ms = now_ms + wait_ms;
+}
+
+/* A request from another robot (Eq. 5.8, 5.9), or an answer to ours. */
+static void on_q_score(ctrl_q_t *q, const ctrl_env_t *env, const swarmhh_radio_q_score_t *m, uint32_t now_ms)
+{
+    if (!env->q->advising) {
+        return;
+    }
+    const uint16_t s = (uint16_t)m->state;
+    if (m->count == 0) {
+        if (hh_advice_answers(&env->q->advice, &q->table, s)) {
+            float row[HH_QTABLE_HEURISTICS_MAX];
+            const uint8_t k = hh_qtable_count(&q->table);
+            for (uint8_t i = 0; i < k; ++i) {
+                row[i] = hh_qtable_q(&q->table, s, i);
+            }
+            proto_msg_t msg;
+            q_radio_advice_message(q->self, s, row, k, &msg);
+            send(q, env, PROTO_TYPE_Q_SCORE, &msg);
+            q->counters.answered++;
+        }
+        return;
+    }
+    (void)hh_advice_offer(&q->request, s, m->q_scores, (uint8_t)m->count, hh_qtable_count(&q->table), now_ms,
+                          hal_random_u32(env->hal));
+}
+
+static void receive(ctrl_q_t *q, const ctrl_env_t *env, uint32_t now_ms)
+{
+    uint8_t buf[HAL_RADIO_FRAME_MAX];
+    size_t len;
+    while ((len = hal_radio_receive(env->hal, HAL_RADIO_HH, buf, sizeof buf)) > 0u) {
+        proto_frame_header_t hdr;
+        proto_msg_t msg;
+        if (proto_frame_decode(buf, len, &hdr, &msg) != PROTO_FRAME_OK) {
+            q->rx_refused++;
+            continue;
+        }
+        if (hdr.sender_id == q->self) {
+            continue; /* our own frame, echoed */
+        }
+        if (hdr.type == PROTO_TYPE_TEAM) {
+            hh_team_msg_t m;
+            if (!q_radio_team_from(&msg.team, env->set, &m) || m.from != hdr.sender_id) {
+                q->rx_refused++;
+                continue;
+            }
+            if (env->q->teaming) {
+                hh_team_receive(&q->team, &m, now_ms);
+            }
+        } else if (hdr.type == PROTO_TYPE_Q_SCORE && (uint16_t)msg.q_score.sender_id == hdr.sender_id) {
+            on_q_score(q, env, &msg.q_score, now_ms);
+        } else {
+            q->rx_refused++; /* another controller's messages (a MAB's votes) */
+        }
+    }
+}
+
+static void q_step(void *state, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
+{
+    ctrl_q_t *q = state;
+    receive(q, env, now_ms);
+    if (env->q->teaming) {
+        hh_team_tick(&q->team, now_ms);
+    }
+    if (q->waiting && (int32_t)(now_ms - q->wait_until_ms) >= 0) {
+        finish(q, env, locked, now_ms, out);
+    }
+    transmit_team(q, env);
+}
+
+static ctrl_counters_t q_counters(const void *state)
+{
+    const ctrl_q_t *q = state;
+    return (ctrl_counters_t){ .decisions = q->decisions, .rx_refused = q->rx_refused, .tx_failed = q->tx_failed };
+}
+
+const ctrl_ops_t ctrl_q_ops = {
+    .name = "q",
+    .valid = q_valid,
+    .init = q_init,
+    .step = q_step,
+    .interval_end = q_interval_end,
+    .counters = q_counters,
+};

@@ -1,0 +1,91 @@
+/* The Q controller (DESIGN.md's `q`, §5.2-5.3, Alg. 11 and 12): tabular
+ * Q-learning over heuristics on the robot, with self-organised teaming and
+ * reward sharing and, optionally, importance advising. Every iteration (one
+ * interval of the robot's reward, 1 s, §5.5.1) it
+ *   1. observes the new state s' (perception/q_state.h, Table 5.1) and the
+ *      local reward r_u (Eq. 5.3, below);
+ *   2. if the heuristic that ran is cooperative and the robot has team
+ *      members (hh/hh_team.h), broadcasts r_u and waits share_window_ms for
+ *      theirs; r = the team average r_a, else r_u (Alg. 11 lines 11-16);
+ *   3. with advising, asks its neighbours for advice on s' (Eq. 5.7) and
+ *      waits the advice layer's reply window (hh/hh_advice.h);
+ *   4. updates Q(s, h) with Eq. 5.6 (hh/hh_qtable.h) and chooses the next
+ *      heuristic: the running one while it is locked (an organism over a
+ *      gap is not switched away, §5.4.2), else ε-greedy over the advice
+ *      received (Alg. 12 line 18) or over its own Q(s', ·).
+ * Steps 2-3 wait together, at most max(share_window_ms, reply window);
+ * with neither, step 4 runs at the interval's end itself. Every robot
+ * running the controller with advising on answers its neighbours' requests
+ * (Eq. 5.8, 5.9).
+ *
+ * The reward (Eq. 5.3, r_u = Σ d_u / t over one interval): the interval's f
+ * of Eq. 3.4 credited to the heuristic that ran (robot/reward.h), in the
+ * percent units the MAB controller uses (f = L_t · 100 D_t per second,
+ * CTRL_MAB_PERCENT_SCALE_MPS): one robot earns 0-50 per 1 s iteration; the
+ * thesis's team rewards of 5 robots (e.g. 35.83 per iteration, §5.5.1) are
+ * on that scale.
+ *
+ * Storage: the Q table (hh_qtable.h: 272 KiB for 8 heuristics) is not in
+ * this struct. The platform provides it (ctrl_env_t.storage): one buffer
+ * per robot that runs this controller, so a robot on another controller
+ * costs no table. Its ops are ctrl_q_ops (controller/controller.h). */
+#ifndef SWARMHH_FIRMWARE_CONTROLLER_Q_H
+#define SWARMHH_FIRMWARE_CONTROLLER_Q_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "controller/controller_ops.h"
+#include "hh/hh_advice.h"
+#include "hh/hh_qtable.h"
+#include "hh/hh_team.h"
+#include "perception/q_state.h"
+
+typedef struct ctrl_q_config {
+    hh_qtable_config_t table;     /* Eq. 5.6, Table 5.2 */
+    q_state_config_t state;       /* Table 5.1's thresholds */
+    bool teaming;                 /* §5.2: teams and reward sharing (q); off: each robot alone */
+    hh_team_config_t team;
+    uint32_t share_window_ms;     /* wait this long for teammates' shares */
+    bool advising;                /* §5.3 (q:advise) */
+    hh_advice_config_t advice;    /* Eq. 5.7-5.9 */
+    float reward_scale_mps;       /* r_u = credited f / this (CTRL_MAB_PERCENT_SCALE_MPS) */
+} ctrl_q_config_t;
+
+typedef struct ctrl_q_counters {
+    uint32_t iterations;          /* Q updates */
+    uint32_t team_updates;        /* ... of them with at least one teammate's share */
+    uint32_t asked;               /* advice requests sent */
+    uint32_t advised;             /* choices made over received advice */
+    uint32_t answered;            /* answers given to other robots */
+    uint32_t locked_kept;         /* iterations the running heuristic was locked */
+} ctrl_q_counters_t;
+
+typedef struct ctrl_q {
+    hh_qtable_t table;            /* over env->storage */
+    hh_team_t team;
+    hh_advice_request_t request;
+    uint16_t state;               /* s: the state the running choice was made in */
+    uint8_t running;              /* the choice, its set index */
+    bool waiting;                 /* an iteration waits for shares or answers */
+    uint32_t wait_until_ms;
+    uint16_t next_state;          /* the waiting iteration's s' */
+    uint8_t ran;                  /* ... the heuristic that ran (set index), and its r_u */
+    float r_u;
+    bool shared;                  /* ... a SHARE went out */
+    uint16_t self;
+    uint32_t rx_refused;
+    uint32_t tx_failed;
+    uint32_t decisions;           /* choices made at iterations' ends */
+    ctrl_q_counters_t counters;
+} ctrl_q_t;
+
+/* Table 5.2 (hh_qtable.h's readings), teaming on, advising off. */
+ctrl_q_config_t ctrl_q_default_config(void);
+
+/* What the controller has done (a console, a test, the simulator's metrics). */
+ctrl_q_counters_t ctrl_q_counts(const ctrl_q_t *q);
+
+extern const ctrl_ops_t ctrl_q_ops;
+
+#endif /* SWARMHH_FIRMWARE_CONTROLLER_Q_H */
