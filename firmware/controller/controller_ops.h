@@ -83,6 +83,7 @@ typedef struct ctrl_iteration {
     bool asked;                   /* advice requested for s' */
     uint8_t answers;              /* advice answers received */
     bool advised;                 /* the choice was made over the answers */
+    uint8_t given;                /* advice answers this robot gave since its last iteration */
     bool locked;                  /* the running heuristic was kept: locked */
     float epsilon;                /* ε after the update */
 } ctrl_iteration_t;

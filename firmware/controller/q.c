@@ -121,6 +121,7 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
     q->state = s_next;
     q->running = next;
     q->decisions++;
+    q->given = 0u;
     team_follow(q, env, now_ms);
 
     out->apply = true;
@@ -138,6 +139,7 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
                                          .asked = asked,
                                          .answers = answers,
                                          .advised = advised,
+                                         .given = q->given,
                                          .locked = locked,
                                          .epsilon = hh_qtable_epsilon(&q->table) };
 }
@@ -199,6 +201,7 @@ static void on_q_score(ctrl_q_t *q, const ctrl_env_t *env, const swarmhh_radio_q
             q_radio_advice_message(q->self, s, row, k, &msg);
             send(q, env, PROTO_TYPE_Q_SCORE, &msg);
             q->counters.answered++;
+            q->given = q->given < UINT8_MAX ? (uint8_t)(q->given + 1u) : q->given;
         }
         return;
     }

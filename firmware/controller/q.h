@@ -74,6 +74,7 @@ typedef struct ctrl_q {
     float r_u;
     bool shared;                  /* ... a SHARE went out */
     uint16_t self;
+    uint8_t given;                /* answers given since the last iteration */
     uint32_t rx_refused;
     uint32_t tx_failed;
     uint32_t decisions;           /* choices made at iterations' ends */

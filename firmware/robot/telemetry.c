@@ -93,6 +93,7 @@ void telemetry_q_iteration(const hal_t *hal, uint32_t now_ms, const bhv_set_t *s
         .asked = it->asked ? 1 : 0,
         .answers = count8(it->answers),
         .advised = it->advised ? 1 : 0,
+        .given = count8(it->given),
         .locked = it->locked ? 1 : 0,
         .epsilon = it->epsilon,
     };

@@ -149,6 +149,15 @@ void MetricsWriter::on_finish(const Simulation &sim)
                 {"msgs_sent", sim.radio().stats_of(i).sent},
                 {"msgs_dropped", sim.radio().stats_of(i).dropped_total()}};
         if (r.fallen()) jr["fell_at_s"] = json_double(r.fell_at_s());
+        const QMind &q = r.mind().q;
+        if (q.iterations > 0) {  // a Q-learning robot: what its iterations add up to
+            jr["q"] = Json{{"iterations", q.iterations},   {"team_updates", q.team_updates},
+                           {"teammates", q.teammates},     {"asked", q.asked},
+                           {"answers", q.answers},         {"advised", q.advised},
+                           {"given", q.given},             {"locked", q.locked},
+                           {"states", q.states},           {"states_alone", q.states_alone},
+                           {"reward_mean", json_double(q.reward_sum / static_cast<double>(q.iterations))}};
+        }
         per_robot.push_back(std::move(jr));
     }
     Json falls = Json::array();

@@ -159,6 +159,25 @@ void SimRobot::hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len
                                                 leader, in_range);
         } else if (type_id == PROTO_TYPE_GROUP_LEAD) {
             sim_.metrics_.decisions().on_lead(index_, m.group_lead.leading != 0);
+        } else if (type_id == PROTO_TYPE_Q_ITERATION) {
+            const swarmhh_telemetry_q_iteration_t &it = m.q_iteration;
+            QMind &q = mind_.q;
+            q.iterations++;
+            q.team_updates += it.team > 0 ? 1u : 0u;
+            q.teammates += static_cast<uint64_t>(std::max<int8_t>(it.team, 0));
+            q.asked += it.asked != 0 ? 1u : 0u;
+            q.answers += static_cast<uint64_t>(std::max<int8_t>(it.answers, 0));
+            q.advised += it.advised != 0 ? 1u : 0u;
+            q.given += static_cast<uint64_t>(std::max<int8_t>(it.given, 0));
+            q.locked += it.locked != 0 ? 1u : 0u;
+            q.reward_sum += static_cast<double>(it.reward_local);
+            if (q.seen.empty()) q.seen.assign(SWARMHH_RADIO_Q_SCORE_T_STATE_COUNT, 0);
+            const size_t s = static_cast<uint16_t>(it.next_state) % q.seen.size();
+            if (q.seen[s] == 0) {
+                q.seen[s] = 1;
+                q.states++;
+                q.states_alone += it.advised != 0 ? 0u : 1u;
+            }
         }
     }
     sim_.emit(index_, type_id, payload, len);

@@ -23,11 +23,28 @@ class Simulation;
 
 // What the robot's own telemetry says about its mind (DESIGN.md 8): the
 // simulator shows nothing else of the firmware.
+// What a Q-learning robot's iterations add up to (its q_iteration telemetry).
+struct QMind {
+    uint64_t iterations = 0;
+    uint64_t team_updates = 0;       // iterations learnt from a team average (>= 1 teammate's share)
+    uint64_t teammates = 0;          // sum over iterations of the teammates averaged
+    uint64_t asked = 0;              // advice requests
+    uint64_t answers = 0;            // advice answers received
+    uint64_t advised = 0;            // choices made over advice
+    uint64_t given = 0;              // advice answers given to others
+    uint64_t locked = 0;             // iterations the running heuristic was kept (locked)
+    std::vector<uint8_t> seen;       // per state: 0 never met, 1 met (as s')
+    uint32_t states = 0;             // distinct states met
+    uint32_t states_alone = 0;       // ... whose first choice was the robot's own (not advised)
+    double reward_sum = 0.0;         // sum of r_u (percent units, controller/q.h)
+};
+
 struct RobotMind {
     int heuristic = -1;
     bool locked = false;
     int32_t last_interval = -1;
     float last_reward = 0.0f;        // Eq. 3.4 f of the last interval [m/s]
+    QMind q;
 };
 
 // A test's stand-in for the firmware: called every tick with the robot's HAL.

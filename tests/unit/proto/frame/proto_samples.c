@@ -152,6 +152,7 @@ void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
         m->asked = (int8_t)(variant % 2u);
         m->answers = (int8_t)(3 + v);
         m->advised = (int8_t)(variant % 2u == 0u);
+        m->given = (int8_t)(4 + v);
         m->locked = (int8_t)(variant % 2u);
         m->epsilon = sample_float(variant, 82u);
         break;

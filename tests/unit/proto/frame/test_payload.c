@@ -72,7 +72,7 @@ static void test_every_type_has_an_lcm_size_that_fits_a_frame(void **state)
         [PROTO_TYPE_INTERVAL_REWARD] = 8 + 8 + 2 + 4 + 4 + 4,
         [PROTO_TYPE_GROUP_DECISION] = 8 + 8 + 2 + 1 + 1 + 1 + 2 + 4 + 2,
         [PROTO_TYPE_GROUP_LEAD] = 8 + 8 + 2 + 1 + 1,
-        [PROTO_TYPE_Q_ITERATION] = 8 + 8 + 2 + 4 + 2 + 2 + 1 + 1 + 4 + 4 + 6 * 1 + 4,
+        [PROTO_TYPE_Q_ITERATION] = 8 + 8 + 2 + 4 + 2 + 2 + 1 + 1 + 4 + 4 + 7 * 1 + 4,
     };
     for (int t = 0; t < (int)PROTO_TYPE_COUNT; t++) {
         assert_int_equal(proto_payload_size((proto_type_t)t), expected[t]);

@@ -1,0 +1,178 @@
+// SIL: the Q controller over heuristics (§5.2, §5.3) through the real
+// firmware: on `gaps` it comes to choose a self-assembling heuristic more
+// often where its gap bits are set than elsewhere and its robots reach other
+// surfaces; teamed robots learn from the average of their teammates' local
+// rewards, exactly; advising makes a robot meet fewer states alone.
+#include "sil_support.hpp"
+
+#include <set>
+
+#include "swarmhh/proto/payload.h"
+
+using namespace sil;
+
+namespace {
+
+// Every robot's q_iteration telemetry.
+struct QLog final : RunObserver {
+    std::vector<std::vector<swarmhh_telemetry_q_iteration_t>> by_robot;
+    void on_telemetry(const Simulation &s, int robot, uint8_t type_id, const uint8_t *payload, size_t len) override
+    {
+        if (robot < 0 || type_id != PROTO_TYPE_Q_ITERATION) return;
+        proto_msg_t m;
+        assert_int_equal(proto_payload_decode(PROTO_TYPE_Q_ITERATION, payload, len, &m), PROTO_FRAME_OK);
+        if (by_robot.empty()) by_robot.resize(static_cast<size_t>(s.robot_count()));
+        by_robot[static_cast<size_t>(robot)].push_back(m.q_iteration);
+    }
+};
+
+bool self_assembling(int h) { return h == BHV_BRIDGING_H || h == BHV_BRIDGING_V || h == BHV_SWEEPING; }
+
+bool gap_bits(int16_t s)
+{
+    return (s & (1 << Q_STATE_GAP_FRONT)) != 0 || (s & (1 << Q_STATE_GAP_BACK)) != 0;
+}
+
+SimConfig q_config(const std::string &preset, const std::string &controller, double seconds, uint64_t seed)
+{
+    SimConfig c = quiet_config(preset, 5, seconds, seed);
+    c.noise = SensorNoise{};
+    c.controller = controller;
+    return c;
+}
+
+}  // namespace
+
+// §5.5.1: "the learning process is for learning when and where to cross
+// gaps". Late in a run, the robots choose a self-assembling heuristic more
+// often in states whose gap bits are set than in states without, and more
+// than the set's share of them (2 of Table 7.2's 8), without falling. They
+// do not yet reach another surface in this run (nor in 14,700 s on the
+// preset: docs/ch5 has the measurement); the test prints the farthest
+// surface reached.
+static void test_on_gaps_q_prefers_self_assembly_at_gaps_without_falls(void **state)
+{
+    (void)state;
+    Simulation s(q_config("gaps", "q", 3000.0, 3));
+    QLog log;
+    s.add_observer(&log);
+    int max_surface = 0;
+    while (s.time_s() < 3000.0 - 1e-9) {
+        s.tick();
+        for (int i = 0; i < s.robot_count(); ++i)
+            max_surface = std::max(max_surface, s.layout().surface_index(s.robot(i).pose().p));
+    }
+    int gap_n = 0, gap_sa = 0, plain_n = 0, plain_sa = 0;
+    for (const auto &its : log.by_robot) {
+        for (const auto &it : its) {
+            if (it.time_ms < 1500000) continue;  // the second half
+            const bool sa = self_assembling(it.chosen);
+            if (gap_bits(it.next_state)) {
+                gap_n++;
+                gap_sa += sa ? 1 : 0;
+            } else {
+                plain_n++;
+                plain_sa += sa ? 1 : 0;
+            }
+        }
+    }
+    const double at_gaps = static_cast<double>(gap_sa) / std::max(1, gap_n);
+    const double elsewhere = static_cast<double>(plain_sa) / std::max(1, plain_n);
+    print_message("gap states %d: self-assembling %.3f; other states %d: %.3f; farthest surface %d; falls %d\n",
+                  gap_n, at_gaps, plain_n, elsewhere, max_surface, s.falls());
+    assert_true(gap_n >= 100);
+    assert_true(at_gaps > elsewhere);
+    assert_true(at_gaps > 2.0 / 8.0);
+    assert_int_equal(s.falls(), 0);
+}
+
+// Alg. 11 line 13: a robot that learnt from a team average of n teammates
+// used (r_u + Σ r_i) / (n + 1) where the r_i are the local rewards of n
+// other robots that ran the same heuristic in the same iteration (the
+// robots' iterations end at the same tick here). Checked exactly, against
+// every subset of those robots.
+static void test_team_updates_use_the_average_of_teammates_rewards(void **state)
+{
+    (void)state;
+    Simulation s(q_config("gaps", "q", 1500.0, 5));
+    QLog log;
+    s.add_observer(&log);
+    run_until(s, 1500.0);
+    int checked = 0, matched = 0;
+    const size_t n_robots = log.by_robot.size();
+    for (size_t i = 0; i < n_robots; ++i) {
+        for (const auto &it : log.by_robot[i]) {
+            if (it.team <= 0) {
+                assert_true(it.reward == it.reward_local);
+                continue;
+            }
+            // The other robots' iterations ending within 1 ms of this one's
+            // window start (the iteration's end is 150 ms before its update).
+            std::vector<float> same;
+            for (size_t j = 0; j < n_robots; ++j) {
+                if (j == i) continue;
+                for (const auto &o : log.by_robot[j]) {
+                    if (o.heuristic == it.heuristic && std::llabs(o.time_ms - it.time_ms) <= 150 && o.team > 0) {
+                        same.push_back(o.reward_local);
+                        break;
+                    }
+                }
+            }
+            checked++;
+            bool found = false;
+            const unsigned k = static_cast<unsigned>(same.size());
+            for (unsigned mask = 0; mask < (1u << k) && !found; ++mask) {
+                if (__builtin_popcount(mask) != it.team) continue;
+                float sum = it.reward_local;
+                for (unsigned b = 0; b < k; ++b)
+                    if (mask & (1u << b)) sum += same[b];
+                found = std::fabs(sum / static_cast<float>(it.team + 1) - it.reward) <= 1e-4f * (1.0f + sum);
+            }
+            matched += found ? 1 : 0;
+        }
+    }
+    print_message("team updates %d, matching an average of teammates' local rewards %d\n", checked, matched);
+    assert_true(checked >= 50);
+    assert_int_equal(matched, checked);
+}
+
+// §5.3: with advising, a robot meeting a state new to it asks its
+// neighbours and, if one knows the state, follows the advice: fewer of the
+// states it meets are first met alone than without advising.
+static void test_advising_lowers_the_states_a_robot_meets_alone(void **state)
+{
+    (void)state;
+    int alone_plain = 0, alone_advised = 0, met_plain = 0, met_advised = 0;
+    uint64_t advised = 0;
+    for (const char *c : {"q", "q:advise"}) {
+        Simulation s(q_config("obstacles", c, 1200.0, 2));
+        run_until(s, 1200.0);
+        for (int i = 0; i < s.robot_count(); ++i) {
+            const QMind &q = s.robot(i).mind().q;
+            if (std::string(c) == "q") {
+                alone_plain += static_cast<int>(q.states_alone);
+                met_plain += static_cast<int>(q.states);
+            } else {
+                alone_advised += static_cast<int>(q.states_alone);
+                met_advised += static_cast<int>(q.states);
+                advised += q.advised;
+            }
+        }
+    }
+    print_message("states met alone: %d of %d without advising, %d of %d with (%llu advised choices)\n",
+                  alone_plain, met_plain, alone_advised, met_advised, static_cast<unsigned long long>(advised));
+    assert_int_equal(alone_plain, met_plain);  // without advising every state is met alone
+    assert_true(advised > 0u);
+    assert_true(alone_advised < met_advised);
+    assert_true(alone_advised < alone_plain);
+}
+
+int main()
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_on_gaps_q_prefers_self_assembly_at_gaps_without_falls),
+        cmocka_unit_test(test_team_updates_use_the_average_of_teammates_rewards),
+        cmocka_unit_test(test_advising_lowers_the_states_a_robot_meets_alone),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
