@@ -159,6 +159,16 @@ bool hh_qtable_set(hh_qtable_t *t, uint16_t s, uint8_t h, float value)
     return true;
 }
 
+bool hh_qtable_restore_progress(hh_qtable_t *t, float epsilon, uint32_t iterations)
+{
+    if (t->k == 0u || !in_unit(epsilon) || epsilon < t->cfg.epsilon_min) {
+        return false;
+    }
+    t->epsilon = epsilon;
+    t->iterations = iterations;
+    return true;
+}
+
 float hh_qtable_q(const hh_qtable_t *t, uint16_t s, uint8_t h)
 {
     return (h < t->k && s < HH_QTABLE_STATES) ? row(t, s)[h] : 0.0f;

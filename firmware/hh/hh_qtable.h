@@ -136,6 +136,12 @@ bool hh_qtable_update(hh_qtable_t *t, uint16_t s, uint8_t h, float r, uint16_t s
  * bad indices or a non-finite value. */
 bool hh_qtable_set(hh_qtable_t *t, uint16_t s, uint8_t h, float value);
 
+/* Resume a learner where it stopped (a loaded policy, hh_policy.h): set ε
+ * and the iteration count, so that ε's schedule continues from there.
+ * Ignored (false, nothing changes) for an uninitialised table, or an ε that
+ * is not finite or outside [epsilon_min, 1]. */
+bool hh_qtable_restore_progress(hh_qtable_t *t, float epsilon, uint32_t iterations);
+
 /* Accessors; bad indices read 0. */
 float hh_qtable_q(const hh_qtable_t *t, uint16_t s, uint8_t h);
 float hh_qtable_max(const hh_qtable_t *t, uint16_t s);   /* max_h Q(s, h) */

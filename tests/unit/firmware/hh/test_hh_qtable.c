@@ -1,8 +1,8 @@
 /* Tests for firmware/hh/hh_qtable.c: Table 5.2 defaults, Eq. 5.6 by hand,
- * the ε schedule by hand under both readings, ε-greedy and tie frequencies
- * within a few σ, N(s) saturation, bad inputs ignored, a chain MDP whose
- * optimum is computed by value iteration, and a problem at the domain's
- * scale. Built against firmware/hh alone: no HAL or behaviour header is
+ * the ε schedule by hand under both readings, restored progress, ε-greedy
+ * and tie frequencies within a few σ, N(s) saturation, bad inputs ignored,
+ * a chain MDP whose optimum is computed by value iteration, and a problem
+ * at the domain's scale. Built against firmware/hh alone: no HAL or behaviour header is
  * reachable (the domain barrier, DESIGN.md invariant 1). */
 #include <stdarg.h>
 #include <stddef.h>
@@ -210,6 +210,51 @@ static void count_selections(const hh_qtable_t *t, uint16_t s, unsigned n, uint3
     for (unsigned i = 0; i < n; ++i) {
         counts[hh_qtable_select(t, s, xorshift32(&seed))]++;
     }
+}
+
+static void test_restored_progress_continues_the_epsilon_schedule(void **state)
+{
+    (void)state;
+    /* A learner that ran 650 iterations, and a fresh one told where it
+     * stopped: both decay next at iteration 800, to the same ε. */
+    const hh_qtable_config_t c = hh_qtable_default_config();
+    hh_qtable_t t;
+    init_table(&t, &c, K8);
+    for (unsigned i = 0; i < 650u; ++i) {
+        assert_true(hh_qtable_update(&t, 0u, 0u, 0.0f, 0u));
+    }
+    const float eps650 = hh_qtable_epsilon(&t); /* 0.5·0.8^3 */
+    assert_true(hh_qtable_init(&t, &c, K8, g_q, HH_QTABLE_VALUES(K8), g_visits, HH_QTABLE_STATES));
+    assert_true(hh_qtable_restore_progress(&t, eps650, 650u));
+    assert_true(hh_qtable_epsilon(&t) == eps650);
+    assert_int_equal(hh_qtable_iterations(&t), 650);
+    for (unsigned i = 650u; i < 799u; ++i) {
+        assert_true(hh_qtable_update(&t, 0u, 0u, 0.0f, 0u));
+    }
+    assert_true(hh_qtable_epsilon(&t) == eps650);
+    assert_true(hh_qtable_update(&t, 0u, 0u, 0.0f, 0u));
+    assert_true(hh_qtable_epsilon(&t) == eps650 * (1.0f - c.epsilon_decay));
+}
+
+static void test_restore_progress_refuses_an_epsilon_out_of_range(void **state)
+{
+    (void)state;
+    hh_qtable_config_t c = hh_qtable_default_config();
+    c.epsilon_min = 0.1f;
+    hh_qtable_t t;
+    init_table(&t, &c, K8);
+    const float nan = (float)NAN;
+    const float bad[] = { 0.05f, -1.0f, 1.5f, nan, (float)INFINITY };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
+        assert_false(hh_qtable_restore_progress(&t, bad[i], 7u));
+        assert_true(hh_qtable_epsilon(&t) == 0.5f);
+        assert_int_equal(hh_qtable_iterations(&t), 0);
+    }
+    assert_true(hh_qtable_restore_progress(&t, 0.1f, 7u)); /* the floor itself */
+    assert_true(hh_qtable_restore_progress(&t, 1.0f, 7u));
+    hh_qtable_t dead;
+    assert_false(hh_qtable_init(&dead, &c, 0u, g_q, HH_QTABLE_VALUES(K8), g_visits, HH_QTABLE_STATES));
+    assert_false(hh_qtable_restore_progress(&dead, 0.5f, 7u));
 }
 
 static void test_epsilon_greedy_frequencies_follow_alg_11(void **state)
@@ -572,6 +617,8 @@ int main(void)
         cmocka_unit_test(test_epsilon_falls_by_a_fifth_after_every_200_iterations),
         cmocka_unit_test(test_subtractive_reading_reaches_zero_at_iteration_600),
         cmocka_unit_test(test_a_floor_holds_the_multiplicative_schedule),
+        cmocka_unit_test(test_restored_progress_continues_the_epsilon_schedule),
+        cmocka_unit_test(test_restore_progress_refuses_an_epsilon_out_of_range),
         cmocka_unit_test(test_epsilon_greedy_frequencies_follow_alg_11),
         cmocka_unit_test(test_epsilon_zero_is_always_greedy),
         cmocka_unit_test(test_greedy_ties_are_broken_uniformly_never_by_index),
