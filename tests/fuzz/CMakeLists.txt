@@ -1,15 +1,16 @@
 # Fuzzers (libFuzzer, clang only), built when SWARMHH_FUZZ is ON. Each has a
 # build-time seed corpus and a ctest labelled "fuzz" that runs it for
-# SWARMHH_FUZZ_SECONDS.
+# SWARMHH_FUZZ_SECONDS (the frame decoder) or its own time.
 if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
   message(STATUS "SWARMHH_FUZZ: libFuzzer needs clang, not ${CMAKE_C_COMPILER_ID}; fuzzers skipped")
   return()
 endif()
 
-# libFuzzer steers by coverage of the code under test, so the proto libraries
-# get coverage instrumentation in fuzz builds; the link option lets every
-# other consumer of them link too (the sanitizer runtime supplies the hooks).
-foreach(lib swarmhh_proto swarmhh_proto_types)
+# libFuzzer steers by coverage of the code under test, so the proto and hh
+# libraries get coverage instrumentation in fuzz builds; the link option lets
+# every other consumer of them link too (the sanitizer runtime supplies the
+# hooks).
+foreach(lib swarmhh_proto swarmhh_proto_types swarmhh_hh)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   target_link_options(${lib} INTERFACE -fsanitize=fuzzer-no-link)
 endforeach()
@@ -46,3 +47,41 @@ add_test(NAME fuzz_frame_decode
     -DMAX_LEN=${fuzz_frame_max_len}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 set_tests_properties(fuzz_frame_decode PROPERTIES LABELS "fuzz" TIMEOUT ${fuzz_timeout})
+
+# ---- fuzz_policy_load: arbitrary bytes into the Q-policy loader -------------
+# Its own, shorter run (SWARMHH_FUZZ_POLICY_SECONDS): an execution is a 49 KB
+# blob, and the loader's structure is small.
+set(SWARMHH_FUZZ_POLICY_SECONDS 10 CACHE STRING "Wall time [s] the policy-loader fuzz test runs")
+add_executable(fuzz_policy_load fuzz_policy_load.c)
+target_compile_options(fuzz_policy_load PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_policy_load PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(fuzz_policy_load PRIVATE swarmhh_hh swarmhh_warnings)
+
+add_executable(fuzz_policy_seeds fuzz_policy_seeds.c)
+target_link_libraries(fuzz_policy_seeds PRIVATE swarmhh_hh swarmhh_warnings)
+
+set(policy_seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz_policy_load_seeds)
+add_custom_command(
+  OUTPUT ${policy_seeds}.stamp
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${policy_seeds}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${policy_seeds}
+  COMMAND fuzz_policy_seeds ${policy_seeds}
+  COMMAND ${CMAKE_COMMAND} -E touch ${policy_seeds}.stamp
+  DEPENDS fuzz_policy_seeds
+  COMMENT "Writing the fuzz_policy_load seed corpus"
+  VERBATIM)
+add_custom_target(fuzz_policy_load_seeds ALL DEPENDS ${policy_seeds}.stamp)
+
+# The fuzzer's 1-heuristic blob (texts of 8 + 9 bytes: H = 68) and room to be
+# oversized.
+math(EXPR fuzz_policy_max_len "68 + 8192 * 4 + 8192 * 2 + 4 + 64")
+math(EXPR fuzz_policy_timeout "${SWARMHH_FUZZ_POLICY_SECONDS} + 60")
+add_test(NAME fuzz_policy_load
+  COMMAND ${CMAKE_COMMAND}
+    -DFUZZER=$<TARGET_FILE:fuzz_policy_load>
+    -DSEEDS=${policy_seeds}
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_policy_load_run
+    -DSECONDS=${SWARMHH_FUZZ_POLICY_SECONDS}
+    -DMAX_LEN=${fuzz_policy_max_len}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+set_tests_properties(fuzz_policy_load PROPERTIES LABELS "fuzz" TIMEOUT ${fuzz_policy_timeout})
