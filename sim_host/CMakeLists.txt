@@ -29,9 +29,11 @@ target_link_libraries(swarmhh_sim
   PRIVATE swarmhh_warnings)
 
 # Run outputs (RunObserver implementations): metrics CSV/JSON, the LCM
-# telemetry log, cairo pictures, the progress bar; all written atomically.
+# telemetry log, cairo pictures, the progress bar, Q-policy files; all written
+# atomically.
 add_library(swarmhh_sim_output STATIC
   output/atomic_file.cpp
+  output/policy_file.cpp
   output/run_folder.cpp
   output/format.cpp
   output/run_info.cpp

@@ -6,6 +6,7 @@ include_directories(${PROJECT_SOURCE_DIR}/tests/sil)  # sil_support.hpp
 
 swarmhh_add_cmocka_test(test_sim_output_format SOURCES test_format.cpp LIBS ${out_libs})
 swarmhh_add_cmocka_test(test_sim_output_atomic_file SOURCES test_atomic_file.cpp LIBS ${out_libs})
+swarmhh_add_cmocka_test(test_sim_output_policy_file SOURCES test_policy_file.cpp LIBS ${out_libs})
 swarmhh_add_cmocka_test(test_sim_output_metrics_writer SOURCES test_metrics_writer.cpp LIBS ${out_libs})
 target_compile_definitions(test_sim_output_metrics_writer PRIVATE SWARMHH_VERSION="${PROJECT_VERSION}")
 swarmhh_add_cmocka_test(test_sim_output_telemetry_log SOURCES test_telemetry_log.cpp LIBS ${out_libs})
