@@ -36,8 +36,13 @@ _Static_assert(sizeof(float) == 4u && FLT_RADIX == 2 && FLT_MANT_DIG == 24 && FL
 #define OFF_TEXTS 48u
 _Static_assert(OFF_TEXTS == HH_POLICY_FIXED_HEADER_BYTES, "the texts follow the fixed header");
 
-#define Q_VALUE_BYTES 4u        /* f32 */
-#define VISIT_BYTES 2u          /* u16 */
+_Static_assert(HH_POLICY_HEADER_BYTES_MAX % HH_POLICY_ALIGN == 0u, "the longest header needs no padding");
+_Static_assert(HH_POLICY_HEADER_BYTES_MAX <= UINT16_MAX, "header_bytes is a u16");
+_Static_assert(HH_POLICY_SET_MAX <= UINT16_MAX && HH_POLICY_ENCODING_MAX <= UINT8_MAX,
+               "the text lengths fit their fields");
+
+#define Q_VALUE_BYTES HH_POLICY_Q_VALUE_BYTES
+#define VISIT_BYTES HH_POLICY_VISIT_BYTES
 #define BYTE_BITS 8u
 #define BYTE_MASK 0xFFu
 #define F32_EXPONENT_MASK 0x7F800000u /* all ones: NaN or ±inf */

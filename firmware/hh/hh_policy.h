@@ -114,19 +114,19 @@
 #define HH_POLICY_ENCODING_MAX 32u         /* [bytes] encoding_id */
 #define HH_POLICY_SET_MAX 512u             /* [bytes] heuristic_set: 16 names and commas */
 #define HH_POLICY_ALIGN 4u                 /* H is a multiple of this */
+#define HH_POLICY_Q_VALUE_BYTES 4u         /* an f32 Q(s, h) */
+#define HH_POLICY_VISIT_BYTES 2u           /* a u16 N(s) */
 #define HH_POLICY_CRC_BYTES 4u
 
 /* Longest header, and the bytes after it, for k heuristics. */
 #define HH_POLICY_HEADER_BYTES_MAX \
     (HH_POLICY_FIXED_HEADER_BYTES + HH_POLICY_ENCODING_MAX + HH_POLICY_SET_MAX)
-#define HH_POLICY_BODY_BYTES(k) \
-    (HH_QTABLE_VALUES(k) * 4u + (size_t)HH_QTABLE_STATES * 2u + HH_POLICY_CRC_BYTES)
+#define HH_POLICY_BODY_BYTES(k)                                                  \
+    (HH_QTABLE_VALUES(k) * HH_POLICY_Q_VALUE_BYTES +                             \
+     (size_t)HH_QTABLE_STATES * HH_POLICY_VISIT_BYTES + HH_POLICY_CRC_BYTES)
 /* A buffer of this size holds the blob of any k-heuristic table and identity
  * (a static buffer's size; hh_policy_size gives the exact one). */
 #define HH_POLICY_BYTES_MAX(k) ((size_t)HH_POLICY_HEADER_BYTES_MAX + HH_POLICY_BODY_BYTES(k))
-
-_Static_assert(HH_POLICY_HEADER_BYTES_MAX % HH_POLICY_ALIGN == 0u, "the longest header needs no padding");
-_Static_assert(HH_POLICY_HEADER_BYTES_MAX <= UINT16_MAX, "header_bytes is a u16");
 
 /* value_type codes. 0 is never written, so a zeroed header is invalid. */
 typedef enum hh_policy_value_type {

@@ -16,9 +16,8 @@
 #include <string>
 #include <vector>
 
-// firmware/hh is C11, and its headers state their sizes with _Static_assert,
-// which C++ spells static_assert (C11's <assert.h> maps one to the other
-// only in C).
+// firmware/hh is C11: hh_qtable.h states its table size with _Static_assert,
+// a keyword C++ spells static_assert, so the include maps one to the other.
 #define _Static_assert static_assert
 extern "C" {
 #include "hh_policy.h"

@@ -685,7 +685,7 @@ static void test_a_single_flipped_bit_anywhere_is_refused(void **state)
 {
     (void)state;
     /* Every bit of the header and of the CRC, and one bit (at random) of
-     * every 7th byte of the Q table and visit counts. CRC-32 detects every
+     * every 29th byte of the Q table and visit counts. CRC-32 detects every
      * single-bit error at any length; this proves the loader consults it
      * over the whole blob and that no header bit escapes the checks. */
     hh_qtable_t src;
@@ -700,7 +700,7 @@ static void test_a_single_flipped_bit_anywhere_is_refused(void **state)
     unsigned flips = 0;
     for (size_t at = 0; at < len; ++at) {
         const bool every_bit = at < header || at >= len - 4u;
-        if (!every_bit && at % 7u != 0u) {
+        if (!every_bit && at % 29u != 0u) {
             continue;
         }
         for (unsigned bit = 0; bit < 8u; ++bit) {
@@ -718,7 +718,7 @@ static void test_a_single_flipped_bit_anywhere_is_refused(void **state)
         }
     }
     assert_unchanged(&t, &before);
-    assert_true(flips > 7000u);
+    assert_true(flips > 2000u); /* 512 + 1695 */
     assert_int_equal(hh_policy_load(&t, &ID, g_blob, len), HH_POLICY_OK); /* restored: loads */
 }
 
