@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command: install what is missing, build the host, release and
 # cortex-m4 presets, and run every test (unit tests under ASan + UBSan and
-# optimised, the frame-decoder fuzzer, the Cortex-M4 image under QEMU).
+# optimised, the frame-decoder and policy-loader fuzzers, the Cortex-M4 image
+# under QEMU).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
