@@ -7,6 +7,7 @@ add_library(swarmhh_hh STATIC
   hh_qtable.c
   hh_team.c
   hh_advice.c
+  hh_policy.c
   hh_group.c
   hh_decision.c
 )
