@@ -253,6 +253,73 @@ static void q_step(void *state, const ctrl_env_t *env, bool locked, uint32_t now
     transmit_team(q, env);
 }
 
+bool ctrl_q_set_text(const bhv_set_t *set, char *out, size_t cap)
+{
+    size_t n = 0u;
+    for (uint8_t i = 0; i < set->count; ++i) {
+        const char *name = bhv_name(set->ids[i]);
+        if (name == NULL) {
+            return false;
+        }
+        const size_t len = strlen(name);
+        if (n + len + (i > 0u ? 1u : 0u) + 1u > cap) {
+            return false;
+        }
+        if (i > 0u) {
+            out[n++] = ',';
+        }
+        memcpy(out + n, name, len);
+        n += len;
+    }
+    if (cap == 0u) {
+        return false;
+    }
+    out[n] = '\0';
+    return true;
+}
+
+/* The longest set text: BHV_SET_MAX names of at most 31 bytes and commas. */
+#define CTRL_Q_SET_TEXT_MAX (BHV_SET_MAX * 32u)
+
+static bool identity(const bhv_set_t *set, char *text, hh_policy_identity_t *id)
+{
+    if (!ctrl_q_set_text(set, text, CTRL_Q_SET_TEXT_MAX)) {
+        return false;
+    }
+    *id = (hh_policy_identity_t){ .encoding_id = Q_STATE_ENCODING_ID,
+                                  .state_bits = (uint8_t)Q_STATE_BITS,
+                                  .heuristic_set = text };
+    return true;
+}
+
+size_t ctrl_q_policy_size(const ctrl_q_t *q, const bhv_set_t *set)
+{
+    char text[CTRL_Q_SET_TEXT_MAX];
+    hh_policy_identity_t id;
+    return identity(set, text, &id) ? hh_policy_size(hh_qtable_count(&q->table), &id) : 0u;
+}
+
+hh_policy_status_t ctrl_q_policy_save(const ctrl_q_t *q, const bhv_set_t *set, uint8_t *buf, size_t cap,
+                                      size_t *len_out)
+{
+    char text[CTRL_Q_SET_TEXT_MAX];
+    hh_policy_identity_t id;
+    if (hh_qtable_count(&q->table) == 0u || !identity(set, text, &id)) {
+        return HH_POLICY_ERR_ARG;
+    }
+    return hh_policy_save(&q->table, &id, buf, cap, len_out);
+}
+
+hh_policy_status_t ctrl_q_policy_load(ctrl_q_t *q, const bhv_set_t *set, const uint8_t *blob, size_t len)
+{
+    char text[CTRL_Q_SET_TEXT_MAX];
+    hh_policy_identity_t id;
+    if (hh_qtable_count(&q->table) == 0u || !identity(set, text, &id)) {
+        return HH_POLICY_ERR_ARG;
+    }
+    return hh_policy_load(&q->table, &id, blob, len);
+}
+
 static ctrl_counters_t q_counters(const void *state)
 {
     const ctrl_q_t *q = state;

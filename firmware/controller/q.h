@@ -37,6 +37,7 @@
 
 #include "controller/controller_ops.h"
 #include "hh/hh_advice.h"
+#include "hh/hh_policy.h"
 #include "hh/hh_qtable.h"
 #include "hh/hh_team.h"
 #include "perception/q_state.h"
@@ -86,6 +87,21 @@ ctrl_q_config_t ctrl_q_default_config(void);
 
 /* What the controller has done (a console, a test, the simulator's metrics). */
 ctrl_q_counters_t ctrl_q_counts(const ctrl_q_t *q);
+
+/* Policies (hh/hh_policy.h): the table, visit counts, ε and iteration
+ * count under the identity Q_STATE_ENCODING_ID, Q_STATE_BITS and the set's
+ * names joined by commas ("bridging_h,raster_h,..."). Save writes the blob
+ * into buf; load replaces the table only if every check passes (else it
+ * is untouched and the status says why). A controller that is not running
+ * (k = 0) answers HH_POLICY_ERR_ARG. */
+size_t ctrl_q_policy_size(const ctrl_q_t *q, const bhv_set_t *set);
+hh_policy_status_t ctrl_q_policy_save(const ctrl_q_t *q, const bhv_set_t *set, uint8_t *buf, size_t cap,
+                                      size_t *len_out);
+hh_policy_status_t ctrl_q_policy_load(ctrl_q_t *q, const bhv_set_t *set, const uint8_t *blob, size_t len);
+
+/* The set's policy text (names joined by commas, NUL-terminated) into out;
+ * false if it does not fit. */
+bool ctrl_q_set_text(const bhv_set_t *set, char *out, size_t cap);
 
 extern const ctrl_ops_t ctrl_q_ops;
 

@@ -75,6 +75,9 @@ typedef enum q_state_bit {
 } q_state_bit_t;
 
 #define Q_STATE_BITS ((unsigned)Q_STATE_BIT_COUNT)     /* 13, Table 5.1 */
+/* The encoding's name in a saved policy (hh/hh_policy.h): this file's
+ * bits and thresholds; a change to either is a new name. */
+#define Q_STATE_ENCODING_ID "table5.1"
 #define Q_STATE_COUNT (1u << Q_STATE_BITS)             /* 8192 states */
 #define Q_STATE_NEIGHBOURS_MASK 3u                     /* the 2-bit field, unshifted */
 #define Q_STATE_NEIGHBOURS_MANY 3u                     /* its value for "> 2" */

@@ -212,6 +212,27 @@ static void apply_answer(robot_t *robot, const ctrl_answer_t *a, const bhv_ctx_t
     }
 }
 
+size_t robot_policy_size(const robot_t *robot)
+{
+    return robot->ctrl.kind == ROBOT_CTRL_Q ? ctrl_q_policy_size(&robot->ctrl.state.q, &robot->cfg.set) : 0u;
+}
+
+hh_policy_status_t robot_policy_save(const robot_t *robot, uint8_t *buf, size_t cap, size_t *len_out)
+{
+    if (robot->ctrl.kind != ROBOT_CTRL_Q) {
+        return HH_POLICY_ERR_ARG;
+    }
+    return ctrl_q_policy_save(&robot->ctrl.state.q, &robot->cfg.set, buf, cap, len_out);
+}
+
+hh_policy_status_t robot_policy_load(robot_t *robot, const uint8_t *blob, size_t len)
+{
+    if (robot->ctrl.kind != ROBOT_CTRL_Q) {
+        return HH_POLICY_ERR_ARG;
+    }
+    return ctrl_q_policy_load(&robot->ctrl.state.q, &robot->cfg.set, blob, len);
+}
+
 size_t robot_q_storage_values(uint8_t k) { return HH_QTABLE_VALUES(k); }
 size_t robot_q_storage_counts(void) { return HH_QTABLE_STATES; }
 

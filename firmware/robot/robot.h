@@ -84,6 +84,16 @@ bool robot_init_with(robot_t *robot, const hal_t *hal, const robot_config_t *cfg
 size_t robot_q_storage_values(uint8_t k);
 size_t robot_q_storage_counts(void);
 
+/* The learning controller's policy (controller/q.h, hh/hh_policy.h), as a
+ * board's loader or the simulator's --save-policy / --load-policy use it:
+ * its size in bytes (0: the controller keeps none), saved into buf, or
+ * loaded from a blob (the table is replaced only if every check passes).
+ * HH_POLICY_ERR_ARG for a controller without a policy. Load before the first
+ * robot_step: the first heuristic was chosen from the fresh table. */
+size_t robot_policy_size(const robot_t *robot);
+hh_policy_status_t robot_policy_save(const robot_t *robot, uint8_t *buf, size_t cap, size_t *len_out);
+hh_policy_status_t robot_policy_load(robot_t *robot, const uint8_t *blob, size_t len);
+
 /* One control tick. */
 void robot_step(robot_t *robot);
 

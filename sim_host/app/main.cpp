@@ -22,6 +22,7 @@
 #include "output/format.hpp"
 #include "output/map_picture.hpp"
 #include "output/metrics_writer.hpp"
+#include "output/policy_file.hpp"
 #include "output/progress_bar.hpp"
 #include "output/run_folder.hpp"
 #include "output/run_info.hpp"
@@ -58,6 +59,8 @@ void catch_stop_signals()
 }
 
 struct Options {
+    std::string load_policy;   // DIR[:ROBOTS]
+    std::string save_policy;   // DIR
     std::string scenario = "empty";
     std::string out_dir = "runs/latest";
     std::vector<double> snapshots_s;
@@ -166,6 +169,63 @@ int fail_usage(const std::string &msg)
     return kExitUsage;
 }
 
+// --load-policy DIR[:ROBOTS]: every listed robot (1-based ids; all when no
+// list) must run q and its file must pass the firmware's loader under the
+// run's identity; "" when all loaded, else why not (nothing loaded then
+// matters: the run does not start).
+std::string load_policies(Simulation &sim, const SimConfig &cfg, const std::string &arg)
+{
+    std::string dir = arg;
+    std::vector<int> ids;
+    const size_t colon = arg.rfind(':');
+    if (colon != std::string::npos && colon + 1 < arg.size() &&
+        arg.find_first_not_of("0123456789,-", colon + 1) == std::string::npos) {
+        dir = arg.substr(0, colon);
+        size_t at = colon + 1;
+        while (at <= arg.size()) {
+            const size_t comma = arg.find(',', at);
+            const std::string item = arg.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+            const size_t dash = item.find('-');
+            char *end = nullptr;
+            const long lo = std::strtol(item.c_str(), &end, 10);
+            long hi = lo;
+            bool ok = !item.empty() && end != item.c_str();
+            if (ok && dash != std::string::npos) {
+                hi = std::strtol(item.c_str() + dash + 1, &end, 10);
+                ok = dash > 0 && *end == '\0' && end != item.c_str() + dash + 1;
+            } else {
+                ok = ok && *end == '\0';
+            }
+            if (!ok || lo < 1 || hi < lo || hi > cfg.robots)
+                return "--load-policy: '" + item + "' is not a robot id or range within 1.." + std::to_string(cfg.robots);
+            for (long id = lo; id <= hi; ++id) ids.push_back(static_cast<int>(id));
+            if (comma == std::string::npos) break;
+            at = comma + 1;
+        }
+    } else {
+        for (int id = 1; id <= cfg.robots; ++id) ids.push_back(id);
+    }
+    if (dir.empty()) return "--load-policy: no folder given";
+    for (int id : ids) {
+        const robot_t *fw = sim.robot(id - 1).firmware();
+        if (fw == nullptr || fw->ctrl.kind != ROBOT_CTRL_Q)
+            return "--load-policy: robot " + std::to_string(id) + " does not run the q controller";
+        char set_text[BHV_SET_MAX * 32];
+        if (!ctrl_q_set_text(&fw->cfg.set, set_text, sizeof set_text)) return "--load-policy: the set has no policy text";
+        out::PolicyExpectation want;
+        want.encoding_id = Q_STATE_ENCODING_ID;
+        want.state_bits = Q_STATE_BITS;
+        want.heuristic_set = set_text;
+        want.heuristics = fw->cfg.set.count;
+        want.config = fw->cfg.q.table;
+        const out::PolicyRead read = out::read_policy_file(out::policy_file_path(dir, static_cast<unsigned>(id)), want);
+        if (!read) return read.error;
+        if (sim.load_policy(id - 1, read.policy->blob) != HH_POLICY_OK)
+            return "--load-policy: robot " + std::to_string(id) + " refused its policy";
+    }
+    return "";
+}
+
 int run(int argc, char **argv)
 {
     SimConfig cfg;
@@ -247,6 +307,13 @@ int run(int argc, char **argv)
     app.add_option("--dirt", o.dirt, "Override the scenario's dirt: uniform or patchy")
         ->default_str("scenario's")
         ->check(CLI::IsMember({"uniform", "patchy"}));
+    app.add_option("--load-policy", o.load_policy,
+                   "Start the q robots from saved policies: DIR[:ROBOTS], DIR holding robot_<id>.qpol "
+                   "(docs/policy_format.md), ROBOTS a comma list of ids or ranges (e.g. 1-5,8; default: every "
+                   "robot); a missing, corrupt or mismatched file is refused and the run does not start");
+    app.add_option("--save-policy", o.save_policy,
+                   "Save every q robot's policy at the end of the run: DIR/robot_<id>.qpol, each written "
+                   "atomically (DIR is created)");
     app.add_flag("--quiet", o.quiet, "No progress bar (it is drawn only when stderr is a terminal)");
     app.footer("Exit status: 0 done, 2 bad flags or configuration, or an --out that holds files or cannot be written "
                "(nothing written), 1 failure while running, 128 + N stopped by signal N (SIGINT, SIGTERM: nothing "
@@ -315,6 +382,21 @@ int run(int argc, char **argv)
         return kExitFailure;
     }
 
+    if (!o.load_policy.empty()) {
+        if (const std::string why = load_policies(*sim, cfg, o.load_policy); !why.empty()) return fail_usage(why);
+    }
+    if (!o.save_policy.empty()) {
+        std::error_code ec;
+        if (std::filesystem::exists(o.save_policy, ec) && !std::filesystem::is_directory(o.save_policy, ec))
+            return fail_usage("--save-policy: '" + o.save_policy + "' exists and is not a folder");
+        bool any_q = false;
+        for (int i = 0; i < sim->robot_count(); ++i) {
+            const robot_t *fw = sim->robot(i).firmware();
+            any_q = any_q || (fw != nullptr && fw->ctrl.kind == ROBOT_CTRL_Q);
+        }
+        if (!any_q) return fail_usage("--save-policy: no robot runs the q controller, so there is no policy to save");
+    }
+
     // From here a stop signal ends the run at the next tick; the temporary
     // folder goes, and --out stays as it was.
     catch_stop_signals();
@@ -349,6 +431,14 @@ int run(int argc, char **argv)
             return kExitSignalBase + sig;
         }
         folder->commit();
+        if (!o.save_policy.empty()) {
+            std::filesystem::create_directories(o.save_policy);
+            for (int i = 0; i < sim->robot_count(); ++i) {
+                const std::vector<uint8_t> blob = sim->policy(i);
+                if (!blob.empty())
+                    out::write_policy_file(out::policy_file_path(o.save_policy, sim->robot(i).id()), blob);
+            }
+        }
 
         const RadioStats &radio = sim->radio().stats();
         const double team = sim->team_cleaned_m2();

@@ -87,6 +87,24 @@ bool Simulation::select_heuristic(int i, bhv_id_t id)
     return robot_select_heuristic(&r.fw_, id);
 }
 
+std::vector<uint8_t> Simulation::policy(int i) const
+{
+    const SimRobot &r = *robots_.at(static_cast<size_t>(i));
+    if (!r.has_fw_) return {};
+    std::vector<uint8_t> blob(robot_policy_size(&r.fw_));
+    size_t len = 0;
+    if (blob.empty() || robot_policy_save(&r.fw_, blob.data(), blob.size(), &len) != HH_POLICY_OK) return {};
+    blob.resize(len);
+    return blob;
+}
+
+hh_policy_status_t Simulation::load_policy(int i, const std::vector<uint8_t> &blob)
+{
+    SimRobot &r = *robots_.at(static_cast<size_t>(i));
+    if (!r.has_fw_) return HH_POLICY_ERR_ARG;
+    return robot_policy_load(&r.fw_, blob.data(), blob.size());
+}
+
 void Simulation::emit(int robot, uint8_t type_id, const uint8_t *payload, size_t len)
 {
     if (!started_) {  // robot_init reports before any observer is attached: keep it for tick 0

@@ -59,6 +59,12 @@ public:
     // decision point does the same). False if it has no firmware, is out
     // of the run, or `id` is not implemented.
     bool select_heuristic(int robot, bhv_id_t id);
+    // Robot i's learning controller's policy (robot_policy_save): its blob,
+    // empty when the controller keeps none (not q) or the robot has no firmware.
+    std::vector<uint8_t> policy(int i) const;
+    // Load a policy blob into robot i's controller before the run
+    // (robot_policy_load); HH_POLICY_ERR_ARG when it keeps none.
+    hh_policy_status_t load_policy(int i, const std::vector<uint8_t> &blob);
 
     // One control tick: firmware, physics, cleaning, falling, schedule.
     void tick();
