@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build the optimised host tree and
-# the Cortex-M4 image, boot the image under QEMU (mps2-an386) showing what
-# the firmware reports over semihosting, then run a 600 s simulator demo
+# the Cortex-M4 images, boot the MAB and the Q smoke images under QEMU
+# (mps2-an386) showing what the firmware reports over semihosting, then run a 600 s simulator demo
 # (five robots with the MAB hyper-heuristic -- Roulette Wheel selection,
 # voting, the nine heuristics -- on the gaps preset) that writes metrics, a
 # telemetry log and pictures into runs/demo, replacing an earlier demo whole.
@@ -16,10 +16,11 @@ for p in release cortex-m4; do
   cmake --build --preset "$p"
 done
 
-image=build/cortex-m4/hal/board/mps2_an386/swarmhh_smoke.elf
-echo "=== run: $image under qemu-system-arm -M mps2-an386"
-timeout 60 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none -nic none \
-  -semihosting-config enable=on,target=native -kernel "$image"
+for image in build/cortex-m4/hal/board/mps2_an386/swarmhh_smoke{,_q}.elf; do
+  echo "=== run: $image under qemu-system-arm -M mps2-an386"
+  timeout 60 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none -nic none \
+    -semihosting-config enable=on,target=native -kernel "$image"
+done
 
 echo "=== run: a 600 s simulator demo into runs/demo"
 build/release/sim_host/swarmhh-sim --scenario gaps --robots 5 --controller mab:rw:vote:9 \

@@ -1,9 +1,10 @@
 # Board tests under QEMU mps2-an386 (cortex-m4 preset only; added from
-# hal/board/mps2_an386/CMakeLists.txt). qemu_smoke is the real one: the
-# firmware image must exit 0 and print every tick and the summary. The
-# others prove the harness rejects a bad run (wrong exit status, a hang),
-# that a HardFault is reported and exits non-zero, and that the post-build
-# heap check recognises malloc.
+# hal/board/mps2_an386/CMakeLists.txt). qemu_smoke (MAB) and qemu_smoke_q
+# (Q) are the real ones: the firmware image must exit 0 and print every
+# tick and the summary. The others prove the harness rejects a bad run
+# (wrong exit status, a hang), that the Q image fails when its controller
+# does no updates, that a HardFault is reported and exits non-zero, and
+# that the post-build heap check recognises malloc.
 find_program(SWARMHH_QEMU_ARM qemu-system-arm)
 set(SWARMHH_QEMU_TIMEOUT 30 CACHE STRING "Wall-clock limit of one QEMU board run [s]")
 set(run_qemu ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
@@ -28,6 +29,24 @@ endfunction()
 
 swarmhh_qemu_test(qemu_smoke swarmhh_smoke
   ARGS -DEXPECT_EXIT=0 -DEXPECT_TICKS=${SWARMHH_SMOKE_TICKS} -DREPEAT_IDENTICAL=ON)
+
+# The Q image: every tick, and the learner's report (smoke_q.c fails the
+# run itself if the table did no updates or learned nothing).
+swarmhh_qemu_test(qemu_smoke_q swarmhh_smoke_q
+  ARGS -DEXPECT_EXIT=0 -DEXPECT_TICKS=${SWARMHH_SMOKE_Q_TICKS} -DREPEAT_IDENTICAL=ON
+       "-DEXPECT_REGEX=q iterations=[1-9][0-9]* table_updates=[1-9][0-9]* visits=[1-9][0-9]* states=[1-9][0-9]* learned_values=[1-9]")
+
+# Its canary: the same image with an interval longer than the run, so the
+# controller never iterates; the image must say so and exit 1.
+swarmhh_board_image(swarmhh_smoke_q_no_updates
+  SOURCES ${SWARMHH_BOARD_SOURCE_DIR}/main.c ${SWARMHH_BOARD_SOURCE_DIR}/smoke_q.c
+  LIBS swarmhh_hal_board swarmhh_board_q_table swarmhh_firmware)
+target_compile_definitions(swarmhh_smoke_q_no_updates PRIVATE
+  SWARMHH_SMOKE_TICKS=${SWARMHH_SMOKE_Q_TICKS}
+  SWARMHH_SMOKE_INTERVAL_MS=3600000) # 1 h: no interval ends in the run's 20 s
+swarmhh_qemu_test(qemu_smoke_q_fails_without_updates swarmhh_smoke_q_no_updates
+  ARGS -DEXPECT_EXIT=1 # BOARD_EXIT_CHECK_FAILED
+       "-DEXPECT_REGEX=swarmhh smoke: FAIL at tick ${SWARMHH_SMOKE_Q_TICKS}: the Q controller did no Q updates")
 
 foreach(mode EXIT_STATUS HANG HARDFAULT)
   string(TOLOWER ${mode} lower)

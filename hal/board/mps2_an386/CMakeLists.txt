@@ -6,6 +6,7 @@
 set(SWARMHH_BOARD_STACK_SIZE 16384 CACHE STRING "Main stack reserve of the board image [bytes]")
 set(SWARMHH_BOARD_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
 set(SWARMHH_BOARD_CMAKE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+set(SWARMHH_BOARD_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Console: semihosting calls, the integer formatter, whole lines.
 add_library(swarmhh_board_console STATIC semihost.c fmt.c console.c)
@@ -72,12 +73,30 @@ function(swarmhh_board_image name)
   endif()
 endfunction()
 
-# The smoke image: the firmware, bound to the board HAL, for a fixed
-# number of control ticks (the QEMU tests expect exactly that many).
+# The board's storage for the Q controller's table (board_q_table.h): one
+# static buffer in .noinit, linked only into images that run Q.
+set(SWARMHH_BOARD_Q_HEURISTICS 8 CACHE STRING "Heuristics the board's Q table has room for (q's default set: 8)")
+add_library(swarmhh_board_q_table STATIC board_q_table.c)
+target_include_directories(swarmhh_board_q_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(swarmhh_board_q_table PUBLIC BOARD_Q_TABLE_HEURISTICS=${SWARMHH_BOARD_Q_HEURISTICS}u)
+target_link_libraries(swarmhh_board_q_table
+  PUBLIC swarmhh_firmware
+  PRIVATE swarmhh_firmware_warnings)
+
+# The smoke images: the firmware, bound to the board HAL, for a fixed
+# number of control ticks (the QEMU tests expect exactly that many), one
+# per controller (smoke_controller.h): MAB, and Q on the board's table.
 set(SWARMHH_SMOKE_TICKS 50)
 swarmhh_board_image(swarmhh_smoke
-  SOURCES main.c
+  SOURCES main.c smoke_mab.c
   LIBS swarmhh_hal_board swarmhh_firmware)
 target_compile_definitions(swarmhh_smoke PRIVATE SWARMHH_SMOKE_TICKS=${SWARMHH_SMOKE_TICKS})
+
+# 20 s: 19 Q iterations of 1 s.
+set(SWARMHH_SMOKE_Q_TICKS 400)
+swarmhh_board_image(swarmhh_smoke_q
+  SOURCES main.c smoke_q.c
+  LIBS swarmhh_hal_board swarmhh_board_q_table swarmhh_firmware)
+target_compile_definitions(swarmhh_smoke_q PRIVATE SWARMHH_SMOKE_TICKS=${SWARMHH_SMOKE_Q_TICKS})
 
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/qemu ${CMAKE_BINARY_DIR}/tests/qemu)

@@ -83,6 +83,37 @@ void fmt_scaled(fmt_line_t *line, float value, float scale)
     }
 }
 
+void fmt_decimal(fmt_line_t *line, float value, unsigned decimals)
+{
+    if (!isfinite(value)) {
+        fmt_scaled(line, value, 1.0f);
+        return;
+    }
+    if (decimals > FMT_DECIMALS_MAX) {
+        decimals = FMT_DECIMALS_MAX;
+    }
+    uint32_t unit = 1u; /* 10^decimals */
+    for (unsigned i = 0u; i < decimals; ++i) {
+        unit *= 10u;
+    }
+    float scaled = fabsf(value) * (float)unit + 0.5f;
+    if (scaled >= FMT_INT32_LIMIT_F) {
+        scaled = FMT_INT32_LIMIT_F;
+    }
+    const uint32_t n = (uint32_t)scaled; /* truncation completes the rounding */
+    if (value < 0.0f && n != 0u) {
+        fmt_char(line, '-');
+    }
+    fmt_u32(line, n / unit);
+    if (decimals == 0u) {
+        return;
+    }
+    fmt_char(line, '.');
+    for (uint32_t digit = unit / 10u; digit > 0u; digit /= 10u) {
+        fmt_char(line, (char)('0' + (char)((n / digit) % 10u)));
+    }
+}
+
 const char *fmt_cstr(fmt_line_t *line)
 {
     if (line->truncated && line->len > 0u) {

@@ -29,6 +29,12 @@ void fmt_hex32(fmt_line_t *line, uint32_t value);
  * fmt_scaled(l, 1.2345f, 1000.0f) appends "1235". Writes "nan", "inf" or
  * "-inf" for non-finite values and saturates at the int32 range. */
 void fmt_scaled(fmt_line_t *line, float value, float scale);
+/* value with `decimals` (0..FMT_DECIMALS_MAX) digits after the point,
+ * rounded half away from zero: fmt_decimal(l, -0.0415f, 3) appends
+ * "-0.042". Non-finite values as fmt_scaled; |value| · 10^decimals
+ * saturates at the int32 range. */
+#define FMT_DECIMALS_MAX 6u
+void fmt_decimal(fmt_line_t *line, float value, unsigned decimals);
 
 /* The NUL-terminated text. */
 const char *fmt_cstr(fmt_line_t *line);

@@ -1,7 +1,9 @@
-/* The swarmhh smoke image for QEMU mps2-an386: one robot's firmware bound
+/* The swarmhh smoke images for QEMU mps2-an386: one robot's firmware bound
  * to the board HAL runs a fixed number of control ticks in the board's
- * little world, checks that every tick behaved, prints what happened and
- * exits 0 ("swarmhh smoke: N ticks OK") or non-zero with the reason. */
+ * little world, checks that every tick behaved and that its controller
+ * (smoke_controller.h: MAB or Q, one per image) did what the run's length
+ * demands, prints what happened and exits 0 ("swarmhh smoke: N ticks OK")
+ * or non-zero with the reason. */
 #include <math.h>
 #include <stdbool.h>
 #include <stdint.h>
@@ -11,6 +13,7 @@
 #include "fmt.h"
 #include "hal_board.h"
 #include "robot/robot.h"
+#include "smoke_controller.h"
 #include "startup.h"
 
 #ifndef SWARMHH_SMOKE_TICKS
@@ -19,11 +22,12 @@
 #define SMOKE_TICKS ((uint32_t)SWARMHH_SMOKE_TICKS) /* control ticks the run lasts */
 #define SMOKE_POSE_EVERY 5u    /* ticks between pose lines */
 #define SMOKE_MILLI 1000.0f    /* console prints SI values ×1000 */
-#define SMOKE_INTERVAL_MS 1000u /* the MAB controller's interval T in this run */
-#define SMOKE_DECIDE_MS 500u    /* a lone decision takes one 256 ms reply window, within this */
-/* The MAB controller (§4.2) over three heuristics, in the grammar the
- * simulator takes (robot/controller_spec.h). */
-#define SMOKE_CONTROLLER "mab:exploring,circling,neighbourhood"
+#ifndef SWARMHH_SMOKE_INTERVAL_MS
+#define SWARMHH_SMOKE_INTERVAL_MS 1000 /* CMake may pass another (the Q check's canary) */
+#endif
+/* The controller's interval in this run (the MAB's T, the Q iteration):
+ * 1 s, so the short run makes decisions. */
+#define SMOKE_INTERVAL_MS ((uint32_t)SWARMHH_SMOKE_INTERVAL_MS)
 
 static void smoke_fmt_pose(fmt_line_t *line, const hal_board_t *board, const robot_t *robot)
 {
@@ -82,15 +86,17 @@ int main(void)
     hal_board_t board;
     hal_board_init(&board, &board_cfg);
 
-    /* SMOKE_CONTROLLER, with a 1 s interval so the short run makes
-     * decisions: alone on the board, each one proposes, waits out its
-     * reply window and decides by itself. */
+    /* The image's controller (smoke_controller.h), in the grammar the
+     * simulator takes (robot/controller_spec.h), with a 1 s interval, on
+     * the memory the board gives it (the Q table's, or none). */
     robot_config_t robot_cfg = robot_default_config();
     robot_cfg.reward.interval_ms = SMOKE_INTERVAL_MS;
-    char why[sizeof SMOKE_CONTROLLER + CONTROLLER_SPEC_WHY_EXTRA];
-    const bool spec_ok = controller_spec_parse(SMOKE_CONTROLLER, &robot_cfg, why, sizeof why) == CONTROLLER_SPEC_OK;
+    char why[SMOKE_SPEC_MAX + CONTROLLER_SPEC_WHY_EXTRA];
+    const bool spec_ok =
+        controller_spec_parse(smoke_controller_spec(), &robot_cfg, why, sizeof why) == CONTROLLER_SPEC_OK;
+    const ctrl_storage_t storage = smoke_controller_storage();
     robot_t robot;
-    const bool robot_ready = spec_ok && robot_init(&robot, &board.hal, &robot_cfg);
+    const bool robot_ready = spec_ok && robot_init_with(&robot, &board.hal, &robot_cfg, &storage);
 
     fmt_line_t line;
     fmt_init(&line);
@@ -113,7 +119,7 @@ int main(void)
         return smoke_fail(0u, why);
     }
     if (!robot_ready) {
-        return smoke_fail(0u, "robot_init refused the configured heuristic");
+        return smoke_fail(0u, "robot_init_with refused the controller (a heuristic, or its storage)");
     }
 
     /* The controller as text, written back from the configuration. */
@@ -190,9 +196,14 @@ int main(void)
     fmt_str(&line, " B)");
     console_line(&line);
 
-    const uint32_t decisions = ctrl_counters_of(&robot.ctrl).decisions;
-    if (decisions < (SMOKE_TICKS * robot_cfg.control_period_ms - SMOKE_DECIDE_MS) / SMOKE_INTERVAL_MS) {
-        return smoke_fail(SMOKE_TICKS, "the MAB controller made fewer decisions than its intervals");
+    const smoke_run_t run = {
+        .ticks = SMOKE_TICKS,
+        .control_period_ms = robot_cfg.control_period_ms,
+        .interval_ms = robot_cfg.reward.interval_ms,
+    };
+    const char *controller_problem = smoke_controller_finish(&robot, &run);
+    if (controller_problem != NULL) {
+        return smoke_fail(SMOKE_TICKS, controller_problem);
     }
     if (board.radio_rejected != 0u) {
         return smoke_fail(SMOKE_TICKS, "the firmware made radio calls with invalid arguments");

@@ -13,7 +13,11 @@
  * FLASH like it would on a real part and Reset_Handler copies it.
  *
  * There is deliberately no heap: DESIGN.md invariant 5. The post-build
- * check (check_no_heap.cmake) rejects an image that references malloc. */
+ * check (check_no_heap.cmake) rejects an image that references malloc.
+ *
+ * RAM, bottom-up: .data, .bss, .noinit (the platform's storage for the
+ * robot's controller: board_q_table.c), free RAM, the main stack reserve
+ * at the top. */
 
 MEMORY
 {
@@ -78,11 +82,26 @@ SECTIONS
         __bss_end__ = .;
     } > RAM
 
+    /* Storage whose owner writes every byte before reading one (the Q
+     * table: hh_qtable_init fills every Q and N(s)), so startup does not
+     * zero it: for the 272 KiB table that would be 69632 stores at every
+     * reset. Placed explicitly, after .bss, so the map and the size report
+     * (report_size.cmake) show it on its own. NOLOAD: nothing of it is in
+     * the flash image. */
+    .noinit (NOLOAD) :
+    {
+        . = ALIGN(4);
+        __noinit_start__ = .;
+        *(.noinit .noinit.*)
+        . = ALIGN(4);
+        __noinit_end__ = .;
+    } > RAM
+
     /* libnosys's _sbrk needs `end` to link. Nothing may use it: a stray
      * allocator call links and is then reported by name by the post-build
      * heap check instead of failing as an unresolved `end`. */
-    PROVIDE(end = __bss_end__);
-    PROVIDE(_end = __bss_end__);
+    PROVIDE(end = __noinit_end__);
+    PROVIDE(_end = __noinit_end__);
 
     /* The stack grows down from the top of RAM; the reserve below it is
      * what the linker checks .data + .bss against, and what startup paints
@@ -91,7 +110,7 @@ SECTIONS
     __stack_limit = __stack_top - __stack_size;
 }
 
-ASSERT(__bss_end__ <= __stack_limit, "mps2_an386.ld: .data + .bss overlap the stack reserve")
+ASSERT(__noinit_end__ <= __stack_limit, "mps2_an386.ld: .data + .bss + .noinit overlap the stack reserve")
 ASSERT(SIZEOF(.preinit_array) == 0, "mps2_an386.ld: startup runs no .preinit_array entries")
 ASSERT(SIZEOF(.init_array) == 0, "mps2_an386.ld: startup runs no constructors (.init_array)")
 ASSERT(SIZEOF(.fini_array) == 0, "mps2_an386.ld: startup runs no destructors (.fini_array)")
