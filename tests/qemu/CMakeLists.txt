@@ -7,7 +7,6 @@
 # that the post-build heap check recognises malloc.
 find_program(SWARMHH_QEMU_ARM qemu-system-arm)
 set(SWARMHH_QEMU_TIMEOUT 30 CACHE STRING "Wall-clock limit of one QEMU board run [s]")
-set(run_qemu ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
 
 # Tests are given the QEMU path even when it was not found: run_qemu.cmake
 # then fails them with a clear message instead of them being skipped.
@@ -22,7 +21,7 @@ function(swarmhh_qemu_test name image)
       -DELF=$<TARGET_FILE:${image}>
       -DTIMEOUT=${ARG_TIMEOUT}
       ${ARG_ARGS}
-      -P ${run_qemu})
+      -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run_qemu.cmake)
   math(EXPR ctest_timeout "${ARG_TIMEOUT} + 30")
   set_tests_properties(${name} PROPERTIES LABELS "board;qemu" TIMEOUT ${ctest_timeout})
 endfunction()

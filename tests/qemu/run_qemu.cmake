@@ -4,6 +4,9 @@
 #   cmake -DQEMU=<qemu-system-arm> -DELF=<image> [options] -P run_qemu.cmake
 #
 #   TIMEOUT=<s>          wall-clock limit; a run that does not exit fails (30)
+#   ICOUNT_SHIFT=<n>     run on QEMU's instruction counter, 2^n ns of virtual
+#                        time per instruction (-icount shift=<n>; the tick
+#                        benchmark's mode)
 #   EXPECT_EXIT=<n>      required exit status (0)
 #   EXPECT_TICKS=<n>     require "tick <i> wheels L=<int> R=<int> mrad/s" for
 #                        every i in 1..n and the final
@@ -45,8 +48,11 @@ set(command ${QEMU}
   -nographic
   -monitor none
   -nic none
-  -semihosting-config enable=on,target=native
-  -kernel ${ELF})
+  -semihosting-config enable=on,target=native)
+if(DEFINED ICOUNT_SHIFT)
+  list(APPEND command -icount shift=${ICOUNT_SHIFT})
+endif()
+list(APPEND command -kernel ${ELF})
 list(JOIN command " " command_text)
 message("qemu-run: ${command_text}")
 

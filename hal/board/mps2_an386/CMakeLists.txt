@@ -100,3 +100,4 @@ swarmhh_board_image(swarmhh_smoke_q
 target_compile_definitions(swarmhh_smoke_q PRIVATE SWARMHH_SMOKE_TICKS=${SWARMHH_SMOKE_Q_TICKS})
 
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/qemu ${CMAKE_BINARY_DIR}/tests/qemu)
+add_subdirectory(${PROJECT_SOURCE_DIR}/bench/board ${CMAKE_BINARY_DIR}/bench/board)

@@ -45,6 +45,7 @@ hal_board_config_t hal_board_default_config(void)
             [HAL_DIRT_RIGHT] = 0.30f,
         },
         .echo_limit = 8u,
+        .echo_wheels = true,
     };
     return cfg;
 }
@@ -92,6 +93,24 @@ static void board_motor_set(void *ctx, float left_radps, float right_radps)
     hal_board_t *b = board_of(ctx);
     b->motor_calls++;
 
+    const char *note = "";
+    if (!isfinite(left_radps) || !isfinite(right_radps)) {
+        /* A motor driver given garbage stops rather than runs away. */
+        b->motor_nonfinite++;
+        b->left_radps = 0.0f;
+        b->right_radps = 0.0f;
+        note = " NON-FINITE: wheels stopped";
+    } else {
+        const uint32_t clamped_before = b->motor_clamped;
+        b->left_radps = board_clamp_wheel(b, left_radps);
+        b->right_radps = board_clamp_wheel(b, right_radps);
+        if (b->motor_clamped != clamped_before) {
+            note = " (clamped)";
+        }
+    }
+    if (!b->cfg.echo_wheels) {
+        return;
+    }
     fmt_line_t line;
     fmt_init(&line);
     board_fmt_tick(&line, b);
@@ -100,21 +119,7 @@ static void board_motor_set(void *ctx, float left_radps, float right_radps)
     fmt_str(&line, " R=");
     fmt_scaled(&line, right_radps, BOARD_MILLI);
     fmt_str(&line, " mrad/s");
-
-    if (!isfinite(left_radps) || !isfinite(right_radps)) {
-        /* A motor driver given garbage stops rather than runs away. */
-        b->motor_nonfinite++;
-        b->left_radps = 0.0f;
-        b->right_radps = 0.0f;
-        fmt_str(&line, " NON-FINITE: wheels stopped");
-    } else {
-        const uint32_t clamped_before = b->motor_clamped;
-        b->left_radps = board_clamp_wheel(b, left_radps);
-        b->right_radps = board_clamp_wheel(b, right_radps);
-        if (b->motor_clamped != clamped_before) {
-            fmt_str(&line, " (clamped)");
-        }
-    }
+    fmt_str(&line, note);
     console_line(&line);
 }
 

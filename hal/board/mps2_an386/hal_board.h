@@ -16,6 +16,7 @@
 #ifndef SWARMHH_BOARD_MPS2_AN386_HAL_BOARD_H
 #define SWARMHH_BOARD_MPS2_AN386_HAL_BOARD_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "swarmhh/hal/hal.h"
@@ -40,6 +41,8 @@ typedef struct hal_board_config {
     float dirt[HAL_DIRT_COUNT]; /* fixed dirty fraction seen by each camera */
 
     uint32_t echo_limit;        /* radio and telemetry frames echoed each, then only counted */
+    bool echo_wheels;           /* print every motor_set ("tick N wheels L=.. R=.. mrad/s"); off:
+                                 * only counted (a benchmark's ticks then hold no console work) */
 } hal_board_config_t;
 
 /* The board's whole state: one instance, in main's stack frame. */

@@ -1,0 +1,28 @@
+# Benchmarks on the board (cortex-m4 preset; added from
+# hal/board/mps2_an386/CMakeLists.txt): they print figures and are never
+# pass/fail on time (CONVENTIONS.md).
+#
+# swarmhh-bench-ticks: instructions per control tick of each controller,
+# counted by QEMU's -icount shift=0 (tick_cost.c says how).
+#   cmake --build --preset cortex-m4 --target swarmhh-bench-ticks
+set(SWARMHH_BENCH_TICKS 2000 CACHE STRING "Control ticks per controller in the tick-cost benchmark")
+swarmhh_board_image(swarmhh_bench_ticks
+  SOURCES tick_cost.c
+  LIBS swarmhh_hal_board swarmhh_board_q_table swarmhh_firmware)
+target_compile_definitions(swarmhh_bench_ticks PRIVATE SWARMHH_BENCH_TICKS=${SWARMHH_BENCH_TICKS})
+
+set(SWARMHH_BENCH_QEMU_ARGS
+  -M mps2-an386 -icount shift=0 -nographic -monitor none -nic none
+  -semihosting-config enable=on,target=native)
+add_custom_target(swarmhh-bench-ticks
+  COMMAND ${SWARMHH_QEMU_ARM} ${SWARMHH_BENCH_QEMU_ARGS} -kernel $<TARGET_FILE:swarmhh_bench_ticks>
+  DEPENDS swarmhh_bench_ticks
+  USES_TERMINAL
+  VERBATIM)
+
+# Not a figure: that the benchmark still runs every controller (exit 0),
+# measures on the scale it states, and prints the same twice.
+swarmhh_qemu_test(bench_ticks_runs swarmhh_bench_ticks
+  ARGS -DEXPECT_EXIT=0 -DICOUNT_SHIFT=0 -DREPEAT_IDENTICAL=ON
+       "-DEXPECT_REGEX=OK: instruction counts")
+set_tests_properties(bench_ticks_runs PROPERTIES LABELS "board;qemu;bench")
