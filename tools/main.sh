@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build the optimised host tree and
 # the Cortex-M4 images, boot the MAB and the Q smoke images under QEMU
-# (mps2-an386) showing what the firmware reports over semihosting, then run a 600 s simulator demo
-# (five robots with the MAB hyper-heuristic -- Roulette Wheel selection,
-# voting, the nine heuristics -- on the gaps preset) that writes metrics, a
-# telemetry log and pictures into runs/demo, replacing an earlier demo whole.
+# (mps2-an386) showing what the firmware reports over semihosting, then run
+# a 600 s simulator demo (five robots with the MAB hyper-heuristic --
+# Roulette Wheel selection, voting, the nine heuristics -- on the gaps
+# preset) that writes metrics, a telemetry log and pictures into runs/demo,
+# replacing an earlier demo whole.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
