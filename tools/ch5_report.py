@@ -1,0 +1,166 @@
+#!/usr/bin/env python3
+"""Chapter 5's figures in the thesis's form, from chapter-5 campaign folders.
+
+For each environment and strategy of the campaigns given (runs/ch5_q,
+runs/ch5_q_long: tools/campaign/swarmhh-campaign run campaigns/ch5_q*.toml):
+the team reward per iteration (the sum of the five robots' Eq. 3.4 f, in the
+percent units of the thesis's Fig. 5.9-5.18: a robot earns 0-50 per 1 s
+iteration) over the first 300 iterations (the "head start" of §5.5.1) and
+over the last 10 % of the run (the converged value), the area cleaned by
+ground truth, the dirt left at the end, and falls per run; then every
+strategy against Q (two-sided Mann-Whitney U, Holm-corrected over each
+table's cells, with the effect size A = P(X > Y) + P(X = Y)/2, Vargha and
+Delaney's).
+
+    /usr/bin/python3 tools/ch5_report.py runs/ch5_q runs/ch5_q_long --into docs/ch5
+
+Writes INTO/tables.md (Markdown tables) and INTO/tables.csv, and a learning-
+curve figure per environment (mean and 10-90 % band over the runs, a 100-
+iteration moving mean) as INTO/curve_<env>.png.
+"""
+import argparse
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent / "campaign"))
+from swarmhh_campaign import stats  # noqa: E402
+
+PERCENT_PER_MPS = 100.0  # f [m/s] with D_t a fraction -> L_t * 100 D_t (controller/q.h)
+HEAD_ITERATIONS = 300    # §5.5.1's first 300 iterations
+TAIL_SHARE = 0.1         # the converged value: the last 10 % of iterations
+SMOOTH = 100             # the curves' moving mean [iterations]
+
+
+def load_campaign(folder: Path):
+    camp = json.loads((folder / "campaign.json").read_text(encoding="utf-8"))
+    out = []
+    for cond in camp["conditions"]:
+        runs = []
+        cdir = folder / "runs" / cond["id"]
+        for seed_dir in sorted(cdir.glob("seed-*")):
+            if not (seed_dir / "complete.json").exists():
+                continue
+            with open(seed_dir / "team.csv", newline="", encoding="utf-8") as f:
+                rows = [r for r in csv.DictReader(f) if r.get("partial") != "1"]
+            meta = json.loads((seed_dir / "metrics.json").read_text(encoding="utf-8"))
+            reward = np.array([float(r["team_reward"]) for r in rows]) * PERCENT_PER_MPS
+            runs.append({
+                "seed": seed_dir.name,
+                "reward": reward,
+                "cleaned_m2": float(meta["totals"]["team_cleaned_m2"]),
+                "dirt_initial_m2": float(meta["totals"]["dirt_initial_m2"]),
+                "dirt_left_m2": float(meta["totals"]["dirt_remaining_m2"]),
+                "falls": int(meta["totals"]["falls"]),
+                "q": [r.get("q") for r in meta["totals"].get("robots", []) if r.get("q")],
+            })
+        env = cond["factors"].get("scenario", cond["label"].split(" / ")[0])
+        strategy = cond["factors"].get("controller", cond["label"])
+        out.append({"env": env, "strategy": strategy, "runs": runs, "seconds": camp["seconds"]})
+    return out
+
+
+def effect_a(x, y):
+    """Vargha-Delaney A: P(X > Y) + P(X = Y) / 2."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    gt = (x[:, None] > y[None, :]).sum()
+    eq = (x[:, None] == y[None, :]).sum()
+    return (gt + 0.5 * eq) / (len(x) * len(y))
+
+
+def fmt(v, d=2):
+    return "—" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{d}f}"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("campaigns", nargs="+", type=Path)
+    ap.add_argument("--into", type=Path, required=True)
+    ap.add_argument("--reference", default="Q", help="the strategy every other is tested against")
+    a = ap.parse_args(argv)
+    conds = []
+    for c in a.campaigns:
+        if not (c / "campaign.json").exists():
+            ap.error(f"{c} is not a campaign folder (no campaign.json)")
+        conds += load_campaign(c)
+    a.into.mkdir(parents=True, exist_ok=True)
+    envs = list(dict.fromkeys(c["env"] for c in conds))
+    md = []
+    csv_rows = [["environment", "strategy", "runs", "head_mean", "head_sd", "tail_mean", "tail_sd",
+                 "cleaned_m2_mean", "dirt_left_pct", "falls_per_run", "p_head", "p_head_holm", "A_head",
+                 "p_tail", "p_tail_holm", "A_tail"]]
+    for env in envs:
+        cs = [c for c in conds if c["env"] == env and c["runs"]]
+        ref = next((c for c in cs if c["strategy"] == a.reference), None)
+        n_it = min(len(r["reward"]) for c in cs for r in c["runs"])
+        tail = max(1, int(round(TAIL_SHARE * n_it)))
+        rows = []
+        raw_p = []
+        for c in cs:
+            head = np.array([r["reward"][:HEAD_ITERATIONS].mean() for r in c["runs"]])
+            last = np.array([r["reward"][n_it - tail:n_it].mean() for r in c["runs"]])
+            c["head"], c["tail"] = head, last
+        for c in cs:
+            tests = []
+            for key in ("head", "tail"):
+                if ref is None or c is ref:
+                    tests.append((None, None))
+                    continue
+                mw = stats.mann_whitney(c[key], ref[key])
+                tests.append((mw.p if mw else None, effect_a(c[key], ref[key])))
+            raw_p += [t[0] for t in tests]
+            rows.append((c, tests))
+        adj = stats.holm(raw_p)
+        md.append(f"### {env}: {len(cs[0]['runs'])} runs per strategy, {n_it} iterations of 1 s\n")
+        md.append("| strategy | team reward, first 300 it. | converged (last 10 %) | p vs Q (raw / Holm), A | "
+                  "cleaned [m²] | dirt left | falls / run |")
+        md.append("| --- | ---: | ---: | --- | ---: | ---: | ---: |")
+        for k, (c, tests) in enumerate(rows):
+            ph, pt = adj[2 * k], adj[2 * k + 1]
+            (rph, ah), (rpt, at) = tests
+            cleaned = np.mean([r["cleaned_m2"] for r in c["runs"]])
+            left = np.mean([r["dirt_left_m2"] / r["dirt_initial_m2"] for r in c["runs"]]) * 100
+            falls = np.mean([r["falls"] for r in c["runs"]])
+            pcell = "reference" if rph is None else (
+                f"head {fmt(rph, 3)} / {fmt(ph, 3)}, A {fmt(ah)}; conv. {fmt(rpt, 3)} / {fmt(pt, 3)}, A {fmt(at)}")
+            md.append(f"| {c['strategy']} | {fmt(c['head'].mean())} ± {fmt(c['head'].std(ddof=1))} | "
+                      f"{fmt(c['tail'].mean())} ± {fmt(c['tail'].std(ddof=1))} | {pcell} | {cleaned:.1f} | "
+                      f"{left:.0f} % | {falls:.2f} |")
+            csv_rows.append([env, c["strategy"], len(c["runs"]), c["head"].mean(), c["head"].std(ddof=1),
+                             c["tail"].mean(), c["tail"].std(ddof=1), cleaned, left, falls,
+                             rph, ph, ah, rpt, pt, at])
+        md.append("")
+        try:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+            fig, ax = plt.subplots(figsize=(7, 4))
+            for c in cs:
+                m = np.array([r["reward"][:n_it] for r in c["runs"]])
+                ker = np.ones(SMOOTH) / SMOOTH
+                sm = np.array([np.convolve(row, ker, mode="valid") for row in m])
+                x = np.arange(sm.shape[1]) + SMOOTH
+                ax.plot(x, sm.mean(axis=0), label=c["strategy"])
+                ax.fill_between(x, np.percentile(sm, 10, axis=0), np.percentile(sm, 90, axis=0), alpha=0.15)
+            ax.set_xlabel("iteration (1 s)")
+            ax.set_ylabel(f"team reward per iteration ({SMOOTH}-it. mean)")
+            ax.set_title(f"{env}: mean and 10-90 % band over runs")
+            ax.legend(fontsize=8)
+            fig.tight_layout()
+            fig.savefig(a.into / f"curve_{env.split()[0]}.png", dpi=90)
+            plt.close(fig)
+        except ImportError:
+            pass
+    (a.into / "tables.md").write_text("\n".join(md) + "\n", encoding="utf-8")
+    with open(a.into / "tables.csv", "w", newline="", encoding="utf-8") as f:
+        csv.writer(f).writerows(csv_rows)
+    print("\n".join(md))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
