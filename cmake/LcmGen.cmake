@@ -1,8 +1,11 @@
 # LCM message code generation: swarmhh_lcm_generate() turns .lcm files into a
-# static C library at build time, and (run with `cmake -P`) this same file is
-# the post-processing step that strips lcm-gen's mutable statics.
+# static C library at build time, swarmhh_lcm_generate_python() turns the same
+# files into a Python package for host tools, and (run with `cmake -P`) this
+# same file is the post-processing step that strips lcm-gen's mutable statics
+# and the check that the Python output has the expected files.
 #
 #   swarmhh_lcm_generate(<target> LCM_FILES <file.lcm>...)
+#   swarmhh_lcm_generate_python(<target> PACKAGE <name> OUTPUT_DIR <dir> LCM_FILES <file.lcm>...)
 #
 # For each .lcm file, lcm-gen runs at BUILD time (`--c --c-no-pubsub`, no
 # publish/subscribe so nothing depends on liblcm) and rewrites the C only when
@@ -33,6 +36,30 @@
 # malloc or free are linked at all (DESIGN.md invariant 5).
 
 include_guard(GLOBAL)
+
+# ---- Script mode: check the generated Python package ---------------------------
+#   cmake -DLCM_PY_DIR=<package dir> -DLCM_PY_EXPECTED=<list file> -P LcmGen.cmake
+# The .py files under <package dir> must be exactly those named (one relative
+# path a line) in <list file>, which configure wrote from the .lcm files: an
+# lcm-gen that names or places its Python output differently fails the build.
+if(CMAKE_SCRIPT_MODE_FILE AND DEFINED LCM_PY_DIR)
+  cmake_policy(VERSION 3.25)
+  get_filename_component(LCM_PY_DIR "${LCM_PY_DIR}" ABSOLUTE)  # GLOB RELATIVE needs it
+  file(STRINGS "${LCM_PY_EXPECTED}" expected)
+  file(GLOB_RECURSE found RELATIVE "${LCM_PY_DIR}" "${LCM_PY_DIR}/*.py")
+  list(SORT expected)
+  list(SORT found)
+  if(NOT found STREQUAL expected)
+    set(missing ${expected})
+    list(REMOVE_ITEM missing ${found})
+    set(unexpected ${found})
+    list(REMOVE_ITEM unexpected ${expected})
+    message(FATAL_ERROR "LcmGen: lcm-gen --python wrote a different package in ${LCM_PY_DIR}: "
+      "missing [${missing}], unexpected [${unexpected}]. lcm-gen's output changed; "
+      "update swarmhh_lcm_generate_python() in cmake/LcmGen.cmake.")
+  endif()
+  return()
+endif()
 
 # ---- Script mode: post-process one generated .c file -------------------------
 #   cmake -DLCM_IN=<raw.c> -DLCM_OUT=<final.c> -DLCM_TYPE=<c type name> -P LcmGen.cmake
@@ -109,29 +136,45 @@ find_file(SWARMHH_LCM_CORETYPES_H lcm_coretypes.h
   NO_CMAKE_FIND_ROOT_PATH
   DOC "lcm/lcm_coretypes.h from liblcm-dev, copied into the build tree")
 
-# _swarmhh_lcm_parse(<file> <out_types>): the C type names a .lcm file
-# defines, <package with . replaced by _>_<struct>.
-function(_swarmhh_lcm_parse file out_types)
+# _swarmhh_lcm_parse_names(<file> <out_package> <out_structs>): the package a
+# .lcm file declares (dotted, empty if none) and the structs it defines.
+function(_swarmhh_lcm_parse_names file out_package out_structs)
   file(READ "${file}" text)
   # Comments may mention "struct"; drop them (block comments first).
   string(REGEX REPLACE "/\\*([^*]|\\*+[^*/])*\\*+/" "" text "${text}")
   string(REGEX REPLACE "//[^\n]*" "" text "${text}")
-  set(prefix "")
+  set(package "")
   if(text MATCHES "(^|[^A-Za-z0-9_])package[ \t\r\n]+([A-Za-z0-9_.]+)[ \t\r\n]*;")
-    string(REPLACE "." "_" prefix "${CMAKE_MATCH_2}_")
+    set(package "${CMAKE_MATCH_2}")
   endif()
   string(REGEX MATCHALL "(^|[^A-Za-z0-9_])struct[ \t\r\n]+[A-Za-z_][A-Za-z0-9_]*" decls "${text}")
-  set(types "")
+  set(structs "")
   foreach(decl IN LISTS decls)
     string(REGEX REPLACE ".*struct[ \t\r\n]+" "" name "${decl}")
-    list(APPEND types "${prefix}${name}")
+    list(APPEND structs "${name}")
   endforeach()
-  if(NOT types)
+  if(NOT structs)
     message(FATAL_ERROR "LcmGen: ${file} defines no struct")
   endif()
   if(text MATCHES "(^|[^A-Za-z0-9_])enum[ \t\r\n]")
     message(FATAL_ERROR "LcmGen: ${file}: LCM enums are not supported; use int8_t with constants")
   endif()
+  set(${out_package} "${package}" PARENT_SCOPE)
+  set(${out_structs} "${structs}" PARENT_SCOPE)
+endfunction()
+
+# _swarmhh_lcm_parse(<file> <out_types>): the C type names a .lcm file
+# defines, <package with . replaced by _>_<struct>.
+function(_swarmhh_lcm_parse file out_types)
+  _swarmhh_lcm_parse_names("${file}" package structs)
+  set(prefix "")
+  if(package)
+    string(REPLACE "." "_" prefix "${package}_")
+  endif()
+  set(types "")
+  foreach(name IN LISTS structs)
+    list(APPEND types "${prefix}${name}")
+  endforeach()
   set(${out_types} "${types}" PARENT_SCOPE)
 endfunction()
 
@@ -200,4 +243,74 @@ function(swarmhh_lcm_generate target)
   target_link_libraries(${target} PRIVATE swarmhh_firmware_warnings)
   set_source_files_properties(${all_sources} PROPERTIES
     COMPILE_OPTIONS "-Wno-pedantic;-Wno-unused-parameter;-fno-strict-aliasing")
+endfunction()
+
+# swarmhh_lcm_generate_python(<target> PACKAGE <name> OUTPUT_DIR <dir> LCM_FILES <file.lcm>...)
+#
+# lcm-gen --python for the same .lcm files as the C library: the package
+# <dir>/<name>/<lcm package path>/<struct>.py (e.g. python/swarmhh_lcm/
+# swarmhh/telemetry/robot_pose_t.py, imported as
+# swarmhh_lcm.swarmhh.telemetry.robot_pose_t with <dir> on sys.path), made at
+# build time by the ALL target <target>, never checked in. <name> is lcm-gen's
+# --package-prefix; it does not enter a type's fingerprint, so the Python
+# types decode what the C types encode. The generated code needs only the
+# Python standard library (struct); reading a log file needs LCM's Python
+# module (tools/python-requirements.txt).
+#
+# lcm-gen merges import lines into an existing package __init__.py, so the
+# package is removed and made whole by one lcm-gen call over every file; the
+# build then checks that it holds exactly the files named here (script mode
+# above).
+function(swarmhh_lcm_generate_python target)
+  cmake_parse_arguments(ARG "" "PACKAGE;OUTPUT_DIR" "LCM_FILES" ${ARGN})
+  if(NOT ARG_LCM_FILES OR NOT ARG_PACKAGE OR NOT ARG_OUTPUT_DIR)
+    message(FATAL_ERROR "swarmhh_lcm_generate_python(${target}): PACKAGE, OUTPUT_DIR and LCM_FILES are required")
+  endif()
+  if(NOT SWARMHH_LCM_GEN)
+    message(FATAL_ERROR "lcm-gen not found (Debian: apt install liblcm-bin / lcm)")
+  endif()
+
+  set(pkg_dir "${ARG_OUTPUT_DIR}/${ARG_PACKAGE}")
+  set(lcm_files "")
+  set(expected "__init__.py")  # relative to pkg_dir
+  foreach(lcm IN LISTS ARG_LCM_FILES)
+    get_filename_component(lcm "${lcm}" ABSOLUTE)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${lcm}")
+    list(APPEND lcm_files "${lcm}")
+    _swarmhh_lcm_parse_names("${lcm}" package structs)
+    # Every level of the package gets an __init__.py.
+    string(REPLACE "." "/" package_path "${package}")
+    set(level "")
+    string(REPLACE "." ";" parts "${package}")
+    foreach(part IN LISTS parts)
+      string(APPEND level "${part}/")
+      list(APPEND expected "${level}__init__.py")
+    endforeach()
+    foreach(name IN LISTS structs)
+      if(package_path)
+        list(APPEND expected "${package_path}/${name}.py")
+      else()
+        list(APPEND expected "${name}.py")
+      endif()
+    endforeach()
+  endforeach()
+  list(REMOVE_DUPLICATES expected)
+  set(expected_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_files.txt")
+  list(JOIN expected "\n" expected_text)
+  file(CONFIGURE OUTPUT "${expected_file}" CONTENT "${expected_text}\n" @ONLY)
+
+  set(outputs "")
+  foreach(rel IN LISTS expected)
+    list(APPEND outputs "${pkg_dir}/${rel}")
+  endforeach()
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${pkg_dir}
+    COMMAND ${SWARMHH_LCM_GEN} --python --ppath ${ARG_OUTPUT_DIR} --package-prefix ${ARG_PACKAGE} ${lcm_files}
+    COMMAND ${CMAKE_COMMAND} -DLCM_PY_DIR=${pkg_dir} -DLCM_PY_EXPECTED=${expected_file}
+            -P ${CMAKE_CURRENT_FUNCTION_LIST_FILE}
+    DEPENDS ${lcm_files} ${expected_file} ${CMAKE_CURRENT_FUNCTION_LIST_FILE}
+    COMMENT "lcm-gen --python: ${ARG_PACKAGE} in ${ARG_OUTPUT_DIR}"
+    VERBATIM)
+  add_custom_target(${target} ALL DEPENDS ${outputs})
 endfunction()
