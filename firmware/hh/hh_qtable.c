@@ -6,6 +6,8 @@
 
 #include "hh_random.h"
 
+_Static_assert(HH_QTABLE_BYTES(8) == 278528u, "2^13 states x 8 heuristics: 272 KiB");
+
 #define HH_QTABLE_UNIT_SCALE (1.0f / 16777216.0f) /* 2^-24: top 24 bits → [0, 1) */
 
 hh_qtable_config_t hh_qtable_default_config(void)
@@ -156,6 +158,16 @@ bool hh_qtable_set(hh_qtable_t *t, uint16_t s, uint8_t h, float value)
         return false;
     }
     t->q[(size_t)s * t->k + h] = value;
+    return true;
+}
+
+bool hh_qtable_restore_progress(hh_qtable_t *t, float epsilon, uint32_t iterations)
+{
+    if (t->k == 0u || !in_unit(epsilon) || epsilon < t->cfg.epsilon_min) {
+        return false;
+    }
+    t->epsilon = epsilon;
+    t->iterations = iterations;
     return true;
 }
 

@@ -78,7 +78,6 @@
 #define HH_QTABLE_BYTES(k) \
     (HH_QTABLE_VALUES(k) * sizeof(float) + (size_t)HH_QTABLE_STATES * sizeof(uint16_t))
 
-_Static_assert(HH_QTABLE_BYTES(8) == 278528u, "2^13 states x 8 heuristics: 272 KiB");
 
 /* How ε falls after every epsilon_period-th iteration (readings above). */
 typedef enum hh_qtable_decay {
@@ -135,6 +134,12 @@ bool hh_qtable_update(hh_qtable_t *t, uint16_t s, uint8_t h, float r, uint16_t s
 /* Set one Q(s, h) (a loaded policy, prior knowledge); ignored (false) for
  * bad indices or a non-finite value. */
 bool hh_qtable_set(hh_qtable_t *t, uint16_t s, uint8_t h, float value);
+
+/* Resume a learner where it stopped (a loaded policy, hh_policy.h): set ε
+ * and the iteration count, so that ε's schedule continues from there.
+ * Ignored (false, nothing changes) for an uninitialised table, or an ε that
+ * is not finite or outside [epsilon_min, 1]. */
+bool hh_qtable_restore_progress(hh_qtable_t *t, float epsilon, uint32_t iterations);
 
 /* Accessors; bad indices read 0. */
 float hh_qtable_q(const hh_qtable_t *t, uint16_t s, uint8_t h);

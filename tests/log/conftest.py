@@ -66,6 +66,13 @@ def mab_run(programs, tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
+def q_run(programs, tmp_path_factory):
+    """3 robots with the tabular Q-learning controller for 6 s: its
+    iterations (SWARMHH_Q), one a second."""
+    return simulate(tmp_path_factory.mktemp("q") / "run", "--robots", "3", "--controller", "q", "--seconds", "6")
+
+
+@pytest.fixture(scope="session")
 def falls_run(programs, tmp_path_factory):
     """5 robots exploring the gaps preset without gap avoidance for 12 s:
     two of them fall (robot 4 at 4.05 s and robot 1 at 8.75 s with seed 1)."""

@@ -67,6 +67,18 @@ void print_lead(const proto_msg_t &msg)
                 m.robot_id, m.method, m.leading);
 }
 
+void print_q_iteration(const proto_msg_t &msg)
+{
+    const auto &m = msg.q_iteration;
+    std::printf("\"time_ms\": %" PRId64 ", \"robot_id\": %d, \"iteration\": %" PRId32 ", \"state\": %d, "
+                "\"next_state\": %d, \"heuristic\": %d, \"chosen\": %d, \"reward_local\": %.9g, \"reward\": %.9g, "
+                "\"team\": %d, \"members\": %d, \"asked\": %d, \"answers\": %d, \"advised\": %d, \"given\": %d, "
+                "\"locked\": %d, \"epsilon\": %.9g",
+                m.time_ms, m.robot_id, m.iteration, m.state, m.next_state, m.heuristic, m.chosen,
+                static_cast<double>(m.reward_local), static_cast<double>(m.reward), m.team, m.members, m.asked,
+                m.answers, m.advised, m.given, m.locked, static_cast<double>(m.epsilon));
+}
+
 // Every telemetry type with a channel: its printer.
 struct Printer {
     proto_type_t type;
@@ -76,6 +88,7 @@ constexpr Printer kPrinters[] = {
     {PROTO_TYPE_ROBOT_POSE, print_pose},           {PROTO_TYPE_ROBOT_LED, print_led},
     {PROTO_TYPE_ROBOT_HEURISTIC, print_heuristic}, {PROTO_TYPE_INTERVAL_REWARD, print_reward},
     {PROTO_TYPE_GROUP_DECISION, print_decision},   {PROTO_TYPE_GROUP_LEAD, print_lead},
+    {PROTO_TYPE_Q_ITERATION, print_q_iteration},
 };
 
 const Printer *printer_of_channel(const std::string &channel)

@@ -1,4 +1,4 @@
-"""swarmhh-log against what the C side wrote: a short simulator run dumped
+"""swarmhh-log against what the C side wrote: short simulator runs dumped
 by swarmhh-log decodes message for message as the firmware's own C codec
 decodes it (lcmlog_cdump), agrees with the run's metrics.csv, team.csv and
 metrics.json, and its filters select exactly the rows they name."""
@@ -39,14 +39,16 @@ def run_log(run):
     return run / "telemetry.lcmlog"
 
 
-@pytest.fixture(params=["mab_run", "falls_run"])
-def any_run(request):
-    return request.getfixturevalue(request.param)
+# Each run, with a channel it must hold.
+RUNS = [("mab_run", "SWARMHH_DECISION"), ("q_run", "SWARMHH_Q"), ("falls_run", "SWARMHH_POSE")]
 
 
-def test_every_message_decodes_as_the_c_codec_decodes_it(any_run):
-    py, c = rows(run_log(any_run)), c_rows(run_log(any_run))
+@pytest.mark.parametrize("run, its_channel", RUNS, ids=[r for r, _ in RUNS])
+def test_every_message_decodes_as_the_c_codec_decodes_it(request, run, its_channel):
+    log = run_log(request.getfixturevalue(run))
+    py, c = rows(log), c_rows(log)
     assert len(py) == len(c) > 0
+    assert any(p["channel"] == its_channel for p in py)
     for p, q in zip(py, c):
         assert p["channel"] == q["channel"]
         assert [k for k in p if k not in META] == [k for k in q if k not in ("channel", "utime")]
@@ -85,7 +87,7 @@ def test_list_gives_each_channels_count_and_span_as_the_c_reader_finds_them(mab_
         assert type_name.startswith("swarmhh.telemetry.")
         got[channel] = (int(n), round(float(lo) * 1000), round(float(hi) * 1000))
     assert got == want
-    # Every channel the simulator writes (sim_host/output/telemetry_log.cpp).
+    # Every channel a MAB run writes (sim_host/output/telemetry_log.cpp; SWARMHH_Q is the q controller's).
     assert set(got) == {"SWARMHH_POSE", "SWARMHH_LED", "SWARMHH_HEURISTIC", "SWARMHH_REWARD",
                         "SWARMHH_DECISION", "SWARMHH_LEAD"}
 
