@@ -1,7 +1,7 @@
 // SIL: the Q controller over heuristics (§5.2, §5.3) through the real
 // firmware: on `gaps` it comes to choose a self-assembling heuristic more
-// often where its gap bits are set than elsewhere and its robots reach other
-// surfaces; teamed robots learn from the average of their teammates' local
+// often where its gap bits are set than elsewhere, without falls (its robots
+// do not yet cross: docs/ch5); teamed robots learn from the average of their teammates' local
 // rewards, exactly; advising makes a robot meet fewer states alone.
 #include "sil_support.hpp"
 
