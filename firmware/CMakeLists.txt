@@ -25,6 +25,7 @@ add_library(swarmhh_firmware STATIC
   behaviours/line.c
   behaviours/bridging.c
   behaviours/sweeping.c
+  behaviours/action.c
   perception/sense.c
   perception/neighbours.c
   perception/q_state.c
@@ -35,6 +36,7 @@ add_library(swarmhh_firmware STATIC
   controller/mab.c
   controller/q_radio.c
   controller/q.c
+  controller/q_actions.c
   robot/reward.c
   robot/telemetry.c
   robot/robot.c

@@ -77,7 +77,8 @@ static inline void bhv_out_led(bhv_output_t *out, hal_led_t colour)
  * heard recently, the drive limits and the robot's Eq. 3.3 gains (Table
  * 3.1) for go-to-point and on-the-spot turns, the control messages
  * received (the organism heuristics' move and stop signals), the random
- * source, the robot's id and the running heuristic's id (Table 7.1). */
+ * source, the robot's id, the running heuristic's id (Table 7.1) and the
+ * action a controller over actions last chose (action.h). */
 typedef struct bhv_ctx {
     const sense_t *sense;
     const neighbours_t *neighbours;
@@ -87,6 +88,9 @@ typedef struct bhv_ctx {
     const fw_rng_t *rng;
     uint16_t robot_id;
     int8_t heuristic;                    /* the running heuristic's id */
+    /* The action the controller drives (action.h's action_id_t, 0: stand
+     * still); read only by the action primitive (BHV_FLAG_PRIMITIVE). */
+    uint8_t action;
 } bhv_ctx_t;
 
 /* Flags of a heuristic (bhv_ops_t.flags). */
@@ -97,6 +101,10 @@ typedef struct bhv_ctx {
 /* Acts together with the robots running the same heuristic (flocking's
  * flock, a line's members): the Q-learner's teams form over these (§5.2). */
 #define BHV_FLAG_COOPERATIVE 0x10u
+/* No heuristic: a primitive a controller drives through bhv_ctx_t (the
+ * action primitive, action.h). No heuristic set, fixed:NAME or console
+ * switch may name it (heuristic.h: bhv_heuristic). */
+#define BHV_FLAG_PRIMITIVE 0x20u
 
 /* One heuristic's operations. `st` is its own state, `cfg` its own
  * configuration (the types its header declares). Only `step` is required;

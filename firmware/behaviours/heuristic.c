@@ -47,6 +47,11 @@ bool bhv_implemented(bhv_id_t id)
     return ops != NULL && ops->step != NULL && bhv_names[id] != NULL;
 }
 
+bool bhv_heuristic(bhv_id_t id)
+{
+    return bhv_implemented(id) && (bhv_table[id]->flags & BHV_FLAG_PRIMITIVE) == 0u;
+}
+
 static const void *config_of(const bhv_config_t *cfg, bhv_id_t id)
 {
     return (const unsigned char *)cfg + bhv_cfg_offset[id];

@@ -13,6 +13,7 @@
 
 #include <stdbool.h>
 
+#include "behaviours/action.h"
 #include "behaviours/bhv.h"
 #include "behaviours/bridging.h"
 #include "behaviours/circling.h"
@@ -30,7 +31,9 @@
 #endif
 
 /* X(ID, name, config type, default config, state type, ops), in Table 7.1's
- * order: the position is the id. */
+ * order: the position is the id. After the nine, the action primitive
+ * (action.h): no heuristic, the behaviour a controller over actions drives
+ * (q:actions), which no set or fixed:NAME may name. */
 #define BHV_REPOSITORY(X)                                                                                  \
     X(BRIDGING_H, bridging_h, bridging_config_t, bridging_default_config, bridging_state_t,              \
       bhv_bridging_h_ops)                                                                                  \
@@ -47,6 +50,7 @@
       neighbourhood_state_t, bhv_neighbourhood_ops)                                                        \
     X(BRIDGING_V, bridging_v, bridging_config_t, bridging_default_config, bridging_state_t,              \
       bhv_bridging_v_ops)                                                                                  \
+    X(ACTION, action, action_config_t, action_default_config, action_state_t, bhv_action_ops)            \
     BHV_REPOSITORY_TEST_EXTRA(X)
 
 #ifndef BHV_REPOSITORY_TEST_EXTRA
@@ -91,8 +95,13 @@ bhv_id_t bhv_from_name(const char *name);
 /* The heuristic's ops table, or NULL for an id out of range. */
 const bhv_ops_t *bhv_ops_of(bhv_id_t id);
 
-/* Whether the repository has heuristic `id`. */
+/* Whether the repository has behaviour `id` (a heuristic or a primitive):
+ * it can be entered and stepped. */
 bool bhv_implemented(bhv_id_t id);
+
+/* Whether `id` is a heuristic a controller may choose by id or name: it is
+ * implemented and no primitive (BHV_FLAG_PRIMITIVE). */
+bool bhv_heuristic(bhv_id_t id);
 
 /* The ctx a heuristic call gets: `base` with the running heuristic's id. */
 bhv_ctx_t bhv_ctx_for(const bhv_state_t *st, const bhv_ctx_t *base);

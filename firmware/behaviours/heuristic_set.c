@@ -78,7 +78,7 @@ bool bhv_set_parse(const char *spec, bhv_set_t *out)
         memcpy(name, p, len);
         name[len] = '\0';
         const bhv_id_t id = bhv_from_name(name);
-        if (id == BHV_COUNT || bhv_set_index_of(&s, id) >= 0) {
+        if (!bhv_heuristic(id) || bhv_set_index_of(&s, id) >= 0) { /* a set is of heuristics */
             return false;
         }
         s.ids[s.count++] = id;

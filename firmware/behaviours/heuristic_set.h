@@ -26,7 +26,8 @@ bhv_set_t bhv_set_repository_5(void);
 
 /* Parse a set: "9" (Table 7.1), "8" (Table 7.2), "5" (§7.1.1), or a comma
  * list of heuristic names ("exploring,circling"). Returns false, leaving
- * *out untouched, for an unknown name, a repeat, an empty list or more than
+ * *out untouched, for an unknown name, one that is no heuristic (the action
+ * primitive: bhv_heuristic), a repeat, an empty list or more than
  * BHV_SET_MAX entries. */
 bool bhv_set_parse(const char *spec, bhv_set_t *out);
 

@@ -42,7 +42,8 @@ bool ctrl_init(ctrl_t *c, robot_controller_t kind, const ctrl_env_t *env, bhv_id
 static ctrl_answer_t no_answer(void)
 {
     return (ctrl_answer_t){
-        .apply = false, .next = BHV_COUNT, .decided = false, .lead_changed = false, .iterated = false
+        .apply = false, .next = BHV_COUNT, .act = false, .action = 0u, .decided = false, .lead_changed = false,
+        .iterated = false
     };
 }
 

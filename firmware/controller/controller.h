@@ -41,6 +41,7 @@
 #include "controller/fixed.h"
 #include "controller/mab.h"
 #include "controller/q.h"
+#include "controller/q_actions.h"
 #include "controller/random.h"
 
 /* Every controller, once: X(KIND, name) for ROBOT_CTRL_KIND, the state
@@ -48,10 +49,11 @@
  * controller/name.h, the ops defined in controller/name.c). The order is the enum's: FIXED stays 0, the
  * robot's default. */
 #define CTRL_LIST(X)                                                                \
-    X(FIXED, fixed)   /* fixed:NAME: cfg.heuristic forever */                       \
-    X(RANDOM, random) /* random: Simple Random over cfg.set every interval (§4.5.3) */ \
-    X(MAB, mab)       /* mab: bandit scores + group decision over cfg.set (§4.2, §4.4) */ \
-    X(Q, q)           /* q: tabular Q over cfg.set, teaming, advising (§5.2, §5.3) */
+    X(FIXED, fixed)         /* fixed:NAME: cfg.heuristic forever */                          \
+    X(RANDOM, random)       /* random: Simple Random over cfg.set every interval (§4.5.3) */ \
+    X(MAB, mab)             /* mab: bandit scores + group decision over cfg.set (§4.2, §4.4) */ \
+    X(Q, q)                 /* q: tabular Q over cfg.set, teaming, advising (§5.2, §5.3) */  \
+    X(Q_ACTIONS, q_actions) /* q:actions: tabular Q over Eq. 5.2's action bins (§5.1) */
 
 /* robot_config_t's `controller` (the name is the robot's: the field and
  * its values predate the seam). */
@@ -77,7 +79,8 @@ typedef struct ctrl {
 /* The ops of controller `kind`, or NULL for a value outside the list. */
 const ctrl_ops_t *ctrl_ops_for(robot_controller_t kind);
 
-/* The controller's name ("fixed", "random", "mab"), or NULL. */
+/* The controller's name as the spec spells it ("fixed", "random", "mab",
+ * "q", "q:actions"), or NULL. */
 const char *ctrl_name(robot_controller_t kind);
 
 /* Whether controller `kind` exists and can run with env's configuration. */

@@ -48,11 +48,11 @@ typedef struct ctrl_env {
     bhv_id_t heuristic;           /* FIXED: the heuristic run */
     const bhv_set_t *set;         /* RANDOM, MAB, Q: the heuristics chosen among */
     const struct ctrl_mab_config *mab; /* MAB: Table 4.2, selection, decision (controller/mab.h) */
-    const struct ctrl_q_config *q;     /* Q: Table 5.2, teaming, advising (controller/q.h) */
+    const struct ctrl_q_config *q;     /* Q, Q_ACTIONS: Table 5.2, teaming, advising (controller/q.h) */
     const sense_t *sense;         /* this tick's snapshot */
     const neighbours_t *neighbours;
     bool organism;                /* the running heuristic has the robot in a line (bhv_organism) */
-    ctrl_storage_t storage;       /* Q: the table's memory */
+    ctrl_storage_t storage;       /* Q, Q_ACTIONS: the table's memory */
 } ctrl_env_t;
 
 /* A group decision as this robot saw it end, for the robot's telemetry
@@ -68,14 +68,15 @@ typedef struct ctrl_decision {
     uint16_t leader_id;
 } ctrl_decision_t;
 
-/* One learning iteration as a learning controller (q) saw it, for the
- * robot's telemetry (swarmhh_telemetry_q_iteration_t). */
+/* One learning iteration as a learning controller (q, q:actions) saw it,
+ * for the robot's telemetry (swarmhh_telemetry_q_iteration_t). */
 typedef struct ctrl_iteration {
     uint32_t iteration;           /* 0 for the first update */
     uint16_t state;               /* s: the state the heuristic ran from */
     uint16_t next_state;          /* s' */
-    uint8_t heuristic;            /* h that ran, its set index */
-    uint8_t chosen;               /* the next heuristic, its set index */
+    bool actions;                 /* heuristic and chosen are action indices (behaviours/action.h) */
+    uint8_t heuristic;            /* h that ran, its set index (or the action that ran) */
+    uint8_t chosen;               /* the next heuristic, its set index (or the next action) */
     float r_u;                    /* local reward */
     float r;                      /* reward learnt from (r_a or r_u) */
     uint8_t team;                 /* teammates whose share was averaged */
@@ -88,10 +89,16 @@ typedef struct ctrl_iteration {
     float epsilon;                /* ε after the update */
 } ctrl_iteration_t;
 
-/* A controller's answer at a tick or an interval's end. */
+/* A controller's answer at a tick or an interval's end. A controller over
+ * actions (q:actions) runs the action primitive (BHV_ACTION, from init and
+ * in every `next`) and names the action it drives in `action`: at its
+ * first step and at every iteration's end; the robot hands the last one
+ * named to the primitive every tick (bhv_ctx_t.action). */
 typedef struct ctrl_answer {
     bool apply;                 /* run `next` now (a no-op if it runs already) */
     bhv_id_t next;
+    bool act;                   /* drive `action` from now (an action_id_t of behaviours/action.h) */
+    uint8_t action;
     bool decided;               /* a group decision ended: report `decision` */
     ctrl_decision_t decision;
     bool lead_changed;          /* this robot began (leading) or stopped leading a group decision */
@@ -128,14 +135,15 @@ typedef struct ctrl_ops {
 } ctrl_ops_t;
 
 /* For the controllers: a set a learner can choose among (1..BHV_SET_MAX
- * heuristics, no more than the bandit's arms, each implemented). */
+ * heuristics, no more than the bandit's arms, each implemented and no
+ * primitive). */
 static inline bool ctrl_set_valid(const bhv_set_t *set)
 {
     if (set->count == 0u || set->count > BHV_SET_MAX || set->count > HH_BANDIT_ARMS_MAX) {
         return false;
     }
     for (uint8_t i = 0; i < set->count; ++i) {
-        if (!bhv_implemented(set->ids[i])) {
+        if (!bhv_heuristic(set->ids[i])) {
             return false;
         }
     }

@@ -3,7 +3,7 @@
 
 static bool fixed_valid(const ctrl_env_t *env)
 {
-    return bhv_implemented(env->heuristic);
+    return bhv_heuristic(env->heuristic); /* a heuristic, not the action primitive */
 }
 
 static bhv_id_t fixed_init(void *state, const ctrl_env_t *env)

@@ -178,7 +178,7 @@ static const char *closest_heuristic(const char *p, size_t n)
     size_t best_d = (size_t)-1;
     for (int i = 0; i < (int)BHV_COUNT; ++i) {
         const char *name = bhv_name((bhv_id_t)i);
-        if (name == NULL || !bhv_implemented((bhv_id_t)i)) {
+        if (name == NULL || !bhv_heuristic((bhv_id_t)i)) {
             continue;
         }
         const size_t d = edit_distance(p, n, name);
@@ -208,12 +208,39 @@ static void text_unknown_heuristic(spec_text_t *why, const char *p, size_t n)
     bool first = true;
     for (int i = 0; i < (int)BHV_COUNT; ++i) {
         const char *name = bhv_name((bhv_id_t)i);
-        if (name != NULL && bhv_implemented((bhv_id_t)i)) {
+        if (name != NULL && bhv_heuristic((bhv_id_t)i)) {
             text_str(why, first ? " " : ", ");
             text_str(why, name);
             first = false;
         }
     }
+}
+
+/* "'action' is no heuristic: ..." for a primitive named as a heuristic. */
+static void text_primitive(spec_text_t *why, bhv_id_t id)
+{
+    text_str(why, "'");
+    text_str(why, bhv_name(id));
+    text_str(why, "' is no heuristic: it runs the action a q:actions controller chooses (use q:actions)");
+}
+
+/* ": 'action' is no heuristic: ..." when the n bytes at p name a
+ * primitive; returns whether they did. */
+static bool text_if_primitive(spec_text_t *why, const char *p, size_t n)
+{
+    char name[CONTROLLER_SPEC_NAME_MAX];
+    if (n == 0u || n >= sizeof name) {
+        return false;
+    }
+    memcpy(name, p, n);
+    name[n] = '\0';
+    const bhv_id_t id = bhv_from_name(name);
+    if (!bhv_implemented(id) || bhv_heuristic(id)) {
+        return false;
+    }
+    text_str(why, ": ");
+    text_primitive(why, id);
+    return true;
 }
 
 static void text_uint(spec_text_t *t, unsigned v)
@@ -276,6 +303,11 @@ static void text_set_problem(spec_text_t *why, const char *p, size_t n)
         if (id == BHV_COUNT) {
             text_str(why, ": ");
             text_unknown_heuristic(why, item, len);
+            return;
+        }
+        if (bhv_implemented(id) && !bhv_heuristic(id)) {
+            text_str(why, ": ");
+            text_primitive(why, id);
             return;
         }
         for (unsigned k = 0u; k < count; ++k) {
@@ -428,7 +460,7 @@ static bool set_equal(const bhv_set_t *a, const bhv_set_t *b)
 static bool set_implemented(const bhv_set_t *set, const char *who, spec_text_t *why)
 {
     for (uint8_t i = 0; i < set->count; ++i) {
-        if (!bhv_implemented(set->ids[i])) {
+        if (!bhv_heuristic(set->ids[i])) {
             const char *name = bhv_name(set->ids[i]);
             text_str(why, who);
             text_str(why, ": heuristic '");
@@ -460,8 +492,8 @@ static bool format_set(spec_text_t *t, const bhv_set_t *set)
     }
     for (uint8_t i = 0; i < set->count; ++i) {
         const char *name = bhv_name(set->ids[i]);
-        if (name == NULL) {
-            return false;
+        if (name == NULL || !bhv_heuristic(set->ids[i])) {
+            return false; /* a set with the action primitive has no spec */
         }
         if (i > 0u) {
             text_str(t, ",");
@@ -498,6 +530,11 @@ static bool parse_fixed(const char *name, spec_fields_t *f, spec_text_t *why)
         text_str(why, "heuristic '");
         text_str(why, name);
         text_str(why, "' is not implemented yet");
+        return false;
+    }
+    if (!bhv_heuristic(f->heuristic)) {
+        text_str(why, "fixed: ");
+        text_primitive(why, f->heuristic);
         return false;
     }
     return true;
@@ -641,6 +678,9 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
             text_str(why, "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
                           "heuristic set (" SPEC_SET_FORMS "), gamma=G, h0=X, rounds=N, ucb=ran|all or readings=v1|v2|v3");
             const char *close = closest_heuristic(opt, n);
+            if (text_if_primitive(why, opt, n)) {
+                close = NULL; /* a one-name set of the action primitive */
+            }
             if (close != NULL) { /* a one-name set mistyped */
                 text_str(why, " (did you mean the heuristic '");
                 text_str(why, close);
@@ -696,6 +736,7 @@ static bool parse_mab(const char *options, spec_fields_t *f, spec_text_t *why)
 
 /* ---- q ------------------------------------------------------------------ */
 
+#define SPEC_Q_ACTIONS "actions"   /* q:actions: the learner over actions (Alg. 10) */
 #define SPEC_Q_ADVISE "advise"
 #define SPEC_Q_ALONE "alone"
 #define SPEC_Q_ALPHA "alpha="
@@ -735,26 +776,41 @@ static bool has_prefix(const char *opt, size_t n, const char *prefix)
     return n >= k && memcmp(opt, prefix, k) == 0;
 }
 
+/* The kinds of q option, each given at most once. */
+enum {
+    Q_HAVE_ACTIONS,
+    Q_HAVE_ADVISE,
+    Q_HAVE_ALONE,
+    Q_HAVE_ALPHA,
+    Q_HAVE_GAMMA,
+    Q_HAVE_EPSILON,
+    Q_HAVE_Q0,
+    Q_HAVE_DECAY,
+    Q_HAVE_SET,
+    Q_HAVE_COUNT
+};
+
 /* One q option, the n bytes at opt; have[] as parse_mab_option's. */
-static bool parse_q_option(const char *opt, size_t n, spec_fields_t *f, bool have[8], spec_text_t *why)
+static bool parse_q_option(const char *opt, size_t n, spec_fields_t *f, bool have[Q_HAVE_COUNT], spec_text_t *why)
 {
-    enum { HAVE_ADVISE, HAVE_ALONE, HAVE_ALPHA, HAVE_GAMMA, HAVE_EPSILON, HAVE_Q0, HAVE_DECAY, HAVE_SET };
     hh_qtable_config_t *t = &f->q.table;
-    int kind = HAVE_SET;
-    if (token_is(opt, n, SPEC_Q_ADVISE)) {
-        kind = HAVE_ADVISE;
+    int kind = Q_HAVE_SET;
+    if (token_is(opt, n, SPEC_Q_ACTIONS)) {
+        kind = Q_HAVE_ACTIONS;
+    } else if (token_is(opt, n, SPEC_Q_ADVISE)) {
+        kind = Q_HAVE_ADVISE;
     } else if (token_is(opt, n, SPEC_Q_ALONE)) {
-        kind = HAVE_ALONE;
+        kind = Q_HAVE_ALONE;
     } else if (has_prefix(opt, n, SPEC_Q_ALPHA)) {
-        kind = HAVE_ALPHA;
+        kind = Q_HAVE_ALPHA;
     } else if (has_prefix(opt, n, SPEC_Q_GAMMA)) {
-        kind = HAVE_GAMMA;
+        kind = Q_HAVE_GAMMA;
     } else if (has_prefix(opt, n, SPEC_Q_EPSILON)) {
-        kind = HAVE_EPSILON;
+        kind = Q_HAVE_EPSILON;
     } else if (has_prefix(opt, n, SPEC_Q_Q0)) {
-        kind = HAVE_Q0;
+        kind = Q_HAVE_Q0;
     } else if (token_is(opt, n, SPEC_Q_DECAY_SUB) || token_is(opt, n, SPEC_Q_DECAY_MUL)) {
-        kind = HAVE_DECAY;
+        kind = Q_HAVE_DECAY;
     }
     if (have[kind]) {
         text_str(why, "q: '");
@@ -764,13 +820,15 @@ static bool parse_q_option(const char *opt, size_t n, spec_fields_t *f, bool hav
     }
     have[kind] = true;
     switch (kind) {
-    case HAVE_ADVISE:
+    case Q_HAVE_ACTIONS:
+        return true; /* parse_q reads it with the rest */
+    case Q_HAVE_ADVISE:
         f->q.advising = true;
         return true;
-    case HAVE_ALONE:
+    case Q_HAVE_ALONE:
         f->q.teaming = false;
         return true;
-    case HAVE_ALPHA:
+    case Q_HAVE_ALPHA:
         if (!q_decimal(opt, n, SPEC_Q_ALPHA, 0.0f, 1.0f, false, "alpha (the learning rate) must be a number in (0, 1]",
                        &t->alpha, why)) {
             return false;
@@ -780,21 +838,21 @@ static bool parse_q_option(const char *opt, size_t n, spec_fields_t *f, bool hav
             return false;
         }
         return true;
-    case HAVE_GAMMA:
+    case Q_HAVE_GAMMA:
         return q_decimal(opt, n, SPEC_Q_GAMMA, 0.0f, 1.0f, true, "gamma (the discount factor) must be a number in [0, 1)",
                          &t->gamma, why);
-    case HAVE_EPSILON:
+    case Q_HAVE_EPSILON:
         if (!q_decimal(opt, n, SPEC_Q_EPSILON, 0.0f, 1.0f, false,
                        "epsilon (the initial exploration factor) must be a number in [0, 1]", &t->epsilon0, why)) {
             return false;
         }
         t->epsilon_min = t->epsilon_min > t->epsilon0 ? t->epsilon0 : t->epsilon_min;
         return true;
-    case HAVE_Q0:
+    case Q_HAVE_Q0:
         return q_decimal(opt, n, SPEC_Q_Q0, 0.0f, SPEC_GAMMA_MAX, false,
                          "q0 (every Q's initial value, in the reward's unit) must be a number in [0, 10]",
                          &t->q_initial, why);
-    case HAVE_DECAY:
+    case Q_HAVE_DECAY:
         t->decay = token_is(opt, n, SPEC_Q_DECAY_SUB) ? HH_QTABLE_DECAY_SUBTRACTIVE : HH_QTABLE_DECAY_MULTIPLICATIVE;
         return true;
     default:
@@ -810,11 +868,11 @@ static bool parse_q_option(const char *opt, size_t n, spec_fields_t *f, bool hav
     if (!ok) {
         text_str(why, "q: '");
         text_mem(why, opt, n);
-        text_str(why, "' is not advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub or a heuristic "
-                      "set (" SPEC_SET_FORMS ")");
+        text_str(why, "' is not actions, advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub or a "
+                      "heuristic set (" SPEC_SET_FORMS ")");
         if (memchr(opt, ',', n) != NULL) {
             text_set_problem(why, opt, n);
-        } else {
+        } else if (!text_if_primitive(why, opt, n)) {
             const char *close = closest_heuristic(opt, n);
             if (close != NULL) {
                 text_str(why, " (did you mean the heuristic '");
@@ -827,14 +885,44 @@ static bool parse_q_option(const char *opt, size_t n, spec_fields_t *f, bool hav
     return true;
 }
 
+/* q:actions's options: the learner's (alpha, gamma, epsilon, q0, decay);
+ * no set, teams or advice (controller/q_actions.h). The set stays the
+ * caller's: the controller does not read it. */
+static bool finish_q_actions(const bool have[Q_HAVE_COUNT], const bhv_set_t *callers_set, spec_fields_t *f,
+                             spec_text_t *why)
+{
+    if (have[Q_HAVE_SET]) {
+        text_str(why, "q:actions: a heuristic set is given, but the learner over actions chooses among the "
+                      "action bins of Eq. 5.2 (firmware/behaviours/action.h), not heuristics");
+        return false;
+    }
+    if (have[Q_HAVE_ADVISE]) {
+        text_str(why, "q:actions: advise is importance advising over heuristics (§5.3); the learner over actions "
+                      "(Alg. 10) has none");
+        return false;
+    }
+    if (have[Q_HAVE_ALONE]) {
+        text_str(why, "q:actions: alone is implied: the learner over actions has no teams (teams form over "
+                      "cooperative heuristics, §5.2)");
+        return false;
+    }
+    f->controller = ROBOT_CTRL_Q_ACTIONS;
+    f->set = *callers_set;
+    f->q.teaming = false;
+    f->q.advising = false;
+    return true;
+}
+
 /* `options` is "" or ":OPT[:OPT...]"; the defaults are Table 5.2's and
- * Table 7.2's eight heuristics, teaming on, advising off. */
+ * Table 7.2's eight heuristics, teaming on, advising off; with `actions`
+ * among them, the learner over actions (finish_q_actions). */
 static bool parse_q(const char *options, spec_fields_t *f, spec_text_t *why)
 {
+    const bhv_set_t callers_set = f->set;
     f->controller = ROBOT_CTRL_Q;
     f->set = bhv_set_table_7_2();
     f->q = ctrl_q_default_config();
-    bool have[8] = { false, false, false, false, false, false, false, false };
+    bool have[Q_HAVE_COUNT] = { false };
     const char *at = options;
     while (*at != '\0') { /* at a ':' */
         const char *opt = at + 1;
@@ -844,6 +932,9 @@ static bool parse_q(const char *options, spec_fields_t *f, spec_text_t *why)
         if (!parse_q_option(opt, n, f, have, why)) {
             return false;
         }
+    }
+    if (have[Q_HAVE_ACTIONS]) {
+        return finish_q_actions(have, &callers_set, f, why);
     }
     if (f->set.count > HH_QTABLE_HEURISTICS_MAX) {
         text_str(why, "q: a set of more than 16 heuristics");
@@ -912,7 +1003,7 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
     } else {
         text_str(&msg, "'");
         text_str(&msg, spec);
-        text_str(&msg, "' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], none");
+        text_str(&msg, "' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
     }
     if (!ok) {
         return CONTROLLER_SPEC_INVALID;
@@ -929,10 +1020,11 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
 /* ---- Formatting --------------------------------------------------------- */
 
 /* "q:SET:alpha=A:gamma=G:epsilon=E", then ":q0=X", ":decay=sub", ":alone",
- * ":advise" when they are not the defaults. Thresholds, windows and the
- * ε schedule's period and rate have no spec words: they must be the
- * defaults. */
-static bool format_q(spec_text_t *t, const robot_config_t *cfg)
+ * ":advise" when they are not the defaults; over actions "q:actions:alpha=
+ * A:gamma=G:epsilon=E", then ":q0=X", ":decay=sub" (teaming is not read;
+ * advising cannot run). Thresholds, windows and the ε schedule's period
+ * and rate have no spec words: they must be the defaults. */
+static bool format_q(spec_text_t *t, const robot_config_t *cfg, bool actions)
 {
     const ctrl_q_config_t *q = &cfg->q;
     const ctrl_q_config_t d = ctrl_q_default_config();
@@ -943,8 +1035,16 @@ static bool format_q(spec_text_t *t, const robot_config_t *cfg)
         !(qt->q_initial >= 0.0f && qt->q_initial <= SPEC_GAMMA_MAX)) {
         return false;
     }
+    if (actions && q->advising) {
+        return false;
+    }
     text_str(t, "q:");
-    bool ok = format_set(t, &cfg->set);
+    bool ok = true;
+    if (actions) {
+        text_str(t, SPEC_Q_ACTIONS);
+    } else {
+        ok = format_set(t, &cfg->set);
+    }
     if (ok) {
         text_str(t, ":" SPEC_Q_ALPHA);
         ok = format_decimal(t, qt->alpha);
@@ -964,7 +1064,7 @@ static bool format_q(spec_text_t *t, const robot_config_t *cfg)
     if (ok && qt->decay == HH_QTABLE_DECAY_SUBTRACTIVE) {
         text_str(t, ":" SPEC_Q_DECAY_SUB);
     }
-    if (ok && !q->teaming) {
+    if (ok && !actions && !q->teaming) {
         text_str(t, ":" SPEC_Q_ALONE);
     }
     if (ok && q->advising) {
@@ -980,7 +1080,7 @@ bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
     bool ok = false;
     if (cfg->controller == ROBOT_CTRL_FIXED) {
         const char *name = bhv_name(cfg->heuristic);
-        ok = name != NULL;
+        ok = name != NULL && bhv_heuristic(cfg->heuristic);
         if (ok) {
             text_str(&t, "fixed:");
             text_str(&t, name);
@@ -1042,8 +1142,8 @@ bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
             }
         }
     }
-    if (cfg->controller == ROBOT_CTRL_Q) {
-        ok = format_q(&t, cfg);
+    if (cfg->controller == ROBOT_CTRL_Q || cfg->controller == ROBOT_CTRL_Q_ACTIONS) {
+        ok = format_q(&t, cfg, cfg->controller == ROBOT_CTRL_Q_ACTIONS);
     }
     /* The reward reading, when it is not the default one. */
     if (ok && cfg->reward.motion != reward_default_config().motion) {

@@ -60,6 +60,14 @@
  *                   The iteration is the robot's reward interval
  *                   (reward.interval_ms), which the spec leaves as the
  *                   caller has it: a run of q sets 1 s (§5.5.1).
+ *   q:actions[:OPT...]  the Q controller over actions, the baseline of
+ *                   §5.1 (Alg. 10, controller/q_actions.h): the action bins
+ *                   of Eq. 5.2 (behaviours/action.h) instead of a set; OPT
+ *                   is alpha=A, gamma=G, epsilon=E, q0=X or decay=mul|sub
+ *                   as for q ("actions" may stand among them; canonically
+ *                   it comes first). A SET, advise and alone are refused:
+ *                   there are no heuristics, no teams and no advice over
+ *                   actions. The set keeps the caller's value (not read).
  *   none            no firmware at all (the simulator's robots stand still
  *                   unless a test scripts them)
  *
@@ -96,8 +104,8 @@
  * commas, ":gamma=10.123456789", ":ucb=ran", ":readings=v1",
  * ":h0=10.123456789", ":rounds=65535") and q's ("q:", the set,
  * ":alpha=0.123456789", ":gamma=0.123456789", ":epsilon=0.123456789",
- * ":q0=10.123456789", ":decay=sub", ":alone", ":advise"), then
- * ":reward=odometry_gps". */
+ * ":q0=10.123456789", ":decay=sub", ":alone", ":advise"; q:actions's is
+ * q's with "actions" for the set), then ":reward=odometry_gps". */
 #define CONTROLLER_SPEC_TEXT_MAX                                                                  \
     (2u + BHV_SET_MAX * CONTROLLER_SPEC_NAME_MAX + 18u + 18u + 20u + 16u + 10u + 6u + 7u + 20u + 1u)
 typedef enum controller_spec_result {
@@ -108,25 +116,28 @@ typedef enum controller_spec_result {
 } controller_spec_result_t;
 
 /* Parse `spec` into cfg->controller (ROBOT_CTRL_*), cfg->heuristic
- * (fixed), cfg->set (random, mab), cfg->mab (mab: decision.select,
+ * (fixed), cfg->set (random, mab, q), cfg->q (q, q:actions), cfg->mab (mab: decision.select,
  * decision.decide, bandit.gamma, bandit.ucb_every_arm and, with readings=,
  * the bundle ctrl_mab_apply_readings sets) and cfg->reward.motion
  * (":reward=R"); every other field of
  * *cfg, and those the spec does not set, keep the caller's values. A
- * heuristic named or in a set must be implemented. On CONTROLLER_SPEC_INVALID
+ * heuristic named or in a set must be implemented and no primitive
+ * (bhv_heuristic: not the action primitive). On CONTROLLER_SPEC_INVALID
  * the reason is written to why (NUL-terminated, truncated to why_cap; why
  * may be NULL when why_cap is 0). */
 controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t *cfg,
                                                char *why, size_t why_cap);
 
 /* Write cfg's controller as its canonical spec into out (capacity cap,
- * CONTROLLER_SPEC_TEXT_MAX always suffices): "fixed:NAME", "random:SET" or
- * "mab:SEL:DEC:SET:gamma=G:ucb=ran|all:readings=v1|v2|v3", then ":reward=R" when the
+ * CONTROLLER_SPEC_TEXT_MAX always suffices): "fixed:NAME", "random:SET",
+ * "mab:SEL:DEC:SET:gamma=G:ucb=ran|all:readings=v1|v2|v3", "q:SET:..." or
+ * "q:actions:alpha=A:gamma=G:epsilon=E[:q0=X][:decay=sub]", then ":reward=R" when the
  * reward reading is not reward_default_config()'s, a set as 9, 8 or 5 when it is that
  * table exactly, else a comma list; G the shortest decimal that parses back
  * to the same float. Parsing the text gives back the same controller fields.
  * Returns false (out holds "" when cap > 0) if cfg has no spec (a controller,
- * heuristic or set entry out of range, γ outside [0, 10] or not reachable
+ * heuristic or set entry out of range or the action primitive, advising
+ * over actions, γ outside [0, 10] or not reachable
  * with 9 decimals, bandit readings that are neither bundle) or out is too
  * small. */
 bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap);

@@ -41,7 +41,8 @@ static bhv_ctx_t make_ctx(const robot_t *robot, const sense_t *s)
                             .inbox = &robot->inbox,
                             .rng = &robot->rng,
                             .robot_id = hal_robot_id(robot->hal),
-                            .heuristic = -1 }; /* set per call by the registry */
+                            .heuristic = -1, /* set per call by the registry */
+                            .action = robot->action };
     return ctx;
 }
 
@@ -207,6 +208,9 @@ static void apply_answer(robot_t *robot, const ctrl_answer_t *a, const bhv_ctx_t
     if (a->iterated) {
         telemetry_q_iteration(robot->hal, now_ms, &robot->cfg.set, &a->iteration);
     }
+    if (a->act) { /* the action primitive runs it from its next step on */
+        robot->action = a->action < ACTION_COUNT ? a->action : (uint8_t)ACTION_STOP;
+    }
     if (a->apply) {
         switch_to(robot, a->next, ctx, now_ms);
     }
@@ -236,6 +240,23 @@ hh_policy_status_t robot_policy_load(robot_t *robot, const uint8_t *blob, size_t
 size_t robot_q_storage_values(uint8_t k) { return HH_QTABLE_VALUES(k); }
 size_t robot_q_storage_counts(void) { return HH_QTABLE_STATES; }
 
+size_t robot_ctrl_storage_values(const robot_config_t *cfg)
+{
+    if (cfg->controller == ROBOT_CTRL_Q) {
+        return robot_q_storage_values(cfg->set.count);
+    }
+    if (cfg->controller == ROBOT_CTRL_Q_ACTIONS) {
+        return robot_q_storage_values((uint8_t)ACTION_COUNT);
+    }
+    return 0u;
+}
+
+size_t robot_ctrl_storage_counts(const robot_config_t *cfg)
+{
+    const bool table = cfg->controller == ROBOT_CTRL_Q || cfg->controller == ROBOT_CTRL_Q_ACTIONS;
+    return table ? robot_q_storage_counts() : 0u;
+}
+
 bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg)
 {
     return robot_init_with(robot, hal, cfg, NULL);
@@ -259,6 +280,7 @@ bool robot_init_with(robot_t *robot, const hal_t *hal, const robot_config_t *cfg
     robot->rx_rejected = 0u;
     robot->ticks = 0u;
     robot->locked_reported = false;
+    robot->action = ACTION_STOP; /* until a controller over actions names one */
     robot->last_cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
     robot->last_interval = (reward_interval_t){ .interval = -1, .end_ms = 0u, .f_mps = 0.0f,
                                                   .credited_f_mps = 0.0f, .cleaned_m2 = 0.0f };
@@ -290,11 +312,12 @@ void robot_step(robot_t *robot)
     sense_read(hal, &s);
     receive_control(robot, s.now_ms);
 
-    const bhv_ctx_t ctx = make_ctx(robot, &s);
+    bhv_ctx_t ctx = make_ctx(robot, &s);
     ctrl_env_t env = make_ctrl_env(robot, &s);
     ctrl_answer_t answer;
     ctrl_step(&robot->ctrl, &env, bhv_locked(&robot->bhv), s.now_ms, &answer);
     apply_answer(robot, &answer, &ctx, s.now_ms);
+    ctx.action = robot->action; /* as the controller's step may just have named it */
     bhv_output_t out;
     bhv_step(&robot->bhv, &cfg->bhv, &ctx, &out);
     apply_actuators(robot, &out);
@@ -351,7 +374,7 @@ void robot_step(robot_t *robot)
 
 bool robot_select_heuristic(robot_t *robot, bhv_id_t id)
 {
-    if (!bhv_implemented(id)) {
+    if (!bhv_heuristic(id)) {
         return false;
     }
     sense_t s;

@@ -33,7 +33,7 @@ typedef struct robot_config {
     bhv_id_t heuristic;                 /* ROBOT_CTRL_FIXED: the heuristic run */
     bhv_set_t set;                      /* ROBOT_CTRL_RANDOM, _MAB: the heuristics chosen among */
     ctrl_mab_config_t mab;              /* ROBOT_CTRL_MAB: Table 4.2, selection, decision */
-    ctrl_q_config_t q;                  /* ROBOT_CTRL_Q: Table 5.2, teaming, advising */
+    ctrl_q_config_t q;                  /* ROBOT_CTRL_Q: Table 5.2, teaming, advising; _Q_ACTIONS: its table and state */
     bool collision_avoidance;           /* Alg. 4 on (tests may turn it off) */
     bool gap_avoidance;                 /* Alg. 5 on (tests may turn it off) */
     uint32_t control_period_ms;         /* one control tick */
@@ -62,6 +62,7 @@ typedef struct robot {
     ctrl_t ctrl;                        /* the controller's state (cfg.controller's kind) */
     ctrl_storage_t storage;             /* the platform's memory for the controller (robot_init_with) */
     bool locked_reported;               /* the lock as last reported in telemetry */
+    uint8_t action;                     /* the action a controller over actions drives (bhv_ctx_t.action) */
 } robot_t;
 
 /* Thesis defaults for every part of the robot; runs H2 Exploring; the set
@@ -74,15 +75,21 @@ robot_config_t robot_default_config(void);
 bool robot_init(robot_t *robot, const hal_t *hal, const robot_config_t *cfg);
 
 /* robot_init with the platform's memory for the controller: the Q
- * controller's table (robot_q_storage_values / _counts elements, for cfg's
- * set), which must outlive the robot. robot_init is this with no storage;
+ * controllers' table (robot_ctrl_storage_values / _counts elements for
+ * cfg), which must outlive the robot. robot_init is this with no storage;
  * a controller that needs storage is then refused. */
 bool robot_init_with(robot_t *robot, const hal_t *hal, const robot_config_t *cfg, const ctrl_storage_t *storage);
 
 /* The elements of ctrl_storage_t.values and .counts the Q controller needs
- * for a set of k heuristics (hh/hh_qtable.h). */
+ * for a set of k heuristics, or the Q controller over actions for k =
+ * ACTION_COUNT (hh/hh_qtable.h). */
 size_t robot_q_storage_values(uint8_t k);
 size_t robot_q_storage_counts(void);
+
+/* The elements of ctrl_storage_t.values and .counts cfg's controller needs:
+ * 0 for a controller that keeps no table. */
+size_t robot_ctrl_storage_values(const robot_config_t *cfg);
+size_t robot_ctrl_storage_counts(const robot_config_t *cfg);
 
 /* The learning controller's policy (controller/q.h, hh/hh_policy.h), as a
  * board's loader or the simulator's --save-policy / --load-policy use it:
@@ -101,8 +108,10 @@ void robot_step(robot_t *robot);
  * (the running one exits, releasing what it holds; the rest of the interval
  * is credited to `id`; nothing happens if `id` runs already), whatever the
  * controller; for a board's console and for tests. Returns false (nothing
- * changed) if `id` is not implemented. A fixed controller keeps running `id`
- * from then on; a learning one switches again at its next decision. */
+ * changed) if `id` is no heuristic (not implemented, or the action
+ * primitive, which only its controller drives). A fixed controller keeps
+ * running `id` from then on; a learning one switches again at its next
+ * decision. */
 bool robot_select_heuristic(robot_t *robot, bhv_id_t id);
 
 #endif /* SWARMHH_FIRMWARE_ROBOT_ROBOT_H */

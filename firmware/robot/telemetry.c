@@ -76,8 +76,11 @@ static int8_t count8(uint8_t n) { return (int8_t)(n > 127u ? 127u : n); }
 
 void telemetry_q_iteration(const hal_t *hal, uint32_t now_ms, const bhv_set_t *set, const ctrl_iteration_t *it)
 {
-    const bhv_id_t ran = it->heuristic < set->count ? set->ids[it->heuristic] : BHV_COUNT;
-    const bhv_id_t chosen = it->chosen < set->count ? set->ids[it->chosen] : BHV_COUNT;
+    /* Heuristics as repository ids through the set; actions as they are. */
+    const int ran = it->actions ? (int)it->heuristic
+                                : (int)(it->heuristic < set->count ? set->ids[it->heuristic] : BHV_COUNT);
+    const int chosen = it->actions ? (int)it->chosen
+                                   : (int)(it->chosen < set->count ? set->ids[it->chosen] : BHV_COUNT);
     swarmhh_telemetry_q_iteration_t m = {
         .time_ms = (int64_t)now_ms,
         .robot_id = (int16_t)hal_robot_id(hal),
@@ -86,6 +89,7 @@ void telemetry_q_iteration(const hal_t *hal, uint32_t now_ms, const bhv_set_t *s
         .next_state = (int16_t)it->next_state,
         .heuristic = (int8_t)ran,
         .chosen = (int8_t)chosen,
+        .actions = it->actions ? 1 : 0,
         .reward_local = it->r_u,
         .reward = it->r,
         .team = count8(it->team),

@@ -28,7 +28,8 @@ void telemetry_group_decision(const hal_t *hal, uint32_t now_ms, const ctrl_deci
 void telemetry_group_lead(const hal_t *hal, uint32_t now_ms, uint8_t method, bool leading);
 
 /* A learning controller's iteration (swarmhh_telemetry_q_iteration_t), its
- * heuristics as repository ids through `set`. */
+ * heuristics as repository ids through `set`, or its actions as action ids
+ * (behaviours/action.h) with `actions` set. */
 void telemetry_q_iteration(const hal_t *hal, uint32_t now_ms, const bhv_set_t *set, const ctrl_iteration_t *it);
 
 #endif /* SWARMHH_FIRMWARE_ROBOT_TELEMETRY_H */

@@ -128,7 +128,7 @@ std::string heuristic_names()
     std::string s;
     for (int i = 0; i < static_cast<int>(BHV_COUNT); ++i) {
         const char *name = bhv_name(static_cast<bhv_id_t>(i));
-        if (name != nullptr && bhv_implemented(static_cast<bhv_id_t>(i))) s += (s.empty() ? "" : ", ") + std::string(name);
+        if (name != nullptr && bhv_heuristic(static_cast<bhv_id_t>(i))) s += (s.empty() ? "" : ", ") + std::string(name);
     }
     return s;
 }
@@ -256,6 +256,11 @@ int run(int argc, char **argv)
                    "sharing, one iteration per interval; OPT: a SET (default 8), advise (importance advising), alone "
                    "(no teams), alpha=A, gamma=G, epsilon=E (Table 5.2: 0.01, 0.7, 0.5), q0=X (initial Q, default "
                    "0), decay=mul|sub (the epsilon schedule's reading, default mul); e.g. q:advise), "
+                   "q:actions[:OPT...] (the baseline of §5.1: tabular Q-learning over 14 action bins -- v in "
+                   "{0, Vmax/2, Vmax, -Vmax/2} x omega in {0, +Omega_max, -Omega_max}, plus connect and release "
+                   "standing still -- on the same state, 1 s iteration and reward as q, each robot alone, with gap "
+                   "and collision avoidance on; OPT: alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub as for q; "
+                   "a SET, advise and alone are refused), "
                    "or none (no firmware); any of them may end in :reward=R, how the "
                    "firmware measures Eq. 3.4's distance L_t: odometry_gps (default: commanded wheel speeds, bounded "
                    "by GPS over 1 s), odometry, or gps (fix-to-fix GPS steps, the reading of earlier runs), e.g. "
@@ -295,8 +300,9 @@ int run(int argc, char **argv)
     app.add_option("--radio-range", cfg.radio.range_m, "Radio: range [m]")->check(kNonNegative);
     app.add_option("--physics", cfg.physics, "Physics backend: box2d");
     app.add_option("--interval", cfg.interval_s,
-                   "Metrics and reward interval T [s]: a learner's iteration (Table 4.2: 40 s; q: 1 s, §5.5.1)")
-        ->default_str("40, or 1 for q")
+                   "Metrics and reward interval T [s]: a learner's iteration (Table 4.2: 40 s; q and q:actions: "
+                   "1 s, §5.5.1)")
+        ->default_str("40, or 1 for q and q:actions")
         ->check(kPositive);
     app.add_option("--width", o.width_m, "Override the scenario's arena width [m]")
         ->default_str("scenario's")

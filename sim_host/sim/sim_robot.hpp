@@ -103,7 +103,7 @@ private:
     hal_t hal_{};
     robot_t fw_{};
     bool has_fw_ = false;
-    std::vector<float> table_values_;     // the Q controller's table (robot_init_with's storage)
+    std::vector<float> table_values_;     // the Q controllers' table (q, q:actions; robot_init_with's storage)
     std::vector<uint16_t> table_counts_;
     ScriptFn script_;
     Rng sensor_rng_;

@@ -61,11 +61,12 @@ Simulation::Simulation(const SimConfig &cfg)
             robot_config_t rc;
             std::string why;
             firmware_config(one, rc, why);  // validated above
-            // The Q controller's table: the platform's memory (no heap in firmware).
+            // The Q controllers' table (q, q:actions): the platform's memory (no heap in firmware).
             ctrl_storage_t storage{nullptr, 0, nullptr, 0};
-            if (rc.controller == ROBOT_CTRL_Q) {
-                r->table_values_.assign(robot_q_storage_values(rc.set.count), 0.0f);
-                r->table_counts_.assign(robot_q_storage_counts(), 0);
+            const size_t values = robot_ctrl_storage_values(&rc);
+            if (values > 0) {
+                r->table_values_.assign(values, 0.0f);
+                r->table_counts_.assign(robot_ctrl_storage_counts(&rc), 0);
                 storage = {r->table_values_.data(), r->table_values_.size(), r->table_counts_.data(),
                            r->table_counts_.size()};
             }

@@ -71,10 +71,11 @@ void print_q_iteration(const proto_msg_t &msg)
 {
     const auto &m = msg.q_iteration;
     std::printf("\"time_ms\": %" PRId64 ", \"robot_id\": %d, \"iteration\": %" PRId32 ", \"state\": %d, "
-                "\"next_state\": %d, \"heuristic\": %d, \"chosen\": %d, \"reward_local\": %.9g, \"reward\": %.9g, "
+                "\"next_state\": %d, \"heuristic\": %d, \"chosen\": %d, \"actions\": %d, \"reward_local\": %.9g, "
+                "\"reward\": %.9g, "
                 "\"team\": %d, \"members\": %d, \"asked\": %d, \"answers\": %d, \"advised\": %d, \"given\": %d, "
                 "\"locked\": %d, \"epsilon\": %.9g",
-                m.time_ms, m.robot_id, m.iteration, m.state, m.next_state, m.heuristic, m.chosen,
+                m.time_ms, m.robot_id, m.iteration, m.state, m.next_state, m.heuristic, m.chosen, m.actions,
                 static_cast<double>(m.reward_local), static_cast<double>(m.reward), m.team, m.members, m.asked,
                 m.answers, m.advised, m.given, m.locked, static_cast<double>(m.epsilon));
 }

@@ -18,7 +18,8 @@ static void test_names_follow_table_7_1_numbering(void **state)
     assert_string_equal(bhv_name(BHV_NEIGHBOURHOOD), "neighbourhood"); /* H7 */
     assert_string_equal(bhv_name(BHV_BRIDGING_V), "bridging_v"); /* H8 */
     assert_int_equal(BHV_EXPLORING, 2);
-    assert_int_equal(BHV_COUNT, 9);
+    assert_int_equal(BHV_ACTION, 9);  /* the action primitive after the nine (action.h) */
+    assert_int_equal(BHV_COUNT, 10);
     assert_null(bhv_name(BHV_COUNT));
     for (unsigned i = 0; i < BHV_COUNT; ++i) {
         assert_int_equal(bhv_from_name(bhv_name((bhv_id_t)i)), i);
@@ -43,8 +44,10 @@ static void test_enter_refuses_unimplemented_and_keeps_state(void **state)
     assert_int_equal(st.id, BHV_EXPLORING);
     assert_false(bhv_implemented(BHV_COUNT));
     for (unsigned i = 0; i < BHV_COUNT; ++i) {
-        assert_true(bhv_implemented((bhv_id_t)i)); /* Table 7.1's nine */
+        assert_true(bhv_implemented((bhv_id_t)i)); /* Table 7.1's nine and the action primitive */
+        assert_int_equal(bhv_heuristic((bhv_id_t)i), i != BHV_ACTION);
     }
+    assert_false(bhv_heuristic(BHV_COUNT));
     assert_true(bhv_implemented(BHV_FLOCKING));
     assert_true(bhv_test_enter(&st, BHV_FLOCKING, &ctx));
     bhv_output_t out;

@@ -23,7 +23,7 @@ static hal_status_t no_send(void *owner, proto_type_t type, const proto_msg_t *m
 static void test_every_listed_controller_has_a_complete_ops_table(void **state)
 {
     (void)state;
-    const char *const names[] = { "fixed", "random", "mab", "q" }; /* DESIGN.md's controller table */
+    const char *const names[] = { "fixed", "random", "mab", "q", "q:actions" }; /* DESIGN.md's controller table */
     assert_int_equal(ROBOT_CTRL_COUNT, sizeof names / sizeof names[0]);
     for (int k = 0; k < (int)ROBOT_CTRL_COUNT; ++k) {
         const ctrl_ops_t *ops = ctrl_ops_for((robot_controller_t)k);
@@ -80,6 +80,8 @@ static void test_a_learners_set_is_bounded_and_implemented(void **state)
     assert_false(ctrl_set_valid(&set));
     set = bhv_set_table_7_1();
     set.ids[8] = BHV_COUNT;
+    assert_false(ctrl_set_valid(&set));
+    set.ids[8] = BHV_ACTION; /* implemented, but no heuristic */
     assert_false(ctrl_set_valid(&set));
 }
 

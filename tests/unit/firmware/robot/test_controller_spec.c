@@ -1,6 +1,6 @@
 /* Tests for firmware/robot/controller_spec.c: every form of the
- * controller grammar, every error with the simulator's text, and
- * format∘parse giving back the same controller. */
+ * controller grammar (q:actions too), every error with the simulator's
+ * text, and format∘parse giving back the same controller. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -178,9 +178,9 @@ static void test_none_runs_no_firmware_and_leaves_the_config(void **state)
 static void test_every_error_has_the_simulators_text(void **state)
 {
     (void)state;
-    expect_error("teleport", "'teleport' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], none");
-    expect_error("", "'' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], none");
-    expect_error("mabx", "'mabx' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], none");
+    expect_error("teleport", "'teleport' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
+    expect_error("", "'' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
+    expect_error("mabx", "'mabx' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
     expect_error("fixed:teleporting", "no heuristic named 'teleporting'" NAMES);
     expect_error("fixed:", "no heuristic named ''" NAMES);
     expect_error("random:", "'' is not a heuristic set (9, 8, 5 or a comma list of names)");
@@ -405,7 +405,9 @@ static void test_the_longest_spec_fits_text_max(void **state)
     for (unsigned i = 0; i < BHV_COUNT; ++i) {
         assert_non_null(bhv_name((bhv_id_t)i));
         assert_true(strlen(bhv_name((bhv_id_t)i)) < CONTROLLER_SPEC_NAME_MAX);
-        cfg.set.ids[cfg.set.count++] = (bhv_id_t)i;
+        if (bhv_heuristic((bhv_id_t)i)) { /* a set of the action primitive has no spec */
+            cfg.set.ids[cfg.set.count++] = (bhv_id_t)i;
+        }
     }
     char text[CONTROLLER_SPEC_TEXT_MAX];
     assert_true(controller_spec_format(&cfg, text, sizeof text));
@@ -491,7 +493,7 @@ static void test_every_controller_takes_a_trailing_reward_reading(void **state)
     expect_error("fixed:circling:reward=wheels",
                  "'reward=wheels': the reward reading is one of gps, odometry, odometry_gps");
     expect_error("fixed:circling:reward=", "'reward=': the reward reading is one of gps, odometry, odometry_gps");
-    expect_error("fixed:reward=gps", "'fixed' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], none");
+    expect_error("fixed:reward=gps", "'fixed' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
     /* Only as the last part: elsewhere it is no mab option. */
     assert_int_equal(parse("mab:reward=gps:gr", &cfg, why), CONTROLLER_SPEC_INVALID);
 }
@@ -557,7 +559,9 @@ static void test_the_longest_voting_spec_with_rounds_fits_text_max(void **state)
                                                                                     : REWARD_MOTION_ODOMETRY_GPS;
     cfg.set.count = 0u;
     for (unsigned i = 0; i < BHV_COUNT; ++i) {
-        cfg.set.ids[cfg.set.count++] = (bhv_id_t)i;
+        if (bhv_heuristic((bhv_id_t)i)) {
+            cfg.set.ids[cfg.set.count++] = (bhv_id_t)i;
+        }
     }
     char text[CONTROLLER_SPEC_TEXT_MAX];
     assert_true(controller_spec_format(&cfg, text, sizeof text));
@@ -652,8 +656,78 @@ static void test_q_errors_name_the_option(void **state)
     expect_error("q:q0=11", "q: 'q0=11': q0 (every Q's initial value, in the reward's unit) must be a number in [0, 10]");
     expect_error("q:advise:advise", "q: 'advise' is given twice (or a second heuristic set)");
     expect_error("q:circlng",
-                 "q: 'circlng' is not advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub or a heuristic "
-                 "set (9, 8, 5 or a comma list of names) (did you mean the heuristic 'circling'?)");
+                 "q: 'circlng' is not actions, advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub or a "
+                 "heuristic set (9, 8, 5 or a comma list of names) (did you mean the heuristic 'circling'?)");
+}
+
+/* q:actions: Table 5.2 over the action bins; the set stays the caller's,
+ * no teams, no advice; the learner's options in any order and back. */
+static void test_q_actions_is_table_5_2_over_the_action_bins(void **state)
+{
+    (void)state;
+    robot_config_t cfg, again;
+    char why[WHY_CAP];
+    assert_int_equal(parse("q:actions", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_Q_ACTIONS);
+    const bhv_set_t callers = robot_default_config().set;
+    assert_int_equal(cfg.set.count, callers.count);
+    assert_memory_equal(cfg.set.ids, callers.ids, callers.count * sizeof callers.ids[0]);
+    assert_false(cfg.q.teaming);
+    assert_false(cfg.q.advising);
+    assert_true(cfg.q.table.alpha == 0.01f && cfg.q.table.gamma == 0.7f && cfg.q.table.epsilon0 == 0.5f);
+    assert_int_equal(cfg.reward.interval_ms, 40000); /* the caller's: the run sets 1 s (§5.5.1) */
+    expect_format(&cfg, "q:actions:alpha=0.01:gamma=0.7:epsilon=0.5");
+
+    assert_int_equal(parse("q:epsilon=0.2:actions:q0=1.5:alpha=0.1:decay=sub:reward=gps", &cfg, why),
+                     CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_Q_ACTIONS);
+    assert_true(cfg.q.table.alpha == 0.1f && cfg.q.table.epsilon0 == 0.2f && cfg.q.table.q_initial == 1.5f);
+    assert_int_equal(cfg.q.table.decay, HH_QTABLE_DECAY_SUBTRACTIVE);
+    const char *canon = "q:actions:alpha=0.1:gamma=0.7:epsilon=0.2:q0=1.5:decay=sub:reward=gps";
+    expect_format(&cfg, canon);
+    assert_int_equal(parse(canon, &again, why), CONTROLLER_SPEC_OK);
+    assert_same_spec_fields(&cfg, &again);
+    /* Advising cannot run over actions: no spec for it. */
+    cfg.q.advising = true;
+    char text[CONTROLLER_SPEC_TEXT_MAX];
+    assert_false(controller_spec_format(&cfg, text, sizeof text));
+}
+
+/* What does not apply to actions is refused, saying why; the action
+ * primitive is no heuristic for fixed:, a set or a one-name set. */
+static void test_q_actions_refuses_what_does_not_apply_and_the_primitive_is_no_heuristic(void **state)
+{
+    (void)state;
+    expect_error("q:actions:advise", "q:actions: advise is importance advising over heuristics (§5.3); the learner "
+                                     "over actions (Alg. 10) has none");
+    expect_error("q:alone:actions", "q:actions: alone is implied: the learner over actions has no teams (teams "
+                                    "form over cooperative heuristics, §5.2)");
+    const char *set_msg = "q:actions: a heuristic set is given, but the learner over actions chooses among the "
+                          "action bins of Eq. 5.2 (firmware/behaviours/action.h), not heuristics";
+    expect_error("q:actions:8", set_msg);
+    expect_error("q:exploring,circling:actions", set_msg);
+    expect_error("q:actions:actions", "q: 'actions' is given twice (or a second heuristic set)");
+    expect_error("q:actions:gamma=1", "q: 'gamma=1': gamma (the discount factor) must be a number in [0, 1)");
+#define PRIMITIVE "'action' is no heuristic: it runs the action a q:actions controller chooses (use q:actions)"
+    expect_error("fixed:action", "fixed: " PRIMITIVE);
+    expect_error("random:exploring,action",
+                 "'exploring,action' is not a heuristic set (9, 8, 5 or a comma list of names): " PRIMITIVE);
+    expect_error("random:action", "'action' is not a heuristic set (9, 8, 5 or a comma list of names): " PRIMITIVE);
+    expect_error("q:action", "q: 'action' is not actions, advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, "
+                             "decay=mul|sub or a heuristic set (9, 8, 5 or a comma list of names): " PRIMITIVE);
+    expect_error("mab:action", "mab: 'action' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), "
+                               "a heuristic set (9, 8, 5 or a comma list of names), gamma=G, h0=X, rounds=N, "
+                               "ucb=ran|all or readings=v1|v2|v3: " PRIMITIVE);
+#undef PRIMITIVE
+    /* No spec for a fixed primitive or a set holding it. */
+    robot_config_t cfg = robot_default_config();
+    char text[CONTROLLER_SPEC_TEXT_MAX];
+    cfg.controller = ROBOT_CTRL_FIXED;
+    cfg.heuristic = BHV_ACTION;
+    assert_false(controller_spec_format(&cfg, text, sizeof text));
+    cfg.controller = ROBOT_CTRL_RANDOM;
+    cfg.set.ids[0] = BHV_ACTION;
+    assert_false(controller_spec_format(&cfg, text, sizeof text));
 }
 
 int main(void)
@@ -682,6 +756,8 @@ int main(void)
         cmocka_unit_test(test_rounds_sets_votings_cap_within_its_limits),
         cmocka_unit_test(test_h0_sets_every_initial_score_over_the_bundle),
         cmocka_unit_test(test_the_longest_voting_spec_with_rounds_fits_text_max),
+        cmocka_unit_test(test_q_actions_is_table_5_2_over_the_action_bins),
+        cmocka_unit_test(test_q_actions_refuses_what_does_not_apply_and_the_primitive_is_no_heuristic),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

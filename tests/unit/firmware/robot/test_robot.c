@@ -423,6 +423,69 @@ static void test_mab_credits_a_heuristic_only_with_its_own_part_of_the_interval(
     assert_true(fabsf(hh_bandit_score(&robot.ctrl.state.mab.bandit, 1u) - whole) > 0.25f);
 }
 
+/* The Q controller over actions on a robot: it needs its table (14
+ * actions), runs the action primitive, whose command reaches the wheels
+ * from the first tick, and at the 1 s interval's end reports the iteration
+ * over actions and drives the action it chose. */
+static float g_qa_values[HH_QTABLE_VALUES(ACTION_COUNT)];
+static uint16_t g_qa_counts[HH_QTABLE_STATES];
+
+static void test_q_actions_robot_drives_the_chosen_action_and_reports_it(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    robot_config_t cfg = robot_default_config();
+    cfg.controller = ROBOT_CTRL_Q_ACTIONS;
+    cfg.reward.interval_ms = 1000u; /* §5.5.1 */
+    assert_int_equal(robot_ctrl_storage_values(&cfg), HH_QTABLE_VALUES(ACTION_COUNT));
+    assert_int_equal(robot_ctrl_storage_counts(&cfg), HH_QTABLE_STATES);
+    robot_t robot;
+    assert_false(robot_init(&robot, &fake.hal, &cfg)); /* no table */
+    const ctrl_storage_t st = { g_qa_values, HH_QTABLE_VALUES(ACTION_COUNT), g_qa_counts, HH_QTABLE_STATES };
+    assert_true(robot_init_with(&robot, &fake.hal, &cfg, &st));
+    assert_int_equal(robot.bhv.id, BHV_ACTION);
+    assert_int_equal(robot.action, ACTION_STOP); /* nothing named before the first step */
+
+    const action_config_t bins = action_default_config();
+    action_cmd_t want;
+    robot_step(&robot); /* t = 0: the first step names the action chosen at init */
+    const uint8_t first = robot.ctrl.state.q_actions.running;
+    assert_int_equal(robot.action, first);
+    assert_true(action_decode(&bins, first, &want));
+    assert_float_equal(robot.last_cmd.v_mps, want.twist.v_mps, EPS);
+    assert_float_equal(robot.last_cmd.omega_radps, want.twist.omega_radps, EPS);
+
+    unsigned seen = 0u;
+    for (unsigned t = 1; t <= 20u; ++t) { /* to the interval's end at 1 s */
+        fake.now_ms = t * cfg.control_period_ms;
+        robot_step(&robot);
+    }
+    for (unsigned i = 0; i < fake.telemetry_count; ++i) {
+        if (fake.telemetry[i].type_id != PROTO_TYPE_Q_ITERATION) {
+            continue;
+        }
+        proto_msg_t m;
+        assert_int_equal(proto_payload_decode(PROTO_TYPE_Q_ITERATION, fake.telemetry[i].bytes, fake.telemetry[i].len,
+                                              &m),
+                         PROTO_FRAME_OK);
+        assert_int_equal(m.q_iteration.actions, 1);
+        assert_int_equal(m.q_iteration.heuristic, first); /* the action, not a repository id */
+        assert_int_equal(m.q_iteration.chosen, robot.action);
+        assert_int_equal(m.q_iteration.team, 0);
+        seen++;
+    }
+    assert_int_equal(seen, 1);
+    assert_int_equal(robot.bhv.id, BHV_ACTION);
+    fake.now_ms += cfg.control_period_ms;
+    robot_step(&robot); /* the chosen action drives from the next tick */
+    assert_true(action_decode(&bins, robot.action, &want));
+    assert_float_equal(robot.last_cmd.v_mps, want.twist.v_mps, EPS);
+    assert_float_equal(robot.last_cmd.omega_radps, want.twist.omega_radps, EPS);
+    /* The primitive is the controller's: a console cannot select it. */
+    assert_false(robot_select_heuristic(&robot, BHV_ACTION));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -443,6 +506,7 @@ int main(void)
         cmocka_unit_test(test_select_heuristic_switches_at_once_and_releases_the_gripper),
         cmocka_unit_test(test_select_heuristic_credits_the_rest_of_the_interval_to_the_new_one),
         cmocka_unit_test(test_mab_credits_a_heuristic_only_with_its_own_part_of_the_interval),
+        cmocka_unit_test(test_q_actions_robot_drives_the_chosen_action_and_reports_it),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -128,6 +128,7 @@ void proto_assert_msg_equal(proto_type_t type, const proto_msg_t *want, const pr
         ASSERT_FIELD_EQUAL(a, b, next_state);
         ASSERT_FIELD_EQUAL(a, b, heuristic);
         ASSERT_FIELD_EQUAL(a, b, chosen);
+        ASSERT_FIELD_EQUAL(a, b, actions);
         ASSERT_FIELD_EQUAL(a, b, reward_local);
         ASSERT_FIELD_EQUAL(a, b, reward);
         ASSERT_FIELD_EQUAL(a, b, team);

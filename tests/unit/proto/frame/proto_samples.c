@@ -145,6 +145,7 @@ void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
         m->next_state = (int16_t)(4095 + v);
         m->heuristic = (int8_t)(variant % 9u);
         m->chosen = (int8_t)(8 - variant % 9u);
+        m->actions = (int8_t)(variant % 2u);
         m->reward_local = sample_float(variant, 80u);
         m->reward = sample_float(variant, 81u);
         m->team = (int8_t)(1 + v);

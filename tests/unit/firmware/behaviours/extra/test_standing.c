@@ -15,8 +15,8 @@
 static void test_one_line_registers_id_name_config_and_state(void **state)
 {
     (void)state;
-    assert_int_equal(BHV_STANDING, 9);
-    assert_int_equal(BHV_COUNT, 11); /* and Latching (below) */
+    assert_int_equal(BHV_STANDING, BHV_ACTION + 1); /* after the repository's own list */
+    assert_int_equal(BHV_COUNT, 12);                 /* and Latching (below) */
     assert_string_equal(bhv_name(BHV_STANDING), "standing");
     assert_int_equal(bhv_from_name("standing"), BHV_STANDING);
     assert_true(bhv_implemented(BHV_STANDING));
