@@ -83,6 +83,7 @@ static const char *const reward_words[REWARD_MOTION_COUNT] = {
 #define SPEC_ROUNDS "rounds="
 #define SPEC_ROUNDS_MAX 65535u /* hh_decision_config_t.max_rounds is a uint16_t */
 #define SPEC_GAMMA_MAX 10.0f        /* γ's range is [0, SPEC_GAMMA_MAX] */
+#define SPEC_Q0_MAX 1000.0f         /* q0's range: Q ≤ r_max / (1 − γ) = 50 / 0.3 ≈ 167 at Table 5.2's γ */
 #define SPEC_DECIMALS_MAX 9u        /* digits after a decimal point */
 #define SPEC_MANTISSA_MAX 100000000000ull /* 10^11: above it, any decimal exceeds SPEC_GAMMA_MAX */
 
@@ -397,10 +398,11 @@ static bool parse_decimal(const char *p, size_t n, float *out)
 }
 
 /* The shortest decimal, at most SPEC_DECIMALS_MAX digits after the point,
- * that parse_decimal reads back as g (in [0, SPEC_GAMMA_MAX]). */
-static bool format_decimal(spec_text_t *t, float g)
+ * that parse_decimal reads back as g, for g in [0, max] (max ≤ SPEC_Q0_MAX:
+ * g·10^9 < 2^41 keeps decimal_to_float exact). */
+static bool format_decimal_upto(spec_text_t *t, float g, float max)
 {
-    if (!(g >= 0.0f && g <= SPEC_GAMMA_MAX)) {
+    if (!(g >= 0.0f && g <= max)) {
         return false;
     }
     int ex = 0;
@@ -441,6 +443,8 @@ static bool format_decimal(spec_text_t *t, float g)
     }
     return false;
 }
+
+static bool format_decimal(spec_text_t *t, float g) { return format_decimal_upto(t, g, SPEC_GAMMA_MAX); }
 
 /* ---- Sets --------------------------------------------------------------- */
 
@@ -849,8 +853,8 @@ static bool parse_q_option(const char *opt, size_t n, spec_fields_t *f, bool hav
         t->epsilon_min = t->epsilon_min > t->epsilon0 ? t->epsilon0 : t->epsilon_min;
         return true;
     case Q_HAVE_Q0:
-        return q_decimal(opt, n, SPEC_Q_Q0, 0.0f, SPEC_GAMMA_MAX, false,
-                         "q0 (every Q's initial value, in the reward's unit) must be a number in [0, 10]",
+        return q_decimal(opt, n, SPEC_Q_Q0, 0.0f, SPEC_Q0_MAX, false,
+                         "q0 (every Q's initial value, in the reward's unit) must be a number in [0, 1000]",
                          &t->q_initial, why);
     case Q_HAVE_DECAY:
         t->decay = token_is(opt, n, SPEC_Q_DECAY_SUB) ? HH_QTABLE_DECAY_SUBTRACTIVE : HH_QTABLE_DECAY_MULTIPLICATIVE;
@@ -1032,7 +1036,7 @@ static bool format_q(spec_text_t *t, const robot_config_t *cfg, bool actions)
     if (qt->epsilon_decay != d.table.epsilon_decay || qt->epsilon_period != d.table.epsilon_period ||
         qt->epsilon_min != (qt->epsilon0 < d.table.epsilon_min ? qt->epsilon0 : d.table.epsilon_min) ||
         (unsigned)qt->decay >= HH_QTABLE_DECAY_COUNT ||
-        !(qt->q_initial >= 0.0f && qt->q_initial <= SPEC_GAMMA_MAX)) {
+        !(qt->q_initial >= 0.0f && qt->q_initial <= SPEC_Q0_MAX)) {
         return false;
     }
     if (actions && q->advising) {
@@ -1057,9 +1061,9 @@ static bool format_q(spec_text_t *t, const robot_config_t *cfg, bool actions)
         text_str(t, ":" SPEC_Q_EPSILON);
         ok = format_decimal(t, qt->epsilon0);
     }
-    if (ok && qt->q_initial != 0.0f) {
+    if (ok && qt->q_initial != d.table.q_initial) {
         text_str(t, ":" SPEC_Q_Q0);
-        ok = format_decimal(t, qt->q_initial);
+        ok = format_decimal_upto(t, qt->q_initial, SPEC_Q0_MAX);
     }
     if (ok && qt->decay == HH_QTABLE_DECAY_SUBTRACTIVE) {
         text_str(t, ":" SPEC_Q_DECAY_SUB);

@@ -54,7 +54,7 @@
  *                     gamma=G                Eq. 5.6's γ, in [0, 1)
  *                     epsilon=E              ε's initial value, in [0, 1]
  *                     q0=X                   every Q's initial value, in
- *                                            [0, 10] (default 0)
+ *                                            [0, 1000] (default 0)
  *                     decay=mul|sub          ε's schedule (hh_qtable.h)
  *                   in any order, each at most once; the rest Table 5.2.
  *                   The iteration is the robot's reward interval

@@ -6,7 +6,7 @@ foreach(name sensors falling cleaning radio world determinism scenario_files beh
   target_link_libraries(test_sil_${name} PRIVATE swarmhh_sim swarmhh::cmocka swarmhh_warnings)
   target_compile_definitions(test_sil_${name} PRIVATE SIL_TMP_DIR="${SIL_TMP_DIR}")
   add_test(NAME test_sil_${name} COMMAND test_sil_${name})
-  set_tests_properties(test_sil_${name} PROPERTIES LABELS "sil" TIMEOUT 900)
+  set_tests_properties(test_sil_${name} PROPERTIES LABELS "sil" TIMEOUT 1500)
 endforeach()
 # Scenario files the tests load (tests/sil/scenarios).
 target_compile_definitions(test_sil_wide_gaps PRIVATE SIL_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")

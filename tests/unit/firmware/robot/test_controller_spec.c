@@ -642,6 +642,11 @@ static void test_q_options_in_any_order_and_back(void **state)
     expect_format(&cfg, canon);
     assert_int_equal(parse(canon, &again, why), CONTROLLER_SPEC_OK);
     assert_same_spec_fields(&cfg, &again);
+    assert_int_equal(parse("q:q0=40", &cfg, why), CONTROLLER_SPEC_OK); /* an optimistic start, above γ's range */
+    assert_true(cfg.q.table.q_initial == 40.0f);
+    expect_format(&cfg, "q:8:alpha=0.01:gamma=0.7:epsilon=0.5:q0=40");
+    assert_int_equal(parse("q:q0=999.5", &cfg, why), CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "q:8:alpha=0.01:gamma=0.7:epsilon=0.5:q0=999.5");
     assert_int_equal(parse("q:9:reward=gps", &cfg, why), CONTROLLER_SPEC_OK);
     expect_format(&cfg, "q:9:alpha=0.01:gamma=0.7:epsilon=0.5:reward=gps");
 }
@@ -653,7 +658,7 @@ static void test_q_errors_name_the_option(void **state)
     expect_error("q:alpha=1.5", "q: 'alpha=1.5': alpha (the learning rate) must be a number in (0, 1]");
     expect_error("q:gamma=1", "q: 'gamma=1': gamma (the discount factor) must be a number in [0, 1)");
     expect_error("q:epsilon=x", "q: 'epsilon=x': epsilon (the initial exploration factor) must be a number in [0, 1]");
-    expect_error("q:q0=11", "q: 'q0=11': q0 (every Q's initial value, in the reward's unit) must be a number in [0, 10]");
+    expect_error("q:q0=1001", "q: 'q0=1001': q0 (every Q's initial value, in the reward's unit) must be a number in [0, 1000]");
     expect_error("q:advise:advise", "q: 'advise' is given twice (or a second heuristic set)");
     expect_error("q:circlng",
                  "q: 'circlng' is not actions, advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub or a "
