@@ -121,6 +121,7 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
     q->state = s_next;
     q->running = next;
     q->decisions++;
+    const uint8_t given = q->given; /* answers given since the last iteration */
     q->given = 0u;
     team_follow(q, env, now_ms);
 
@@ -139,7 +140,7 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
                                          .asked = asked,
                                          .answers = answers,
                                          .advised = advised,
-                                         .given = q->given,
+                                         .given = given,
                                          .locked = locked,
                                          .epsilon = hh_qtable_epsilon(&q->table) };
 }

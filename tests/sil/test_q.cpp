@@ -167,12 +167,65 @@ static void test_advising_lowers_the_states_a_robot_meets_alone(void **state)
     assert_true(alone_advised < alone_plain);
 }
 
+// §7.2.2: robots joining a learned swarm. Five robots learn for 1200 s;
+// their policies go (through the firmware's own save and load) into five of
+// ten robots of a new run with advising, whose five new robots ask and are
+// answered by the experienced ones; the run completes without falls.
+static void test_new_robots_join_experienced_ones_without_falls(void **state)
+{
+    (void)state;
+    std::vector<std::vector<uint8_t>> blobs;
+    std::vector<uint32_t> learnt;
+    {
+        Simulation learn(q_config("empty", "q:advise", 1200.0, 7));
+        run_until(learn, 1200.0);
+        for (int i = 0; i < learn.robot_count(); ++i) {
+            blobs.push_back(learn.policy(i));
+            learnt.push_back(hh_qtable_iterations(&learn.robot(i).firmware()->ctrl.state.q.table));
+        }
+    }
+    SimConfig c = q_config("empty", "q:advise", 600.0, 8);
+    c.robots = 10;
+    Simulation join(c);
+    for (int i = 0; i < 5; ++i) {
+        assert_false(blobs[static_cast<size_t>(i)].empty());
+        assert_int_equal(join.load_policy(i, blobs[static_cast<size_t>(i)]), HH_POLICY_OK);
+        const hh_qtable_t &t = join.robot(i).firmware()->ctrl.state.q.table;
+        assert_int_equal(hh_qtable_iterations(&t), learnt[static_cast<size_t>(i)]);  // its progress came along
+        assert_true(learnt[static_cast<size_t>(i)] >= 1190u);
+        assert_true(hh_qtable_epsilon(&t) < 0.5f);
+    }
+    assert_int_equal(hh_qtable_iterations(&join.robot(7).firmware()->ctrl.state.q.table), 0u);
+    // A policy of another set is refused and changes nothing.
+    SimConfig other = q_config("empty", "q:exploring,circling", 1.0, 9);
+    Simulation wrong(other);
+    assert_int_equal(wrong.load_policy(0, blobs[0]), HH_POLICY_ERR_HEURISTIC_SET);
+    run_until(join, 600.0);
+    uint64_t new_asked = 0, new_answers = 0, old_given = 0;
+    for (int i = 0; i < join.robot_count(); ++i) {
+        const QMind &q = join.robot(i).mind().q;
+        if (i < 5) old_given += q.given;
+        else {
+            new_asked += q.asked;
+            new_answers += q.answers;
+        }
+    }
+    print_message("new robots asked %llu times and got %llu answers; the experienced gave %llu; falls %d\n",
+                  static_cast<unsigned long long>(new_asked), static_cast<unsigned long long>(new_answers),
+                  static_cast<unsigned long long>(old_given), join.falls());
+    assert_true(new_asked > 0u);
+    assert_true(new_answers > 0u);
+    assert_true(old_given > 0u);
+    assert_int_equal(join.falls(), 0);
+}
+
 int main()
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_on_gaps_q_prefers_self_assembly_at_gaps_without_falls),
         cmocka_unit_test(test_team_updates_use_the_average_of_teammates_rewards),
         cmocka_unit_test(test_advising_lowers_the_states_a_robot_meets_alone),
+        cmocka_unit_test(test_new_robots_join_experienced_ones_without_falls),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -315,6 +315,16 @@ static void test_a_new_state_asks_and_the_advisers_answer_is_followed(void **sta
     assert_true(a->last.iteration.advised);
     assert_int_equal(a->running, BHV_CIRCLING);
     assert_int_equal(a->c.state.q.counters.advised, 1);
+    /* The adviser's next iteration reports the answer it gave (alone now,
+     * so it asks nobody and finishes at once). */
+    neighbours_init(&v->nb);
+    v->fake.now_ms = 2000u;
+    interval_end(1u, 0.05f, false);
+    assert_true(v->last.iterated);
+    assert_int_equal(v->last.iteration.given, 1);
+    v->fake.now_ms = 3000u;
+    interval_end(1u, 0.05f, false);
+    assert_int_equal(v->last.iteration.given, 0);
 }
 
 static void test_a_lost_request_times_out_to_the_robots_own_choice(void **state)
