@@ -57,11 +57,40 @@ def load_campaign(folder: Path):
                 "dirt_left_m2": float(meta["totals"]["dirt_remaining_m2"]),
                 "falls": int(meta["totals"]["falls"]),
                 "q": [r.get("q") for r in meta["totals"].get("robots", []) if r.get("q")],
+                "usage": usage(seed_dir),
             })
         env = cond["factors"].get("scenario", cond["label"].split(" / ")[0])
         strategy = cond["factors"].get("controller", cond["label"])
         out.append({"env": env, "strategy": strategy, "runs": runs, "seconds": camp["seconds"]})
     return out
+
+
+# Table 7.2's heuristics in its order (H0-H7) and its rows for the Q and MAB
+# hyper-heuristics, in percent.
+TABLE_7_2_ORDER = ["bridging_h", "raster_h", "circling", "neighbourhood", "raster_v", "flocking", "sweeping",
+                   "exploring"]
+TABLE_7_2 = {
+    ("empty", "Q"): [18.5, 1.36, 2.65, 20.3, 1.28, 15.66, 14.69, 26.33],
+    ("empty", "MAB"): [13.72, 3.46, 5.18, 20.84, 1.79, 19.54, 12.47, 23.83],
+    ("obstacles", "Q"): [23.10, 1.68, 3.50, 17.94, 2.76, 15.82, 15.60, 16.59],
+    ("obstacles", "MAB"): [12.79, 2.55, 8.30, 18.86, 2.41, 18.85, 12.42, 24.15],
+    ("gaps", "Q"): [27.46, 3.59, 5.27, 15.44, 3.30, 13.90, 14.32, 16.90],
+    ("gaps", "MAB"): [22.25, 7.27, 8.11, 14.51, 7.19, 13.65, 13.87, 13.32],
+}
+
+
+def usage(run_dir: Path):
+    """Share of robot-iterations per heuristic (metrics.csv), in percent."""
+    counts = {h: 0 for h in TABLE_7_2_ORDER}
+    total = 0
+    with open(run_dir / "metrics.csv", newline="", encoding="utf-8") as f:
+        for r in csv.DictReader(f):
+            if r.get("failed") == "1" or r.get("partial") == "1":
+                continue
+            if r["heuristic"] in counts:
+                counts[r["heuristic"]] += 1
+            total += 1
+    return np.array([counts[h] * 100.0 / max(total, 1) for h in TABLE_7_2_ORDER])
 
 
 def effect_a(x, y):
@@ -155,6 +184,23 @@ def main(argv=None):
             plt.close(fig)
         except ImportError:
             pass
+    # Table 7.2: heuristic use of the learners, against the thesis's rows.
+    from scipy import stats as sps
+    md.append("### Heuristic use (Table 7.2's form): percent of robot-iterations\n")
+    md.append("| environment, strategy | " + " | ".join(f"H{i} {h}" for i, h in enumerate(TABLE_7_2_ORDER)) +
+              " | Spearman ρ with the thesis's row |")
+    md.append("| --- |" + " ---: |" * (len(TABLE_7_2_ORDER) + 1))
+    for c in conds:
+        if not c["runs"] or c["strategy"] not in ("Q", "Q + advising", "MAB"):
+            continue
+        u = np.mean([r["usage"] for r in c["runs"]], axis=0)
+        key = (c["env"].split()[0], "MAB" if c["strategy"] == "MAB" else "Q")
+        ref_row = TABLE_7_2.get(key)
+        rho = sps.spearmanr(u, ref_row).statistic if ref_row else math.nan
+        md.append(f"| {c['env']}, {c['strategy']} | " + " | ".join(f"{v:.1f}" for v in u) + f" | {fmt(rho)} |")
+        if ref_row and c["strategy"] != "Q + advising":
+            md.append(f"| *thesis: {key[0]}, {key[1]} HH* | " + " | ".join(f"{v:.1f}" for v in ref_row) + " | |")
+    md.append("")
     (a.into / "tables.md").write_text("\n".join(md) + "\n", encoding="utf-8")
     with open(a.into / "tables.csv", "w", newline="", encoding="utf-8") as f:
         csv.writer(f).writerows(csv_rows)
