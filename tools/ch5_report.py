@@ -145,7 +145,7 @@ def main(argv=None):
             rows.append((c, tests))
         adj = stats.holm(raw_p)
         md.append(f"### {env}: {len(cs[0]['runs'])} runs per strategy, {n_it} iterations of 1 s\n")
-        md.append("| strategy | team reward, first 300 it. | converged (last 10 %) | p vs Q (raw / Holm), A | "
+        md.append("| strategy | team reward, first 300 it. | last 10 % | p vs Q (raw / Holm), A | "
                   "cleaned [m²] | dirt left | falls / run |")
         md.append("| --- | ---: | ---: | --- | ---: | ---: | ---: |")
         for k, (c, tests) in enumerate(rows):
