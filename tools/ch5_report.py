@@ -155,7 +155,7 @@ def main(argv=None):
             left = np.mean([r["dirt_left_m2"] / r["dirt_initial_m2"] for r in c["runs"]]) * 100
             falls = np.mean([r["falls"] for r in c["runs"]])
             pcell = "reference" if rph is None else (
-                f"head {fmt(rph, 3)} / {fmt(ph, 3)}, A {fmt(ah)}; conv. {fmt(rpt, 3)} / {fmt(pt, 3)}, A {fmt(at)}")
+                f"head {fmt(rph, 3)} / {fmt(ph, 3)}, A {fmt(ah)}; end {fmt(rpt, 3)} / {fmt(pt, 3)}, A {fmt(at)}")
             md.append(f"| {c['strategy']} | {fmt(c['head'].mean())} ± {fmt(c['head'].std(ddof=1))} | "
                       f"{fmt(c['tail'].mean())} ± {fmt(c['tail'].std(ddof=1))} | {pcell} | {cleaned:.1f} | "
                       f"{left:.0f} % | {falls:.2f} |")
