@@ -83,6 +83,10 @@ const ctrl_ops_t *ctrl_ops_for(robot_controller_t kind);
  * "q", "q:actions"), or NULL. */
 const char *ctrl_name(robot_controller_t kind);
 
+/* Controller `kind`'s own iteration [ms] (ctrl_ops_t.iteration_ms), 0 for
+ * the robot's default interval or a kind outside the list. */
+uint32_t ctrl_iteration_ms(robot_controller_t kind);
+
 /* Whether controller `kind` exists and can run with env's configuration. */
 bool ctrl_valid(robot_controller_t kind, const ctrl_env_t *env);
 

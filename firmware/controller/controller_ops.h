@@ -119,6 +119,10 @@ typedef struct ctrl_counters {
  * as a Zephyr driver gets its data: the controller casts it back. */
 typedef struct ctrl_ops {
     const char *name;           /* as the controller spec spells it */
+    /* The learner's own iteration [ms] (the Q learners' 1 s, §5.5.1), which
+     * a run uses as its reward interval unless told otherwise; 0: the
+     * robot's default T (Table 4.2's 40 s). */
+    uint32_t iteration_ms;
     /* Whether env's configuration can run (its heuristics implemented, its
      * set within BHV_SET_MAX and the bandit's arms). No HAL call. */
     bool (*valid)(const ctrl_env_t *env);

@@ -24,20 +24,25 @@ ctrl_q_config_t ctrl_q_default_config(void)
 
 ctrl_q_counters_t ctrl_q_counts(const ctrl_q_t *q) { return q->counters; }
 
-static bool q_valid(const ctrl_env_t *env)
+bool ctrl_q_env_fits(const ctrl_env_t *env, uint8_t k)
 {
-    if (env->q == NULL || !ctrl_set_valid(env->set) || env->set->count > HH_QTABLE_HEURISTICS_MAX) {
-        return false;
-    }
     const ctrl_storage_t *st = &env->storage;
-    return st->values != NULL && st->counts != NULL && st->values_len >= HH_QTABLE_VALUES(env->set->count) &&
+    return env->q != NULL && st->values != NULL && st->counts != NULL && st->values_len >= HH_QTABLE_VALUES(k) &&
            st->counts_len >= HH_QTABLE_STATES && env->sense != NULL && env->neighbours != NULL;
 }
 
-static uint16_t observe(const ctrl_env_t *env)
+uint16_t ctrl_q_observe(const ctrl_env_t *env)
 {
     return q_state_encode(&env->q->state, env->sense, env->neighbours, env->organism); /* Table 5.1 */
 }
+
+static bool q_valid(const ctrl_env_t *env)
+{
+    return ctrl_set_valid(env->set) && env->set->count <= HH_QTABLE_HEURISTICS_MAX &&
+           ctrl_q_env_fits(env, env->set->count);
+}
+
+static uint16_t observe(const ctrl_env_t *env) { return ctrl_q_observe(env); }
 
 static void send(ctrl_q_t *q, const ctrl_env_t *env, proto_type_t type, const proto_msg_t *msg)
 {
@@ -329,6 +334,7 @@ static ctrl_counters_t q_counters(const void *state)
 
 const ctrl_ops_t ctrl_q_ops = {
     .name = "q",
+    .iteration_ms = CTRL_Q_ITERATION_MS,
     .valid = q_valid,
     .init = q_init,
     .step = q_step,

@@ -82,6 +82,16 @@ typedef struct ctrl_q {
     ctrl_q_counters_t counters;
 } ctrl_q_t;
 
+/* §5.5.1: "each time interval is 1 second" (the Q learners' iteration,
+ * ctrl_ops_t.iteration_ms). */
+#define CTRL_Q_ITERATION_MS 1000u
+
+/* For both Q controllers (q, q:actions): whether env carries a Q
+ * configuration, a snapshot, a neighbour table and table storage for k
+ * choices; and the Table 5.1 state of env's snapshot. */
+bool ctrl_q_env_fits(const ctrl_env_t *env, uint8_t k);
+uint16_t ctrl_q_observe(const ctrl_env_t *env);
+
 /* Table 5.2 (hh_qtable.h's readings), teaming on, advising off. */
 ctrl_q_config_t ctrl_q_default_config(void);
 

@@ -16,15 +16,10 @@ static bool qa_valid(const ctrl_env_t *env)
     if (env->q == NULL || env->q->advising || !bhv_implemented(BHV_ACTION)) {
         return false; /* advising is over heuristics (§5.3): not for actions */
     }
-    const ctrl_storage_t *st = &env->storage;
-    return st->values != NULL && st->counts != NULL && st->values_len >= HH_QTABLE_VALUES(ACTION_COUNT) &&
-           st->counts_len >= HH_QTABLE_STATES && env->sense != NULL && env->neighbours != NULL;
+    return ctrl_q_env_fits(env, (uint8_t)ACTION_COUNT);
 }
 
-static uint16_t observe(const ctrl_env_t *env)
-{
-    return q_state_encode(&env->q->state, env->sense, env->neighbours, env->organism); /* Table 5.1 */
-}
+static uint16_t observe(const ctrl_env_t *env) { return ctrl_q_observe(env); }
 
 static bhv_id_t qa_init(void *state, const ctrl_env_t *env)
 {
@@ -105,6 +100,7 @@ static ctrl_counters_t qa_counters(const void *state)
 
 const ctrl_ops_t ctrl_q_actions_ops = {
     .name = "q:actions",
+    .iteration_ms = CTRL_Q_ITERATION_MS,
     .valid = qa_valid,
     .init = qa_init,
     .step = qa_step,

@@ -36,6 +36,12 @@ static void test_every_listed_controller_has_a_complete_ops_table(void **state)
         assert_string_equal(ops->name, names[k]);
         assert_string_equal(ctrl_name((robot_controller_t)k), names[k]);
     }
+    /* §5.5.1: the Q learners iterate every second; the others at the robot's T. */
+    assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_Q), 1000);
+    assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_Q_ACTIONS), 1000);
+    assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_MAB), 0);
+    assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_FIXED), 0);
+    assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_COUNT), 0);
 }
 
 static void test_an_unknown_controller_kind_is_refused_at_init(void **state)
