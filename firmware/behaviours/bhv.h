@@ -110,7 +110,7 @@ typedef struct bhv_ctx {
  * configuration (the types its header declares). Only `step` is required;
  * a NULL enter does nothing, a NULL exit releases the gripper if it is
  * connected, a NULL locked is never locked, a NULL roaming is always
- * roaming, a NULL blocked ignores a stall, a NULL organism is never one. */
+ * roaming, a NULL blocked ignores a stall, a NULL organism or engaged is never one. */
 typedef struct bhv_ops {
     uint32_t flags;
     void (*enter)(void *st, const void *cfg, const bhv_ctx_t *ctx);
@@ -127,6 +127,11 @@ typedef struct bhv_ops {
     /* Organism mode (Table 5.1's connection bit): physically part of a
      * line now, holding or held. NULL: never. */
     bool (*organism)(const void *st);
+    /* Committed to a joint action a learner that chooses often should let
+     * finish (a bridging line from assembly to its crossing, line.h's
+     * line_engaged). NULL: never. Not a lock: controllers choose whether
+     * to honour it (controller/q.h). */
+    bool (*engaged)(const void *st);
 } bhv_ops_t;
 
 #endif /* SWARMHH_FIRMWARE_BEHAVIOURS_BHV_H */

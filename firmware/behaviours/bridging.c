@@ -269,6 +269,7 @@ static void leave(void *st, const void *cfg, const bhv_ctx_t *ctx, bhv_output_t 
 static bool locked(const void *st) { return line_locked(st); /* §5.4.2 condition 8 */ }
 static bool roaming(const void *st) { return line_roaming(st); }
 static bool organism(const void *st) { return line_organism(st); }
+static bool engaged(const void *st) { return line_engaged(st); }
 
 static void blocked(void *st, const void *cfg, const bhv_ctx_t *ctx)
 {
@@ -283,7 +284,8 @@ const bhv_ops_t bhv_bridging_h_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_
                                        .locked = locked,
                                        .roaming = roaming,
                                        .blocked = blocked,
-                                       .organism = organism };
+                                       .organism = organism,
+                                       .engaged = engaged };
 const bhv_ops_t bhv_bridging_v_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_SELF_ASSEMBLING | BHV_FLAG_COOPERATIVE,
                                        .enter = enter_v,
                                        .step = step,
@@ -291,4 +293,5 @@ const bhv_ops_t bhv_bridging_v_ops = { .flags = BHV_FLAG_STALL_WATCH | BHV_FLAG_
                                        .locked = locked,
                                        .roaming = roaming,
                                        .blocked = blocked,
-                                       .organism = organism };
+                                       .organism = organism,
+                                       .engaged = engaged };

@@ -156,6 +156,12 @@ bool bhv_locked(const bhv_state_t *st)
     return ops != NULL && ops->locked != NULL && ops->locked(&st->u);
 }
 
+bool bhv_engaged(const bhv_state_t *st)
+{
+    const bhv_ops_t *ops = bhv_ops_of(st->id);
+    return ops != NULL && ops->engaged != NULL && ops->engaged(&st->u);
+}
+
 bool bhv_cooperative(bhv_id_t id)
 {
     const bhv_ops_t *ops = bhv_ops_of(id);

@@ -120,6 +120,10 @@ void bhv_exit(bhv_state_t *st, const bhv_config_t *cfg, const bhv_ctx_t *ctx, bh
  * over a gap, §5.4.2). */
 bool bhv_locked(const bhv_state_t *st);
 
+/* True while the heuristic is committed to a joint action (its ops'
+ * engaged, bhv.h): a bridging line assembling or crossing. */
+bool bhv_engaged(const bhv_state_t *st);
+
 /* Whether heuristic `id` is cooperative (BHV_FLAG_COOPERATIVE). */
 bool bhv_cooperative(bhv_id_t id);
 

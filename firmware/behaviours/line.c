@@ -601,6 +601,11 @@ void line_exit(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out)
 
 bool line_locked(const line_state_t *st) { return line_fsm_crossing((int8_t)st->fsm); }
 
+bool line_engaged(const line_state_t *st)
+{
+    return line_locked(st) || (!line_roaming(st) && st->crossings == 0u);
+}
+
 bool line_roaming(const line_state_t *st)
 {
     return st->fsm == LINE_SEARCH || st->fsm == LINE_BACKOFF;

@@ -210,6 +210,12 @@ void line_exit(line_state_t *st, const bhv_ctx_t *ctx, bhv_output_t *out);
 /* Condition 8: a member of the organism is over a gap (H0, H8). */
 bool line_locked(const line_state_t *st);
 
+/* Committed to a crossing (H0, H8; what a controller choosing every
+ * second should let finish, controller/q.h): out of the search, from the
+ * first approach or dock until the line has made its first crossing since
+ * the heuristic was entered, or gives up (back-off); and while locked. */
+bool line_engaged(const line_state_t *st);
+
 /* Organism mode (Table 5.1's connection bit): docked to the robot ahead,
  * or in a line that moves (its head included, which holds nobody). */
 bool line_organism(const line_state_t *st);

@@ -29,6 +29,12 @@ uint32_t ctrl_iteration_ms(robot_controller_t kind)
     return ops != NULL ? ops->iteration_ms : 0u;
 }
 
+bool ctrl_beacons(robot_controller_t kind)
+{
+    const ctrl_ops_t *ops = ctrl_ops_for(kind);
+    return ops != NULL && ops->beacons;
+}
+
 bool ctrl_valid(robot_controller_t kind, const ctrl_env_t *env)
 {
     const ctrl_ops_t *ops = ctrl_ops_for(kind);

@@ -87,6 +87,9 @@ const char *ctrl_name(robot_controller_t kind);
  * the robot's default interval or a kind outside the list. */
 uint32_t ctrl_iteration_ms(robot_controller_t kind);
 
+/* Whether robots running controller `kind` always beacon (ctrl_ops_t.beacons). */
+bool ctrl_beacons(robot_controller_t kind);
+
 /* Whether controller `kind` exists and can run with env's configuration. */
 bool ctrl_valid(robot_controller_t kind, const ctrl_env_t *env);
 

@@ -52,6 +52,7 @@ typedef struct ctrl_env {
     const sense_t *sense;         /* this tick's snapshot */
     const neighbours_t *neighbours;
     bool organism;                /* the running heuristic has the robot in a line (bhv_organism) */
+    bool engaged;                 /* ... is committed to a crossing (bhv_engaged; Q holds it) */
     ctrl_storage_t storage;       /* Q, Q_ACTIONS: the table's memory */
 } ctrl_env_t;
 
@@ -123,6 +124,11 @@ typedef struct ctrl_ops {
      * a run uses as its reward interval unless told otherwise; 0: the
      * robot's default T (Table 4.2's 40 s). */
     uint32_t iteration_ms;
+    /* The learner's state counts the robots within reach (Eq. 5.1's nr,
+     * Table 5.1's neighbour bits): every robot running it beacons its
+     * position at the robot's beacon period, whatever heuristic runs (a
+     * heuristic's own beacons, when it sends them, are those). */
+    bool beacons;
     /* Whether env's configuration can run (its heuristics implemented, its
      * set within BHV_SET_MAX and the bandit's arms). No HAL call. */
     bool (*valid)(const ctrl_env_t *env);

@@ -9,7 +9,7 @@
 
 ctrl_q_config_t ctrl_q_default_config(void)
 {
-    const ctrl_q_config_t cfg = {
+    ctrl_q_config_t cfg = {
         .table = hh_qtable_default_config(),
         .state = q_state_default_config(),
         .teaming = true,
@@ -18,7 +18,9 @@ ctrl_q_config_t ctrl_q_default_config(void)
         .advising = false,
         .advice = hh_advice_default_config(),
         .reward_scale_mps = CTRL_MAB_PERCENT_SCALE_MPS, /* Eq. 3.4 in percent, as the MAB's */
+        .hold_max_ms = 180000u, /* not in the thesis: twice a line's 60-90 s from dock to far side */
     };
+    cfg.table.q_initial = CTRL_Q_INITIAL; /* Alg. 11 line 2 gives no value: q.h */
     return cfg;
 }
 
@@ -88,8 +90,26 @@ static bhv_id_t q_init(void *state, const ctrl_env_t *env)
     return env->set->ids[q->running];
 }
 
+/* Whether the iteration ending now keeps the running heuristic (q.h's
+ * held heuristics): locked, or engaged within the hold's cap. */
+static bool held(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms)
+{
+    if (locked) {
+        return true;
+    }
+    if (env->q->hold_max_ms == 0u || !env->engaged) {
+        return false;
+    }
+    if (q->held_n > 0u && (uint32_t)(now_ms - q->held_since_ms) >= env->q->hold_max_ms) {
+        q->counters.hold_capped++;
+        return false;
+    }
+    return true;
+}
+
 /* Alg. 11 lines 11-17 and the choice of the next heuristic (lines 4-8, or
- * Alg. 12's over advice); the running one while it is locked. */
+ * Alg. 12's over advice); the running one while it is held. A stretch
+ * of held iterations and the one that ends it make one update. */
 static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
 {
     q->waiting = false;
@@ -100,10 +120,28 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
     }
     const uint16_t s = q->state;
     const uint16_t s_next = q->next_state;
-    (void)hh_qtable_update(&q->table, s, q->ran, r, s_next); /* Eq. 5.6, line 14 or 16 */
     q->counters.iterations++;
     if (n > 0u) {
         q->counters.team_updates++;
+    }
+    const bool keep = held(q, env, locked, now_ms);
+    if (keep && q->held_n == 0u) {
+        q->held_since_ms = now_ms; /* the hold's cap counts from its first kept choice */
+    }
+    q->held_sum += r;
+    q->held_n = q->held_n < UINT16_MAX ? (uint16_t)(q->held_n + 1u) : q->held_n;
+    float learnt = r;
+    if (!keep) {
+        learnt = q->held_sum / (float)q->held_n; /* r itself unless a held stretch ends here */
+        for (uint16_t k = 0u; k < q->held_n; ++k) {
+            (void)hh_qtable_update(&q->table, s, q->ran, learnt, s_next); /* Eq. 5.6, line 14 or 16 */
+        }
+        q->counters.updates++;
+        if (q->held_n > 1u) {
+            q->counters.episodes++;
+        }
+        q->held_sum = 0.0f;
+        q->held_n = 0u;
     }
 
     const bool asked = q->request.open;
@@ -111,8 +149,8 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
     bool advised = false;
     uint8_t next;
     const uint32_t word = hal_random_u32(env->hal);
-    if (locked) {
-        next = q->ran; /* §5.4.2: an organism over a gap keeps its heuristic */
+    if (keep) {
+        next = q->ran; /* §5.4.2 and q.h: a held heuristic is kept, its choice state s with it */
         q->request.open = false;
         q->counters.locked_kept++;
     } else if (asked) {
@@ -123,7 +161,9 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
     if (advised) {
         q->counters.advised++;
     }
-    q->state = s_next;
+    if (!keep) {
+        q->state = s_next;
+    }
     q->running = next;
     q->decisions++;
     const uint8_t given = q->given; /* answers given since the last iteration */
@@ -139,14 +179,14 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
                                          .heuristic = q->ran,
                                          .chosen = next,
                                          .r_u = q->r_u,
-                                         .r = r,
+                                         .r = learnt,
                                          .team = n,
                                          .members = hh_team_size(&q->team),
                                          .asked = asked,
                                          .answers = answers,
                                          .advised = advised,
                                          .given = given,
-                                         .locked = locked,
+                                         .locked = keep,
                                          .epsilon = hh_qtable_epsilon(&q->table) };
 }
 
@@ -169,7 +209,7 @@ static void q_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, flo
         wait_ms = env->q->share_window_ms;
     }
     q->request.open = false;
-    if (env->q->advising && !locked && q_state_neighbours(q->next_state) > 0u &&
+    if (env->q->advising && !locked && !(env->engaged && env->q->hold_max_ms > 0u) && q_state_neighbours(q->next_state) > 0u &&
         hh_advice_should_ask(&env->q->advice, hh_qtable_visits(&q->table, q->next_state),
                              hal_random_u32(env->hal))) {
         hh_advice_open(&q->request, &env->q->advice, q->next_state, now_ms); /* Alg. 12 lines 4-10 */
@@ -335,6 +375,7 @@ static ctrl_counters_t q_counters(const void *state)
 const ctrl_ops_t ctrl_q_ops = {
     .name = "q",
     .iteration_ms = CTRL_Q_ITERATION_MS,
+    .beacons = true, /* Table 5.1's neighbours: every robot is counted */
     .valid = q_valid,
     .init = q_init,
     .step = q_step,

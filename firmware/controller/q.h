@@ -10,9 +10,8 @@
  *   3. with advising, asks its neighbours for advice on s' (Eq. 5.7) and
  *      waits the advice layer's reply window (hh/hh_advice.h);
  *   4. updates Q(s, h) with Eq. 5.6 (hh/hh_qtable.h) and chooses the next
- *      heuristic: the running one while it is locked (an organism over a
- *      gap is not switched away, §5.4.2), else ε-greedy over the advice
- *      received (Alg. 12 line 18) or over its own Q(s', ·).
+ *      heuristic: the running one while it is held (below), else ε-greedy
+ *      over the advice received (Alg. 12 line 18) or over its own Q(s', ·).
  * Steps 2-3 wait together, at most max(share_window_ms, reply window);
  * with neither, step 4 runs at the interval's end itself. Every robot
  * running the controller with advising on answers its neighbours' requests
@@ -24,6 +23,27 @@
  * CTRL_MAB_PERCENT_SCALE_MPS): one robot earns 0-50 per 1 s iteration; the
  * thesis's team rewards of 5 robots (e.g. 35.83 per iteration, §5.5.1) are
  * on that scale.
+ *
+ * Held heuristics (§5.4.2, §5.5.1). The thesis locks an organism over a
+ * gap ("should not be allowed to change heuristic") and says that "the
+ * learning process is for learning when and where to cross gaps". At a
+ * 1 s iteration a line cannot form, let alone cross, if every member may
+ * leave it every second: a line needs 60-90 s from the first dock to the
+ * far side. So the running heuristic is also held while it is *engaged*
+ * (bhv_engaged: a bridging line from its first approach or dock until its
+ * first crossing, or until it gives up), for at most hold_max_ms (default
+ * 180 s, the spec's hold=S; 0: only the lock holds). A held stretch is one
+ * learning step (a semi-Markov reading of Eq. 5.3 and 5.6): the iterations
+ * in it make no update; when it ends, Q(s, h) for the state s the heuristic
+ * was chosen in learns from one target: r = the mean of the stretch's
+ * iteration rewards (Eq. 5.3's Σ d_u / t with t the stretch) and the state
+ * s' at its end, so the choice to bridge is credited with what the crossing
+ * led to. Eq. 5.6 is applied once per iteration of the stretch, all to that
+ * target (α's step per second is every heuristic's, and ε and N(s) count
+ * the stretch's iterations): with one step per stretch, a held heuristic
+ * would keep its initial Q for minutes while the others' moved every
+ * second (measured: with q0 = 20 bridging ran 68 % of the time on gaps). Teams share every iteration as usual; the stretch averages the
+ * team rewards. Holds ended by the cap are counted (hold_capped).
  *
  * Storage: the Q table (hh_qtable.h: 272 KiB for 8 heuristics) is not in
  * this struct. The platform provides it (ctrl_env_t.storage): one buffer
@@ -51,15 +71,19 @@ typedef struct ctrl_q_config {
     bool advising;                /* §5.3 (q:advise) */
     hh_advice_config_t advice;    /* Eq. 5.7-5.9 */
     float reward_scale_mps;       /* r_u = credited f / this (CTRL_MAB_PERCENT_SCALE_MPS) */
+    uint32_t hold_max_ms;         /* hold an engaged heuristic at most this long (0: never) */
 } ctrl_q_config_t;
 
 typedef struct ctrl_q_counters {
-    uint32_t iterations;          /* Q updates */
-    uint32_t team_updates;        /* ... of them with at least one teammate's share */
+    uint32_t iterations;          /* iterations ended (1 s each) */
+    uint32_t updates;             /* learning steps: one per iteration not held, one per held stretch */
+    uint32_t team_updates;        /* iterations with at least one teammate's share averaged */
     uint32_t asked;               /* advice requests sent */
     uint32_t advised;             /* choices made over received advice */
     uint32_t answered;            /* answers given to other robots */
-    uint32_t locked_kept;         /* iterations the running heuristic was locked */
+    uint32_t locked_kept;         /* iterations the running heuristic was kept (held) */
+    uint32_t episodes;            /* held episodes ended (each one update over its iterations) */
+    uint32_t hold_capped;         /* ... of them ended by hold_max_ms while still engaged */
 } ctrl_q_counters_t;
 
 typedef struct ctrl_q {
@@ -76,11 +100,26 @@ typedef struct ctrl_q {
     bool shared;                  /* ... a SHARE went out */
     uint16_t self;
     uint8_t given;                /* answers given since the last iteration */
+    float held_sum;               /* the held episode so far: Σ r over its iterations ... */
+    uint16_t held_n;              /* ... how many (0: none held) ... */
+    uint32_t held_since_ms;       /* ... and when its first iteration began */
     uint32_t rx_refused;
     uint32_t tx_failed;
     uint32_t decisions;           /* choices made at iterations' ends */
     ctrl_q_counters_t counters;
 } ctrl_q_t;
+
+/* Every Q's initial value (Alg. 11 line 2: "Initialise Q", no value), in
+ * the reward's percent units: about half the discounted value of a
+ * mediocre heuristic (a median r_u of ~12 per iteration on a fresh
+ * surface, 12 / (1 − γ) ≈ 40). With Q = 0, α = 0.01 and r ≥ 0, Q(s, h)
+ * grows as 1 − 0.99^n with the n tries of h in s, so the first heuristic
+ * tried in a state stays greedy there (75 % of greedy choices, measured);
+ * from 20, a heuristic that earns less than its start falls below the
+ * untried ones. Chosen by pilot runs on seeds outside the campaigns'
+ * (docs/ch5: 0, 10, 20, 40 on empty and gaps; 20 was best or within a few
+ * percent of it on both), as Table 5.2's values were (§5.5). */
+#define CTRL_Q_INITIAL 20.0f
 
 /* §5.5.1: "each time interval is 1 second" (the Q learners' iteration,
  * ctrl_ops_t.iteration_ms). */

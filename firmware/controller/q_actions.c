@@ -101,6 +101,7 @@ static ctrl_counters_t qa_counters(const void *state)
 const ctrl_ops_t ctrl_q_actions_ops = {
     .name = "q:actions",
     .iteration_ms = CTRL_Q_ITERATION_MS,
+    .beacons = true, /* Table 5.1's neighbours: every robot is counted */
     .valid = qa_valid,
     .init = qa_init,
     .step = qa_step,

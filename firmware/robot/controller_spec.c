@@ -749,6 +749,8 @@ static bool parse_mab(const char *options, spec_fields_t *f, spec_text_t *why)
 #define SPEC_Q_Q0 "q0="
 #define SPEC_Q_DECAY_SUB "decay=sub"
 #define SPEC_Q_DECAY_MUL "decay=mul"
+#define SPEC_Q_HOLD "hold="
+#define SPEC_Q_HOLD_MAX_S 1000.0f  /* longer than any line's assembly and crossing; within format_decimal_upto's range */
 
 /* "q: 'OPT': WHAT must be a number in [LO, HI]" style messages. */
 static void text_q_bad(spec_text_t *why, const char *opt, size_t n, const char *what)
@@ -790,6 +792,7 @@ enum {
     Q_HAVE_EPSILON,
     Q_HAVE_Q0,
     Q_HAVE_DECAY,
+    Q_HAVE_HOLD,
     Q_HAVE_SET,
     Q_HAVE_COUNT
 };
@@ -815,6 +818,8 @@ static bool parse_q_option(const char *opt, size_t n, spec_fields_t *f, bool hav
         kind = Q_HAVE_Q0;
     } else if (token_is(opt, n, SPEC_Q_DECAY_SUB) || token_is(opt, n, SPEC_Q_DECAY_MUL)) {
         kind = Q_HAVE_DECAY;
+    } else if (has_prefix(opt, n, SPEC_Q_HOLD)) {
+        kind = Q_HAVE_HOLD;
     }
     if (have[kind]) {
         text_str(why, "q: '");
@@ -859,6 +864,23 @@ static bool parse_q_option(const char *opt, size_t n, spec_fields_t *f, bool hav
     case Q_HAVE_DECAY:
         t->decay = token_is(opt, n, SPEC_Q_DECAY_SUB) ? HH_QTABLE_DECAY_SUBTRACTIVE : HH_QTABLE_DECAY_MULTIPLICATIVE;
         return true;
+    case Q_HAVE_HOLD: {
+        float s = 0.0f;
+        if (!q_decimal(opt, n, SPEC_Q_HOLD, 0.0f, SPEC_Q_HOLD_MAX_S, false,
+                       "hold (the longest hold of an engaged heuristic, in seconds; 0: none) must be a whole "
+                       "number in [0, 1000]",
+                       &s, why)) {
+            return false;
+        }
+        if (s != (float)(uint32_t)s) {
+            text_q_bad(why, opt, n,
+                       "hold (the longest hold of an engaged heuristic, in seconds; 0: none) must be a whole "
+                       "number in [0, 1000]");
+            return false;
+        }
+        f->q.hold_max_ms = (uint32_t)s * 1000u;
+        return true;
+    }
     default:
         break;
     }
@@ -872,7 +894,7 @@ static bool parse_q_option(const char *opt, size_t n, spec_fields_t *f, bool hav
     if (!ok) {
         text_str(why, "q: '");
         text_mem(why, opt, n);
-        text_str(why, "' is not actions, advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub or a "
+        text_str(why, "' is not actions, advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub, hold=S or a "
                       "heuristic set (" SPEC_SET_FORMS ")");
         if (memchr(opt, ',', n) != NULL) {
             text_set_problem(why, opt, n);
@@ -903,6 +925,11 @@ static bool finish_q_actions(const bool have[Q_HAVE_COUNT], const bhv_set_t *cal
     if (have[Q_HAVE_ADVISE]) {
         text_str(why, "q:actions: advise is importance advising over heuristics (§5.3); the learner over actions "
                       "(Alg. 10) has none");
+        return false;
+    }
+    if (have[Q_HAVE_HOLD]) {
+        text_str(why, "q:actions: hold keeps an engaged heuristic (a bridging line); the learner over actions "
+                      "runs no heuristic to hold");
         return false;
     }
     if (have[Q_HAVE_ALONE]) {
@@ -1067,6 +1094,13 @@ static bool format_q(spec_text_t *t, const robot_config_t *cfg, bool actions)
     }
     if (ok && qt->decay == HH_QTABLE_DECAY_SUBTRACTIVE) {
         text_str(t, ":" SPEC_Q_DECAY_SUB);
+    }
+    if (ok && !actions && q->hold_max_ms != d.hold_max_ms) {
+        if (q->hold_max_ms % 1000u != 0u || q->hold_max_ms > (uint32_t)SPEC_Q_HOLD_MAX_S * 1000u) {
+            return false;
+        }
+        text_str(t, ":" SPEC_Q_HOLD);
+        ok = format_decimal_upto(t, (float)(q->hold_max_ms / 1000u), SPEC_Q_HOLD_MAX_S);
     }
     if (ok && !actions && !q->teaming) {
         text_str(t, ":" SPEC_Q_ALONE);

@@ -56,6 +56,12 @@
  *                     q0=X                   every Q's initial value, in
  *                                            [0, 1000] (default 0)
  *                     decay=mul|sub          ε's schedule (hh_qtable.h)
+ *                     hold=S                 hold an engaged heuristic (a
+ *                                            bridging line assembling) at
+ *                                            most S whole seconds, in
+ *                                            [0, 1000]; 0: only the lock
+ *                                            holds (controller/q.h;
+ *                                            default 180)
  *                   in any order, each at most once; the rest Table 5.2.
  *                   The iteration is the robot's reward interval
  *                   (reward.interval_ms), which the spec leaves as the
@@ -64,7 +70,7 @@
  *                   §5.1 (Alg. 10, controller/q_actions.h): the action bins
  *                   of Eq. 5.2 (behaviours/action.h) instead of a set; OPT
  *                   is alpha=A, gamma=G, epsilon=E, q0=X or decay=mul|sub
- *                   as for q ("actions" may stand among them; canonically
+ *                   as for q (hold is refused) ("actions" may stand among them; canonically
  *                   it comes first). A SET, advise and alone are refused:
  *                   there are no heuristics, no teams and no advice over
  *                   actions. The set keeps the caller's value (not read).

@@ -51,7 +51,9 @@ static float credited_f_mps(const reward_t *r, const reward_config_t *cfg, const
 {
     const uint32_t since_ms = (uint32_t)(done->end_ms - r->credit_start_ms);
     const uint32_t interval_ms = cfg->interval_ms;
-    if (r->credit_start_ms == 0u || since_ms >= interval_ms || since_ms < cfg->credit_min_ms) {
+    /* at most an eighth of the interval: a 1 s iteration credits a switch 150 ms in */
+    const uint32_t min_ms = cfg->credit_min_ms < interval_ms / 8u ? cfg->credit_min_ms : interval_ms / 8u;
+    if (r->credit_start_ms == 0u || since_ms >= interval_ms || since_ms < min_ms) {
         return done->f_mps;
     }
     const float total_ld_m = done->f_mps * (float)interval_ms * 0.001f;

@@ -89,7 +89,9 @@ typedef struct reward_config {
     float check_slack_m;
     /* Not in the thesis: a heuristic that ran less than this of an interval
      * is not scored on that part alone (too short to say anything); it is
-     * credited with the whole interval's f. */
+     * credited with the whole interval's f. The bound used is the least of
+     * this and an eighth of interval_ms (5 s at T = 40 s, 125 ms at the Q
+     * learners' 1 s). */
     uint32_t credit_min_ms;
 } reward_config_t;
 

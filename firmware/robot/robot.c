@@ -179,6 +179,7 @@ static ctrl_env_t make_ctrl_env(robot_t *robot, const sense_t *s)
                              .sense = s,
                              .neighbours = &robot->neighbours,
                              .organism = bhv_organism(&robot->bhv),
+                             .engaged = bhv_engaged(&robot->bhv),
                              .storage = robot->storage };
     return env;
 }
@@ -324,7 +325,7 @@ void robot_step(robot_t *robot)
     if (out.send_control) {
         send_control(robot, &out.control);
     }
-    if (out.beacon) {
+    if (out.beacon || ctrl_beacons(cfg->controller)) {
         send_beacon(robot, &s, out.beacon_state);
     }
 
@@ -357,6 +358,7 @@ void robot_step(robot_t *robot)
         robot->last_interval = done;
         telemetry_interval_reward(hal, &done);
         env.organism = bhv_organism(&robot->bhv); /* after this tick's step: the state s' */
+        env.engaged = bhv_engaged(&robot->bhv);
         /* A decision point (T, Table 4.2), with the reward credited to the
          * heuristic that ran; a locked heuristic (an organism over a gap) is
          * kept until it unlocks. */

@@ -1,8 +1,8 @@
 // SIL: the Q controller over heuristics (§5.2, §5.3) through the real
-// firmware: on `gaps` it comes to choose a self-assembling heuristic more
-// often where its gap bits are set than elsewhere, without falls (its robots
-// do not yet cross: docs/ch5); teamed robots learn from the average of their teammates' local
-// rewards, exactly; advising makes a robot meet fewer states alone.
+// firmware: on `gaps` its robots cross to other surfaces, without falls,
+// when a bridging line is held from assembly to crossing and not without;
+// teamed robots learn from the average of their teammates' local rewards,
+// exactly; advising makes a robot meet fewer states alone.
 #include "sil_support.hpp"
 
 #include <set>
@@ -26,13 +26,6 @@ struct QLog final : RunObserver {
     }
 };
 
-bool self_assembling(int h) { return h == BHV_BRIDGING_H || h == BHV_BRIDGING_V || h == BHV_SWEEPING; }
-
-bool gap_bits(int16_t s)
-{
-    return (s & (1 << Q_STATE_GAP_FRONT)) != 0 || (s & (1 << Q_STATE_GAP_BACK)) != 0;
-}
-
 SimConfig q_config(const std::string &preset, const std::string &controller, double seconds, uint64_t seed)
 {
     SimConfig c = quiet_config(preset, 5, seconds, seed);
@@ -44,46 +37,39 @@ SimConfig q_config(const std::string &preset, const std::string &controller, dou
 }  // namespace
 
 // §5.5.1: "the learning process is for learning when and where to cross
-// gaps". Late in a run, the robots choose a self-assembling heuristic more
-// often in states whose gap bits are set than in states without, and more
-// than the set's share of them (2 of Table 7.2's 8), without falling. They
-// do not yet reach another surface in this run (nor in 14,700 s on the
-// preset: docs/ch5 has the measurement); the test prints the farthest
-// surface reached.
-static void test_on_gaps_q_prefers_self_assembly_at_gaps_without_falls(void **state)
+// gaps". With the hold (controller/q.h: a bridging line is kept from its
+// assembly to its crossing and learnt as one step), the Q robots on `gaps`
+// cross to other surfaces within 3000 s, without falls; with hold=0 (only
+// the lock over a gap holds, every member re-decides every second) no line
+// gets across in the same run. The test prints the surfaces reached, the
+// held stretches and how many ended at the cap.
+static void test_on_gaps_q_lines_cross_only_when_held(void **state)
 {
     (void)state;
-    Simulation s(q_config("gaps", "q", 3000.0, 3));
-    QLog log;
-    s.add_observer(&log);
-    int max_surface = 0;
-    while (s.time_s() < 3000.0 - 1e-9) {
-        s.tick();
-        for (int i = 0; i < s.robot_count(); ++i)
-            max_surface = std::max(max_surface, s.layout().surface_index(s.robot(i).pose().p));
-    }
-    int gap_n = 0, gap_sa = 0, plain_n = 0, plain_sa = 0;
-    for (const auto &its : log.by_robot) {
-        for (const auto &it : its) {
-            if (it.time_ms < 1500000) continue;  // the second half
-            const bool sa = self_assembling(it.chosen);
-            if (gap_bits(it.next_state)) {
-                gap_n++;
-                gap_sa += sa ? 1 : 0;
-            } else {
-                plain_n++;
-                plain_sa += sa ? 1 : 0;
-            }
+    int reached[2] = {0, 0};
+    for (int v = 0; v < 2; ++v) {
+        Simulation s(q_config("gaps", v == 0 ? "q" : "q:hold=0", 3000.0, 3));
+        std::set<int> surfaces;
+        while (s.time_s() < 3000.0 - 1e-9) {
+            s.tick();
+            for (int i = 0; i < s.robot_count(); ++i) surfaces.insert(s.layout().surface_index(s.robot(i).pose().p));
         }
+        uint32_t episodes = 0, capped = 0, kept = 0;
+        for (int i = 0; i < s.robot_count(); ++i) {
+            const ctrl_q_counters_t c = ctrl_q_counts(&s.robot(i).firmware()->ctrl.state.q);
+            episodes += c.episodes;
+            capped += c.hold_capped;
+            kept += c.locked_kept;
+        }
+        reached[v] = static_cast<int>(surfaces.size());
+        print_message("%s: surfaces reached %d; held stretches %u (%u at the cap), held iterations %u; falls %d\n",
+                      v == 0 ? "q" : "q:hold=0", reached[v], episodes, capped, kept, s.falls());
+        assert_int_equal(s.falls(), 0);
+        if (v == 0) assert_true(episodes > 0u);
+        else assert_int_equal(episodes, 0);  // no line got to a lock: nothing held
     }
-    const double at_gaps = static_cast<double>(gap_sa) / std::max(1, gap_n);
-    const double elsewhere = static_cast<double>(plain_sa) / std::max(1, plain_n);
-    print_message("gap states %d: self-assembling %.3f; other states %d: %.3f; farthest surface %d; falls %d\n",
-                  gap_n, at_gaps, plain_n, elsewhere, max_surface, s.falls());
-    assert_true(gap_n >= 100);
-    assert_true(at_gaps > elsewhere);
-    assert_true(at_gaps > 2.0 / 8.0);
-    assert_int_equal(s.falls(), 0);
+    assert_true(reached[0] >= 3);
+    assert_int_equal(reached[1], 1);
 }
 
 // Alg. 11 line 13: a robot that learnt from a team average of n teammates
@@ -100,8 +86,16 @@ static void test_team_updates_use_the_average_of_teammates_rewards(void **state)
     run_until(s, 1500.0);
     int checked = 0, matched = 0;
     const size_t n_robots = log.by_robot.size();
+    int stretches = 0;
     for (size_t i = 0; i < n_robots; ++i) {
+        bool after_hold = false;
         for (const auto &it : log.by_robot[i]) {
+            if (after_hold) {  // the end of a held stretch learns its mean (checked in test_q.c)
+                after_hold = it.locked != 0;
+                stretches++;
+                continue;
+            }
+            after_hold = it.locked != 0;
             if (it.team <= 0) {
                 assert_true(it.reward == it.reward_local);
                 continue;
@@ -131,7 +125,9 @@ static void test_team_updates_use_the_average_of_teammates_rewards(void **state)
             matched += found ? 1 : 0;
         }
     }
-    print_message("team updates %d, matching an average of teammates' local rewards %d\n", checked, matched);
+    print_message("team updates %d, matching an average of teammates' local rewards %d (%d iterations in or ending "
+                  "held stretches not checked)\n",
+                  checked, matched, stretches);
     assert_true(checked >= 50);
     assert_int_equal(matched, checked);
 }
@@ -181,7 +177,10 @@ static void test_new_robots_join_experienced_ones_without_falls(void **state)
         run_until(learn, 1200.0);
         for (int i = 0; i < learn.robot_count(); ++i) {
             blobs.push_back(learn.policy(i));
-            learnt.push_back(hh_qtable_iterations(&learn.robot(i).firmware()->ctrl.state.q.table));
+            const ctrl_q_t &q = learn.robot(i).firmware()->ctrl.state.q;
+            learnt.push_back(hh_qtable_iterations(&q.table));
+            assert_int_equal(learnt.back(), ctrl_q_counts(&q).updates);  // one per update (held stretches: one)
+            assert_true(learnt.back() >= 300u);
         }
     }
     SimConfig c = q_config("empty", "q:advise", 600.0, 8);
@@ -192,7 +191,6 @@ static void test_new_robots_join_experienced_ones_without_falls(void **state)
         assert_int_equal(join.load_policy(i, blobs[static_cast<size_t>(i)]), HH_POLICY_OK);
         const hh_qtable_t &t = join.robot(i).firmware()->ctrl.state.q.table;
         assert_int_equal(hh_qtable_iterations(&t), learnt[static_cast<size_t>(i)]);  // its progress came along
-        assert_true(learnt[static_cast<size_t>(i)] >= 1190u);
         assert_true(hh_qtable_epsilon(&t) < 0.5f);
     }
     assert_int_equal(hh_qtable_iterations(&join.robot(7).firmware()->ctrl.state.q.table), 0u);
@@ -222,7 +220,7 @@ static void test_new_robots_join_experienced_ones_without_falls(void **state)
 int main()
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_on_gaps_q_prefers_self_assembly_at_gaps_without_falls),
+        cmocka_unit_test(test_on_gaps_q_lines_cross_only_when_held),
         cmocka_unit_test(test_team_updates_use_the_average_of_teammates_rewards),
         cmocka_unit_test(test_advising_lowers_the_states_a_robot_meets_alone),
         cmocka_unit_test(test_new_robots_join_experienced_ones_without_falls),

@@ -198,6 +198,33 @@ static void test_beacon_state_encodes_and_decodes_every_bit(void **state)
 /* Waiting its turn to dock (docking has its own bounds) does not count as
  * standing on the spot: a docker that waited 100 s and then docks must not
  * give up on its first docked tick. */
+/* Engaged (line.h): out of the search until the first crossing since the
+ * heuristic was entered, or while crossing; not searching, not backing off. */
+static void test_engaged_is_assembly_up_to_the_first_crossing(void **state)
+{
+    (void)state;
+    fx_t f;
+    setup(&f, LINE_ALONG_X, -1.0f);
+    assert_false(line_engaged(&f.st)); /* searching alone */
+    const line_fsm_t assembling[] = { LINE_HEAD, LINE_HEAD_READY, LINE_DOCKING, LINE_DOCKED, LINE_MOVE_FWD,
+                                      LINE_MOVE_BACK };
+    for (size_t i = 0; i < sizeof assembling / sizeof assembling[0]; ++i) {
+        f.st.fsm = assembling[i];
+        assert_true(line_engaged(&f.st));
+    }
+    f.st.fsm = LINE_BACKOFF;
+    assert_false(line_engaged(&f.st)); /* gave up */
+    f.st.fsm = LINE_CROSS_FWD;
+    f.st.crossings = 1u;
+    assert_true(line_engaged(&f.st)); /* crossing: locked */
+    f.st.fsm = LINE_MOVE_FWD;
+    assert_false(line_engaged(&f.st)); /* across: the commitment is kept */
+    const bhv_ctx_t c = bhv_test_ctx(&f.ctx, BHV_SWEEPING);
+    line_enter(&f.st, LINE_ALONG_X, -1.0f, &c);
+    f.st.fsm = LINE_DOCKED;
+    assert_true(line_engaged(&f.st)); /* a new entry starts a new commitment */
+}
+
 static void test_waiting_to_dock_does_not_count_as_standing(void **state)
 {
     (void)state;
@@ -223,6 +250,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_defaults_and_headings),
         cmocka_unit_test(test_beacon_state_encodes_and_decodes_every_bit),
+        cmocka_unit_test(test_engaged_is_assembly_up_to_the_first_crossing),
         cmocka_unit_test(test_waiting_to_dock_does_not_count_as_standing),
         cmocka_unit_test(test_mirrored_the_head_has_the_greatest_coordinate_and_ranks_count_down),
         cmocka_unit_test(test_other_heuristics_and_backing_off_robots_are_not_groupmates),

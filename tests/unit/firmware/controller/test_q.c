@@ -1,7 +1,8 @@
 /* Tests for firmware/controller/q.c: the Q controller through the seam on
  * the fake HAL — it refuses to run without table storage; an iteration
  * alone updates Q(s, h) with Eq. 5.6 from r_u in percent units and chooses
- * for s'; a locked heuristic is kept; three robots on cooperative
+ * for s'; a locked or engaged heuristic is held and its stretch learnt as
+ * one step, within the hold's cap; three robots on cooperative
  * heuristics shake hands over the radio and learn from the team average;
  * advising asks for a new state and chooses over an adviser's answer. */
 #include <stdarg.h>
@@ -28,6 +29,7 @@ typedef struct bot {
     uint16_t seq;
     ctrl_answer_t last;
     bhv_id_t running;
+    bool engaged;                 /* what env says of the running heuristic (bhv_engaged) */
 } bot_t;
 
 /* Every robot's table: static, they are large. */
@@ -61,6 +63,7 @@ static ctrl_env_t env_of(bot_t *b, unsigned i, bool with_storage)
                              .sense = &b->sense,
                              .neighbours = &b->nb,
                              .organism = false,
+                             .engaged = b->engaged,
                              .storage = with_storage ? st : none };
     return env;
 }
@@ -169,28 +172,116 @@ static void test_an_iteration_alone_is_eq_5_6_on_r_u_in_percent(void **state)
     assert_true(fabsf(it->r_u - 7.0f) < 1e-4f);
     assert_true(it->r == it->r_u);
     assert_int_equal(it->team, 0);
-    /* Eq. 5.6 from Q = 0: (1 − α)·0 + α (7 + γ·0) = 0.07. */
-    assert_true(fabsf(hh_qtable_q(&q->table, s0, (uint8_t)h) - 0.07f) < 1e-6f);
+    /* Eq. 5.6 from the initial Q0 = 20 (q.h), s' unvisited (max Q = Q0):
+     * (1 − α)·20 + α (7 + γ·20) = 19.8 + 0.21 = 20.01. */
+    assert_true(CTRL_Q_INITIAL == 20.0f);
+    assert_true(fabsf(hh_qtable_q(&q->table, s0, (uint8_t)h) - 20.01f) < 1e-4f);
     assert_int_equal(hh_qtable_visits(&q->table, s0), 1);
     assert_int_equal(q->state, it->next_state);
     assert_int_equal(b->running, b->set.ids[it->chosen]);
     assert_int_equal(ctrl_counters_of(&b->c).decisions, 1);
 }
 
-static void test_a_locked_heuristic_is_kept_but_still_learnt(void **state)
+/* A held stretch (q.h): 20 locked iterations make no update; the one that
+ * ends it updates Q(s, h), for the state the heuristic was chosen in, once
+ * per iteration toward one target: the mean of the stretch's 21 rewards
+ * and the state at its end. */
+static void test_a_locked_heuristic_is_kept_and_its_stretch_learnt_as_one_step(void **state)
 {
     (void)state;
     setup(0u, no_teaming);
     bot_t *b = &g_bots[0];
+    const ctrl_q_t *q = &b->c.state.q;
+    const uint16_t s0 = q->state;
     const bhv_id_t ran = b->running;
+    const uint8_t h = (uint8_t)bhv_set_index_of(&b->set, ran);
     for (uint32_t k = 1u; k <= 20u; ++k) {
         b->fake.now_ms = 1000u * k;
-        interval_end(0u, 0.1f, true);
+        interval_end(0u, 0.01f * (float)k, true); /* r_u = k */
+        assert_int_equal(b->running, ran);
+        assert_true(b->last.iteration.locked);
+        assert_true(fabsf(b->last.iteration.r - (float)k) < 1e-4f); /* this iteration's r, not yet learnt */
+        assert_true(hh_qtable_q(&q->table, s0, h) == CTRL_Q_INITIAL);
+        assert_int_equal(hh_qtable_visits(&q->table, s0), 0);
+        assert_int_equal(q->state, s0);
+    }
+    b->fake.dirt[HAL_DIRT_FRONT] = 0.9f; /* the stretch ends in another state */
+    b->fake.now_ms = 21000u;
+    interval_end(0u, 0.21f, false);
+    const ctrl_iteration_t *it = &b->last.iteration;
+    assert_false(it->locked);
+    assert_int_equal(it->state, s0);
+    assert_int_equal(it->next_state, s0 | (1u << Q_STATE_DIRT_FRONT));
+    assert_true(fabsf(it->r - 11.0f) < 1e-4f); /* (1 + ... + 21) / 21 */
+    /* Eq. 5.6 21 times from Q0 = 20 to the target 11 + γ·max Q(s', ·) =
+     * 11 + 0.7·20 = 25 (s' unvisited): 25 + (20 − 25)·(1 − α)^21. */
+    const float want = 25.0f - 5.0f * powf(0.99f, 21.0f);
+    assert_true(fabsf(hh_qtable_q(&q->table, s0, h) - want) < 1e-4f);
+    assert_int_equal(hh_qtable_visits(&q->table, s0), 21);
+    assert_int_equal(hh_qtable_iterations(&q->table), 21);
+    const ctrl_q_counters_t c = ctrl_q_counts(q);
+    assert_int_equal(c.iterations, 21);
+    assert_int_equal(c.updates, 1);
+    assert_int_equal(c.episodes, 1);
+    assert_int_equal(c.locked_kept, 20);
+    assert_int_equal(c.hold_capped, 0);
+}
+
+static void hold_5_s(ctrl_q_config_t *c)
+{
+    c->teaming = false;
+    c->hold_max_ms = 5000u;
+}
+
+static void hold_off(ctrl_q_config_t *c)
+{
+    c->teaming = false;
+    c->hold_max_ms = 0u;
+}
+
+/* An engaged heuristic (a line assembling) is held from its first kept
+ * choice for at most hold_max_ms; the cap ends the stretch and is counted. */
+static void test_an_engaged_heuristic_is_held_up_to_the_cap(void **state)
+{
+    (void)state;
+    setup(0u, hold_5_s);
+    bot_t *b = &g_bots[0];
+    const ctrl_q_t *q = &b->c.state.q;
+    const bhv_id_t ran = b->running;
+    b->engaged = true;
+    for (uint32_t k = 1u; k <= 5u; ++k) { /* kept at 1 s, ..., 5 s: 4 s since the first kept choice */
+        b->fake.now_ms = 1000u * k;
+        interval_end(0u, 0.05f, false);
         assert_int_equal(b->running, ran);
         assert_true(b->last.iteration.locked);
     }
-    assert_int_equal(b->c.state.q.counters.locked_kept, 20);
-    assert_int_equal(b->c.state.q.counters.iterations, 20);
+    assert_int_equal(ctrl_q_counts(q).updates, 0);
+    b->fake.now_ms = 6000u; /* 5 s since the first kept choice: the cap */
+    interval_end(0u, 0.05f, false);
+    assert_false(b->last.iteration.locked);
+    const ctrl_q_counters_t c = ctrl_q_counts(q);
+    assert_int_equal(c.updates, 1);
+    assert_int_equal(c.episodes, 1);
+    assert_int_equal(c.hold_capped, 1);
+    assert_int_equal(c.locked_kept, 5);
+}
+
+/* hold=0: engaged is not held; every iteration is an update. */
+static void test_hold_0_holds_only_the_lock(void **state)
+{
+    (void)state;
+    setup(0u, hold_off);
+    bot_t *b = &g_bots[0];
+    b->engaged = true;
+    for (uint32_t k = 1u; k <= 10u; ++k) {
+        b->fake.now_ms = 1000u * k;
+        interval_end(0u, 0.05f, false);
+        assert_false(b->last.iteration.locked);
+    }
+    const ctrl_q_counters_t c = ctrl_q_counts(&b->c.state.q);
+    assert_int_equal(c.updates, 10);
+    assert_int_equal(c.locked_kept, 0);
+    assert_int_equal(c.episodes, 0);
 }
 
 /* Three robots on the same cooperative heuristic (bridging_h), ε = 0 and
@@ -354,7 +445,9 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_without_storage_the_controller_is_not_valid),
         cmocka_unit_test(test_an_iteration_alone_is_eq_5_6_on_r_u_in_percent),
-        cmocka_unit_test(test_a_locked_heuristic_is_kept_but_still_learnt),
+        cmocka_unit_test(test_a_locked_heuristic_is_kept_and_its_stretch_learnt_as_one_step),
+        cmocka_unit_test(test_an_engaged_heuristic_is_held_up_to_the_cap),
+        cmocka_unit_test(test_hold_0_holds_only_the_lock),
         cmocka_unit_test(test_three_cooperative_robots_team_up_and_learn_from_the_average),
         cmocka_unit_test(test_a_new_state_asks_and_the_advisers_answer_is_followed),
         cmocka_unit_test(test_a_lost_request_times_out_to_the_robots_own_choice),

@@ -178,7 +178,8 @@ static void test_each_iteration_is_eq_5_5_for_the_action_that_ran(void **state)
     assert_true(fabsf(it->r_u - 7.0f) < 1e-4f && it->r == it->r_u);
     assert_int_equal(it->team, 0);
     assert_false(it->asked);
-    assert_true(fabsf(hh_qtable_q(&q->table, s0, a0) - 0.07f) < 1e-6f);
+    /* Eq. 5.5 from Q0 = 20 (controller/q.h), s1 unvisited: 0.99·20 + 0.01 (7 + 0.7·20). */
+    assert_true(fabsf(hh_qtable_q(&q->table, s0, a0) - 20.01f) < 1e-4f);
     assert_int_equal(hh_qtable_visits(&q->table, s0), 1);
     assert_true(b->last.act && b->last.apply && b->last.next == BHV_ACTION);
     assert_int_equal(b->last.action, it->chosen);
@@ -191,9 +192,10 @@ static void test_each_iteration_is_eq_5_5_for_the_action_that_ran(void **state)
     assert_int_equal(b->last.iteration.iteration, 1);
     assert_int_equal(b->last.iteration.state, s1);
     assert_int_equal(b->last.iteration.heuristic, a1);
-    const float expected = 0.01f * (3.0f + 0.7f * hh_qtable_max(&q->table, s0)); /* max is Q(s0, a0) = 0.07 */
-    assert_true(fabsf(hh_qtable_q(&q->table, s1, a1) - expected) < 1e-6f);
-    assert_true(fabsf(expected - 0.03049f) < 1e-6f); /* γ's share, not α r alone */
+    /* max Q(s0, ·) is Q(s0, a0) = 20.01, above the untouched 20 */
+    const float expected = 0.99f * 20.0f + 0.01f * (3.0f + 0.7f * hh_qtable_max(&q->table, s0));
+    assert_true(fabsf(hh_qtable_q(&q->table, s1, a1) - expected) < 1e-4f);
+    assert_true(fabsf(expected - (19.8f + 0.01f * (3.0f + 0.7f * 20.01f))) < 1e-4f); /* γ's share, not α r alone */
     assert_int_equal(ctrl_counters_of(&b->c).decisions, 2);
 }
 

@@ -649,6 +649,20 @@ static void test_q_options_in_any_order_and_back(void **state)
     expect_format(&cfg, "q:8:alpha=0.01:gamma=0.7:epsilon=0.5:q0=999.5");
     assert_int_equal(parse("q:9:reward=gps", &cfg, why), CONTROLLER_SPEC_OK);
     expect_format(&cfg, "q:9:alpha=0.01:gamma=0.7:epsilon=0.5:reward=gps");
+    /* The hold (controller/q.h): whole seconds, default 180 (not written), 0 off. */
+    assert_int_equal(parse("q", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.q.hold_max_ms, 180000);
+    assert_int_equal(parse("q:hold=60:alone", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.q.hold_max_ms, 60000);
+    expect_format(&cfg, "q:8:alpha=0.01:gamma=0.7:epsilon=0.5:hold=60:alone");
+    assert_int_equal(parse("q:8:alpha=0.01:gamma=0.7:epsilon=0.5:hold=60:alone", &again, why), CONTROLLER_SPEC_OK);
+    assert_same_spec_fields(&cfg, &again);
+    assert_int_equal(parse("q:hold=0", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.q.hold_max_ms, 0);
+    expect_format(&cfg, "q:8:alpha=0.01:gamma=0.7:epsilon=0.5:hold=0");
+    cfg.q.hold_max_ms = 1500u; /* not whole seconds: no spec for it */
+    char text[CONTROLLER_SPEC_TEXT_MAX];
+    assert_false(controller_spec_format(&cfg, text, sizeof text));
 }
 
 static void test_q_errors_name_the_option(void **state)
@@ -660,9 +674,14 @@ static void test_q_errors_name_the_option(void **state)
     expect_error("q:epsilon=x", "q: 'epsilon=x': epsilon (the initial exploration factor) must be a number in [0, 1]");
     expect_error("q:q0=1001", "q: 'q0=1001': q0 (every Q's initial value, in the reward's unit) must be a number in [0, 1000]");
     expect_error("q:advise:advise", "q: 'advise' is given twice (or a second heuristic set)");
+#define HOLD_MSG "hold (the longest hold of an engaged heuristic, in seconds; 0: none) must be a whole number in [0, 1000]"
+    expect_error("q:hold=1001", "q: 'hold=1001': " HOLD_MSG);
+    expect_error("q:hold=1.5", "q: 'hold=1.5': " HOLD_MSG);
+    expect_error("q:hold=", "q: 'hold=': " HOLD_MSG);
+    expect_error("q:hold=5:hold=6", "q: 'hold=6' is given twice (or a second heuristic set)");
     expect_error("q:circlng",
-                 "q: 'circlng' is not actions, advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub or a "
-                 "heuristic set (9, 8, 5 or a comma list of names) (did you mean the heuristic 'circling'?)");
+                 "q: 'circlng' is not actions, advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub, hold=S "
+                 "or a heuristic set (9, 8, 5 or a comma list of names) (did you mean the heuristic 'circling'?)");
 }
 
 /* q:actions: Table 5.2 over the action bins; the set stays the caller's,
@@ -712,6 +731,8 @@ static void test_q_actions_refuses_what_does_not_apply_and_the_primitive_is_no_h
     expect_error("q:actions:8", set_msg);
     expect_error("q:exploring,circling:actions", set_msg);
     expect_error("q:actions:actions", "q: 'actions' is given twice (or a second heuristic set)");
+    expect_error("q:actions:hold=10", "q:actions: hold keeps an engaged heuristic (a bridging line); the learner over "
+                                      "actions runs no heuristic to hold");
     expect_error("q:actions:gamma=1", "q: 'gamma=1': gamma (the discount factor) must be a number in [0, 1)");
 #define PRIMITIVE "'action' is no heuristic: it runs the action a q:actions controller chooses (use q:actions)"
     expect_error("fixed:action", "fixed: " PRIMITIVE);
@@ -719,7 +740,7 @@ static void test_q_actions_refuses_what_does_not_apply_and_the_primitive_is_no_h
                  "'exploring,action' is not a heuristic set (9, 8, 5 or a comma list of names): " PRIMITIVE);
     expect_error("random:action", "'action' is not a heuristic set (9, 8, 5 or a comma list of names): " PRIMITIVE);
     expect_error("q:action", "q: 'action' is not actions, advise, alone, alpha=A, gamma=G, epsilon=E, q0=X, "
-                             "decay=mul|sub or a heuristic set (9, 8, 5 or a comma list of names): " PRIMITIVE);
+                             "decay=mul|sub, hold=S or a heuristic set (9, 8, 5 or a comma list of names): " PRIMITIVE);
     expect_error("mab:action", "mab: 'action' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), "
                                "a heuristic set (9, 8, 5 or a comma list of names), gamma=G, h0=X, rounds=N, "
                                "ucb=ran|all or readings=v1|v2|v3: " PRIMITIVE);

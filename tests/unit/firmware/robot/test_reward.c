@@ -123,6 +123,24 @@ static void test_a_heuristic_started_mid_interval_is_credited_with_its_own_part(
     assert_float_equal(r.credit_start_ld_m, 0.0f, 0.0f);
 }
 
+/* At the Q learners' 1 s the bound is an eighth of the interval (125 ms),
+ * not credit_min_ms: a heuristic applied 150 ms in is credited with its own
+ * 850 ms; one applied 100 ms before the end is not scored on that alone. */
+static void test_at_a_1_s_interval_a_switch_150_ms_in_is_credited_with_its_own_part(void **state)
+{
+    (void)state;
+    reward_config_t cfg = gps_config();
+    cfg.interval_ms = 1000u;
+    assert_true(cfg.credit_min_ms > 150u);
+    reward_t r;
+    /* Still for the first 150 ms (the previous heuristic's), then 0.5 m/s. */
+    const reward_interval_t done = run_interval(&r, &cfg, 150u, 0u, 150u);
+    assert_float_equal(done.credited_f_mps, 0.5f, 1e-4f);
+    assert_true(done.f_mps < 0.45f);
+    const reward_interval_t late = run_interval(&r, &cfg, 900u, 0u, 150u);
+    assert_float_equal(late.credited_f_mps, late.f_mps, 0.0f);
+}
+
 static void test_a_heuristic_that_ran_too_little_gets_the_whole_interval(void **state)
 {
     (void)state;
@@ -287,6 +305,7 @@ int main(void)
         cmocka_unit_test(test_default_interval_is_table_4_2),
         cmocka_unit_test(test_f_is_distance_times_dirt_over_time),
         cmocka_unit_test(test_gps_jump_is_not_travel),
+        cmocka_unit_test(test_at_a_1_s_interval_a_switch_150_ms_in_is_credited_with_its_own_part),
         cmocka_unit_test(test_a_heuristic_started_mid_interval_is_credited_with_its_own_part),
         cmocka_unit_test(test_a_heuristic_that_ran_too_little_gets_the_whole_interval),
         cmocka_unit_test(test_a_standing_robot_with_gps_noise_earns_nothing),

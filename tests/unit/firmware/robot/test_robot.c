@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "hal_fake.h"
+#include "robot/controller_spec.h"
 #include "robot/robot.h"
 #include "swarmhh/proto/frame.h"
 #include "swarmhh/proto/payload.h"
@@ -356,6 +357,42 @@ static void test_flocking_robot_broadcasts_beacons_at_four_hertz(void **state)
     assert_float_equal(msg.beacon.x_m, 4.0f, 0.0f);
 }
 
+/* The Q learners count every robot within reach (Table 5.1's neighbours,
+ * ctrl_ops_t.beacons): a robot running q beacons at four hertz whatever
+ * heuristic it runs, with that heuristic's id. */
+static void test_a_q_robot_beacons_whatever_its_heuristic(void **state)
+{
+    (void)state;
+    static float values[HH_QTABLE_VALUES(1)];
+    static uint16_t counts[HH_QTABLE_STATES];
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    robot_config_t cfg = robot_default_config();
+    char why[128];
+    assert_int_equal(controller_spec_parse("q:exploring:alone", &cfg, why, sizeof why), CONTROLLER_SPEC_OK);
+    cfg.reward.interval_ms = 1000u;
+    const ctrl_storage_t st = { .values = values, .values_len = HH_QTABLE_VALUES(1), .counts = counts,
+                                .counts_len = HH_QTABLE_STATES };
+    robot_t robot;
+    assert_true(robot_init_with(&robot, &fake.hal, &cfg, &st));
+    assert_int_equal(robot.bhv.id, BHV_EXPLORING);
+    unsigned beacons = 0u;
+    for (unsigned t = 0; t < 20u; ++t) { /* one second */
+        fake.now_ms = t * cfg.control_period_ms;
+        robot_step(&robot);
+    }
+    for (unsigned k = 0; k < fake.sent_count; ++k) {
+        proto_frame_header_t hdr;
+        proto_msg_t msg;
+        assert_int_equal(proto_frame_decode(fake.sent[k].bytes, fake.sent[k].len, &hdr, &msg), PROTO_FRAME_OK);
+        if (hdr.type == PROTO_TYPE_BEACON) {
+            assert_int_equal(msg.beacon.heuristic, BHV_EXPLORING);
+            beacons++;
+        }
+    }
+    assert_int_equal(beacons, 4); /* at 0, 250, 500, 750 ms */
+}
+
 static void test_exploring_robot_keeps_radio_silence(void **state)
 {
     (void)state;
@@ -501,6 +538,7 @@ int main(void)
         cmocka_unit_test(test_random_controller_draws_at_init_and_every_interval),
         cmocka_unit_test(test_beacons_heard_fill_the_neighbour_table_and_bad_frames_are_counted),
         cmocka_unit_test(test_flocking_robot_broadcasts_beacons_at_four_hertz),
+        cmocka_unit_test(test_a_q_robot_beacons_whatever_its_heuristic),
         cmocka_unit_test(test_exploring_robot_keeps_radio_silence),
         cmocka_unit_test(test_control_frames_reach_the_heuristic_and_bridging_beacons_carry_its_state),
         cmocka_unit_test(test_select_heuristic_switches_at_once_and_releases_the_gripper),
