@@ -86,7 +86,9 @@ typedef struct ctrl_iteration {
     uint8_t answers;              /* advice answers received */
     bool advised;                 /* the choice was made over the answers */
     uint8_t given;                /* advice answers this robot gave since its last iteration */
-    bool locked;                  /* the running heuristic was kept: locked */
+    bool locked;                  /* the running heuristic was kept: held (no update) */
+    uint16_t stretch;             /* iterations the update's r averaged (1; n ending a held stretch; 0 held) */
+    bool capped;                  /* the hold's cap ended the stretch */
     float epsilon;                /* ε after the update */
 } ctrl_iteration_t;
 

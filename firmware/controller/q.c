@@ -92,8 +92,9 @@ static bhv_id_t q_init(void *state, const ctrl_env_t *env)
 
 /* Whether the iteration ending now keeps the running heuristic (q.h's
  * held heuristics): locked, or engaged within the hold's cap. */
-static bool held(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms)
+static bool held(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms, bool *capped)
 {
+    *capped = false;
     if (locked) {
         return true;
     }
@@ -102,6 +103,7 @@ static bool held(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_m
     }
     if (q->held_n > 0u && (uint32_t)(now_ms - q->held_since_ms) >= env->q->hold_max_ms) {
         q->counters.hold_capped++;
+        *capped = true;
         return false;
     }
     return true;
@@ -124,14 +126,17 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
     if (n > 0u) {
         q->counters.team_updates++;
     }
-    const bool keep = held(q, env, locked, now_ms);
+    bool capped = false;
+    const bool keep = held(q, env, locked, now_ms, &capped);
     if (keep && q->held_n == 0u) {
         q->held_since_ms = now_ms; /* the hold's cap counts from its first kept choice */
     }
     q->held_sum += r;
     q->held_n = q->held_n < UINT16_MAX ? (uint16_t)(q->held_n + 1u) : q->held_n;
     float learnt = r;
+    uint16_t stretch = 0u; /* held: no update */
     if (!keep) {
+        stretch = q->held_n;
         learnt = q->held_sum / (float)q->held_n; /* r itself unless a held stretch ends here */
         for (uint16_t k = 0u; k < q->held_n; ++k) {
             (void)hh_qtable_update(&q->table, s, q->ran, learnt, s_next); /* Eq. 5.6, line 14 or 16 */
@@ -187,6 +192,8 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
                                          .advised = advised,
                                          .given = given,
                                          .locked = keep,
+                                         .stretch = stretch,
+                                         .capped = capped,
                                          .epsilon = hh_qtable_epsilon(&q->table) };
 }
 

@@ -78,7 +78,8 @@ static void qa_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, fl
                                              .chosen = next,
                                              .r_u = r_u,
                                              .r = r_u, /* alone: no team average */
-                                             .locked = locked,
+                                             .locked = false, /* every iteration is an update */
+                                             .stretch = 1u,
                                              .epsilon = hh_qtable_epsilon(&q->table) };
         q->iterations++;
     }

@@ -99,6 +99,8 @@ void telemetry_q_iteration(const hal_t *hal, uint32_t now_ms, const bhv_set_t *s
         .advised = it->advised ? 1 : 0,
         .given = count8(it->given),
         .locked = it->locked ? 1 : 0,
+        .stretch = (int16_t)it->stretch,
+        .capped = it->capped ? 1 : 0,
         .epsilon = it->epsilon,
     };
     emit(hal, PROTO_TYPE_Q_ITERATION, &m);

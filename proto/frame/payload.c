@@ -144,7 +144,8 @@ static bool validate_group_lead(const swarmhh_telemetry_group_lead_t *m)
 
 static bool validate_q_iteration(const swarmhh_telemetry_q_iteration_t *m)
 {
-    return is_bool(m->asked) && is_bool(m->advised) && is_bool(m->locked) && is_bool(m->actions);
+    return is_bool(m->asked) && is_bool(m->advised) && is_bool(m->locked) && is_bool(m->actions) &&
+           is_bool(m->capped) && m->stretch >= 0 && (m->locked != 0) == (m->stretch == 0);
 }
 
 /* ---- Type properties -------------------------------------------------------- */

@@ -155,6 +155,7 @@ void MetricsWriter::on_finish(const Simulation &sim)
                            {"teammates", q.teammates},     {"asked", q.asked},
                            {"answers", q.answers},         {"advised", q.advised},
                            {"given", q.given},             {"locked", q.locked},
+                           {"stretches", q.stretches},     {"capped", q.capped},
                            {"states", q.states},           {"states_alone", q.states_alone},
                            {"reward_mean", json_double(q.reward_sum / static_cast<double>(q.iterations))}};
         }

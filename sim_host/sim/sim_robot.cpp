@@ -170,6 +170,8 @@ void SimRobot::hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len
             q.advised += it.advised != 0 ? 1u : 0u;
             q.given += static_cast<uint64_t>(std::max<int8_t>(it.given, 0));
             q.locked += it.locked != 0 ? 1u : 0u;
+            q.stretches += it.stretch > 1 ? 1u : 0u;
+            q.capped += it.capped != 0 ? 1u : 0u;
             q.reward_sum += static_cast<double>(it.reward_local);
             if (q.seen.empty()) q.seen.assign(SWARMHH_RADIO_Q_SCORE_T_STATE_COUNT, 0);
             const size_t s = static_cast<uint16_t>(it.next_state) % q.seen.size();

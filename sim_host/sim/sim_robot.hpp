@@ -32,7 +32,9 @@ struct QMind {
     uint64_t answers = 0;            // advice answers received
     uint64_t advised = 0;            // choices made over advice
     uint64_t given = 0;              // advice answers given to others
-    uint64_t locked = 0;             // iterations the running heuristic was kept (locked)
+    uint64_t locked = 0;             // iterations the running heuristic was kept (held: locked or engaged)
+    uint64_t stretches = 0;          // held stretches ended (each learnt as one step)
+    uint64_t capped = 0;             // ... of them ended by the hold's cap while still engaged
     std::vector<uint8_t> seen;       // per state: 0 never met, 1 met (as s')
     uint32_t states = 0;             // distinct states met
     uint32_t states_alone = 0;       // ... whose first choice was the robot's own (not advised)

@@ -74,10 +74,10 @@ void print_q_iteration(const proto_msg_t &msg)
                 "\"next_state\": %d, \"heuristic\": %d, \"chosen\": %d, \"actions\": %d, \"reward_local\": %.9g, "
                 "\"reward\": %.9g, "
                 "\"team\": %d, \"members\": %d, \"asked\": %d, \"answers\": %d, \"advised\": %d, \"given\": %d, "
-                "\"locked\": %d, \"epsilon\": %.9g",
+                "\"locked\": %d, \"stretch\": %d, \"capped\": %d, \"epsilon\": %.9g",
                 m.time_ms, m.robot_id, m.iteration, m.state, m.next_state, m.heuristic, m.chosen, m.actions,
                 static_cast<double>(m.reward_local), static_cast<double>(m.reward), m.team, m.members, m.asked,
-                m.answers, m.advised, m.given, m.locked, static_cast<double>(m.epsilon));
+                m.answers, m.advised, m.given, m.locked, m.stretch, m.capped, static_cast<double>(m.epsilon));
 }
 
 // Every telemetry type with a channel: its printer.

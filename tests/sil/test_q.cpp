@@ -179,8 +179,9 @@ static void test_new_robots_join_experienced_ones_without_falls(void **state)
             blobs.push_back(learn.policy(i));
             const ctrl_q_t &q = learn.robot(i).firmware()->ctrl.state.q;
             learnt.push_back(hh_qtable_iterations(&q.table));
-            assert_int_equal(learnt.back(), ctrl_q_counts(&q).updates);  // one per update (held stretches: one)
-            assert_true(learnt.back() >= 300u);
+            // one Eq. 5.6 step per iteration, a held stretch's when it ends (controller/q.h)
+            assert_int_equal(learnt.back() + q.held_n, ctrl_q_counts(&q).iterations);
+            assert_true(learnt.back() >= 1000u);
         }
     }
     SimConfig c = q_config("empty", "q:advise", 600.0, 8);

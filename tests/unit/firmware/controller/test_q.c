@@ -201,6 +201,7 @@ static void test_a_locked_heuristic_is_kept_and_its_stretch_learnt_as_one_step(v
         assert_int_equal(b->running, ran);
         assert_true(b->last.iteration.locked);
         assert_true(fabsf(b->last.iteration.r - (float)k) < 1e-4f); /* this iteration's r, not yet learnt */
+        assert_int_equal(b->last.iteration.stretch, 0);
         assert_true(hh_qtable_q(&q->table, s0, h) == CTRL_Q_INITIAL);
         assert_int_equal(hh_qtable_visits(&q->table, s0), 0);
         assert_int_equal(q->state, s0);
@@ -210,6 +211,8 @@ static void test_a_locked_heuristic_is_kept_and_its_stretch_learnt_as_one_step(v
     interval_end(0u, 0.21f, false);
     const ctrl_iteration_t *it = &b->last.iteration;
     assert_false(it->locked);
+    assert_int_equal(it->stretch, 21);
+    assert_false(it->capped);
     assert_int_equal(it->state, s0);
     assert_int_equal(it->next_state, s0 | (1u << Q_STATE_DIRT_FRONT));
     assert_true(fabsf(it->r - 11.0f) < 1e-4f); /* (1 + ... + 21) / 21 */
@@ -259,6 +262,8 @@ static void test_an_engaged_heuristic_is_held_up_to_the_cap(void **state)
     b->fake.now_ms = 6000u; /* 5 s since the first kept choice: the cap */
     interval_end(0u, 0.05f, false);
     assert_false(b->last.iteration.locked);
+    assert_true(b->last.iteration.capped);
+    assert_int_equal(b->last.iteration.stretch, 6);
     const ctrl_q_counters_t c = ctrl_q_counts(q);
     assert_int_equal(c.updates, 1);
     assert_int_equal(c.episodes, 1);
@@ -277,6 +282,7 @@ static void test_hold_0_holds_only_the_lock(void **state)
         b->fake.now_ms = 1000u * k;
         interval_end(0u, 0.05f, false);
         assert_false(b->last.iteration.locked);
+        assert_int_equal(b->last.iteration.stretch, 1);
     }
     const ctrl_q_counters_t c = ctrl_q_counts(&b->c.state.q);
     assert_int_equal(c.updates, 10);

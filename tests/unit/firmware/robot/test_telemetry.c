@@ -52,7 +52,7 @@ static void test_q_iteration_names_heuristics_or_actions_and_says_which(void **s
     hal_fake_init(&f);
     const bhv_set_t set = bhv_set_table_7_2();
     ctrl_iteration_t it = { .iteration = 5u, .state = 17u, .next_state = 18u, .heuristic = 2u, .chosen = 7u,
-                            .r_u = 3.0f, .r = 3.0f, .epsilon = 0.4f };
+                            .r_u = 3.0f, .r = 3.0f, .stretch = 1u, .epsilon = 0.4f };
     telemetry_q_iteration(&f.hal, 5000u, &set, &it);
     it.actions = true;
     it.heuristic = ACTION_BACK_RIGHT; /* 11: beyond the set's 8 */

@@ -138,6 +138,8 @@ void proto_assert_msg_equal(proto_type_t type, const proto_msg_t *want, const pr
         ASSERT_FIELD_EQUAL(a, b, advised);
         ASSERT_FIELD_EQUAL(a, b, given);
         ASSERT_FIELD_EQUAL(a, b, locked);
+        ASSERT_FIELD_EQUAL(a, b, stretch);
+        ASSERT_FIELD_EQUAL(a, b, capped);
         ASSERT_FIELD_EQUAL(a, b, epsilon);
         return;
     }

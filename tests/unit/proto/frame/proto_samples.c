@@ -155,6 +155,8 @@ void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
         m->advised = (int8_t)(variant % 2u == 0u);
         m->given = (int8_t)(4 + v);
         m->locked = (int8_t)(variant % 2u);
+        m->stretch = (int16_t)(m->locked != 0 ? 0 : 1 + 37 * (int)v);
+        m->capped = (int8_t)(m->locked == 0 && v % 2u == 1u);
         m->epsilon = sample_float(variant, 82u);
         break;
     }

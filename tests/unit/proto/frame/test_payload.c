@@ -72,7 +72,7 @@ static void test_every_type_has_an_lcm_size_that_fits_a_frame(void **state)
         [PROTO_TYPE_INTERVAL_REWARD] = 8 + 8 + 2 + 4 + 4 + 4,
         [PROTO_TYPE_GROUP_DECISION] = 8 + 8 + 2 + 1 + 1 + 1 + 2 + 4 + 2,
         [PROTO_TYPE_GROUP_LEAD] = 8 + 8 + 2 + 1 + 1,
-        [PROTO_TYPE_Q_ITERATION] = 8 + 8 + 2 + 4 + 2 + 2 + 1 + 1 + 1 + 4 + 4 + 7 * 1 + 4,
+        [PROTO_TYPE_Q_ITERATION] = 8 + 8 + 2 + 4 + 2 + 2 + 1 + 1 + 1 + 4 + 4 + 7 * 1 + 2 + 1 + 4,
     };
     for (int t = 0; t < (int)PROTO_TYPE_COUNT; t++) {
         assert_int_equal(proto_payload_size((proto_type_t)t), expected[t]);
@@ -249,6 +249,14 @@ static void lead_leading_2(proto_msg_t *m) { m->group_lead.leading = 2; }
 static void q_iteration_asked_2(proto_msg_t *m) { m->q_iteration.asked = 2; }
 static void q_iteration_locked_negative(proto_msg_t *m) { m->q_iteration.locked = -1; }
 static void q_iteration_actions_2(proto_msg_t *m) { m->q_iteration.actions = 2; }
+static void q_iteration_capped_2(proto_msg_t *m) { m->q_iteration.capped = 2; }
+static void q_iteration_stretch_negative(proto_msg_t *m) { m->q_iteration.stretch = -1; }
+/* kept (locked) and an update at once */
+static void q_iteration_locked_with_stretch(proto_msg_t *m)
+{
+    m->q_iteration.locked = 1;
+    m->q_iteration.stretch = 3;
+}
 
 static const bad_field_t bad_fields[] = {
     {"voting.verdict = 3", PROTO_TYPE_VOTING, voting_verdict_3},
@@ -281,6 +289,9 @@ static const bad_field_t bad_fields[] = {
     {"q_iteration.asked = 2", PROTO_TYPE_Q_ITERATION, q_iteration_asked_2},
     {"q_iteration.locked = -1", PROTO_TYPE_Q_ITERATION, q_iteration_locked_negative},
     {"q_iteration.actions = 2", PROTO_TYPE_Q_ITERATION, q_iteration_actions_2},
+    {"q_iteration.capped = 2", PROTO_TYPE_Q_ITERATION, q_iteration_capped_2},
+    {"q_iteration.stretch = -1", PROTO_TYPE_Q_ITERATION, q_iteration_stretch_negative},
+    {"q_iteration.locked = 1 with stretch = 3", PROTO_TYPE_Q_ITERATION, q_iteration_locked_with_stretch},
 };
 
 /* Raw LCM encoding, bypassing the codec's validation, as a faulty or hostile
