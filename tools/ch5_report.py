@@ -6,9 +6,13 @@ runs/ch5_q_long: tools/campaign/swarmhh-campaign run campaigns/ch5_q*.toml):
 the team reward per iteration (the sum of the five robots' Eq. 3.4 f, in the
 percent units of the thesis's Fig. 5.9-5.18: a robot earns 0-50 per 1 s
 iteration) over the first 300 iterations (the "head start" of §5.5.1) and
-over the last 10 % of the run (the converged value), the area cleaned by
-ground truth, the dirt left at the end, and falls per run; then every
-strategy against Q (two-sided Mann-Whitney U, Holm-corrected over each
+over the final 10 % of the run (not a converged value: the curves still
+fall as the robots thin the dirt around them), the area cleaned by ground
+truth (the primary end measure), the dirt left at the end, and falls per
+run; for the Q learners, how much of the run was held (controller/q.h: a
+bridging line kept from assembly to crossing), the held stretches per run
+and how many of them the hold's cap ended; then every strategy against Q on
+the three measures (two-sided Mann-Whitney U, Holm-corrected over each
 table's cells, with the effect size A = P(X > Y) + P(X = Y)/2, Vargha and
 Delaney's).
 
@@ -32,7 +36,7 @@ from swarmhh_campaign import stats  # noqa: E402
 
 PERCENT_PER_MPS = 100.0  # f [m/s] with D_t a fraction -> L_t * 100 D_t (controller/q.h)
 HEAD_ITERATIONS = 300    # §5.5.1's first 300 iterations
-TAIL_SHARE = 0.1         # the converged value: the last 10 % of iterations
+TAIL_SHARE = 0.1         # the final value: the last 10 % of iterations
 SMOOTH = 100             # the curves' moving mean [iterations]
 
 
@@ -120,8 +124,10 @@ def main(argv=None):
     envs = list(dict.fromkeys(c["env"] for c in conds))
     md = []
     csv_rows = [["environment", "strategy", "runs", "head_mean", "head_sd", "tail_mean", "tail_sd",
-                 "cleaned_m2_mean", "dirt_left_pct", "falls_per_run", "p_head", "p_head_holm", "A_head",
-                 "p_tail", "p_tail_holm", "A_tail"]]
+                 "cleaned_m2_mean", "cleaned_m2_sd", "dirt_left_pct", "falls_per_run", "held_pct",
+                 "stretches_per_run", "capped_per_run", "p_head", "p_head_holm", "A_head",
+                 "p_tail", "p_tail_holm", "A_tail", "p_cleaned", "p_cleaned_holm", "A_cleaned"]]
+    held_md = []
     for env in envs:
         cs = [c for c in conds if c["env"] == env and c["runs"]]
         ref = next((c for c in cs if c["strategy"] == a.reference), None)
@@ -133,9 +139,10 @@ def main(argv=None):
             head = np.array([r["reward"][:HEAD_ITERATIONS].mean() for r in c["runs"]])
             last = np.array([r["reward"][n_it - tail:n_it].mean() for r in c["runs"]])
             c["head"], c["tail"] = head, last
+            c["cleaned"] = np.array([r["cleaned_m2"] for r in c["runs"]])
         for c in cs:
             tests = []
-            for key in ("head", "tail"):
+            for key in ("head", "tail", "cleaned"):
                 if ref is None or c is ref:
                     tests.append((None, None))
                     continue
@@ -145,23 +152,32 @@ def main(argv=None):
             rows.append((c, tests))
         adj = stats.holm(raw_p)
         md.append(f"### {env}: {len(cs[0]['runs'])} runs per strategy, {n_it} iterations of 1 s\n")
-        md.append("| strategy | team reward, first 300 it. | last 10 % | p vs Q (raw / Holm), A | "
-                  "cleaned [m²] | dirt left | falls / run |")
-        md.append("| --- | ---: | ---: | --- | ---: | ---: | ---: |")
+        md.append("| strategy | team reward, first 300 it. | final 10 % | cleaned [m²] | dirt left | falls / run | "
+                  "p vs Q (raw / Holm), A: first 300 | final 10 % | cleaned |")
+        md.append("| --- | ---: | ---: | ---: | ---: | ---: | --- | --- | --- |")
         for k, (c, tests) in enumerate(rows):
-            ph, pt = adj[2 * k], adj[2 * k + 1]
-            (rph, ah), (rpt, at) = tests
-            cleaned = np.mean([r["cleaned_m2"] for r in c["runs"]])
             left = np.mean([r["dirt_left_m2"] / r["dirt_initial_m2"] for r in c["runs"]]) * 100
             falls = np.mean([r["falls"] for r in c["runs"]])
-            pcell = "reference" if rph is None else (
-                f"head {fmt(rph, 3)} / {fmt(ph, 3)}, A {fmt(ah)}; end {fmt(rpt, 3)} / {fmt(pt, 3)}, A {fmt(at)}")
+            cells = []
+            for j, (raw, eff) in enumerate(tests):
+                cells.append("reference" if raw is None else f"{fmt(raw, 4)} / {fmt(adj[3 * k + j], 4)}, A {fmt(eff)}")
             md.append(f"| {c['strategy']} | {fmt(c['head'].mean())} ± {fmt(c['head'].std(ddof=1))} | "
-                      f"{fmt(c['tail'].mean())} ± {fmt(c['tail'].std(ddof=1))} | {pcell} | {cleaned:.1f} | "
-                      f"{left:.0f} % | {falls:.2f} |")
+                      f"{fmt(c['tail'].mean())} ± {fmt(c['tail'].std(ddof=1))} | "
+                      f"{c['cleaned'].mean():.1f} ± {c['cleaned'].std(ddof=1):.1f} | {left:.0f} % | {falls:.2f} | "
+                      + " | ".join(cells) + " |")
+            held = stretches = capped = math.nan
+            qs = [r["q"] for r in c["runs"] if r["q"]]
+            if qs:
+                its = sum(x.get("iterations", 0) for q in qs for x in q)
+                held = 100.0 * sum(x.get("locked", 0) for q in qs for x in q) / max(its, 1)
+                stretches = sum(x.get("stretches", 0) for q in qs for x in q) / len(qs)
+                capped = sum(x.get("capped", 0) for q in qs for x in q) / len(qs)
+                if not c["strategy"].startswith("Q over actions"):
+                    held_md.append(f"| {env} | {c['strategy']} | {held:.1f} % | {stretches:.1f} | {capped:.1f} |")
             csv_rows.append([env, c["strategy"], len(c["runs"]), c["head"].mean(), c["head"].std(ddof=1),
-                             c["tail"].mean(), c["tail"].std(ddof=1), cleaned, left, falls,
-                             rph, ph, ah, rpt, pt, at])
+                             c["tail"].mean(), c["tail"].std(ddof=1), c["cleaned"].mean(), c["cleaned"].std(ddof=1),
+                             left, falls, held, stretches, capped]
+                            + [v for j, (raw, eff) in enumerate(tests) for v in (raw, adj[3 * k + j], eff)])
         md.append("")
         try:
             import matplotlib
@@ -184,6 +200,12 @@ def main(argv=None):
             plt.close(fig)
         except ImportError:
             pass
+    if held_md:
+        md.append("### Held stretches (controller/q.h): a bridging line kept from assembly to its crossing\n")
+        md.append("| environment | strategy | robot-iterations held | stretches / run | ended by the cap / run |")
+        md.append("| --- | --- | ---: | ---: | ---: |")
+        md += held_md
+        md.append("")
     # Table 7.2: heuristic use of the learners, against the thesis's rows.
     from scipy import stats as sps
     md.append("### Heuristic use (Table 7.2's form): percent of robot-iterations\n")

@@ -53,6 +53,7 @@ typedef struct ctrl_env {
     const neighbours_t *neighbours;
     bool organism;                /* the running heuristic has the robot in a line (bhv_organism) */
     bool engaged;                 /* ... is committed to a crossing (bhv_engaged; Q holds it) */
+    uint32_t gap_age_ms;          /* since a gap sensor last saw a gap (UINT32_MAX: never) */
     ctrl_storage_t storage;       /* Q, Q_ACTIONS: the table's memory */
 } ctrl_env_t;
 

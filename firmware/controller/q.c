@@ -19,6 +19,7 @@ ctrl_q_config_t ctrl_q_default_config(void)
         .advice = hh_advice_default_config(),
         .reward_scale_mps = CTRL_MAB_PERCENT_SCALE_MPS, /* Eq. 3.4 in percent, as the MAB's */
         .hold_max_ms = 180000u, /* not in the thesis: twice a line's 60-90 s from dock to far side */
+        .hold_gap_ms = 60000u,  /* not in the thesis: a gap within 15 m at V_max */
     };
     cfg.table.q_initial = CTRL_Q_INITIAL; /* Alg. 11 line 2 gives no value: q.h */
     return cfg;
@@ -98,11 +99,19 @@ static bool held(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_m
     if (locked) {
         return true;
     }
-    if (env->q->hold_max_ms == 0u || !env->engaged) {
+    if (!env->engaged) {
+        q->cap_spent = false;
         return false;
+    }
+    if (env->q->hold_max_ms == 0u || q->cap_spent) {
+        return false;
+    }
+    if (q->held_n == 0u && env->gap_age_ms > env->q->hold_gap_ms) {
+        return false; /* no gap in sight: nothing to cross */
     }
     if (q->held_n > 0u && (uint32_t)(now_ms - q->held_since_ms) >= env->q->hold_max_ms) {
         q->counters.hold_capped++;
+        q->cap_spent = true;
         *capped = true;
         return false;
     }
@@ -165,6 +174,9 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
     }
     if (advised) {
         q->counters.advised++;
+    }
+    if (next != q->ran) {
+        q->cap_spent = false; /* left: a new engagement may be held */
     }
     if (!keep) {
         q->state = s_next;

@@ -32,7 +32,11 @@
  * far side. So the running heuristic is also held while it is *engaged*
  * (bhv_engaged: a bridging line from its first approach or dock until its
  * first crossing, or until it gives up), for at most hold_max_ms (default
- * 180 s, the spec's hold=S; 0: only the lock holds). A held stretch is one
+ * 180 s, the spec's hold=S; 0: only the lock holds), when the robot's gap
+ * sensors saw a gap within hold_gap_ms (60 s, 15 m at V_max) of the hold's
+ * start: a line with no gap in sight has nothing to cross (on a surface
+ * without gaps, holding every line to the cap cost the empty campaign a
+ * fifth of its robot time and its head start). A held stretch is one
  * learning step (a semi-Markov reading of Eq. 5.3 and 5.6): the iterations
  * in it make no update; when it ends, Q(s, h) for the state s the heuristic
  * was chosen in learns from one target: r = the mean of the stretch's
@@ -43,7 +47,10 @@
  * the stretch's iterations): with one step per stretch, a held heuristic
  * would keep its initial Q for minutes while the others' moved every
  * second (measured: with q0 = 20 bridging ran 68 % of the time on gaps). Teams share every iteration as usual; the stretch averages the
- * team rewards. Holds ended by the cap are counted (hold_capped).
+ * team rewards. Holds ended by the cap are counted (hold_capped); after
+ * one, the heuristic is not held again until it is left or its engagement
+ * ends, so a cap releases the robot even when it chooses the same
+ * heuristic again.
  *
  * Storage: the Q table (hh_qtable.h: 272 KiB for 8 heuristics) is not in
  * this struct. The platform provides it (ctrl_env_t.storage): one buffer
@@ -72,6 +79,7 @@ typedef struct ctrl_q_config {
     hh_advice_config_t advice;    /* Eq. 5.7-5.9 */
     float reward_scale_mps;       /* r_u = credited f / this (CTRL_MAB_PERCENT_SCALE_MPS) */
     uint32_t hold_max_ms;         /* hold an engaged heuristic at most this long (0: never) */
+    uint32_t hold_gap_ms;         /* ... and start a hold only within this of sensing a gap */
 } ctrl_q_config_t;
 
 typedef struct ctrl_q_counters {
@@ -103,6 +111,7 @@ typedef struct ctrl_q {
     float held_sum;               /* the held episode so far: Σ r over its iterations ... */
     uint16_t held_n;              /* ... how many (0: none held) ... */
     uint32_t held_since_ms;       /* ... and when its first iteration began */
+    bool cap_spent;               /* the cap ended a hold: no new hold until engagement ends or h changes */
     uint32_t rx_refused;
     uint32_t tx_failed;
     uint32_t decisions;           /* choices made at iterations' ends */

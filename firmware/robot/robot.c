@@ -180,6 +180,8 @@ static ctrl_env_t make_ctrl_env(robot_t *robot, const sense_t *s)
                              .neighbours = &robot->neighbours,
                              .organism = bhv_organism(&robot->bhv),
                              .engaged = bhv_engaged(&robot->bhv),
+                             .gap_age_ms = robot->gap_sensed ? (uint32_t)(s->now_ms - robot->gap_sensed_ms)
+                                                             : UINT32_MAX,
                              .storage = robot->storage };
     return env;
 }
@@ -280,6 +282,8 @@ bool robot_init_with(robot_t *robot, const hal_t *hal, const robot_config_t *cfg
     robot->beacon_sent = false;
     robot->rx_rejected = 0u;
     robot->ticks = 0u;
+    robot->gap_sensed = false;
+    robot->gap_sensed_ms = 0u;
     robot->locked_reported = false;
     robot->action = ACTION_STOP; /* until a controller over actions names one */
     robot->last_cmd = (body_twist_t){ .v_mps = 0.0f, .omega_radps = 0.0f };
@@ -312,6 +316,10 @@ void robot_step(robot_t *robot)
     sense_t s;
     sense_read(hal, &s);
     receive_control(robot, s.now_ms);
+    if (s.gap[HAL_GAP_FRONT] || s.gap[HAL_GAP_BACK]) {
+        robot->gap_sensed = true;
+        robot->gap_sensed_ms = s.now_ms;
+    }
 
     bhv_ctx_t ctx = make_ctx(robot, &s);
     ctrl_env_t env = make_ctrl_env(robot, &s);

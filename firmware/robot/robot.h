@@ -57,6 +57,8 @@ typedef struct robot {
     uint32_t rx_rejected;               /* frames the codec refused */
     uint32_t gripper_refused;           /* connects the HAL refused */
     uint32_t ticks;                     /* control ticks run since robot_init */
+    bool gap_sensed;                    /* a gap sensor has seen a gap since robot_init ... */
+    uint32_t gap_sensed_ms;             /* ... last at this time (ctrl_env_t.gap_age_ms) */
     body_twist_t last_cmd;              /* body twist commanded at the last tick */
     reward_interval_t last_interval;    /* the last finished interval */
     ctrl_t ctrl;                        /* the controller's state (cfg.controller's kind) */

@@ -52,7 +52,10 @@ static void test_on_gaps_q_lines_cross_only_when_held(void **state)
         std::set<int> surfaces;
         while (s.time_s() < 3000.0 - 1e-9) {
             s.tick();
-            for (int i = 0; i < s.robot_count(); ++i) surfaces.insert(s.layout().surface_index(s.robot(i).pose().p));
+            for (int i = 0; i < s.robot_count(); ++i) {
+                const int k = s.layout().surface_index(s.robot(i).pose().p);
+                if (k >= 0) surfaces.insert(k);  // not over a gap
+            }
         }
         uint32_t episodes = 0, capped = 0, kept = 0;
         for (int i = 0; i < s.robot_count(); ++i) {

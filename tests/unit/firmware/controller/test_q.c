@@ -30,6 +30,7 @@ typedef struct bot {
     ctrl_answer_t last;
     bhv_id_t running;
     bool engaged;                 /* what env says of the running heuristic (bhv_engaged) */
+    uint32_t gap_age_ms;          /* ... and of the gap sensors (0: a gap now) */
 } bot_t;
 
 /* Every robot's table: static, they are large. */
@@ -64,6 +65,7 @@ static ctrl_env_t env_of(bot_t *b, unsigned i, bool with_storage)
                              .neighbours = &b->nb,
                              .organism = false,
                              .engaged = b->engaged,
+                             .gap_age_ms = b->gap_age_ms,
                              .storage = with_storage ? st : none };
     return env;
 }
@@ -234,6 +236,8 @@ static void hold_5_s(ctrl_q_config_t *c)
 {
     c->teaming = false;
     c->hold_max_ms = 5000u;
+    c->table.epsilon0 = 0.0f; /* greedy: a well-paid heuristic is chosen again */
+    c->table.epsilon_min = 0.0f;
 }
 
 static void hold_off(ctrl_q_config_t *c)
@@ -243,7 +247,9 @@ static void hold_off(ctrl_q_config_t *c)
 }
 
 /* An engaged heuristic (a line assembling) is held from its first kept
- * choice for at most hold_max_ms; the cap ends the stretch and is counted. */
+ * choice for at most hold_max_ms; the cap ends the stretch and is counted,
+ * and releases the robot: chosen again, the heuristic is not held again
+ * until its engagement ends. */
 static void test_an_engaged_heuristic_is_held_up_to_the_cap(void **state)
 {
     (void)state;
@@ -254,21 +260,62 @@ static void test_an_engaged_heuristic_is_held_up_to_the_cap(void **state)
     b->engaged = true;
     for (uint32_t k = 1u; k <= 5u; ++k) { /* kept at 1 s, ..., 5 s: 4 s since the first kept choice */
         b->fake.now_ms = 1000u * k;
-        interval_end(0u, 0.05f, false);
+        interval_end(0u, 0.5f, false); /* r = 50: its Q rises above every other's 20 */
         assert_int_equal(b->running, ran);
         assert_true(b->last.iteration.locked);
     }
     assert_int_equal(ctrl_q_counts(q).updates, 0);
     b->fake.now_ms = 6000u; /* 5 s since the first kept choice: the cap */
-    interval_end(0u, 0.05f, false);
+    interval_end(0u, 0.5f, false);
     assert_false(b->last.iteration.locked);
     assert_true(b->last.iteration.capped);
     assert_int_equal(b->last.iteration.stretch, 6);
+    assert_int_equal(b->running, ran); /* chosen again (greedy) ... */
+    b->fake.now_ms = 7000u;
+    interval_end(0u, 0.5f, false);
+    assert_false(b->last.iteration.locked); /* ... but not held again: still the same engagement */
+    assert_int_equal(b->last.iteration.stretch, 1);
+    b->engaged = false; /* the engagement ends: the next one may be held */
+    b->fake.now_ms = 8000u;
+    interval_end(0u, 0.5f, false);
+    b->engaged = true;
+    b->fake.now_ms = 9000u;
+    interval_end(0u, 0.5f, false);
+    assert_true(b->last.iteration.locked);
     const ctrl_q_counters_t c = ctrl_q_counts(q);
-    assert_int_equal(c.updates, 1);
+    assert_int_equal(c.updates, 3);
     assert_int_equal(c.episodes, 1);
     assert_int_equal(c.hold_capped, 1);
-    assert_int_equal(c.locked_kept, 5);
+    assert_int_equal(c.locked_kept, 6);
+}
+
+/* A hold starts only within hold_gap_ms of sensing a gap; once started it
+ * lasts as the gap falls behind. */
+static void test_a_hold_starts_only_near_a_gap(void **state)
+{
+    (void)state;
+    setup(0u, no_teaming);
+    bot_t *b = &g_bots[0];
+    const ctrl_q_t *q = &b->c.state.q;
+    b->engaged = true;
+    b->gap_age_ms = UINT32_MAX; /* never sensed one */
+    b->fake.now_ms = 1000u;
+    interval_end(0u, 0.05f, false);
+    assert_false(b->last.iteration.locked);
+    b->gap_age_ms = b->cfg.hold_gap_ms + 1u;
+    b->fake.now_ms = 2000u;
+    interval_end(0u, 0.05f, false);
+    assert_false(b->last.iteration.locked);
+    assert_int_equal(b->cfg.hold_gap_ms, 60000);
+    b->gap_age_ms = b->cfg.hold_gap_ms;
+    b->fake.now_ms = 3000u;
+    interval_end(0u, 0.05f, false);
+    assert_true(b->last.iteration.locked);
+    b->gap_age_ms = UINT32_MAX / 2u; /* the gap far behind: the hold goes on */
+    b->fake.now_ms = 4000u;
+    interval_end(0u, 0.05f, false);
+    assert_true(b->last.iteration.locked);
+    assert_int_equal(ctrl_q_counts(q).locked_kept, 2);
 }
 
 /* hold=0: engaged is not held; every iteration is an update. */
@@ -453,6 +500,7 @@ int main(void)
         cmocka_unit_test(test_an_iteration_alone_is_eq_5_6_on_r_u_in_percent),
         cmocka_unit_test(test_a_locked_heuristic_is_kept_and_its_stretch_learnt_as_one_step),
         cmocka_unit_test(test_an_engaged_heuristic_is_held_up_to_the_cap),
+        cmocka_unit_test(test_a_hold_starts_only_near_a_gap),
         cmocka_unit_test(test_hold_0_holds_only_the_lock),
         cmocka_unit_test(test_three_cooperative_robots_team_up_and_learn_from_the_average),
         cmocka_unit_test(test_a_new_state_asks_and_the_advisers_answer_is_followed),
