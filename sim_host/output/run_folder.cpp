@@ -29,6 +29,25 @@ fs::path normal(const std::string &out)
     return p;
 }
 
+// Whether `p`, resolved, is the working folder or one of its parents:
+// replacing it would delete the folder the caller stands in (--out "$PWD").
+bool holds_current_folder(const fs::path &p)
+{
+    std::error_code ec;
+    const fs::path cwd = fs::current_path(ec);
+    if (ec) return false;
+    const fs::path target = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    if (ec) return false;
+    auto parts = [](const fs::path &q) {
+        std::vector<fs::path> v;
+        for (const fs::path &e : q)
+            if (!e.empty()) v.push_back(e);  // not a trailing separator's empty element
+        return v;
+    };
+    const std::vector<fs::path> t = parts(target), c = parts(cwd);
+    return t.size() <= c.size() && std::equal(t.begin(), t.end(), c.begin());
+}
+
 std::string sentence_of(const std::error_code &ec)
 {
     std::string m = ec.message();
@@ -53,9 +72,12 @@ bool exchange_paths(const std::string &a, const std::string &b)
 std::string run_folder_problem(const std::string &out, bool replace)
 {
     const fs::path p = normal(out);
-    if (p.filename() == "." || p.filename() == "..")
+    if (p.empty() || p.filename().empty() || p.filename() == "." || p.filename() == "..")
         return "--out: " + out + " is not a folder a run can replace; name a folder (e.g. runs/latest)";
     std::error_code ec;
+    if (holds_current_folder(p))
+        return "--out: " + out + " is the current folder or holds it, which a run never replaces; name a folder "
+               "inside it (e.g. runs/latest)";
     const fs::file_status st = fs::symlink_status(p, ec);
     if (ec || !fs::exists(st)) return "";
     if (!fs::is_directory(st))

@@ -27,8 +27,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// "" if `out` may receive a run, else why not: it is a file, or it already
-// holds files and `replace` is false.
+// "" if `out` may receive a run, else why not: it is a file, it already
+// holds files and `replace` is false, it names no folder ("." "..", "/"), or
+// it is the working folder or one of its parents (even with `replace`).
 std::string run_folder_problem(const std::string &out, bool replace);
 
 class RunFolder {

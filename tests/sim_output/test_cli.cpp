@@ -31,8 +31,9 @@ struct Result {
     std::string out, err;
 };
 
-// Run swarmhh-sim with `args`, stdout and stderr to files (not a terminal).
-Result run_sim(const std::vector<std::string> &args, const ScratchDir &scratch)
+// Run swarmhh-sim with `args`, stdout and stderr to files (not a terminal),
+// in the working folder `cwd` when one is given.
+Result run_sim(const std::vector<std::string> &args, const ScratchDir &scratch, const std::string &cwd = "")
 {
     const std::string out_path = scratch / ".stdout", err_path = scratch / ".stderr";
     std::vector<std::string> argv_s = {SWARMHH_SIM_EXE};
@@ -46,6 +47,7 @@ Result run_sim(const std::vector<std::string> &args, const ScratchDir &scratch)
         const int e = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         const int in = open("/dev/null", O_RDONLY);
         if (o < 0 || e < 0 || in < 0) _exit(127);
+        if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(127);
         dup2(o, 1);
         dup2(e, 2);
         dup2(in, 0);
@@ -239,6 +241,41 @@ static void test_a_non_empty_out_is_refused_naming_replace(void **)
     fs::create_directory(scratch / "empty");
     assert_int_equal(run_sim({"--seconds", "40", "--out", scratch / "empty"}, scratch).status, 0);
     assert_true(exists(scratch / "empty/complete.json"));
+}
+
+static void test_the_current_folder_and_its_parents_are_refused_even_with_replace(void **)
+{
+    ScratchDir scratch;
+    const std::string here = scratch / "work";
+    fs::create_directories(here);  // "sub" below is only ever lexical, except the last run
+    std::ofstream(here + "/notes.txt") << "the user's own file\n";
+    const auto before = snapshot_of(here);
+    // "." and ".." name no folder a run could replace, with or without --replace.
+    for (const std::string out : {".", "./", "..", "sub/..", "sub/../.."}) {
+        for (const bool replace : {false, true}) {
+            std::vector<std::string> a = {"--seconds", "1", "--out", out};
+            if (replace) a.push_back("--replace");
+            const Result r = run_sim(a, scratch, here);
+            if (r.status != 2 || !contains(r.err, "--out: " + out + " is not a folder a run can replace"))
+                fail_msg("--out %s%s: exit %d, stderr: %s", out.c_str(), replace ? " --replace" : "", r.status,
+                         r.err.c_str());
+        }
+    }
+    // The same folders by absolute path: --replace would have swapped the
+    // caller's working folder (or its parent) away.
+    for (const std::string &out : {here, here + "/", scratch.str(), here + "/sub/.."}) {
+        const Result r = run_sim({"--seconds", "1", "--replace", "--out", out}, scratch, here);
+        if (r.status != 2 || !contains(r.err, "--out: " + out + " is the current folder or holds it"))
+            fail_msg("--out %s --replace: exit %d, stderr: %s", out.c_str(), r.status, r.err.c_str());
+    }
+    // Without --replace the non-empty working folder is refused as any other.
+    const Result plain = run_sim({"--seconds", "1", "--out", here}, scratch, here);
+    assert_int_equal(plain.status, 2);
+    assert_true(snapshot_of(here) == before);
+    assert_true(list_dir(scratch.str()) == std::vector<std::string>{"work"});  // no sibling left behind
+    // A folder inside the working folder is fine.
+    assert_int_equal(run_sim({"--seconds", "40", "--out", "sub/run"}, scratch, here).status, 0);
+    assert_true(exists(here + "/sub/run/complete.json"));
 }
 
 static void test_replace_swaps_in_the_whole_new_folder(void **)
@@ -435,6 +472,7 @@ int main(void)
         cmocka_unit_test(test_unknown_heuristic_names_are_answered_with_the_names),
         cmocka_unit_test(test_an_out_that_cannot_be_written_exits_2_with_a_sentence),
         cmocka_unit_test(test_a_non_empty_out_is_refused_naming_replace),
+        cmocka_unit_test(test_the_current_folder_and_its_parents_are_refused_even_with_replace),
         cmocka_unit_test(test_replace_swaps_in_the_whole_new_folder),
         cmocka_unit_test(test_sigterm_mid_run_leaves_nothing_half_written),
         cmocka_unit_test(test_help_documents_every_flag),
