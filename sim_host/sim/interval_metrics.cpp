@@ -21,9 +21,10 @@ void IntervalMetrics::close(double end_s, const std::vector<std::unique_ptr<SimR
         pr.cleaned_m2 = cleaned;
         pr.cleaned_total_m2 = r->cleaned_m2();
         pr.failed = r->failed();
-        // A failed robot runs nothing: its last telemetry would still name a heuristic.
-        pr.heuristic = pr.failed ? -1 : r->mind().heuristic;
         pr.fallen = r->fallen();
+        // A failed or fallen robot runs nothing: its last telemetry would
+        // still name a heuristic. Like `failed`, from the interval it stopped in.
+        pr.heuristic = pr.failed || pr.fallen ? -1 : r->mind().heuristic;
         const RadioStats &st = radio.stats_of(r->index());
         pr.msgs_sent = st.sent;
         pr.msgs_dropped = st.dropped_total();

@@ -193,6 +193,35 @@ static void test_json_holds_config_layout_rows_totals_and_version(void **)
     assert_int_equal(j["radio_drops"].size(), static_cast<size_t>(RadioDrop::kCount));
 }
 
+static void test_a_fallen_robot_runs_no_heuristic_from_the_interval_it_fell_in(void **)
+{
+    // Robot 1 (index 0) runs its firmware (fixed:exploring) with gap
+    // avoidance off and drives into the first gap at about 1.1 s: its rows
+    // say fallen = 1 and heuristic none from interval 0 on, though its last
+    // telemetry named exploring. Robot 2 starts on the far side of the
+    // first surface; whichever robot is not fallen runs exploring.
+    ScratchDir dir;
+    SimConfig c = narrow_gaps_config(2, 80.0);
+    c.gap_avoidance = false;
+    c.start_poses = {{{0.5f, 4.0f}, 0.0f}, {{0.5f, 2.0f}, 3.14159f}};
+    Simulation sim(c);
+    MetricsWriter w(dir.str());
+    sim.add_observer(&w);
+    sim.run();
+    assert_true(sim.robot(0).fallen());
+    const auto rows = read_csv(dir / "metrics.csv");
+    assert_int_equal(rows.size(), 1 + 2 * 2);
+    for (size_t k = 1; k < rows.size(); ++k) {
+        const bool fallen = rows[k][8] == "1";
+        if (rows[k][2] == "1") assert_true(fallen);
+        assert_string_equal(rows[k][7].c_str(), fallen ? "none" : "exploring");
+        assert_string_equal(rows[k][11].c_str(), "0");  // fallen, not failed
+    }
+    const Json j = Json::parse(read_file(dir / "metrics.json"));
+    assert_string_equal(j["intervals"][0]["robots"][0]["heuristic"].get<std::string>().c_str(), "none");
+    assert_true(j["intervals"][0]["robots"][0]["fallen"].get<bool>());
+}
+
 static void test_a_fall_is_recorded_with_robot_id_and_time(void **)
 {
     ScratchDir dir;
@@ -379,6 +408,7 @@ int main(void)
         cmocka_unit_test(test_a_shorter_interval_reports_the_firmware_reward_of_each),
         cmocka_unit_test(test_a_failed_robot_is_marked_and_runs_no_heuristic),
         cmocka_unit_test(test_json_holds_config_layout_rows_totals_and_version),
+        cmocka_unit_test(test_a_fallen_robot_runs_no_heuristic_from_the_interval_it_fell_in),
         cmocka_unit_test(test_a_fall_is_recorded_with_robot_id_and_time),
         cmocka_unit_test(test_files_appear_only_when_the_run_finishes),
         cmocka_unit_test(test_same_inputs_give_identical_files_and_another_seed_differs),
