@@ -33,6 +33,12 @@ constexpr double kTwoPi = 6.283185307179586;
 constexpr double kLinkWidth_m = 0.15;
 constexpr double kHeadingWidth_m = 0.05;
 constexpr double kMinRobotRadius_px = 1.5;  // robots stay visible on a huge arena
+constexpr double kHaloExtra_px = 2.0;       // the halo is this much wider than the outline
+constexpr double kTitleFontShare = 0.36;    // a title line's font size as a share of the strip
+constexpr double kMinFont_px = 1.0;         // below a pixel, text is not drawn at all
+constexpr int kFitRounds = 40;              // font fitting: tries before giving up on the text
+constexpr double kTextMargin_px = 6.0;      // left and right margin of the title and the scale label
+constexpr double kScaleBarShare = 0.25;     // the scale bar is at most this share of the arena's width
 
 uint32_t argb(Rgb c)
 {
@@ -63,7 +69,8 @@ float surface_density(const Layout &layout, const DirtField &dirt, Vec2 p)
 }
 
 // Dirt and gaps pixel by pixel (each pixel shows the cell under its
-// centre), the wall band around the arena and the title strip above.
+// centre), the wall band around the arena, the title strip above and the
+// scale bar's strip below.
 void paint_field(cairo_surface_t *s, const MapFrame &f, int title_px, const Layout &layout, const DirtField &dirt)
 {
     cairo_surface_flush(s);
@@ -76,7 +83,7 @@ void paint_field(cairo_surface_t *s, const MapFrame &f, int title_px, const Layo
     for (int py = 0; py < f.height; ++py) {
         auto *row = reinterpret_cast<uint32_t *>(data + static_cast<ptrdiff_t>(py) * stride);
         if (py < title_px || py < f.arena_y0 || py >= f.arena_y0 + f.arena_h) {
-            std::fill(row, row + f.width, py < title_px ? title : wall);
+            std::fill(row, row + f.width, py < title_px || py >= f.scale_y0 ? title : wall);
             continue;
         }
         const float y_m = static_cast<float>((f.arena_y0 + f.arena_h - py - 0.5) / f.px_per_m);
@@ -97,9 +104,99 @@ void paint_field(cairo_surface_t *s, const MapFrame &f, int title_px, const Layo
     cairo_surface_mark_dirty(s);
 }
 
+// The font size at which every line fits in `width_px` less the margins,
+// at most `max_px`: text is shrunk, never cut.
+double fitted_font_px(cairo_t *cr, const std::vector<std::string> &lines, double width_px, double max_px)
+{
+    const double room = width_px - 2.0 * kTextMargin_px;
+    double size = max_px;
+    // Hinting makes small text relatively wider than large text, so the
+    // widest line is measured again at each smaller size (bounded: each
+    // round shrinks by at least 3 %).
+    for (int round = 0; round < kFitRounds && size >= kMinFont_px; ++round) {
+        cairo_set_font_size(cr, size);
+        double widest = 0.0;
+        for (const std::string &line : lines) {
+            cairo_text_extents_t e;
+            cairo_text_extents(cr, line.c_str(), &e);
+            widest = std::max({widest, e.x_advance, e.x_bearing + e.width});
+        }
+        if (widest <= room) return size;
+        size *= std::min(0.97, room / widest);
+    }
+    return 0.0;  // nothing fits: draw no text rather than cut it
+}
+
+// A robot's outline: a light halo, then the dark edge over it.
+void stroke_outline(cairo_t *cr, double edge_w)
+{
+    set_colour(cr, kMapHaloColour);
+    cairo_set_line_width(cr, edge_w + kHaloExtra_px);
+    cairo_stroke_preserve(cr);
+    set_colour(cr, kRobotEdge);
+    cairo_set_line_width(cr, edge_w);
+    cairo_stroke(cr);
+}
+
+// The scale bar at the left of the strip below the arena: a light bar with
+// end ticks, its length written beside it.
+void draw_scale_bar(cairo_t *cr, const MapFrame &f, const MapStyle &style, double bar_m)
+{
+    const double len_px = bar_m * f.px_per_m;
+    const double x0 = f.arena_x0, y = f.scale_y0 + 0.5 * style.scale_px, tick = 0.25 * style.scale_px;
+    set_colour(cr, kTitleText);
+    cairo_set_line_width(cr, 2.0);
+    cairo_move_to(cr, x0, y);
+    cairo_line_to(cr, x0 + len_px, y);
+    cairo_move_to(cr, x0, y - tick);
+    cairo_line_to(cr, x0, y + tick);
+    cairo_move_to(cr, x0 + len_px, y - tick);
+    cairo_line_to(cr, x0 + len_px, y + tick);
+    cairo_stroke(cr);
+    char label[32];
+    std::snprintf(label, sizeof label, "%g m", bar_m);
+    const double room = f.width - (x0 + len_px + kTextMargin_px);
+    const double size = fitted_font_px(cr, {label}, room + 2.0 * kTextMargin_px, 0.6 * style.scale_px);
+    if (size < kMinFont_px) return;
+    cairo_set_font_size(cr, size);
+    cairo_move_to(cr, x0 + len_px + kTextMargin_px, y + 0.35 * size);
+    cairo_show_text(cr, label);
+}
+
 }  // namespace
 
 MapStyle map_default_style() { return MapStyle{}; }
+
+double map_scale_bar_m(float width_m)
+{
+    const double most = kScaleBarShare * static_cast<double>(width_m);
+    if (!(most > 0.0)) return 0.0;
+    double decade = std::pow(10.0, std::floor(std::log10(most)));
+    for (;;) {
+        for (const double k : {5.0, 2.0, 1.0})
+            if (k * decade <= most * (1.0 + 1e-9)) return k * decade;
+        decade /= 10.0;
+    }
+}
+
+std::vector<std::string> map_title_lines(const Simulation &sim)
+{
+    const SimConfig &c = sim.config();
+    int fallen = 0, failed = 0;
+    for (int i = 0; i < sim.robot_count(); ++i) {
+        fallen += sim.robot(i).fallen() ? 1 : 0;
+        failed += sim.robot(i).failed() && !sim.robot(i).fallen() ? 1 : 0;
+    }
+    const bool mixed = std::any_of(c.robot_controllers.begin(), c.robot_controllers.end(),
+                                   [&](const std::string &r) { return !r.empty() && r != c.controller; });
+    char a[512], b[512];
+    std::snprintf(a, sizeof a, "%s  |  %s%s  |  seed %llu", c.scenario.name.c_str(), c.controller.c_str(),
+                  mixed ? " (some robots differ)" : "", static_cast<unsigned long long>(c.seed));
+    const double team = sim.team_cleaned_m2();
+    std::snprintf(b, sizeof b, "t = %.0f s  |  team cleaned %.1f m\xc2\xb2 (%.1f units)  |  %d robots, %d fallen, %d failed",
+                  sim.time_s(), team, team / kUnitArea_m2, sim.robot_count(), fallen, failed);
+    return {a, b};
+}
 
 MapFrame map_frame(float width_m, float height_m, const MapStyle &style)
 {
@@ -111,7 +208,8 @@ MapFrame map_frame(float width_m, float height_m, const MapStyle &style)
     f.arena_x0 = style.wall_px;
     f.arena_y0 = style.title_px + style.wall_px;
     f.width = f.arena_w + 2 * style.wall_px;
-    f.height = style.title_px + f.arena_h + 2 * style.wall_px;
+    f.scale_y0 = style.title_px + f.arena_h + 2 * style.wall_px;
+    f.height = f.scale_y0 + style.scale_px;
     return f;
 }
 
@@ -183,14 +281,15 @@ Surface render_map(const Simulation &sim, const MapStyle &style, const Trajector
         cairo_stroke(cr);
     }
 
-    // Robots: LED fill, outline, heading tick; fallen ones as a red cross where they fell.
-    int fallen = 0;
+    // Robots: LED fill, outline on a halo, heading tick; fallen ones as a
+    // red cross where they fell; failed ones grey and struck through, with
+    // no heading tick: they run nothing.
+    const double edge_w = std::max(1.0, robot_r * 0.12);
     for (int i = 0; i < sim.robot_count(); ++i) {
         const SimRobot &r = sim.robot(i);
         const Pose p = r.pose();
         const double cx = f.x_px(p.p.x), cy = f.y_px(p.p.y);
         if (!r.alive()) {
-            fallen += r.fallen() ? 1 : 0;
             const double a = robot_r * 0.8;
             cairo_set_line_width(cr, std::max(2.0, robot_r * 0.3));
             set_colour(cr, kFallen);
@@ -202,13 +301,23 @@ Surface render_map(const Simulation &sim, const MapStyle &style, const Trajector
             continue;
         }
         cairo_arc(cr, cx, cy, robot_r, 0.0, kTwoPi);
+        if (r.failed()) {
+            set_colour(cr, kMapFailedColour);
+            cairo_fill_preserve(cr);
+            stroke_outline(cr, edge_w);
+            const double a = robot_r * 0.7071;  // the slash ends on the outline
+            set_colour(cr, kRobotEdge);
+            cairo_set_line_width(cr, std::max(1.0, robot_r * 0.2));
+            cairo_move_to(cr, cx - a, cy + a);
+            cairo_line_to(cr, cx + a, cy - a);
+            cairo_stroke(cr);
+            continue;
+        }
         if (r.led() != HAL_LED_OFF) {
             set_colour(cr, map_led_colour(r.led()));
             cairo_fill_preserve(cr);
         }
-        set_colour(cr, kRobotEdge);
-        cairo_set_line_width(cr, std::max(1.0, robot_r * 0.12));
-        cairo_stroke(cr);
+        stroke_outline(cr, edge_w);
         // Heading: image y points down, so the tick goes to (cos h, -sin h).
         cairo_set_line_width(cr, std::max(1.0, kHeadingWidth_m * ppm));
         set_colour(cr, kHeading);
@@ -217,16 +326,19 @@ Surface render_map(const Simulation &sim, const MapStyle &style, const Trajector
         cairo_stroke(cr);
     }
 
-    // Title line: scenario, time, team cleaned area.
-    char title[512];
-    const double team = sim.team_cleaned_m2();
-    std::snprintf(title, sizeof title, "%s  |  t = %.0f s  |  team cleaned %.1f m\xc2\xb2 (%.1f units)  |  %d robots, %d fallen",
-                  sim.config().scenario.name.c_str(), sim.time_s(), team, team / kUnitArea_m2, sim.robot_count(), fallen);
+    // Title: two lines, the font shrunk until the longer one fits.
+    const std::vector<std::string> title = map_title_lines(sim);
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, std::max(8.0, 0.55 * style.title_px));
-    set_colour(cr, kTitleText);
-    cairo_move_to(cr, 6.0, 0.72 * style.title_px);
-    cairo_show_text(cr, title);
+    const double size = fitted_font_px(cr, title, f.width, kTitleFontShare * style.title_px);
+    if (size >= kMinFont_px) {
+        cairo_set_font_size(cr, size);
+        set_colour(cr, kTitleText);
+        for (size_t k = 0; k < title.size(); ++k) {
+            cairo_move_to(cr, kTextMargin_px, (0.42 + 0.44 * static_cast<double>(k)) * style.title_px);
+            cairo_show_text(cr, title[k].c_str());
+        }
+    }
+    if (style.scale_px > 0) draw_scale_bar(cr, f, style, map_scale_bar_m(layout.width_m));
 
     const cairo_status_t st = cairo_status(cr);
     cairo_destroy(cr);

@@ -1,9 +1,12 @@
 // Pictures of a run in the form of the thesis's Fig. 4.13: the dirt density
 // as a colour ramp (dirty = brown, clean = light), gaps black, walls,
 // obstacles as grey discs, robots as discs filled with their LED colour and
-// a heading tick, gripper links as thick lines, fallen robots as red crosses
-// where they fell, optional trajectories, and a title line. Drawn with
-// cairo into an ARGB32 image and written as PNG.
+// a heading tick (outlined dark on a light halo, so they show on dirt too),
+// gripper links as thick lines, fallen robots as red crosses where they
+// fell, failed robots (--fail) as grey discs struck through, optional
+// trajectories; a two-line title (scenario, controller, seed; time, cleaned
+// area, robots) fitted to the width, and a scale bar below the arena.
+// Drawn with cairo into an ARGB32 image and written as PNG.
 #pragma once
 
 #include <cstdint>
@@ -22,7 +25,8 @@ namespace swarmhh::sim::output {
 struct MapStyle {
     int longer_side_px = 800;          // the arena's longer side in the picture [px]
     int wall_px = 6;                   // wall band around the arena [px]
-    int title_px = 24;                 // title strip above it [px]
+    int title_px = 36;                 // title strip above it, two lines [px]
+    int scale_px = 20;                 // strip below it holding the scale bar [px]
     bool trajectories = false;         // draw each robot's sampled path since the start
     double trajectory_period_s = 1.0;  // sampling period of those paths [s]
 };
@@ -34,6 +38,7 @@ struct MapFrame {
     double px_per_m = 100.0;
     int arena_x0 = 0, arena_y0 = 0;  // the arena's top-left corner [px]
     int arena_w = 0, arena_h = 0;    // [px]
+    int scale_y0 = 0;                // the scale bar strip's top [px]
     int width = 0, height = 0;       // the whole picture [px]
     double x_px(float x_m) const { return arena_x0 + static_cast<double>(x_m) * px_per_m; }
     double y_px(float y_m) const { return arena_y0 + static_cast<double>(arena_h) - static_cast<double>(y_m) * px_per_m; }
@@ -47,6 +52,16 @@ struct Rgb {
 Rgb map_dirt_colour(float density);  // 0 clean → light, 1 untouched → brown
 constexpr Rgb kMapGapColour{0.0, 0.0, 0.0};
 Rgb map_led_colour(hal_led_t led);   // the fill; HAL_LED_OFF has none (outline only)
+constexpr Rgb kMapFailedColour{0.55, 0.55, 0.58};  // a failed robot's fill, whatever its LED
+constexpr Rgb kMapHaloColour{0.98, 0.98, 0.98};    // the light ring under every robot outline
+
+// The scale bar's length for an arena `width_m` wide: the largest 1, 2 or 5
+// x 10^k m that is at most a quarter of the width [m].
+double map_scale_bar_m(float width_m);
+
+// The title's two lines: "scenario  |  controller  |  seed N" and
+// "t = T s  |  team cleaned A m² (U units)  |  R robots, F fallen, X failed".
+std::vector<std::string> map_title_lines(const Simulation &sim);
 
 struct SurfaceDeleter {
     void operator()(cairo_surface_t *s) const { cairo_surface_destroy(s); }

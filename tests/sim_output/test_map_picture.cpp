@@ -85,7 +85,8 @@ static void test_the_arena_longer_side_sets_the_picture_size(void **)
     assert_int_equal(square.arena_w, 800);
     assert_int_equal(square.arena_h, 800);
     assert_int_equal(square.width, 800 + 2 * st.wall_px);
-    assert_int_equal(square.height, st.title_px + 800 + 2 * st.wall_px);
+    assert_int_equal(square.height, st.title_px + 800 + 2 * st.wall_px + st.scale_px);
+    assert_int_equal(square.scale_y0, st.title_px + 800 + 2 * st.wall_px);
     st.longer_side_px = 400;
     const MapFrame wide = map_frame(20.0f, 10.0f, st);
     assert_int_equal(wide.arena_w, 400);
@@ -154,6 +155,115 @@ static void test_a_fallen_robot_is_a_red_cross_where_it_fell(void **)
     // Off the cross's arms (a robot would have been drawn here): no red.
     const Px beside = png.at_world(f, fell.p.x, fell.p.y + 0.2f);
     assert_false(beside.r > 180 && beside.g < 60);
+}
+
+static void test_a_failed_robot_is_grey_and_struck_through_whatever_its_led(void **)
+{
+    // Both robots light green; robot 2 fails at 1 s. Robot 1 drives on.
+    ScratchDir dir;
+    SimConfig c = straight_up_config(2);
+    c.failures.push_back({2, 1.0});
+    Simulation sim(c);
+    drive_up_green(sim);
+    sim.set_script(1, [](const hal_t *hal, uint64_t) { hal_led_set(hal, HAL_LED_GREEN); });
+    MapPictures pics(dir.str(), map_default_style(), {});
+    sim.add_observer(&pics);
+    sim.run();
+    assert_true(sim.robot(1).failed());
+    assert_true(sim.robot(1).led() == HAL_LED_GREEN || sim.robot(1).led() == HAL_LED_OFF);
+
+    const Png png(dir / "final.png");
+    const MapFrame f = map_frame(8.0f, 8.0f, map_default_style());
+    const Pose p = sim.robot(1).pose();
+    // Off the slash (which runs bottom-left to top-right): the failed fill,
+    // not green.
+    assert_px_near(png.at_world(f, p.p.x - 0.08f, p.p.y - 0.08f + 0.16f), px_of(kMapFailedColour), 2);
+    assert_px_near(png.at_world(f, p.p.x + 0.08f, p.p.y - 0.08f), px_of(kMapFailedColour), 2);
+    // On the slash: the dark edge colour.
+    assert_true(png.at_world(f, p.p.x + 0.05f, p.p.y + 0.05f).sum() < 3 * 80);
+    // The running robot is still green.
+    const Pose q = sim.robot(0).pose();
+    assert_px_near(png.at_world(f, q.p.x + 0.15f, q.p.y - 0.1f), px_of(map_led_colour(HAL_LED_GREEN)), 2);
+    // The title counts it.
+    const std::vector<std::string> title = map_title_lines(sim);
+    assert_int_equal(title.size(), 2);
+    if (title[1].find("2 robots, 0 fallen, 1 failed") == std::string::npos) fail_msg("title: %s", title[1].c_str());
+}
+
+static void test_robot_outlines_sit_on_a_light_halo_that_shows_on_dirt(void **)
+{
+    // A robot with its LED off (outline only) standing on untouched dirt.
+    ScratchDir dir;
+    SimConfig c = quiet_config("empty_small", 1, 0.05);
+    c.controller = "none";
+    c.start_poses = {{{4.0f, 4.0f}, 0.0f}};
+    Simulation sim(c);
+    MapPictures pics(dir.str(), map_default_style(), {});
+    sim.add_observer(&pics);
+    sim.run();
+    const Png png(dir / "final.png");
+    const MapFrame f = map_frame(8.0f, 8.0f, map_default_style());
+    const double r_px = static_cast<double>(sim.config().body.radius_m) * f.px_per_m;
+    const int cx = static_cast<int>(std::floor(f.x_px(4.0f))), cy = static_cast<int>(std::floor(f.y_px(4.0f)));
+    // Walking down from the centre across the outline: a dark edge pixel
+    // and, next to it, a halo pixel lighter than the dirt around.
+    const Px dirt = png.at(cx, cy + static_cast<int>(r_px) + 8);
+    assert_px_near(dirt, px_of(map_dirt_colour(1.0f)), 2);
+    int darkest = 3 * 255, lightest = 0;
+    for (int y = cy + static_cast<int>(r_px) - 3; y <= cy + static_cast<int>(r_px) + 3; ++y) {
+        darkest = std::min(darkest, png.at(cx, y).sum());
+        lightest = std::max(lightest, png.at(cx, y).sum());
+    }
+    assert_true(darkest < dirt.sum() - 40);
+    assert_true(lightest > dirt.sum() + 200);
+}
+
+static void test_the_scale_bar_is_a_round_length_drawn_to_scale_below_the_arena(void **)
+{
+    assert_near(map_scale_bar_m(8.0f), 2.0, 1e-12);
+    assert_near(map_scale_bar_m(20.0f), 5.0, 1e-12);
+    assert_near(map_scale_bar_m(3.0f), 0.5, 1e-12);
+    assert_near(map_scale_bar_m(40.0f), 10.0, 1e-12);
+    ScratchDir dir;
+    Simulation sim(straight_up_config());
+    MapPictures pics(dir.str(), map_default_style(), {});
+    sim.add_observer(&pics);
+    sim.run();
+    const Png png(dir / "final.png");
+    const MapFrame f = map_frame(8.0f, 8.0f, map_default_style());
+    assert_int_equal(png.height(), f.height);
+    // The bar's row in the strip below the arena: light pixels from the
+    // arena's left edge for 2 m, then the strip's dark background.
+    const int y = f.scale_y0 + map_default_style().scale_px / 2;
+    int run = 0;
+    for (int x = f.arena_x0 + 1; x < f.width && png.at(x, y).sum() > 3 * 180; ++x) run++;
+    assert_true(std::abs(run - static_cast<int>(2.0 * f.px_per_m)) <= 2);
+}
+
+static void test_the_title_names_controller_and_seed_and_is_never_cut(void **)
+{
+    ScratchDir dir;
+    SimConfig c = quiet_config("gaps_obstacles", 3, 1.0, 42);
+    c.controller = "mab:rw:vote:9:ucb=all:gamma=0.5";
+    Simulation sim(c);
+    MapStyle st = map_default_style();
+    st.longer_side_px = 200;  // a picture far narrower than the title at its full size
+    MapPictures pics(dir.str(), st, {});
+    sim.add_observer(&pics);
+    sim.run();
+    const std::vector<std::string> title = map_title_lines(sim);
+    assert_string_equal(title[0].c_str(), "gaps_obstacles  |  mab:rw:vote:9:ucb=all:gamma=0.5  |  seed 42");
+    if (title[1].rfind("t = 1 s  |  team cleaned ", 0) != 0) fail_msg("title: %s", title[1].c_str());
+    // The text was shrunk to fit: the strip's last columns are background,
+    // and there is text in it.
+    const Png png(dir / "final.png");
+    const Px bg = png.at(png.width() - 1, 1);
+    bool text = false;
+    for (int y = 0; y < st.title_px; ++y) {
+        for (int x = png.width() - 4; x < png.width(); ++x) assert_px_near(png.at(x, y), bg, 0);
+        for (int x = 0; x < png.width() / 2; ++x) text = text || png.at(x, y).sum() > bg.sum() + 100;
+    }
+    assert_true(text);
 }
 
 static void test_connected_robots_are_joined_by_a_thick_line(void **)
@@ -266,6 +376,10 @@ int main(void)
         cmocka_unit_test(test_the_arena_longer_side_sets_the_picture_size),
         cmocka_unit_test(test_gaps_are_black_and_a_cleaned_path_is_lighter_than_dirt),
         cmocka_unit_test(test_a_fallen_robot_is_a_red_cross_where_it_fell),
+        cmocka_unit_test(test_a_failed_robot_is_grey_and_struck_through_whatever_its_led),
+        cmocka_unit_test(test_robot_outlines_sit_on_a_light_halo_that_shows_on_dirt),
+        cmocka_unit_test(test_the_scale_bar_is_a_round_length_drawn_to_scale_below_the_arena),
+        cmocka_unit_test(test_the_title_names_controller_and_seed_and_is_never_cut),
         cmocka_unit_test(test_connected_robots_are_joined_by_a_thick_line),
         cmocka_unit_test(test_trajectories_are_drawn_only_when_asked),
         cmocka_unit_test(test_snapshots_are_written_when_the_time_comes),
