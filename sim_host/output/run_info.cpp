@@ -1,6 +1,8 @@
 // The run's configuration and layout as JSON.
 #include "output/run_info.hpp"
 
+#include "behaviours/heuristic.h"
+
 #ifndef SWARMHH_VERSION
 #error "SWARMHH_VERSION must be defined by the build (PROJECT_VERSION)"
 #endif
@@ -33,12 +35,32 @@ Json scenario_json(const Scenario &s)
     return j;
 }
 
+// The heuristics the controller runs or chooses among, by name, in its
+// set's order (a report's usage rows: a heuristic never chosen is still
+// one of them); ["action"] for q:actions, [] for none.
+Json controller_heuristics_json(const SimConfig &c)
+{
+    Json names = Json::array();
+    robot_config_t rc;
+    std::string why;
+    if (c.controller == "none" || !firmware_config(c, rc, why)) return names;
+    switch (rc.controller) {
+    case ROBOT_CTRL_FIXED: names.push_back(heuristic_label(static_cast<int>(rc.heuristic))); break;
+    case ROBOT_CTRL_Q_ACTIONS: names.push_back(heuristic_label(static_cast<int>(BHV_ACTION))); break;
+    default:
+        for (uint8_t k = 0; k < rc.set.count; ++k) names.push_back(heuristic_label(static_cast<int>(rc.set.ids[k])));
+        break;
+    }
+    return names;
+}
+
 Json config_json(const SimConfig &c)
 {
     Json j;
     j["scenario"] = scenario_json(c.scenario);
     j["robots"] = c.robots;
     j["controller"] = c.controller;
+    j["heuristics"] = controller_heuristics_json(c);
     j["seed"] = c.seed;
     j["seconds"] = json_double(c.seconds);
     j["control_hz"] = c.control_hz;

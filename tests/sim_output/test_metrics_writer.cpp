@@ -4,6 +4,7 @@
 
 #include "output/format.hpp"
 #include "output/metrics_writer.hpp"
+#include "output/run_info.hpp"
 
 #include "output_support.hpp"
 
@@ -147,6 +148,25 @@ static void test_a_shorter_interval_reports_the_firmware_reward_of_each(void **)
     }
 }
 
+static void test_json_names_every_heuristic_of_the_controllers_set(void **)
+{
+    // What a report needs for its usage rows: the whole set in its order,
+    // chosen or not.
+    const std::vector<std::pair<std::string, nlohmann::json>> cases = {
+        {"mab:rw:vote:5", {"bridging_h", "sweeping", "exploring", "flocking", "circling"}},
+        {"random:circling,exploring", {"circling", "exploring"}},
+        {"fixed:raster_v", {"raster_v"}},
+        {"q:actions", {"action"}},
+        {"none", nlohmann::json::array()},
+    };
+    for (const auto &[controller, want] : cases) {
+        SimConfig c = quiet_config("empty_small", 1, 1.0);
+        c.controller = controller;
+        const Json got = swarmhh::sim::output::config_json(c)["heuristics"];
+        if (got.dump() != want.dump()) fail_msg("%s: %s", controller.c_str(), got.dump().c_str());
+    }
+}
+
 static void test_json_holds_config_layout_rows_totals_and_version(void **)
 {
     ScratchDir dir;
@@ -169,6 +189,7 @@ static void test_json_holds_config_layout_rows_totals_and_version(void **)
     assert_false(cfg["noise"]["enabled"].get<bool>());
     assert_near(cfg["radio"]["loss_prob"].get<double>(), 0.25, 0.0);  // written as 0.25, not 0.2500000037
     assert_string_equal(cfg["physics"]["backend"].get<std::string>().c_str(), "box2d");
+    assert_true(cfg["heuristics"] == nlohmann::json::array({"exploring"}));
 
     const auto &layout = j["layout"];
     assert_string_equal(layout["type"].get<std::string>().c_str(), "gaps");
@@ -407,6 +428,7 @@ int main(void)
         cmocka_unit_test(test_a_decision_open_at_the_end_is_counted_censored),
         cmocka_unit_test(test_a_shorter_interval_reports_the_firmware_reward_of_each),
         cmocka_unit_test(test_a_failed_robot_is_marked_and_runs_no_heuristic),
+        cmocka_unit_test(test_json_names_every_heuristic_of_the_controllers_set),
         cmocka_unit_test(test_json_holds_config_layout_rows_totals_and_version),
         cmocka_unit_test(test_a_fallen_robot_runs_no_heuristic_from_the_interval_it_fell_in),
         cmocka_unit_test(test_a_fall_is_recorded_with_robot_id_and_time),
