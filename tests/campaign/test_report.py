@@ -44,7 +44,10 @@ def test_smoke_campaign_end_to_end_produces_tables_figures_and_index(tmp_path, s
     assert re.search(r"\| empty \| none robots=2 \| 0\.00 ± 0\.00 \| 0\.00 ± 0\.00 \| 0\.00 ± 0\.00 \|", md)
     # The baseline-per-interval table and the usage table (Table 7.1 form).
     assert "| Strategy | empty | gaps |" in md
-    assert "| empty: fixed:exploring robots=2 | 100.00 | 0.00 |" in md
+    # The idle controller runs no heuristic: "none" is no column, its row has no shares.
+    assert "| Environment: strategy | H2 exploring | falls / run |" in md
+    assert "| empty: fixed:exploring robots=2 | 100.00 | 0.00 ± 0.00 |" in md
+    assert "| empty: none robots=2 | — | 0.00 ± 0.00 |" in md
     assert "The runs carry no consensus data" in md
     with open(rep / "tables" / "iterations.csv") as f:
         rows = list(csv.DictReader(f))

@@ -47,6 +47,10 @@ HEURISTIC_ORDER = ("bridging_h", "sweeping", "exploring", "flocking", "circling"
                    "raster_h", "raster_v", "neighbourhood", "bridging_v")
 # Heat maps aim at about this many time bins when report.usage_bin is 0.
 USAGE_BINS = 10
+# Fewer seeds per group than this and the tables say that ⊖ comes with low
+# power (Mann-Whitney with n = 10 per group detects a shift of about 1.3 sd
+# four times in five at the 5 % level; with fewer it misses more).
+FEW_SEEDS = 10
 FIG_DPI = 110
 UNIT_AREA_M2 = 2.98  # §4.5.2: one robot at full speed for one interval of 40 s
 GENERATED = ("figures", "snapshots", "tables")
@@ -383,6 +387,7 @@ def _one_iteration_table(doc, d, rep, intervals, base, fname, caption):
         if any((i, t) in tests for t in intervals):
             prow.append(pr)
     doc.table(header, rows, caption=caption.replace("{m}", str(len(keys))), align_left_cols=2)
+    _power_note(doc, [tests[k] for k in keys])
     if prow:
         doc.table(["Environment", "Strategy"] + [f"Iteration {t}: p / p_Holm / δ" for t in intervals], prow,
                   caption=f"Tests of the table above: raw two-sided p, Holm-adjusted p (m = {len(keys)}), "
@@ -394,6 +399,24 @@ def _one_iteration_table(doc, d, rep, intervals, base, fname, caption):
     doc.para(f"Data with U statistics, raw and Holm-adjusted p-values, Cliff's delta, the test method (exact "
              f"without ties and up to {stats.EXACT_MAX_N} runs per group, otherwise the normal approximation "
              f"with tie and continuity corrections) and falls per run: `tables/{fname}`.")
+
+
+def _power_note(doc, tests):
+    """Say when the seeds are too few for ⊖ to mean much, or for ‡ to be
+    reachable at all under Holm's correction."""
+    if not tests:
+        return
+    small = min(tests, key=lambda mw: (min(mw.n1, mw.n2), mw.n1 + mw.n2))
+    n = min(small.n1, small.n2)
+    floor = stats.min_two_sided_p(small.n1, small.n2)
+    m = len(tests)
+    if floor * m >= stats.ALPHA:
+        doc.note(f"with {n} seeds in the smallest group the exact test's smallest possible p is {floor:.3g}, "
+                 f"and Holm's correction multiplies the smallest p by m = {m}: no test of this table can reach ‡. "
+                 f"Every ⊖ here says only that the test had no power, not that the conditions clean alike.")
+    elif n < FEW_SEEDS:
+        doc.note(f"few seeds ({n} in the smallest group, fewer than {FEW_SEEDS}): the tests have low power, "
+                 f"so a ⊖ is weak evidence; it does not show that the conditions clean alike.")
 
 
 def _p(p):
@@ -436,33 +459,51 @@ def _learning_curves(doc, data, d, rep):
 def _box_plots(doc, data, d, rep):
     doc.heading(1, "Final performance")
     nv = len(d.variants)
-    fig, ax = plt.subplots(figsize=(max(6.4, 1.2 + len(d.scenarios) * (0.5 + 0.45 * nv)), 4.2))
+    # At least 0.45 in per box, so boxes, dots and labels stay legible.
+    fig, ax = plt.subplots(figsize=(max(6.4, 1.2 + len(d.scenarios) * (0.5 + 0.45 * nv)), 4.6))
     width = 0.8 / max(nv, 1)
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    flat = []
     for j, v in enumerate(d.variants):
         vals, pos = [], []
         for i, s in enumerate(d.scenarios):
             c = d.cell.get((s, v))
             x = [_final_cum(r) for r in d.runs(c)] if c else []
+            x = [y for y in x if not math.isnan(y)]
             if x:
                 vals.append(x)
                 pos.append(i - 0.4 + width * (j + 0.5))
         if vals:
+            colour = colors[j % len(colors)]
             bp = ax.boxplot(vals, positions=pos, widths=width * 0.85, patch_artist=True, manage_ticks=False,
-                            medianprops={"color": "black"})
+                            medianprops={"color": "black", "lw": 1.5}, showfliers=False)
             for box in bp["boxes"]:
-                box.set_facecolor(colors[j % len(colors)])
-                box.set_alpha(0.6)
-            ax.plot([], [], "s", color=colors[j % len(colors)], label=v)
+                box.set_facecolor(colour)
+                box.set_alpha(0.45)
+            # Every run as a dot, spread across the box (evenly, not at
+            # random: the figure is reproducible), so a group whose runs
+            # all cleaned the same shows as a row of dots, not as nothing.
+            for x, p0 in zip(vals, pos):
+                spread = np.linspace(-0.3, 0.3, len(x)) * width if len(x) > 1 else np.zeros(1)
+                ax.scatter(p0 + spread, x, s=14, color=colour, edgecolors="black", linewidths=0.4, zorder=3)
+                if len(x) > 1 and max(x) == min(x):
+                    flat.append(f"{d.scenarios[round(p0)]}: {v}")
+            ax.plot([], [], "s", color=colour, label=v)
     ax.set_xticks(range(len(d.scenarios)))
-    ax.set_xticklabels(d.scenarios)
-    ax.set_ylabel("team area cleaned in the run [unit area]")
+    ax.set_xticklabels(d.scenarios, fontsize=9)
+    ax.tick_params(axis="y", labelsize=9)
+    ax.set_ylabel("team area cleaned in the run [unit area]", fontsize=9)
     ax.grid(axis="y", alpha=0.3)
-    _legend(ax)
+    if ax.get_legend_handles_labels()[0]:  # below the axes: it never hides a box
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=min(nv, 4), frameon=False)
     fig.tight_layout()
     _savefig(fig, rep / "figures" / "final_boxplot.png")
     doc.image("figures/final_boxplot.png", "Distribution across seeds of the total area cleaned per run, "
-                                           "by environment (the form of Fig. 4.15).")
+                                           "by environment (the form of Fig. 4.15): box from the first to the "
+                                           "third quartile, black line the median, whiskers to 1.5 IQR, every "
+                                           "run a dot.")
+    if flat:
+        doc.para("Every run cleaned the same (no spread, the box is a line of dots): " + "; ".join(flat) + ".")
 
 
 def _improvement(doc, data, d, rep, rspec):
@@ -482,8 +523,13 @@ def _improvement(doc, data, d, rep, rspec):
                 if ref and d.runs(c) and d.runs(ref):
                     matches.append((c, ref))
         doc.heading(2, f"e(t): {pair['name']}")
+        itself = [c for c, ref in matches if _same_condition(data, c, ref)]
+        matches = [(c, ref) for c, ref in matches if not _same_condition(data, c, ref)]
+        if itself:
+            doc.para("Not drawn, being compared with itself (the learner and the reference are the same "
+                     "configuration, so e(t) = 0 by construction): " + "; ".join(c["label"] for c in itself) + ".")
         if not matches:
-            doc.para("No matching pair of conditions with finished runs.")
+            doc.para("No matching pair of different conditions with finished runs.")
             continue
         fig, axes = _subplots(len(matches))
         rows = []
@@ -518,9 +564,40 @@ def _improvement(doc, data, d, rep, rspec):
                                       f"(the form of Fig. 4.16, 4.19): {pair['name']}.")
 
 
+def _same_condition(data, a, b):
+    """Whether conditions a and b run the same simulator configuration: the
+    same condition, or planned runs with the same configuration hashes."""
+    if a["id"] == b["id"]:
+        return True
+    hashes = {}
+    for r in data.plan.get("runs", []):
+        hashes.setdefault(r["condition"], set()).add(r.get("config_hash"))
+    ha, hb = hashes.get(a["id"]), hashes.get(b["id"])
+    return bool(ha) and ha == hb and None not in ha
+
+
+def _condition_set(runs):
+    """The heuristics a condition's controller chooses among (metrics.json's
+    config.heuristics) and any its runs used besides (all of them for runs
+    written before config.heuristics), in Table 7.1's order."""
+    hs = set()
+    for r in runs:
+        hs |= set(r.heuristics or ()) | {h for cnt in r.usage for h in cnt}
+    return _h_sort(hs)
+
+
+def _nice_ceiling(x):
+    """x rounded up to a whole 1, 5 or 10 %: the heat maps' colour scale top."""
+    if not x > 0:
+        return 100.0
+    step = 10.0 if x > 20 else 5.0 if x > 5 else 1.0
+    return min(100.0, step * math.ceil(x / step - 1e-9))
+
+
 def _usage(doc, data, d, rep, rspec):
     doc.heading(1, "Heuristic usage")
     start = max(1, int(rspec.get("usage_from") or 1))
+    sets = {c["id"]: _condition_set(d.runs(c)) for c in d.conds}
     used = set()
     per_cond = {}
     for c in d.conds:
@@ -532,38 +609,57 @@ def _usage(doc, data, d, rep, rspec):
                         total[h] = total.get(h, 0) + n
         per_cond[c["id"]] = total
         used |= set(total)
-    names = _h_sort(used)
+    names = _h_sort(used.union(*sets.values()))
     if not names:
         doc.para("No heuristic data in the runs.")
         return
     doc.para("Share of robot-intervals spent in each heuristic [%]"
              + (f", from iteration {start} on" if start > 1 else "")
-             + " (the form of Table 7.1; H numbers as in Table 7.1).")
+             + " (the form of Table 7.1; H numbers as in Table 7.1). Every heuristic of a condition's set has "
+               "a number, 0.00 when it was never chosen; — marks a heuristic outside the condition's set. "
+               "Robots that failed or fell run nothing and are not counted.")
     rows, csvrows = [], []
     for c in d.conds:
         tot = per_cond[c["id"]]
         n = sum(tot.values())
+        mine = set(sets[c["id"]]) | set(tot)
         rows.append([f"{c['factors']['scenario']}: {c['variant']}"]
-                    + [_fmt(100.0 * tot.get(h, 0) / n, 2) if n else "—" for h in names]
+                    + [_fmt(100.0 * tot.get(h, 0) / n, 2) if n and h in mine else "—" for h in names]
                     + [_falls(d.runs(c))])
-        csvrows += [[c["factors"]["scenario"], c["variant"], h, tot.get(h, 0), n] for h in names]
+        csvrows += [[c["factors"]["scenario"], c["variant"], h, tot.get(h, 0), n] for h in names if h in mine]
     doc.table(["Environment: strategy"] + [_h_label(h) for h in names] + ["falls / run"], rows,
               caption="Heuristic percentage")
     _write_csv(rep / "tables" / "heuristic_usage.csv",
                ["scenario", "strategy", "heuristic", "robot_intervals", "total_robot_intervals"], csvrows)
+    _usage_heat_maps(doc, d, rep, rspec, sets)
 
+
+def usage_heat_map_rows(sets, conds):
+    """The heat maps' rows: every heuristic of every drawn condition's set,
+    in Table 7.1's order, the same in every panel so that panels line up."""
+    return _h_sort(set().union(*(sets[c["id"]] for c in conds))) if conds else []
+
+
+def _usage_heat_maps(doc, d, rep, rspec, sets):
     doc.heading(2, "Heuristic usage over time")
-    single = []
+    single, drawn = [], []
     for c in d.conds:
         runs = d.runs(c)
-        hs = _h_sort({h for r in runs for cnt in r.usage for h in cnt})
-        if len(hs) <= 1:
-            single.append(f"{c['label']} ({hs[0] if hs else 'no data'})")
+        if not runs:
             continue
+        hs = sets[c["id"]]
+        if len(hs) <= 1:
+            single.append(f"{c['label']} ({hs[0] if hs else 'runs no heuristic'})")
+        else:
+            drawn.append(c)
+    rows = usage_heat_map_rows(sets, drawn)
+    panels = []
+    for c in drawn:
+        runs = d.runs(c)
         n = max(r.n_intervals for r in runs)
         bin_n = int(rspec.get("usage_bin") or 0) or max(1, math.ceil(n / USAGE_BINS))
-        nb = math.ceil(n / bin_n)
-        share = np.zeros((len(hs), nb))
+        nb = max(1, math.ceil(n / bin_n))
+        share = np.zeros((len(rows), nb))
         for b in range(nb):
             cnt = {}
             for r in runs:
@@ -572,21 +668,50 @@ def _usage(doc, data, d, rep, rspec):
                         cnt[h] = cnt.get(h, 0) + k
             tot = sum(cnt.values())
             if tot:
-                share[:, b] = [100.0 * cnt.get(h, 0) / tot for h in hs]
-        fig, ax = plt.subplots(figsize=(max(5.0, 1.5 + 0.45 * nb), 0.9 + 0.35 * len(hs)))
-        im = ax.imshow(share, aspect="auto", cmap="viridis", vmin=0, vmax=100, interpolation="nearest")
-        ax.set_yticks(range(len(hs)))
-        ax.set_yticklabels([_h_label(h) for h in hs], fontsize=8)
+                share[:, b] = [100.0 * cnt.get(h, 0) / tot for h in rows]
+        outside = np.array([h not in sets[c["id"]] for h in rows])
+        share[outside, :] = np.nan  # not in this condition's set: grey
+        panels.append((c, bin_n, nb, share, outside))
+    if not panels:
+        if single:
+            doc.para("One heuristic throughout, so no heat map: " + "; ".join(single) + ".")
+        return
+    top = max(float(np.nanmax(p[3])) if np.any(~np.isnan(p[3])) else 0.0 for p in panels)
+    vmax = _nice_ceiling(top)
+    doc.para(f"Each panel has the same rows, every heuristic of the sets drawn (H numbers as in Table 7.1), "
+             f"a heuristic never chosen included as a row of 0 %; rows in grey are not in that condition's set. "
+             f"Colour scale: 0 to {vmax:g} % in every panel, fitted to the largest share in any bin "
+             f"({top:.1f} %); each cell also carries its share in whole per cent.")
+    cmap = matplotlib.colormaps["viridis"].copy()
+    cmap.set_bad("0.85")
+    for c, bin_n, nb, share, outside in panels:
+        fig, ax = plt.subplots(figsize=(max(5.0, 2.2 + 0.5 * nb), 1.0 + 0.38 * len(rows)))
+        im = ax.imshow(np.ma.masked_invalid(share), aspect="auto", cmap=cmap, vmin=0, vmax=vmax,
+                       interpolation="nearest")
+        for i in range(len(rows)):
+            for b in range(nb):
+                if not outside[i]:
+                    v = share[i, b]
+                    ax.text(b, i, f"{v:.0f}", ha="center", va="center", fontsize=6,
+                            color="black" if v > 0.6 * vmax else "white")
+        ax.set_yticks(range(len(rows)))
+        ax.set_yticklabels([_h_label(h) + (" (not in set)" if out else "") for h, out in zip(rows, outside)],
+                           fontsize=8)
         ax.set_xticks(range(nb))
         ax.set_xticklabels([f"{b * bin_n + 1}" for b in range(nb)], fontsize=7)
-        ax.set_xlabel(f"iteration (bins of {bin_n})")
+        ax.set_xlabel(f"iteration (bins of {bin_n})", fontsize=8)
         ax.set_title(c["label"], fontsize=9)
-        fig.colorbar(im, ax=ax, label="share [%]")
+        cb = fig.colorbar(im, ax=ax)
+        cb.set_label(f"share [%], 0–{vmax:g}", fontsize=8)
+        cb.ax.tick_params(labelsize=7)
         fig.tight_layout()
         fname = f"usage_{c['id']}.png"
         _savefig(fig, rep / "figures" / fname)
+        _write_csv(rep / "tables" / f"usage_{c['id']}.csv", ["heuristic"] + [f"from_{b * bin_n + 1}" for b in range(nb)],
+                   [[h] + (["" if out else f"{v:.4f}" for v in share[i]]) for i, (h, out) in
+                    enumerate(zip(rows, outside))])
         doc.image(f"figures/{fname}", f"Share of robot-intervals per heuristic in bins of {bin_n} iterations, "
-                                      f"all seeds (the form of Fig. 7.2–7.10): {c['label']}.")
+                                      f"all seeds, colour 0–{vmax:g} % (the form of Fig. 7.2–7.10): {c['label']}.")
     if single:
         doc.para("One heuristic throughout, so no heat map: " + "; ".join(single) + ".")
 

@@ -5,9 +5,11 @@ times when a controller reports them, and the run's pictures.
 Rows the simulator flags are read as it states them (README, "outputs"): a
 row with partial = 1 (the last interval of a run whose length is not a
 multiple of T, shorter than T) is left out of the per-interval series; a
-robot row with failed = 1 (a --fail robot, heuristic none) is not counted
-in heuristic usage. Runs written before those columns existed have neither
-and are read as before."""
+robot row with failed = 1 (a --fail robot) or fallen = 1 (a robot lost into
+a gap), or heuristic none, is not counted in heuristic usage: the robot runs
+nothing. Runs written before those columns existed have neither and are
+read as before. metrics.json's config.heuristics (the controller's set, in
+its order) is each run's `heuristics`; None for runs written before it."""
 
 from __future__ import annotations
 
@@ -52,6 +54,7 @@ class RunData:
     # "apply_s" [s, NaN: none], and the run's "censored" and
     # "apply_censored" (its last row); None for older runs.
     decisions: dict | None = None
+    heuristics: list | None = None  # metrics.json config.heuristics: the controller's set, in order
 
     @property
     def n_intervals(self) -> int:
@@ -103,7 +106,8 @@ def load_run(run_dir: Path, run_id: str, condition: str, seed: int) -> RunData:
     usage = [Counter() for _ in rows]
     with open(run_dir / "metrics.csv", newline="", encoding="utf-8") as f:
         for r in csv.DictReader(f):
-            if r.get("failed") == "1" or r.get("partial") == "1":
+            if r.get("failed") == "1" or r.get("fallen") == "1" or r.get("partial") == "1" \
+                    or r.get("heuristic") == "none":
                 continue
             i = int(r["interval"])
             if 0 <= i < len(usage):
@@ -120,7 +124,8 @@ def load_run(run_dir: Path, run_id: str, condition: str, seed: int) -> RunData:
                    snapshots=snaps, final_png=final if final.exists() else None,
                    layout=meta.get("layout") or {},
                    dirt_initial_m2=_float((meta.get("totals") or {}).get("dirt_initial_m2")),
-                   decisions=decisions)
+                   decisions=decisions,
+                   heuristics=(meta.get("config") or {}).get("heuristics"))
 
 
 def load(out_dir) -> CampaignData:

@@ -136,6 +136,14 @@ def mann_whitney(x, y) -> MannWhitney | None:
     return MannWhitney(float(r.statistic), float(r.pvalue), method, len(a), len(b))
 
 
+def min_two_sided_p(n1: int, n2: int) -> float:
+    """The smallest two-sided p the exact Mann-Whitney test can give for
+    groups of n1 and n2 values (no ties): both extreme orderings, 2 / C(n1 + n2, n1)."""
+    if n1 < 1 or n2 < 1:
+        return 1.0
+    return min(1.0, 2.0 / math.comb(n1 + n2, n1))
+
+
 def improvement_curve(f_learning, f_no_learning):
     """§4.5.3: e(t) = sum_{i<=t}(f_i^L - f_i^NL) / sum_{i<=t} f_i^NL.
 
