@@ -94,10 +94,11 @@ def test_heat_maps_keep_every_heuristic_of_the_set_and_skip_self_comparisons(tmp
     assert "figures/improvement_2.png" in md
     assert "| empty | three | two |" in md
 
-    # Two seeds per group: the exact test's smallest p is 1/3, so no ‡ is
-    # reachable, and the table says so.
+    # Two seeds per group: the smallest p is the normal approximation's
+    # 0.245 (the exact test's is 1/3), so no ‡ is reachable, and the table
+    # says so.
     assert "no test of this table can reach ‡" in md
-    assert "smallest possible p is 0.333" in md
+    assert "smallest p the test can give is 0.245" in md
 
 
 def test_the_heat_map_rows_are_the_union_of_the_drawn_sets_in_table_7_1_order():
@@ -106,3 +107,12 @@ def test_the_heat_map_rows_are_the_union_of_the_drawn_sets_in_table_7_1_order():
     sets = {"a": ["exploring", "circling"], "b": ["bridging_v", "sweeping"]}
     assert report.usage_heat_map_rows(sets, conds) == ["sweeping", "exploring", "circling", "bridging_v"]
     assert report.usage_heat_map_rows(sets, []) == []
+
+
+def test_the_smallest_reachable_p_is_what_the_test_gives_at_the_extreme():
+    from scipy.stats import mannwhitneyu
+    from swarmhh_campaign import stats
+    for n1, n2 in ((2, 2), (3, 3), (4, 5), (10, 10)):
+        lo, hi = list(range(n1)), list(range(100, 100 + n2))  # every value of one group below the other
+        got = min(mannwhitneyu(lo, hi, alternative="two-sided", method=m).pvalue for m in ("exact", "asymptotic"))
+        assert abs(stats.min_two_sided_p(n1, n2) - got) < 1e-12, (n1, n2)

@@ -411,7 +411,7 @@ def _power_note(doc, tests):
     floor = stats.min_two_sided_p(small.n1, small.n2)
     m = len(tests)
     if floor * m >= stats.ALPHA:
-        doc.note(f"with {n} seeds in the smallest group the exact test's smallest possible p is {floor:.3g}, "
+        doc.note(f"with {n} seeds in the smallest group the smallest p the test can give is {floor:.3g}, "
                  f"and Holm's correction multiplies the smallest p by m = {m}: no test of this table can reach ‡. "
                  f"Every ⊖ here says only that the test had no power, not that the conditions clean alike.")
     elif n < FEW_SEEDS:

@@ -137,11 +137,15 @@ def mann_whitney(x, y) -> MannWhitney | None:
 
 
 def min_two_sided_p(n1: int, n2: int) -> float:
-    """The smallest two-sided p the exact Mann-Whitney test can give for
-    groups of n1 and n2 values (no ties): both extreme orderings, 2 / C(n1 + n2, n1)."""
+    """The smallest two-sided p mann_whitney can give for groups of n1 and
+    n2 values without ties: the exact test's 2 / C(n1 + n2, n1) (both
+    extreme orderings), or the normal approximation's at U = n1 n2 with
+    continuity correction, whichever is smaller."""
     if n1 < 1 or n2 < 1:
         return 1.0
-    return min(1.0, 2.0 / math.comb(n1 + n2, n1))
+    exact = 2.0 / math.comb(n1 + n2, n1)
+    z = (n1 * n2 / 2.0 - 0.5) / math.sqrt(n1 * n2 * (n1 + n2 + 1) / 12.0)
+    return min(1.0, exact, math.erfc(z / math.sqrt(2.0)))
 
 
 def improvement_curve(f_learning, f_no_learning):
