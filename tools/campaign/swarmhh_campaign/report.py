@@ -48,8 +48,8 @@ HEURISTIC_ORDER = ("bridging_h", "sweeping", "exploring", "flocking", "circling"
 # Heat maps aim at about this many time bins when report.usage_bin is 0.
 USAGE_BINS = 10
 # Fewer seeds per group than this and the tables say that ⊖ comes with low
-# power (Mann-Whitney with n = 10 per group detects a shift of about 1.3 sd
-# four times in five at the 5 % level; with fewer it misses more).
+# power (with n = 10 per group, Mann-Whitney detects a shift of 1.3 sd about
+# three times in four at the 5 % level: a t test 0.78; with fewer, less).
 FEW_SEEDS = 10
 FIG_DPI = 110
 UNIT_AREA_M2 = 2.98  # §4.5.2: one robot at full speed for one interval of 40 s
