@@ -4,6 +4,7 @@
 
 #include "output/format.hpp"
 #include "output/metrics_writer.hpp"
+#include "output/run_info.hpp"
 
 #include "output_support.hpp"
 
@@ -147,6 +148,25 @@ static void test_a_shorter_interval_reports_the_firmware_reward_of_each(void **)
     }
 }
 
+static void test_json_names_every_heuristic_of_the_controllers_set(void **)
+{
+    // What a report needs for its usage rows: the whole set in its order,
+    // chosen or not.
+    const std::vector<std::pair<std::string, nlohmann::json>> cases = {
+        {"mab:rw:vote:5", {"bridging_h", "sweeping", "exploring", "flocking", "circling"}},
+        {"random:circling,exploring", {"circling", "exploring"}},
+        {"fixed:raster_v", {"raster_v"}},
+        {"q:actions", {"action"}},
+        {"none", nlohmann::json::array()},
+    };
+    for (const auto &[controller, want] : cases) {
+        SimConfig c = quiet_config("empty_small", 1, 1.0);
+        c.controller = controller;
+        const Json got = swarmhh::sim::output::config_json(c)["heuristics"];
+        if (got.dump() != want.dump()) fail_msg("%s: %s", controller.c_str(), got.dump().c_str());
+    }
+}
+
 static void test_json_holds_config_layout_rows_totals_and_version(void **)
 {
     ScratchDir dir;
@@ -169,6 +189,7 @@ static void test_json_holds_config_layout_rows_totals_and_version(void **)
     assert_false(cfg["noise"]["enabled"].get<bool>());
     assert_near(cfg["radio"]["loss_prob"].get<double>(), 0.25, 0.0);  // written as 0.25, not 0.2500000037
     assert_string_equal(cfg["physics"]["backend"].get<std::string>().c_str(), "box2d");
+    assert_true(cfg["heuristics"] == nlohmann::json::array({"exploring"}));
 
     const auto &layout = j["layout"];
     assert_string_equal(layout["type"].get<std::string>().c_str(), "gaps");
@@ -191,6 +212,35 @@ static void test_json_holds_config_layout_rows_totals_and_version(void **)
     for (int k = 0; k < static_cast<int>(RadioDrop::kCount); ++k)
         assert_true(j["radio_drops"].contains(radio_drop_name(static_cast<RadioDrop>(k))));
     assert_int_equal(j["radio_drops"].size(), static_cast<size_t>(RadioDrop::kCount));
+}
+
+static void test_a_fallen_robot_runs_no_heuristic_from_the_interval_it_fell_in(void **)
+{
+    // Robot 1 (index 0) runs its firmware (fixed:exploring) with gap
+    // avoidance off and drives into the first gap at about 1.1 s: its rows
+    // say fallen = 1 and heuristic none from interval 0 on, though its last
+    // telemetry named exploring. Robot 2 starts on the far side of the
+    // first surface; whichever robot is not fallen runs exploring.
+    ScratchDir dir;
+    SimConfig c = narrow_gaps_config(2, 80.0);
+    c.gap_avoidance = false;
+    c.start_poses = {{{0.5f, 4.0f}, 0.0f}, {{0.5f, 2.0f}, 3.14159f}};
+    Simulation sim(c);
+    MetricsWriter w(dir.str());
+    sim.add_observer(&w);
+    sim.run();
+    assert_true(sim.robot(0).fallen());
+    const auto rows = read_csv(dir / "metrics.csv");
+    assert_int_equal(rows.size(), 1 + 2 * 2);
+    for (size_t k = 1; k < rows.size(); ++k) {
+        const bool fallen = rows[k][8] == "1";
+        if (rows[k][2] == "1") assert_true(fallen);
+        assert_string_equal(rows[k][7].c_str(), fallen ? "none" : "exploring");
+        assert_string_equal(rows[k][11].c_str(), "0");  // fallen, not failed
+    }
+    const Json j = Json::parse(read_file(dir / "metrics.json"));
+    assert_string_equal(j["intervals"][0]["robots"][0]["heuristic"].get<std::string>().c_str(), "none");
+    assert_true(j["intervals"][0]["robots"][0]["fallen"].get<bool>());
 }
 
 static void test_a_fall_is_recorded_with_robot_id_and_time(void **)
@@ -378,7 +428,9 @@ int main(void)
         cmocka_unit_test(test_a_decision_open_at_the_end_is_counted_censored),
         cmocka_unit_test(test_a_shorter_interval_reports_the_firmware_reward_of_each),
         cmocka_unit_test(test_a_failed_robot_is_marked_and_runs_no_heuristic),
+        cmocka_unit_test(test_json_names_every_heuristic_of_the_controllers_set),
         cmocka_unit_test(test_json_holds_config_layout_rows_totals_and_version),
+        cmocka_unit_test(test_a_fallen_robot_runs_no_heuristic_from_the_interval_it_fell_in),
         cmocka_unit_test(test_a_fall_is_recorded_with_robot_id_and_time),
         cmocka_unit_test(test_files_appear_only_when_the_run_finishes),
         cmocka_unit_test(test_same_inputs_give_identical_files_and_another_seed_differs),

@@ -136,6 +136,18 @@ def mann_whitney(x, y) -> MannWhitney | None:
     return MannWhitney(float(r.statistic), float(r.pvalue), method, len(a), len(b))
 
 
+def min_two_sided_p(n1: int, n2: int) -> float:
+    """The smallest two-sided p mann_whitney can give for groups of n1 and
+    n2 values without ties: the exact test's 2 / C(n1 + n2, n1) (both
+    extreme orderings), or the normal approximation's at U = n1 n2 with
+    continuity correction, whichever is smaller."""
+    if n1 < 1 or n2 < 1:
+        return 1.0
+    exact = 2.0 / math.comb(n1 + n2, n1)
+    z = (n1 * n2 / 2.0 - 0.5) / math.sqrt(n1 * n2 * (n1 + n2 + 1) / 12.0)
+    return min(1.0, exact, math.erfc(z / math.sqrt(2.0)))
+
+
 def improvement_curve(f_learning, f_no_learning):
     """§4.5.3: e(t) = sum_{i<=t}(f_i^L - f_i^NL) / sum_{i<=t} f_i^NL.
 
