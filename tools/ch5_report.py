@@ -89,8 +89,8 @@ def usage(run_dir: Path):
     total = 0
     with open(run_dir / "metrics.csv", newline="", encoding="utf-8") as f:
         for r in csv.DictReader(f):
-            if r.get("failed") == "1" or r.get("partial") == "1":
-                continue
+            if r.get("failed") == "1" or r.get("partial") == "1" or r.get("fallen") == "1" or r["heuristic"] == "none":
+                continue  # a failed or fallen robot runs nothing
             if r["heuristic"] in counts:
                 counts[r["heuristic"]] += 1
             total += 1
