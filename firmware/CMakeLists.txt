@@ -3,8 +3,10 @@
 # (who picks the heuristic: the seam, one file per controller), perception/
 # (the sense snapshot and neighbour table, read by every layer above),
 # behaviours/ (heuristics and shared avoidance), motion/ (kinematics, target reaching),
-# util/ (maths, HAL-backed random), hh/ (domain-free learners and group decisions).
+# util/ (maths, HAL-backed random), hh/ (domain-free learners and group decisions),
+# nn/ (domain-free int8 MLP inference and model blobs).
 add_subdirectory(hh)
+add_subdirectory(nn)
 
 add_library(swarmhh_firmware STATIC
   util/fw_math.c

@@ -1,10 +1,11 @@
 # Build checks of the firmware's shape (issue 10; DESIGN.md invariants 1-3),
 # each with a canary that proves it can fail:
-#   - no mutable statics in the firmware and hh libraries (objdump over the
+#   - no mutable statics in the firmware, hh and nn libraries (objdump over the
 #     archives; the check and its canary library live in tests/unit/proto/);
 #   - no include cycle among firmware units or folders (tools/checks/include_cycles.py);
 #   - behaviours call no hal_*() and hold no HAL handle; hh/ includes only
-#     hh/ and C standard headers (tools/checks/no_hal_in_behaviours.py).
+#     hh/ and C standard headers, nn/ only nn/, hh/ and C standard headers
+#     (tools/checks/no_hal_in_behaviours.py).
 # The canaries run the scripts on fixture trees under fixtures/ and pass only
 # when the check names the planted offence (PASS_REGULAR_EXPRESSION), not on
 # any other failure; the clean fixture proves the checks accept allowed use.
@@ -23,6 +24,9 @@ add_test(NAME firmware_library_has_no_mutable_statics
 add_test(NAME hh_library_has_no_mutable_statics
   COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP}
           -DARCHIVES=$<TARGET_FILE:swarmhh_hh> -P ${statics_check})
+add_test(NAME nn_library_has_no_mutable_statics
+  COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${CMAKE_OBJDUMP}
+          -DARCHIVES=$<TARGET_FILE:swarmhh_nn> -P ${statics_check})
 
 # --- No include cycle among firmware units or folders.
 add_test(NAME firmware_has_no_include_cycles
@@ -54,7 +58,7 @@ set_tests_properties(no_hal_check_catches_hal_use PROPERTIES
   PASS_REGULAR_EXPRESSION "bad\\.c:5: calls hal_led_set\\(\\).*bad\\.c:5: reaches a HAL handle \\(->hal\\).*bad\\.h:3: names the HAL handle type hal_t.*hh_bad\\.c:2: includes \"behaviours/bad\\.h\".*hh_bad\\.c:3: includes <swarmhh/hal/hal\\.h>")
 
 set_tests_properties(
-  firmware_library_has_no_mutable_statics hh_library_has_no_mutable_statics
+  firmware_library_has_no_mutable_statics hh_library_has_no_mutable_statics nn_library_has_no_mutable_statics
   firmware_has_no_include_cycles include_cycle_check_passes_a_clean_tree
   include_cycle_check_catches_a_unit_cycle include_cycle_check_catches_a_folder_cycle
   behaviours_use_no_hal_and_hh_is_domain_free no_hal_check_passes_a_clean_tree no_hal_check_catches_hal_use

@@ -22,7 +22,8 @@ side is allowed and a new handle-taking wrapper is not, with no edit here.
 
 firmware/hh/ must include nothing but its own headers ("hh_bandit.h",
 "hh/hh_bandit.h": files inside firmware/hh/) and the C standard library
-(<stdint.h>, <math.h>, ...).
+(<stdint.h>, <math.h>, ...); firmware/nn/ nothing but nn/ and hh/ headers
+and the C standard library, and the compiler's <arm_acle.h> (the DSP path).
 
 Comments and string literals are ignored. Exit status: 0 clean; 1 an
 offence (each printed as file:line: what); 2 bad arguments.
@@ -84,21 +85,40 @@ def check_behaviours(root: Path, allowed_calls):
     return problems
 
 
-def check_hh(root: Path):
+def check_domain_free(root: Path, folder: str, allowed_folders, extra_system=frozenset()):
+    """Sources of root/folder include only headers of allowed_folders (each
+    of which is on the folder's include path) and the C library."""
     problems = []
-    hh = root / "hh"
-    for src in fwsource.sources(hh) if hh.is_dir() else []:
+    here = root / folder
+    allowed = [(root / f).resolve() for f in allowed_folders]
+    names = " or ".join(f"{f}/" for f in allowed_folders)
+    for src in fwsource.sources(here) if here.is_dir() else []:
         rel = src.relative_to(root.parent).as_posix()
         for lineno, kind, header in fwsource.includes(src):
             if kind == "<":
-                if header not in C_STANDARD_HEADERS:
+                if header not in C_STANDARD_HEADERS and header not in extra_system:
                     problems.append(f"{rel}:{lineno}: includes <{header}>, not a C standard header "
-                                    f"(hh/ is domain-free)")
+                                    f"({folder}/ is domain-free)")
                 continue
             target = fwsource.resolve(root, src, header)
-            if target is None or hh.resolve() not in target.parents:
-                problems.append(f'{rel}:{lineno}: includes "{header}", not an hh/ header (hh/ is domain-free)')
+            for f in allowed_folders:
+                cand = (root / f / header).resolve()
+                if target is None and cand.is_file():
+                    target = cand
+            if target is None or not any(a in target.parents for a in allowed):
+                problems.append(f'{rel}:{lineno}: includes "{header}", not an {names} header '
+                                f"({folder}/ is domain-free)")
     return problems
+
+
+def check_hh(root: Path):
+    return check_domain_free(root, "hh", ["hh"])
+
+
+def check_nn(root: Path):
+    # nn/ may use hh/ (the blobs' shared CRC); both are domain-free. The
+    # DSP path includes the compiler's ACLE header for SMLAD and SXTB16.
+    return check_domain_free(root, "nn", ["nn", "hh"], frozenset({"arm_acle.h"}))
 
 
 def main(argv=None) -> int:
@@ -112,7 +132,7 @@ def main(argv=None) -> int:
             print(f"no_hal_in_behaviours: not a folder: {d}", file=sys.stderr)
             return 2
     allowed = handle_free_helpers(args.hal_include)
-    problems = check_behaviours(args.root, allowed) + check_hh(args.root)
+    problems = check_behaviours(args.root, allowed) + check_hh(args.root) + check_nn(args.root)
     for p in problems:
         print(p)
     if problems:

@@ -12,6 +12,9 @@ foreach(_src IN LISTS _fw_sources)
   if(_dir MATCHES "^hh")
     # The domain barrier: hh tests see the hh library and nothing else.
     set(_libs swarmhh_hh)
+  elseif(_dir MATCHES "^nn")
+    # nn/ is domain-free too: its tests see the nn library (and hh's CRC).
+    set(_libs swarmhh_nn)
   else()
     set(_libs swarmhh_firmware swarmhh_hal_fake)
   endif()
