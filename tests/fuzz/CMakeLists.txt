@@ -85,3 +85,47 @@ add_test(NAME fuzz_policy_load
     -DMAX_LEN=${fuzz_policy_max_len}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 set_tests_properties(fuzz_policy_load PROPERTIES LABELS "fuzz" TIMEOUT ${fuzz_policy_timeout})
+
+# ---- fuzz_nn_blob: arbitrary bytes offered to the DQN model holder ---------
+# A model holder acting on a valid model gets each input as a new blob
+# (fuzz_nn_blob.c says what is a finding). Its own run, like the policy
+# loader's (SWARMHH_FUZZ_NN_SECONDS).
+set(SWARMHH_FUZZ_NN_SECONDS 10 CACHE STRING "Wall time [s] the model-blob fuzz test runs")
+target_compile_options(swarmhh_nn PRIVATE -fsanitize=fuzzer-no-link)
+target_link_options(swarmhh_nn INTERFACE -fsanitize=fuzzer-no-link)
+set(nn_test_blob_dir ${PROJECT_SOURCE_DIR}/tests/unit/firmware/nn)
+add_executable(fuzz_nn_blob fuzz_nn_blob.c)
+target_compile_options(fuzz_nn_blob PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_nn_blob PRIVATE -fsanitize=fuzzer,address,undefined)
+target_include_directories(fuzz_nn_blob PRIVATE ${nn_test_blob_dir})
+target_link_libraries(fuzz_nn_blob PRIVATE swarmhh_nn swarmhh_warnings)
+
+add_executable(fuzz_nn_seeds fuzz_nn_seeds.c)
+target_include_directories(fuzz_nn_seeds PRIVATE ${nn_test_blob_dir})
+target_link_libraries(fuzz_nn_seeds PRIVATE swarmhh_nn swarmhh_warnings)
+
+set(nn_seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz_nn_blob_seeds)
+add_custom_command(
+  OUTPUT ${nn_seeds}.stamp
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${nn_seeds}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${nn_seeds}
+  COMMAND fuzz_nn_seeds ${nn_seeds}
+  COMMAND ${CMAKE_COMMAND} -E touch ${nn_seeds}.stamp
+  DEPENDS fuzz_nn_seeds
+  COMMENT "Writing the fuzz_nn_blob seed corpus"
+  VERBATIM)
+add_custom_target(fuzz_nn_blob_seeds ALL DEPENDS ${nn_seeds}.stamp)
+
+# Fig. 6.1's blob (16 300 B) and room to be oversized, short of a model
+# buffer (FUZZ_NN_BUF_BYTES): NO_SPACE is reached by the length check alone.
+math(EXPR fuzz_nn_max_len "16300 + 256")
+math(EXPR fuzz_nn_timeout "${SWARMHH_FUZZ_NN_SECONDS} + 60")
+add_test(NAME fuzz_nn_blob
+  COMMAND ${CMAKE_COMMAND}
+    -DFUZZER=$<TARGET_FILE:fuzz_nn_blob>
+    -DSEEDS=${nn_seeds}
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_nn_blob_run
+    -DSECONDS=${SWARMHH_FUZZ_NN_SECONDS}
+    -DMAX_LEN=${fuzz_nn_max_len}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+set_tests_properties(fuzz_nn_blob PROPERTIES LABELS "fuzz" TIMEOUT ${fuzz_nn_timeout})
