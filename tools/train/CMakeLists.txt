@@ -1,0 +1,10 @@
+# The host DDQN trainer (chapter 6; docs/dqn.md): the float MLP, Adam, the
+# replay memory and the Double DQN step on Eigen (mlp.hpp, adam.hpp,
+# replay.hpp, ddqn.*), and post-training quantisation to the firmware's
+# model blob with the integer reference of its arithmetic (quantise.*).
+# Host only; the firmware never links it. It links hh/ for the blobs' CRC.
+add_library(swarmhh_train STATIC ddqn.cpp quantise.cpp)
+target_include_directories(swarmhh_train PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Single-threaded and deterministic: Eigen's products use no threads here.
+target_compile_definitions(swarmhh_train PUBLIC EIGEN_DONT_PARALLELIZE)
+target_link_libraries(swarmhh_train PUBLIC Eigen3::Eigen swarmhh_hh PRIVATE swarmhh_warnings)
