@@ -210,8 +210,10 @@ static nn_blob_status_t check_layer(const uint8_t *at, uint16_t n_in, uint16_t n
 {
     const size_t stride = NN_STRIDE(n_in);
     for (size_t o = 0; o < n_out; ++o) {
-        if (!all_zero(at + lay->weights + o * stride + n_in, stride - n_in)) {
-            *reserved_ok = false;
+        for (size_t i = n_in; i < stride; ++i) {
+            if (at[lay->weights + nn_dense_weight_offset(stride, n_out, o, i)] != 0u) {
+                *reserved_ok = false;
+            }
         }
     }
     if (!all_zero(at + lay->pad, lay->bytes - lay->pad)) {

@@ -29,7 +29,9 @@
  *   64+T    P     padding        0 .. 3 zero bytes: H is a multiple of 4
  *   H       ...   layer 0, then layer 1, ... each, with I = n_l, O = n_{l+1},
  *                 S = NN_STRIDE(I) (I rounded up to 4), m = O (per channel) or 1:
- *             O·S   weights      int8 q_w, row o at o·S; bytes I .. S−1 of a row zero
+ *             O·S   weights      int8 q_w in nn_dense.h's layout: rows in blocks of 4
+ *                                  interleaved word by word, the last O mod 4 rows
+ *                                  row by row; a row's bytes I .. S−1 are zero
  *             4·O   bias         int32 q_b, |q_b| ≤ 2^30
  *             4·m   multiplier   int32 M, 1 .. 2^31 − 1
  *             m     shift        u8 n, 1 .. 62

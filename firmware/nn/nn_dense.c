@@ -7,9 +7,9 @@
  * adds both halfword products to the accumulator in one instruction. So
  * w·x over four bytes is SMLAD(sxtb16(w), sxtb16(x)) + SMLAD(sxtb16(w ror
  * 8), sxtb16(x ror 8)): the even products in one, the odd in the other,
- * the same sum in another order (integer addition: the same bits). Two
- * output rows share each input word, so a group of 4 inputs × 2 rows costs
- * 3 loads, 6 extensions and 4 SMLADs. The intrinsics are ACLE's
+ * the same sum in another order (integer addition: the same bits). Four
+ * output rows share each input word, their weights interleaved in storage
+ * (nn_dense.h's layout). The intrinsics are ACLE's
  * (arm_acle.h, as CMSIS's __SMLAD and __SXTB16 are); the rotated extension
  * is written as one instruction in inline assembly, since GCC 12 emits a
  * separate ROR for __sxtb16(__ror(x, 8)). */
@@ -29,34 +29,52 @@
 _Static_assert((-1 >> 1) == -1 && (INT64_C(-3) >> 1) == INT64_C(-2),
                "signed right shift must be arithmetic (floor)");
 
-int8_t nn_requantize(int32_t acc, int32_t multiplier, uint8_t shift, bool relu)
+/* The requantisation of nn_dense.h, computed without a 64-bit shift when
+ * n ≥ 32 (what the exporter's scales below 1/2 give): with P = acc · M =
+ * hi · 2^32 + lo (0 ≤ lo < 2^32) and k = n − 32, ⌊(P + 2^(n−1)) / 2^n⌋
+ * is ⌊(hi + 2^(k−1)) / 2^k⌋ for k ≥ 1 (lo < 2^32 cannot carry past a
+ * multiple of 2^k·2^32) and hi + [lo ≥ 2^31] for k = 0. |hi| < 2^30, so
+ * the 32-bit sums cannot overflow. n < 32 takes the 64-bit form. The
+ * result is the same integer either way (test_nn_dense, and the trainer's
+ * reference over every n in tests/unit/tools/train/test_quantise.cpp). */
+static inline __attribute__((always_inline)) int8_t requantize(int32_t acc, int32_t multiplier, uint8_t shift,
+                                                               bool relu)
 {
     const int64_t prod = (int64_t)acc * (int64_t)multiplier;
-    const int64_t half = INT64_C(1) << (shift - 1u);
-    const int64_t q = (prod + half) >> shift; /* ⌊(acc·M + 2^(n−1)) / 2^n⌋ */
-    const int64_t lo = relu ? 0 : NN_ACT_MIN;
-    if (q < lo) {
-        return (int8_t)lo;
+    const int32_t lo_limit = relu ? 0 : NN_ACT_MIN;
+    if (shift >= 32u) {
+        const int32_t hi = (int32_t)(prod >> 32);
+        int32_t q;
+        if (shift == 32u) {
+            q = hi + (int32_t)((uint32_t)(uint64_t)prod >> 31);
+        } else {
+            const unsigned k = shift - 32u;
+            q = (hi + (INT32_C(1) << (k - 1u))) >> k;
+        }
+        return (int8_t)(q < lo_limit ? lo_limit : q > NN_ACT_MAX ? NN_ACT_MAX : q);
     }
-    if (q > NN_ACT_MAX) {
-        return (int8_t)NN_ACT_MAX;
-    }
-    return (int8_t)q;
+    const int64_t q = (prod + (INT64_C(1) << (shift - 1u))) >> shift; /* ⌊(acc·M + 2^(n−1)) / 2^n⌋ */
+    return (int8_t)(q < lo_limit ? lo_limit : q > NN_ACT_MAX ? NN_ACT_MAX : q);
+}
+
+int8_t nn_requantize(int32_t acc, int32_t multiplier, uint8_t shift, bool relu)
+{
+    return requantize(acc, multiplier, shift, relu);
 }
 
 static inline int8_t requantize_row(const nn_dense_t *l, uint16_t o, int32_t acc)
 {
     const uint16_t c = l->per_channel ? o : 0u;
-    return nn_requantize(acc, l->multiplier[c], l->shift[c], l->relu);
+    return requantize(acc, l->multiplier[c], l->shift[c], l->relu);
 }
 
 void nn_dense_s8_portable(const nn_dense_t *l, const int8_t *in, int8_t *out)
 {
     for (uint16_t o = 0; o < l->n_out; ++o) {
-        const int8_t *w = l->weights + (size_t)o * l->stride;
         int32_t acc = l->bias[o];
         for (uint16_t i = 0; i < l->n_in; ++i) {
-            acc += (int32_t)w[i] * (int32_t)in[i];
+            const int8_t w = l->weights[nn_dense_weight_offset(l->stride, l->n_out, o, i)];
+            acc += (int32_t)w * (int32_t)in[i];
         }
         out[o] = requantize_row(l, o, acc);
     }
@@ -79,37 +97,72 @@ static inline int32_t sxtb16_ror8(int32_t x)
     return r;
 }
 
+/* Four rows per pass over the input, from one pointer into a block of
+ * interleaved rows (nn_dense.h): per 4 inputs × 4 rows, 5 loads, 10
+ * extensions, 8 SMLADs and the loop's compare and branch. */
+_Static_assert(NN_ROW_BLOCK == 4u, "the DSP kernel accumulates four rows per pass");
+
+static inline int32_t next_word(const int8_t **p)
+{
+    const int32_t v = load_word(*p);
+    *p += NN_ROW_ALIGN;
+    return v;
+}
+
+/* acc += w · x over four bytes. */
+static inline int32_t mac4(int32_t acc, int32_t w, int32_t xe, int32_t xo)
+{
+    acc = __smlad(__sxtb16(w), xe, acc);
+    return __smlad(sxtb16_ror8(w), xo, acc);
+}
+
+/* acc[0 .. 3] += the four interleaved rows at *w · x[0 .. end − x − 1];
+ * *w advances past them. A function of its own so that its loop has the
+ * registers to itself (inlined into the row loop, GCC spills the
+ * accumulators to the stack). */
+static __attribute__((noinline)) void dot_block(const int8_t *x, const int8_t *end, const int8_t **w_io,
+                                                int32_t acc[NN_ROW_BLOCK])
+{
+    const int8_t *w = *w_io;
+    int32_t a0 = acc[0];
+    int32_t a1 = acc[1];
+    int32_t a2 = acc[2];
+    int32_t a3 = acc[3];
+    do { /* stride ≥ 4: at least one word */
+        const int32_t v = next_word(&x);
+        const int32_t xe = __sxtb16(v);
+        const int32_t xo = sxtb16_ror8(v);
+        a0 = mac4(a0, next_word(&w), xe, xo);
+        a1 = mac4(a1, next_word(&w), xe, xo);
+        a2 = mac4(a2, next_word(&w), xe, xo);
+        a3 = mac4(a3, next_word(&w), xe, xo);
+    } while (x < end);
+    acc[0] = a0;
+    acc[1] = a1;
+    acc[2] = a2;
+    acc[3] = a3;
+    *w_io = w;
+}
+
 void nn_dense_s8(const nn_dense_t *l, const int8_t *in, int8_t *out)
 {
-    const uint16_t stride = l->stride;
+    const size_t stride = l->stride;
+    const int8_t *const in_end = in + stride;
+    const int8_t *w = l->weights; /* walks the blocks, then the last rows, in storage order */
     uint16_t o = 0;
-    for (; o + 1u < l->n_out; o += 2u) {
-        const int8_t *w0 = l->weights + (size_t)o * stride;
-        const int8_t *w1 = w0 + stride;
-        int32_t a0 = l->bias[o];
-        int32_t a1 = l->bias[o + 1u];
-        for (uint16_t i = 0; i < stride; i += NN_ROW_ALIGN) {
-            const int32_t x = load_word(in + i);
-            const int32_t xe = __sxtb16(x);
-            const int32_t xo = sxtb16_ror8(x);
-            const int32_t u0 = load_word(w0 + i);
-            const int32_t u1 = load_word(w1 + i);
-            a0 = __smlad(__sxtb16(u0), xe, a0);
-            a0 = __smlad(sxtb16_ror8(u0), xo, a0);
-            a1 = __smlad(__sxtb16(u1), xe, a1);
-            a1 = __smlad(sxtb16_ror8(u1), xo, a1);
+    for (; o + NN_ROW_BLOCK <= l->n_out; o = (uint16_t)(o + NN_ROW_BLOCK)) {
+        int32_t acc[NN_ROW_BLOCK];
+        memcpy(acc, l->bias + o, sizeof acc);
+        dot_block(in, in_end, &w, acc);
+        for (uint16_t k = 0; k < NN_ROW_BLOCK; ++k) {
+            out[o + k] = requantize_row(l, (uint16_t)(o + k), acc[k]);
         }
-        out[o] = requantize_row(l, o, a0);
-        out[o + 1u] = requantize_row(l, (uint16_t)(o + 1u), a1);
     }
-    if (o < l->n_out) { /* an odd last row */
-        const int8_t *w0 = l->weights + (size_t)o * stride;
+    for (; o < l->n_out; ++o) { /* the last n_out mod 4 rows, row by row */
         int32_t a0 = l->bias[o];
-        for (uint16_t i = 0; i < stride; i += NN_ROW_ALIGN) {
-            const int32_t x = load_word(in + i);
-            const int32_t u0 = load_word(w0 + i);
-            a0 = __smlad(__sxtb16(u0), __sxtb16(x), a0);
-            a0 = __smlad(sxtb16_ror8(u0), sxtb16_ror8(x), a0);
+        for (const int8_t *x = in; x < in_end;) {
+            const int32_t v = next_word(&x);
+            a0 = mac4(a0, next_word(&w), __sxtb16(v), sxtb16_ror8(v));
         }
         out[o] = requantize_row(l, o, a0);
     }

@@ -23,12 +23,19 @@
  * |acc · M| < 2^62 and 2^(n−1) ≤ 2^61 keep the 64-bit sum in range. The
  * blob validator (nn_blob.h) enforces them; the kernel assumes them.
  *
- * Memory: row o of the weights is stride = NN_STRIDE(n_in) bytes at
- * weights + o · stride; bytes n_in .. stride − 1 of a row are zero (so a
- * 4-byte step never needs a tail, and whatever the input holds in its
- * padding multiplies by 0). The input must be readable for stride bytes;
- * no pointer needs any alignment (word reads go through memcpy, which the
- * M4, whose LDR allows unaligned addresses, does in one instruction). */
+ * Weight layout. A row is stride S = NN_STRIDE(n_in) bytes: n_in weights
+ * and zero padding to a whole word (so a 4-byte step never needs a tail,
+ * and whatever the input holds in its padding multiplies by 0). Rows come
+ * in blocks of NN_ROW_BLOCK = 4: in each of the ⌊n_out/4⌋ full blocks the
+ * four rows' words are interleaved, weight (o, i) at
+ *   4S·⌊o/4⌋ + 16·⌊i/4⌋ + 4·(o mod 4) + (i mod 4),
+ * so that one pointer walks the four rows a pass of the DSP kernel
+ * accumulates (a row-major layout needs four pointers, which the M4's
+ * registers cannot hold beside the accumulators); the last n_out mod 4
+ * rows follow row by row, (o, i) at S·o + i. nn_dense_weight_offset gives
+ * both. The input must be readable for S bytes; no pointer needs any
+ * alignment (word reads go through memcpy, which the M4, whose LDR allows
+ * unaligned addresses, does in one instruction). */
 #ifndef SWARMHH_FIRMWARE_NN_NN_DENSE_H
 #define SWARMHH_FIRMWARE_NN_NN_DENSE_H
 
@@ -38,6 +45,7 @@
 
 #define NN_WIDTH_MAX 256u               /* most inputs or outputs of a layer */
 #define NN_ROW_ALIGN 4u                 /* a weight row's bytes are a multiple of this */
+#define NN_ROW_BLOCK 4u                 /* rows interleaved word by word (the layout above) */
 #define NN_STRIDE(n) ((((size_t)(n)) + NN_ROW_ALIGN - 1u) / NN_ROW_ALIGN * NN_ROW_ALIGN)
 #define NN_BIAS_MAX (INT32_C(1) << 30)  /* |q_b| bound that rules out int32 overflow */
 #define NN_SHIFT_MIN 1u                 /* n: 2^(n−1) must be an integer */
@@ -52,11 +60,23 @@ typedef struct nn_dense {
     uint16_t stride;              /* NN_STRIDE(n_in): bytes per weight row */
     bool per_channel;             /* M[o], n[o] per output, else M[0], n[0] for all */
     bool relu;                    /* ReLU (clamp at 0), else clamp at −128 */
-    const int8_t *weights;        /* n_out · stride, row-major, zero-padded rows */
+    const int8_t *weights;        /* n_out · stride, in the layout above */
     const int32_t *bias;          /* n_out, q_b */
     const int32_t *multiplier;    /* n_out or 1: M, 1 .. 2^31 − 1 */
     const uint8_t *shift;         /* n_out or 1: n, NN_SHIFT_MIN .. NN_SHIFT_MAX */
 } nn_dense_t;
+
+/* Where weight (o, i) of a layer with this stride and n_out rows is,
+ * from the start of its weights (the layout above). */
+static inline size_t nn_dense_weight_offset(size_t stride, size_t n_out, size_t o, size_t i)
+{
+    const size_t blocked = n_out / NN_ROW_BLOCK * NN_ROW_BLOCK;
+    if (o < blocked) {
+        return NN_ROW_BLOCK * stride * (o / NN_ROW_BLOCK) + NN_ROW_BLOCK * NN_ROW_ALIGN * (i / NN_ROW_ALIGN) +
+               NN_ROW_ALIGN * (o % NN_ROW_BLOCK) + i % NN_ROW_ALIGN;
+    }
+    return stride * o + i;
+}
 
 /* q_y of one accumulator (the header's formula). */
 int8_t nn_requantize(int32_t acc, int32_t multiplier, uint8_t shift, bool relu);

@@ -250,11 +250,18 @@ std::vector<uint8_t> write_blob(const QuantNet &q, const BlobMeta &meta)
     std::memcpy(b.data() + 64, meta.target.data(), meta.target.size());
     std::size_t at = header;
     for (const QuantLayer &l : q.layers) {
+        // nn_dense.h's layout: rows in blocks of 4, a block's rows interleaved
+        // word by word (row r's word j at 16·j + 4·r); the last n_out mod 4
+        // rows one after another.
         const std::size_t stride = round4(static_cast<std::size_t>(l.n_in));
+        const int blocked = l.n_out / 4 * 4;
         for (int o = 0; o < l.n_out; ++o) {
             for (int i = 0; i < l.n_in; ++i) {
-                b[at + static_cast<std::size_t>(o) * stride + static_cast<std::size_t>(i)] =
-                    static_cast<uint8_t>(l.weights[static_cast<std::size_t>(o) * l.n_in + i]);
+                const std::size_t oo = static_cast<std::size_t>(o);
+                const std::size_t ii = static_cast<std::size_t>(i);
+                const std::size_t where = o < blocked ? (oo - oo % 4) * stride + (ii / 4) * 16 + (oo % 4) * 4 + ii % 4
+                                                      : oo * stride + ii;
+                b[at + where] = static_cast<uint8_t>(l.weights[oo * static_cast<std::size_t>(l.n_in) + ii]);
             }
         }
         at += static_cast<std::size_t>(l.n_out) * stride;

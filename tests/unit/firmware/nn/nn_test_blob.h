@@ -87,7 +87,7 @@ static inline size_t nn_test_blob_write(const nn_test_shape_t *s, uint32_t seed,
         const size_t m = s->quant == 2u ? no : 1u;
         for (size_t o = 0; o < no; ++o) {
             for (size_t i = 0; i < ni; ++i) {
-                buf[at + o * stride + i] = (uint8_t)nn_test_rand(&x);
+                buf[at + nn_dense_weight_offset(stride, no, o, i)] = (uint8_t)nn_test_rand(&x);
             }
         }
         at += no * stride;

@@ -188,6 +188,22 @@ static void test_rejects_nonzero_reserved_and_padding_bytes(void **state)
     expect_after_byte(SMALL_PAD, 1u, NN_BLOB_ERR_RESERVED);  /* the layer's padding */
 }
 
+static void test_rejects_padding_inside_an_interleaved_block(void **state)
+{
+    (void)state;
+    const nn_test_shape_t s = nn_test_fig61();
+    const size_t len = nn_test_blob_write(&s, 1u, BUF, sizeof g_buf);
+    /* layer 0 (13 inputs, stride 16) at 96: row 1's byte 13 is padding, at
+     * 16·3 + 4·1 + 1; its byte 12, beside it, is a weight */
+    BUF[96u + 53u] = 1u;
+    nn_test_seal(BUF, len);
+    assert_int_equal(parse(len, &s), NN_BLOB_ERR_RESERVED);
+    (void)nn_test_blob_write(&s, 1u, BUF, sizeof g_buf);
+    BUF[96u + 52u] ^= 0x55u;
+    nn_test_seal(BUF, len);
+    assert_int_equal(parse(len, &s), NN_BLOB_OK);
+}
+
 static void test_rejects_bad_shapes_and_lengths(void **state)
 {
     (void)state;
@@ -302,6 +318,7 @@ int main(void)
         cmocka_unit_test(test_rejects_magic_and_version),
         cmocka_unit_test(test_rejects_header_fields_out_of_range),
         cmocka_unit_test(test_rejects_nonzero_reserved_and_padding_bytes),
+        cmocka_unit_test(test_rejects_padding_inside_an_interleaved_block),
         cmocka_unit_test(test_rejects_bad_shapes_and_lengths),
         cmocka_unit_test(test_rejects_a_bad_crc),
         cmocka_unit_test(test_rejects_quantisation_out_of_range),

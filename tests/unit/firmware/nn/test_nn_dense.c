@@ -126,7 +126,7 @@ static void test_selected_path_equals_the_plain_c_path(void **state)
         for (int o = 0; o < NO; ++o) {
             for (int i = 0; i < NI; ++i) {
                 x = x * 1664525u + 1013904223u;
-                w[o * STRIDE + i] = (int8_t)(x >> 24);
+                w[nn_dense_weight_offset(STRIDE, NO, (size_t)o, (size_t)i)] = (int8_t)(x >> 24);
             }
             x = x * 1664525u + 1013904223u;
             bias[o] = (int32_t)(x >> 16) - 32768;
@@ -150,6 +150,20 @@ static void test_selected_path_equals_the_plain_c_path(void **state)
     assert_string_equal(nn_dense_path(), "c"); /* the host has no DSP extension */
 }
 
+static void test_weight_layout_interleaves_blocks_of_four_rows(void **state)
+{
+    (void)state;
+    /* stride 16, 9 rows: rows 0 .. 7 in two interleaved blocks, row 8 alone */
+    assert_int_equal(nn_dense_weight_offset(16u, 9u, 0u, 0u), 0u);
+    assert_int_equal(nn_dense_weight_offset(16u, 9u, 1u, 0u), 4u);   /* row 1's first word beside row 0's */
+    assert_int_equal(nn_dense_weight_offset(16u, 9u, 0u, 4u), 16u);  /* row 0's second word after the four firsts */
+    assert_int_equal(nn_dense_weight_offset(16u, 9u, 1u, 13u), 53u); /* 16·3 + 4·1 + 1 */
+    assert_int_equal(nn_dense_weight_offset(16u, 9u, 5u, 0u), 68u);  /* block 1 starts at 4·16 */
+    assert_int_equal(nn_dense_weight_offset(16u, 9u, 7u, 15u), 127u);
+    assert_int_equal(nn_dense_weight_offset(16u, 9u, 8u, 2u), 130u); /* the last row: row-major */
+    assert_int_equal(nn_dense_weight_offset(4u, 3u, 2u, 1u), 9u);    /* fewer than 4 rows: row-major */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -159,6 +173,7 @@ int main(void)
         cmocka_unit_test(test_layer_matches_hand_sums),
         cmocka_unit_test(test_extreme_products_accumulate_exactly),
         cmocka_unit_test(test_selected_path_equals_the_plain_c_path),
+        cmocka_unit_test(test_weight_layout_interleaves_blocks_of_four_rows),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
