@@ -26,3 +26,27 @@ swarmhh_qemu_test(bench_ticks_runs swarmhh_bench_ticks
   ARGS -DEXPECT_EXIT=0 -DICOUNT_SHIFT=0 -DREPEAT_IDENTICAL=ON
        "-DEXPECT_REGEX=OK: instruction counts")
 set_tests_properties(bench_ticks_runs PROPERTIES LABELS "board;qemu;bench")
+
+# swarmhh-bench-nn: instructions per inference of Fig. 6.1's int8 network
+# on the DSP kernel, the plain-C kernel and a naive loop (nn_cost.c), and
+# the kernel's code size from the image's symbols.
+#   cmake --build --preset cortex-m4 --target swarmhh-bench-nn
+swarmhh_board_image(swarmhh_bench_nn
+  SOURCES nn_cost.c
+  LIBS swarmhh_hal_board swarmhh_nn)
+target_include_directories(swarmhh_bench_nn PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/firmware/nn)
+add_custom_target(swarmhh-bench-nn
+  COMMAND ${SWARMHH_QEMU_ARM} ${SWARMHH_BENCH_QEMU_ARGS} -kernel $<TARGET_FILE:swarmhh_bench_nn>
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:swarmhh_bench_nn>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/nn_code_size.cmake
+  DEPENDS swarmhh_bench_nn
+  USES_TERMINAL
+  VERBATIM)
+
+# Not a figure: the DSP path equals the plain-C path on the board (the
+# image exits 1 otherwise), the scale is instruction counts, and the same
+# binary prints the same twice.
+swarmhh_qemu_test(bench_nn_runs swarmhh_bench_nn
+  ARGS -DEXPECT_EXIT=0 -DICOUNT_SHIFT=0 -DREPEAT_IDENTICAL=ON
+       "-DEXPECT_REGEX=OK: instruction counts.*on all 8192 states: identical.*random networks.*identical")
+set_tests_properties(bench_nn_runs PROPERTIES LABELS "board;qemu;bench")

@@ -12,7 +12,8 @@
  * (nn_dense.h's layout). The intrinsics are ACLE's
  * (arm_acle.h, as CMSIS's __SMLAD and __SXTB16 are); the rotated extension
  * is written as one instruction in inline assembly, since GCC 12 emits a
- * separate ROR for __sxtb16(__ror(x, 8)). */
+ * separate ROR for __sxtb16(__ror(x, 8)), and so are SSAT and USAT, whose
+ * ACLE macros in GCC 12 trip -Wsign-conversion inside themselves. */
 #include "nn_dense.h"
 
 #include <string.h>
@@ -116,18 +117,53 @@ static inline int32_t mac4(int32_t acc, int32_t w, int32_t xe, int32_t xo)
     return __smlad(sxtb16_ror8(w), xo, acc);
 }
 
-/* acc[0 .. 3] += the four interleaved rows at *w · x[0 .. end − x − 1];
- * *w advances past them. A function of its own so that its loop has the
- * registers to itself (inlined into the row loop, GCC spills the
- * accumulators to the stack). */
-static __attribute__((noinline)) void dot_block(const int8_t *x, const int8_t *end, const int8_t **w_io,
-                                                int32_t acc[NN_ROW_BLOCK])
+/* What every block of a layer shares. */
+typedef struct dsp_layer {
+    const int8_t *in;
+    const int8_t *in_end;    /* in + stride */
+    const int32_t *bias;
+    const int32_t *mult;
+    const uint8_t *shift;
+    int8_t *out;
+    size_t channel_step;     /* 1 per channel, 0 per layer */
+    bool relu;
+} dsp_layer_t;
+
+/* requantize's result with the clamp done by the M4's saturating
+ * instructions (USAT to 0 .. 127 for ReLU, SSAT to −128 .. 127), inline
+ * for the exporter's usual n ≥ 33; other shifts call nn_requantize. */
+static inline __attribute__((always_inline)) int8_t requantize_sat(int32_t acc, int32_t multiplier,
+                                                                   uint8_t shift, bool relu)
 {
-    const int8_t *w = *w_io;
-    int32_t a0 = acc[0];
-    int32_t a1 = acc[1];
-    int32_t a2 = acc[2];
-    int32_t a3 = acc[3];
+    if (shift > 32u) {
+        /* ⌊(hi + 2^(k−1)) / 2^k⌋ = ⌊(⌊hi / 2^(k−1)⌋ + 1) / 2⌋ (k = n − 32 ≥ 1):
+         * with hi = a·2^(k−1) + b, 0 ≤ b < 2^(k−1), both are ⌊(a + 1)/2⌋. */
+        const int32_t hi = (int32_t)(((int64_t)acc * (int64_t)multiplier) >> 32);
+        const int32_t q = ((hi >> (shift - 33u)) + 1) >> 1;
+        int32_t r;
+        if (relu) {
+            __asm__("usat %0, #7, %1" : "=r"(r) : "r"(q)); /* 0 .. 127 */
+        } else {
+            __asm__("ssat %0, #8, %1" : "=r"(r) : "r"(q)); /* −128 .. 127 */
+        }
+        return (int8_t)r;
+    }
+    return nn_requantize(acc, multiplier, shift, relu);
+}
+
+/* out[0 .. 3] = the four interleaved rows at w (bias, multipliers and
+ * shifts from the given pointers) over the layer's input. A function of its own so that its loop has the registers to
+ * itself (inlined into the row loop, GCC spills the accumulators), and
+ * the requantisation runs once they are free. */
+static __attribute__((noinline)) void dot_block(const dsp_layer_t *d, const int8_t *w, size_t o)
+{
+    const int32_t *const bias = d->bias + o;
+    const int8_t *x = d->in;
+    const int8_t *const end = d->in_end;
+    int32_t a0 = bias[0];
+    int32_t a1 = bias[1];
+    int32_t a2 = bias[2];
+    int32_t a3 = bias[3];
     do { /* stride ≥ 4: at least one word */
         const int32_t v = next_word(&x);
         const int32_t xe = __sxtb16(v);
@@ -137,27 +173,30 @@ static __attribute__((noinline)) void dot_block(const int8_t *x, const int8_t *e
         a2 = mac4(a2, next_word(&w), xe, xo);
         a3 = mac4(a3, next_word(&w), xe, xo);
     } while (x < end);
-    acc[0] = a0;
-    acc[1] = a1;
-    acc[2] = a2;
-    acc[3] = a3;
-    *w_io = w;
+    const size_t st = d->channel_step;
+    const bool relu = d->relu;
+    const int32_t *const mult = d->mult + st * o;
+    const uint8_t *const shift = d->shift + st * o;
+    int8_t *const out = d->out + o;
+    out[0] = requantize_sat(a0, mult[0], shift[0], relu);
+    out[1] = requantize_sat(a1, mult[st], shift[st], relu);
+    out[2] = requantize_sat(a2, mult[2u * st], shift[2u * st], relu);
+    out[3] = requantize_sat(a3, mult[3u * st], shift[3u * st], relu);
 }
 
 void nn_dense_s8(const nn_dense_t *l, const int8_t *in, int8_t *out)
 {
     const size_t stride = l->stride;
-    const int8_t *const in_end = in + stride;
+    const dsp_layer_t d = { .in = in, .in_end = in + stride, .bias = l->bias, .mult = l->multiplier,
+                            .shift = l->shift, .out = out, .channel_step = l->per_channel ? 1u : 0u,
+                            .relu = l->relu };
     const int8_t *w = l->weights; /* walks the blocks, then the last rows, in storage order */
     uint16_t o = 0;
     for (; o + NN_ROW_BLOCK <= l->n_out; o = (uint16_t)(o + NN_ROW_BLOCK)) {
-        int32_t acc[NN_ROW_BLOCK];
-        memcpy(acc, l->bias + o, sizeof acc);
-        dot_block(in, in_end, &w, acc);
-        for (uint16_t k = 0; k < NN_ROW_BLOCK; ++k) {
-            out[o + k] = requantize_row(l, (uint16_t)(o + k), acc[k]);
-        }
+        dot_block(&d, w, o);
+        w += NN_ROW_BLOCK * stride;
     }
+    const int8_t *const in_end = d.in_end;
     for (; o < l->n_out; ++o) { /* the last n_out mod 4 rows, row by row */
         int32_t a0 = l->bias[o];
         for (const int8_t *x = in; x < in_end;) {

@@ -1,0 +1,30 @@
+# Prints the code size of the nn kernel in a board image, from its symbols
+# (nm --print-size): what one inference needs from firmware/nn
+# (nn_net_forward, nn_dense_s8 and what it calls), and the plain-C path
+# beside it. A figure, never a check.
+#   cmake -DNM=<nm> -DELF=<elf> -P nn_code_size.cmake
+cmake_policy(VERSION 3.25)
+execute_process(COMMAND ${NM} --print-size --size-sort ${ELF} OUTPUT_VARIABLE table RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${NM} failed on ${ELF}")
+endif()
+set(inference nn_net_forward nn_dense_s8 dot_block requantize_row)
+set(portable nn_dense_s8_portable)
+string(REPLACE "\n" ";" lines "${table}")
+set(total 0)
+set(parts "")
+set(c_total 0)
+foreach(line IN LISTS lines)
+  if(line MATCHES "^[0-9a-fA-F]+ ([0-9a-fA-F]+) [tT] (.+)$")
+    set(sym ${CMAKE_MATCH_2})
+    math(EXPR size "0x${CMAKE_MATCH_1}")
+    if(sym IN_LIST inference)
+      math(EXPR total "${total} + ${size}")
+      string(APPEND parts " ${sym} ${size}")
+    elseif(sym IN_LIST portable)
+      math(EXPR c_total "${c_total} + ${size}")
+    endif()
+  endif()
+endforeach()
+message(STATUS "nn kernel code size (dsp inference path): ${total} B (${parts} )")
+message(STATUS "nn plain-C path (nn_dense_s8_portable): ${c_total} B")
