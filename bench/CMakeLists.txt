@@ -4,3 +4,8 @@
 # by the cortex-m4 preset.
 add_executable(swarmhh-bench-rtf sim_rtf.cpp)
 target_link_libraries(swarmhh-bench-rtf PRIVATE swarmhh_sim swarmhh_warnings)
+
+# The DDQN trainer's gradient steps per second and GFLOP/s on one core
+# (and PyTorch's, when it is installed): build/release/bench/swarmhh-bench-train
+add_executable(swarmhh-bench-train train_steps.cpp)
+target_link_libraries(swarmhh-bench-train PRIVATE swarmhh_train swarmhh_warnings)

@@ -26,15 +26,16 @@ public:
     // Uniform in [lo, hi).
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
-    // Uniform integer in [0, n), n > 0, without modulo bias (Lemire's
-    // multiply-shift with rejection).
+    // Uniform integer in [0, n), n > 0, without modulo bias: draws below
+    // 2^64 mod n are rejected, so the accepted range is a multiple of n
+    // (OpenBSD's arc4random_uniform).
     uint64_t below(uint64_t n)
     {
+        const uint64_t threshold = (0 - n) % n; // 2^64 mod n
         for (;;) {
-            const unsigned __int128 m = static_cast<unsigned __int128>(next_u64()) * n;
-            const uint64_t low = static_cast<uint64_t>(m);
-            if (low >= n || low >= (0 - n) % n) {
-                return static_cast<uint64_t>(m >> 64);
+            const uint64_t x = next_u64();
+            if (x >= threshold) {
+                return x % n;
             }
         }
     }
