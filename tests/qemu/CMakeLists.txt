@@ -76,3 +76,9 @@ add_test(NAME board_heap_check_detects_malloc
     -DEXPECT_FOUND=malloc
     -P ${SWARMHH_BOARD_CMAKE_DIR}/check_no_heap.cmake)
 set_tests_properties(board_heap_check_detects_malloc PROPERTIES LABELS "board")
+
+# The DQN inference on the board: the firmware's int8 network (DSP path) on
+# the compiled-in model equals the host integer reference on all 8192 states.
+swarmhh_qemu_test(qemu_nn_matches_reference swarmhh_nn_check
+  ARGS -DEXPECT_EXIT=0 -DREPEAT_IDENTICAL=ON
+       "-DEXPECT_REGEX=model blob [0-9]+ B, sequence 1: ok; kernel path dsp.*outputs of 8192 states, FNV-1a [0-9A-Fa-fx]+: equal to the host reference")

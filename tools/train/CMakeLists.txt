@@ -8,3 +8,8 @@ target_include_directories(swarmhh_train PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Single-threaded and deterministic: Eigen's products use no threads here.
 target_compile_definitions(swarmhh_train PUBLIC EIGEN_DONT_PARALLELIZE)
 target_link_libraries(swarmhh_train PUBLIC Eigen3::Eigen swarmhh_hh PRIVATE swarmhh_warnings)
+
+# The Cortex-M4 check image's compiled-in model and its reference outputs
+# (hal/board/mps2_an386/board_nn_model.{c,h}, generated, checked in).
+add_executable(swarmhh-nn-board-model board_model.cpp)
+target_link_libraries(swarmhh-nn-board-model PRIVATE swarmhh_train swarmhh_warnings)

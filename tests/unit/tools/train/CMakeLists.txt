@@ -6,3 +6,17 @@ swarmhh_add_cmocka_test(test_train_adam SOURCES test_adam.cpp LIBS swarmhh_train
 swarmhh_add_cmocka_test(test_train_replay SOURCES test_replay.cpp LIBS swarmhh_train)
 swarmhh_add_cmocka_test(test_train_ddqn SOURCES test_ddqn.cpp LIBS swarmhh_train)
 swarmhh_add_cmocka_test(test_train_quantise SOURCES test_quantise.cpp LIBS swarmhh_train swarmhh_nn)
+
+# The board check image's generated model (hal/board/mps2_an386/board_nn_model.*)
+# is what swarmhh-nn-board-model writes now. Float calibration may round
+# differently under another compiler or optimisation level, so the file is
+# pinned to the release preset's build (gcc, -O3), which wrote it.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_test(NAME board_nn_model_is_current
+    COMMAND ${CMAKE_COMMAND}
+      -DGENERATOR=$<TARGET_FILE:swarmhh-nn-board-model>
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/board_nn_model_run
+      -DCHECKED_IN=${PROJECT_SOURCE_DIR}/hal/board/mps2_an386
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_board_model.cmake)
+  set_tests_properties(board_nn_model_is_current PROPERTIES LABELS "unit")
+endif()
