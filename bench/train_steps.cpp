@@ -2,16 +2,22 @@
 // Fig. 6.1's 13-64-64-64-64-8 network and Table 6.1's batch of 32, on one
 // core, with the achieved GFLOP/s of the step's matrix products
 // (DdqnTrainer::flops_per_step), and, when PyTorch is installed, the same
-// step in PyTorch on the CPU in the same run, as a ratio. Prints figures,
+// step in PyTorch on the CPU in the same run, as a ratio; then the int8
+// network quantised from the trained one against it on all 8192 states
+// (argmax agreement, Q error). The transitions are random, with reward 1
+// for the heuristic the state's low three bits name. Prints figures,
 // never pass/fail (CONVENTIONS.md). The wall clock is read here only,
 // never inside the trainer.
 //   build/release/bench/swarmhh-bench-train [steps]
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "ddqn.hpp"
+#include "quantise.hpp"
 
 namespace {
 
@@ -85,7 +91,10 @@ int main(int argc, char **argv)
             s(k) = static_cast<float>(rng.below(2));
             s2(k) = static_cast<float>(rng.below(2));
         }
-        t.observe(s, static_cast<int>(rng.below(8)), static_cast<float>(rng.uniform()), s2);
+        // reward 1 for heuristic (state mod 8), so that the trained network has something to rank
+        const int a = static_cast<int>(rng.below(8));
+        const int want = static_cast<int>(s(0) + 2.0f * s(1) + 4.0f * s(2));
+        t.observe(s, a, a == want ? 1.0f : 0.0f, s2);
     }
     for (int i = 0; i < 100; ++i) t.train_step(); // warm-up
     const auto t0 = std::chrono::steady_clock::now();
@@ -96,6 +105,28 @@ int main(int argc, char **argv)
                 EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION, cfg.batch, cfg.replay_capacity, steps);
     std::printf("  %.0f gradient steps/s, %.1f us/step, %.2f GFLOP/s (%.2f MFLOP of matrix products per step)\n", rate,
                 1e6 / rate, rate * t.flops_per_step() / 1e9, t.flops_per_step() / 1e6);
+    // Post-training quantisation of the trained network (quantise.hpp's
+    // calibration: all 8192 states), against the float network on them.
+    const Eigen::MatrixXf states = all_binary_inputs(13);
+    for (int per_channel = 1; per_channel >= 0; --per_channel) {
+        QuantOptions opt;
+        opt.per_channel = per_channel != 0;
+        const QuantNet q = quantise(t.online(), states, opt);
+        const Eigen::MatrixXf qf = t.online().predict(states);
+        double worst = 0.0, sum = 0.0;
+        for (Eigen::Index c = 0; c < states.cols(); ++c) {
+            const std::vector<int8_t> qi = reference_forward(q, quantise_input(q, states.col(c)));
+            for (Eigen::Index h = 0; h < qf.rows(); ++h) {
+                const double e = std::abs(static_cast<double>(qi[static_cast<std::size_t>(h)]) * q.output_scale - qf(h, c));
+                worst = std::max(worst, e);
+                sum += e;
+            }
+        }
+        std::printf("  int8 (%s) vs float after these steps, all 8192 states: argmax agreement %.2f %%, "
+                    "|Q error| mean %.4f max %.4f (output range ±%.3f, s_y %.5f)\n",
+                    per_channel != 0 ? "per channel" : "per layer", 100.0 * argmax_agreement(t.online(), q, states),
+                    sum / static_cast<double>(qf.size()), worst, 127.0 * q.output_scale, q.output_scale);
+    }
     const double torch = torch_steps_per_s(steps);
     if (torch > 0.0) {
         std::printf("  PyTorch (CPU, one thread), the same step: %.0f steps/s; Eigen / PyTorch = %.2f\n", torch,
