@@ -1,4 +1,4 @@
-/* The Cortex-M4 check image of the DQN inference (issue 13, item 6): the
+/* The Cortex-M4 check image of the DQN inference: the
  * compiled-in model (board_nn_model.c, written by the host trainer's
  * tools) is validated by the firmware's nn_blob_parse, run by its
  * nn_net_forward on the board's DSP path over all 8192 13-bit states, and
