@@ -2,7 +2,8 @@
  * board image under QEMU with deterministic instruction counting. Not a
  * test: it prints figures and exits 0 (CONVENTIONS.md, benchmarks).
  *
- * How instructions are counted. `qemu-system-arm -icount shift=0` runs the
+ * How instructions are counted (bench_clock.h holds the code, which the
+ * inference benchmark nn_cost.c shares). `qemu-system-arm -icount shift=0` runs the
  * guest on an instruction counter: QEMU's virtual clock advances exactly
  * 2^shift = 1 ns per guest instruction, and every device model runs on that
  * clock. SysTick (the core's own 24-bit down counter, ARMv7-M ARM B3.3),
@@ -40,6 +41,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "bench_clock.h"
 #include "board_q_table.h"
 #include "console.h"
 #include "fmt.h"
@@ -55,23 +57,6 @@
 #define BENCH_INTERVAL_MS 1000u         /* every controller's interval */
 #define BENCH_SET "exploring,circling,neighbourhood"
 
-/* The core's SysTick (ARMv7-M ARM, B3.3.2). */
-#define BENCH_REG(addr) (*(volatile uint32_t *)(uintptr_t)(addr))
-#define BENCH_SYST_CSR BENCH_REG(0xE000E010u)   /* control and status */
-#define BENCH_SYST_RVR BENCH_REG(0xE000E014u)   /* reload value */
-#define BENCH_SYST_CVR BENCH_REG(0xE000E018u)   /* current value; a write clears it */
-#define BENCH_SYST_CSR_ENABLE (1u << 0)
-#define BENCH_SYST_CSR_CLKSOURCE_CPU (1u << 2)  /* the processor clock, not the reference clock */
-#define BENCH_SYST_MASK 0x00FFFFFFu             /* the counter's 24 bits */
-
-/* QEMU's mps2-an386: SYSCLK 25 MHz (hw/arm/mps2.c); -icount shift=0: one
- * instruction per ns. So one SysTick count is 40 instructions. */
-#define BENCH_CPU_HZ 25000000u
-#define BENCH_NS_PER_INSTRUCTION 1u
-#define BENCH_INSTRUCTIONS_PER_COUNT (1000000000u / BENCH_CPU_HZ / BENCH_NS_PER_INSTRUCTION)
-
-#define BENCH_CALIBRATION_LOOPS 5000000u  /* the spin loop's iterations: 10 M instructions */
-#define BENCH_CALIBRATION_TOLERANCE 100u  /* instructions off that still mean -icount shift=0 */
 #define BENCH_HAL_READS 100u              /* rounds of the board HAL's reads averaged */
 #define BENCH_RATIO_DECIMALS 2u
 #define BENCH_FIRST_COLUMN 51u            /* the spec and the per-tick figure end here */
@@ -88,34 +73,6 @@ static const char *const bench_specs[] = {
 };
 #define BENCH_SPEC_COUNT (sizeof bench_specs / sizeof bench_specs[0])
 #define BENCH_SPEC_MAX 64u /* longest spec above, NUL included */
-
-static void bench_systick_start(void)
-{
-    BENCH_SYST_CSR = 0u;
-    BENCH_SYST_RVR = BENCH_SYST_MASK;   /* the longest period: 2^24 counts */
-    BENCH_SYST_CVR = 0u;                /* reloads on the next count */
-    BENCH_SYST_CSR = BENCH_SYST_CSR_CLKSOURCE_CPU | BENCH_SYST_CSR_ENABLE; /* no interrupt */
-}
-
-static inline uint32_t bench_now(void) { return BENCH_SYST_CVR; }
-
-/* Instructions between two readings of the down counter; a span must be
- * shorter than one period (2^24 counts: 671 M instructions). */
-static uint32_t bench_instructions(uint32_t start, uint32_t end)
-{
-    return ((start - end) & BENCH_SYST_MASK) * BENCH_INSTRUCTIONS_PER_COUNT;
-}
-
-/* Exactly 2·n instructions: SUBS and BNE per iteration. */
-__attribute__((noinline)) static void bench_spin(uint32_t n)
-{
-    __asm__ volatile("1:\n\t"
-                     "subs %0, %0, #1\n\t"
-                     "bne 1b"
-                     : "+r"(n)
-                     :
-                     : "cc");
-}
 
 /* The span's figures: instructions summed over n ticks, and the largest. */
 typedef struct bench_stat {

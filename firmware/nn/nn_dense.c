@@ -151,10 +151,10 @@ static inline __attribute__((always_inline)) int8_t requantize_sat(int32_t acc, 
     return nn_requantize(acc, multiplier, shift, relu);
 }
 
-/* out[0 .. 3] = the four interleaved rows at w (bias, multipliers and
- * shifts from the given pointers) over the layer's input. A function of its own so that its loop has the registers to
- * itself (inlined into the row loop, GCC spills the accumulators), and
- * the requantisation runs once they are free. */
+/* Outputs o .. o + 3 of the layer d describes, from the block of four
+ * interleaved rows at w. A function of its own so that its loop has the
+ * registers to itself (inlined into the row loop, GCC spills the
+ * accumulators), and the requantisation runs once they are free. */
 static __attribute__((noinline)) void dot_block(const dsp_layer_t *d, const int8_t *w, size_t o)
 {
     const int32_t *const bias = d->bias + o;

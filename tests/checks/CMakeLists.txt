@@ -55,7 +55,7 @@ add_test(NAME no_hal_check_catches_hal_use
           --root ${fixtures}/hal_use/firmware --hal-include ${hal_include})
 # Every planted offence, in the order the script reports them.
 set_tests_properties(no_hal_check_catches_hal_use PROPERTIES
-  PASS_REGULAR_EXPRESSION "bad\\.c:5: calls hal_led_set\\(\\).*bad\\.c:5: reaches a HAL handle \\(->hal\\).*bad\\.h:3: names the HAL handle type hal_t.*hh_bad\\.c:2: includes \"behaviours/bad\\.h\".*hh_bad\\.c:3: includes <swarmhh/hal/hal\\.h>")
+  PASS_REGULAR_EXPRESSION "bad\\.c:5: calls hal_led_set\\(\\).*bad\\.c:5: reaches a HAL handle \\(->hal\\).*bad\\.h:3: names the HAL handle type hal_t.*hh_bad\\.c:2: includes \"behaviours/bad\\.h\".*hh_bad\\.c:3: includes <swarmhh/hal/hal\\.h>.*nn_bad\\.c:2: includes \"behaviours/bad\\.h\", not an nn/ or hh/ header")
 
 set_tests_properties(
   firmware_library_has_no_mutable_statics hh_library_has_no_mutable_statics nn_library_has_no_mutable_statics

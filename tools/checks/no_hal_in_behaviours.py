@@ -139,7 +139,8 @@ def main(argv=None) -> int:
         print(f"no_hal_in_behaviours: {len(problems)} offence(s) in {args.root}")
         return 1
     print(f"no_hal_in_behaviours: behaviours/ holds no HAL handle and calls only {', '.join(sorted(allowed)) or 'no'} "
-          f"of the HAL; hh/ includes only hh/ and C standard headers ({args.root})")
+          f"of the HAL; hh/ includes only hh/ and C standard headers, nn/ only nn/, hh/ and C "
+          f"standard headers ({args.root})")
     return 0
 
 
