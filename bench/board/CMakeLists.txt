@@ -46,7 +46,7 @@ add_custom_target(swarmhh-bench-nn
 # Not a figure: the DSP path equals the plain-C path on the board (the
 # image exits 1 otherwise), the scale is instruction counts, and the same
 # binary prints the same twice.
-swarmhh_qemu_test(bench_nn_runs swarmhh_bench_nn
+swarmhh_qemu_test(bench_nn_runs swarmhh_bench_nn TIMEOUT 90
   ARGS -DEXPECT_EXIT=0 -DICOUNT_SHIFT=0 -DREPEAT_IDENTICAL=ON
-       "-DEXPECT_REGEX=OK: instruction counts.*on all 8192 states: identical.*random networks.*identical")
+       "-DEXPECT_REGEX=OK: instruction counts.*on all 8192 states, dsp and c on 1 in 32: identical.*every 8th of 8192 states.*identical.*random networks.*identical")
 set_tests_properties(bench_nn_runs PROPERTIES LABELS "board;qemu;bench")

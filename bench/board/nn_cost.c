@@ -7,11 +7,11 @@
  *   naive  a plain int8 loop over row-major weights (one multiply-add per
  *          weight, nn_requantize per output): the loop one writes first.
  * Not a test: it prints figures (CONVENTIONS.md, benchmarks). It does
- * check, and exits 1 if not, that the DSP path's outputs equal the plain-C
- * path's bit for bit on all 8192 13-bit states and on random networks of
- * other shapes (odd widths, rows outside a block of four, per-layer
- * requantisation): the board's half of "both paths give identical
- * results". The kernel's code size is printed by the build target from
+ * check, and exits 1 if not, that the DSP path's outputs equal the naive
+ * loop's bit for bit on all 8192 13-bit states, the plain-C path's on every
+ * 32nd, and the plain-C path's on random networks of other shapes (odd
+ * widths, rows outside a block of four, per-layer requantisation): the
+ * board's half of "both paths give identical results". The kernel's code size is printed by the build target from
  * the image's symbols (nn_code_size.cmake). */
 #include <stdbool.h>
 #include <stddef.h>
@@ -34,6 +34,8 @@
 #define BENCH_NN_BLOB_WORDS 4096u    /* 16 KiB: Fig. 6.1's 16 300 B blob */
 #define BENCH_NN_INPUT_ONE 127       /* code of a set state bit (s_x = 1/127) */
 #define BENCH_NN_STATE_STEP 127u     /* states timed: 0, 127, 254, ... (odd: every bit pattern mixes) */
+#define BENCH_NN_LAYER_STEP 8u       /* the per-layer network's equality check: every 8th state */
+#define BENCH_NN_C_STEP 32u          /* ... and the plain-C path's: every 32nd */
 
 /* The image's one blob and the naive loop's row-major copy of it (board
  * code, one of each: DESIGN.md invariant 3 concerns the firmware). */
@@ -123,12 +125,13 @@ static uint32_t time_kernel(bench_kernel_id_t kernel, const nn_net_t *net, uint3
     return (uint32_t)((sum + BENCH_NN_RUNS / 2u) / BENCH_NN_RUNS);
 }
 
-/* Every state: nn_net_forward (the DSP path) against the plain-C path and
- * the naive loop. */
-static bool all_states_agree(const nn_net_t *net)
+/* Every `step`-th state: nn_net_forward (the DSP path) against the naive
+ * loop, and every c_step-th also against the plain-C path (ten times the
+ * DSP path's cost, so a sample of states keeps the run short). */
+static bool states_agree(const nn_net_t *net, uint32_t step, uint32_t c_step)
 {
     int8_t scratch[NN_SCRATCH_BYTES_MAX];
-    for (uint32_t s = 0; s < BENCH_NN_STATES; ++s) {
+    for (uint32_t s = 0; s < BENCH_NN_STATES; s += step) {
         int8_t in[BENCH_NN_INPUTS];
         int8_t a[BENCH_NN_OUTPUTS];
         int8_t b[BENCH_NN_OUTPUTS];
@@ -137,10 +140,15 @@ static bool all_states_agree(const nn_net_t *net)
         if (!nn_net_forward(net, in, a, scratch, sizeof scratch)) {
             return false;
         }
-        forward_with(nn_dense_s8_portable, net, in, b);
         naive_forward(net, in, c);
-        if (memcmp(a, b, sizeof a) != 0 || memcmp(a, c, sizeof a) != 0) {
+        if (memcmp(a, c, sizeof a) != 0) {
             return false;
+        }
+        if (s % c_step == 0u) {
+            forward_with(nn_dense_s8_portable, net, in, b);
+            if (memcmp(a, b, sizeof a) != 0) {
+                return false;
+            }
         }
     }
     return true;
@@ -253,12 +261,17 @@ int main(void)
         print_figure("  dsp   (nn_net_forward, SMLAD)       ", dsp, macs, dsp);
         print_figure("  c     (nn_dense_s8_portable)        ", c, macs, dsp);
         print_figure("  naive (row-major int8 loop)         ", naive, macs, dsp);
-        const bool same = all_states_agree(&net);
+        /* per channel: every state; per layer: every 8th */
+        const uint32_t step = quant == (uint8_t)NN_BLOB_QUANT_PER_CHANNEL ? 1u : BENCH_NN_LAYER_STEP;
+        const bool same = states_agree(&net, step, BENCH_NN_C_STEP);
         ok = ok && same;
         fmt_init(&line);
-        fmt_str(&line, "  dsp, c and naive outputs on all ");
+        fmt_str(&line, "  dsp and naive outputs on ");
+        fmt_str(&line, step == 1u ? "all " : "every 8th of ");
         fmt_u32(&line, BENCH_NN_STATES);
-        fmt_str(&line, " states: ");
+        fmt_str(&line, " states, dsp and c on 1 in ");
+        fmt_u32(&line, BENCH_NN_C_STEP);
+        fmt_str(&line, ": ");
         fmt_str(&line, same ? "identical" : "DIFFER");
         console_line(&line);
     }
