@@ -10,7 +10,9 @@ swarmhh_add_cmocka_test(test_train_quantise SOURCES test_quantise.cpp LIBS swarm
 # The board check image's generated model (hal/board/mps2_an386/board_nn_model.*)
 # is what swarmhh-nn-board-model writes now. Float calibration may round
 # differently under another compiler or optimisation level, so the file is
-# pinned to the release preset's build (gcc, -O3), which wrote it.
+# pinned to the release preset's build (gcc, -O3), which wrote it (the host
+# preset's clang debug build writes the same bytes at this commit, which is
+# not promised).
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_test(NAME board_nn_model_is_current
     COMMAND ${CMAKE_COMMAND}
