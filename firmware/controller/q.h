@@ -37,14 +37,17 @@
  * start: a line with no gap in sight has nothing to cross (on a surface
  * without gaps, holding every line to the cap cost the empty campaign a
  * fifth of its robot time and its head start). A held stretch is one
- * learning step (a semi-Markov reading of Eq. 5.3 and 5.6): the iterations
+ * learning step (a rate reading of Eq. 5.3 and 5.6, not a semi-Markov
+ * one: a target Σ γ^k r_k + γ^n max Q(s') would discount the crossing's
+ * payoff by 0.7^60 and erase it again): the iterations
  * in it make no update; when it ends, Q(s, h) for the state s the heuristic
  * was chosen in learns from one target: r = the mean of the stretch's
  * iteration rewards (Eq. 5.3's Σ d_u / t with t the stretch) and the state
  * s' at its end, so the choice to bridge is credited with what the crossing
  * led to. Eq. 5.6 is applied once per iteration of the stretch, all to that
  * target (α's step per second is every heuristic's, and ε and N(s) count
- * the stretch's iterations): with one step per stretch, a held heuristic
+ * the stretch's iterations, so a state where a long stretch began is
+ * seldom asked about again, Eq. 5.7): with one step per stretch, a held heuristic
  * would keep its initial Q for minutes while the others' moved every
  * second (measured: with q0 = 20 bridging ran 68 % of the time on gaps). Teams share every iteration as usual; the stretch averages the
  * team rewards. Holds ended by the cap are counted (hold_capped); after
@@ -125,9 +128,11 @@ typedef struct ctrl_q {
  * grows as 1 − 0.99^n with the n tries of h in s, so the first heuristic
  * tried in a state stays greedy there (75 % of greedy choices, measured);
  * from 20, a heuristic that earns less than its start falls below the
- * untried ones. Chosen by pilot runs on seeds outside the campaigns'
- * (docs/ch5: 0, 10, 20, 40 on empty and gaps; 20 was best or within a few
- * percent of it on both), as Table 5.2's values were (§5.5). */
+ * untried ones. Chosen by pilot runs on seeds outside the campaigns', as
+ * Table 5.2's values were (§5.5): docs/ch5 has them (0, 20, 40, 80 on
+ * empty; 0, 20, 40 on gaps); 20 is within 3 % of the best on empty and
+ * 6 % on gaps, inside the seeds' spread, where 0 loses a fifth on empty
+ * and 40 loses most on gaps. */
 #define CTRL_Q_INITIAL 20.0f
 
 /* §5.5.1: "each time interval is 1 second" (the Q learners' iteration,

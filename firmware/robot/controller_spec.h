@@ -54,7 +54,8 @@
  *                     gamma=G                Eq. 5.6's γ, in [0, 1)
  *                     epsilon=E              ε's initial value, in [0, 1]
  *                     q0=X                   every Q's initial value, in
- *                                            [0, 1000] (default 0)
+ *                                            [0, 1000] (default 20,
+ *                                            CTRL_Q_INITIAL)
  *                     decay=mul|sub          ε's schedule (hh_qtable.h)
  *                     hold=S                 hold an engaged heuristic (a
  *                                            bridging line assembling) at

@@ -255,7 +255,7 @@ int run(int argc, char **argv)
                    "e.g. mab:gr:maxsum:5), q[:OPT...] (tabular Q-learning over heuristics with teams and reward "
                    "sharing, one iteration per interval; OPT: a SET (default 8), advise (importance advising), alone "
                    "(no teams), alpha=A, gamma=G, epsilon=E (Table 5.2: 0.01, 0.7, 0.5), q0=X (initial Q, default "
-                   "0), decay=mul|sub (the epsilon schedule's reading, default mul), hold=S (keep a bridging line "
+                   "20), decay=mul|sub (the epsilon schedule's reading, default mul), hold=S (keep a bridging line "
                    "from assembly to its crossing as one learning step, at most S seconds, default 180; 0: only "
                    "the lock over a gap holds); e.g. q:advise), "
                    "q:actions[:OPT...] (the baseline of §5.1: tabular Q-learning over 14 action bins -- v in "
