@@ -28,6 +28,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent / "campaign"))
 from swarmhh_campaign import stats  # noqa: E402
+from ch5_report import effect_a  # noqa: E402  (tools/, this script's folder)
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENARIO = ROOT / "campaigns" / "scenarios" / "ch5_empty.toml"
@@ -66,11 +67,6 @@ def join(exe, out, seed, ctrl, experienced, pol):
             "reward": float(np.mean([r["q"]["reward_mean"] for r in new])),
             "alone": sum(r["q"]["states_alone"] for r in new), "met": sum(r["q"]["states"] for r in new),
             "falls": int(t["falls"])}
-
-
-def effect_a(x, y):
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    return ((x[:, None] > y[None, :]).sum() + 0.5 * (x[:, None] == y[None, :]).sum()) / (len(x) * len(y))
 
 
 def main(argv=None):
