@@ -92,30 +92,42 @@ static bhv_id_t q_init(void *state, const ctrl_env_t *env)
 }
 
 /* Whether the iteration ending now keeps the running heuristic (q.h's
- * held heuristics): locked, or engaged within the hold's cap. */
-static bool held(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms, bool *capped)
+ * held heuristics): locked, or engaged within the hold's cap. Pure, so
+ * that the advice gate (q_interval_end) and the choice (finish) read the
+ * same rule. */
+typedef enum { HOLD_NO, HOLD_KEEP, HOLD_CAP } hold_t;
+
+static hold_t hold_due(const ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms)
 {
-    *capped = false;
     if (locked) {
-        return true;
+        return HOLD_KEEP;
     }
-    if (!env->engaged) {
-        q->cap_spent = false;
-        return false;
-    }
-    if (env->q->hold_max_ms == 0u || q->cap_spent) {
-        return false;
+    if (!env->engaged || env->q->hold_max_ms == 0u || q->cap_spent) {
+        return HOLD_NO;
     }
     if (q->held_n == 0u && env->gap_age_ms > env->q->hold_gap_ms) {
-        return false; /* no gap in sight: nothing to cross */
+        return HOLD_NO; /* no gap in sight: nothing to cross */
     }
     if (q->held_n > 0u && (uint32_t)(now_ms - q->held_since_ms) >= env->q->hold_max_ms) {
+        return HOLD_CAP;
+    }
+    return HOLD_KEEP;
+}
+
+/* hold_due, and what it does to the cap: spent at the cap, restored when
+ * the engagement ends. */
+static bool held(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms, bool *capped)
+{
+    const hold_t h = hold_due(q, env, locked, now_ms);
+    *capped = h == HOLD_CAP;
+    if (!locked && !env->engaged) {
+        q->cap_spent = false;
+    }
+    if (h == HOLD_CAP) {
         q->counters.hold_capped++;
         q->cap_spent = true;
-        *capped = true;
-        return false;
     }
-    return true;
+    return h == HOLD_KEEP;
 }
 
 /* Alg. 11 lines 11-17 and the choice of the next heuristic (lines 4-8, or
@@ -228,7 +240,10 @@ static void q_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, flo
         wait_ms = env->q->share_window_ms;
     }
     q->request.open = false;
-    if (env->q->advising && !locked && !(env->engaged && env->q->hold_max_ms > 0u) && q_state_neighbours(q->next_state) > 0u &&
+    /* No advice for a choice the hold makes (Alg. 12 asks only to choose).
+     * A share window can move the choice past the cap; the robot then
+     * chooses from its own table. */
+    if (env->q->advising && hold_due(q, env, locked, now_ms) != HOLD_KEEP && q_state_neighbours(q->next_state) > 0u &&
         hh_advice_should_ask(&env->q->advice, hh_qtable_visits(&q->table, q->next_state),
                              hal_random_u32(env->hal))) {
         hh_advice_open(&q->request, &env->q->advice, q->next_state, now_ms); /* Alg. 12 lines 4-10 */

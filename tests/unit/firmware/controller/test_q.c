@@ -493,6 +493,45 @@ static void test_a_lost_request_times_out_to_the_robots_own_choice(void **state)
     assert_false(a->last.iteration.advised);
 }
 
+/* Advice is asked for a choice only: never while the hold keeps the
+ * heuristic, but while engaged away from a gap (nothing held) it is. */
+static void test_advice_is_not_asked_while_held_and_is_when_engaged_but_not_held(void **state)
+{
+    (void)state;
+    setup(0u, advising);
+    bot_t *a = &g_bots[0];
+    const neighbour_t other = { .id = 9u, .heuristic = 0, .state = 0, .x_m = 1.0f, .y_m = 0.0f, .heading_rad = 0.0f,
+                                .heard_ms = 0u };
+    neighbours_heard(&a->nb, &other, 0u);
+    a->engaged = true;
+    a->gap_age_ms = 0u; /* a gap now: held */
+    a->fake.now_ms = 1000u;
+    interval_end(0u, 0.05f, false);
+    assert_true(a->last.apply); /* finished at once: no request */
+    assert_true(a->last.iteration.locked);
+    assert_false(a->last.iteration.asked);
+    assert_int_equal(a->c.state.q.counters.asked, 0);
+    a->fake.now_ms = 2000u;
+    interval_end(0u, 0.05f, true); /* locked: held too */
+    assert_false(a->last.iteration.asked);
+    assert_int_equal(a->c.state.q.counters.asked, 0);
+
+    setup(0u, advising); /* engaged, but no gap sensed within hold_gap_ms: not held */
+    neighbours_heard(&a->nb, &other, 0u);
+    a->engaged = true;
+    a->gap_age_ms = UINT32_MAX;
+    a->fake.now_ms = 1000u;
+    interval_end(0u, 0.05f, false);
+    assert_false(a->last.apply); /* a new state: the request waits for answers */
+    assert_true(a->c.state.q.request.open);
+    assert_int_equal(a->c.state.q.counters.asked, 1);
+    a->fake.now_ms = 1150u;
+    step(0u);
+    assert_true(a->last.apply);
+    assert_true(a->last.iteration.asked);
+    assert_false(a->last.iteration.locked);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -505,6 +544,7 @@ int main(void)
         cmocka_unit_test(test_three_cooperative_robots_team_up_and_learn_from_the_average),
         cmocka_unit_test(test_a_new_state_asks_and_the_advisers_answer_is_followed),
         cmocka_unit_test(test_a_lost_request_times_out_to_the_robots_own_choice),
+        cmocka_unit_test(test_advice_is_not_asked_while_held_and_is_when_engaged_but_not_held),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
