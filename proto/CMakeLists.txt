@@ -24,7 +24,8 @@ set(swarmhh_lcm_files
   telemetry/interval_reward_t.lcm
   telemetry/group_decision_t.lcm
   telemetry/group_lead_t.lcm
-  telemetry/q_iteration_t.lcm)
+  telemetry/q_iteration_t.lcm
+  telemetry/mab_update_t.lcm)
 
 swarmhh_lcm_generate(swarmhh_proto_types LCM_FILES ${swarmhh_lcm_files})
 

@@ -93,6 +93,17 @@ typedef struct ctrl_iteration {
     float epsilon;                /* ε after the update */
 } ctrl_iteration_t;
 
+/* One bandit update of a MAB controller with sharing (ctrl_mab_config_t.
+ * teaming), for the robot's telemetry (mab_update_t). */
+typedef struct ctrl_update {
+    uint32_t interval;            /* 0 for the first update */
+    uint8_t heuristic;            /* the heuristic that ran, its set index */
+    float f;                      /* its own reward */
+    float r;                      /* what Eq. 4.1 learnt from: the team average, or f */
+    uint8_t team;                 /* teammates whose share was averaged */
+    uint8_t members;              /* team members at the update */
+} ctrl_update_t;
+
 /* A controller's answer at a tick or an interval's end. A controller over
  * actions (q:actions) runs the action primitive (BHV_ACTION, from init and
  * in every `next`) and names the action it drives in `action`: at its
@@ -109,6 +120,8 @@ typedef struct ctrl_answer {
     bool leading;
     bool iterated;              /* a learning iteration ended: report `iteration` */
     ctrl_iteration_t iteration;
+    bool updated;               /* a sharing MAB's bandit update: report `update` */
+    ctrl_update_t update;
 } ctrl_answer_t;
 
 /* What a controller has done since init, for a console or a test. */

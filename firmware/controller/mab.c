@@ -3,6 +3,7 @@
 #include "controller/mab.h"
 
 #include "controller/group_radio.h"
+#include "controller/q_radio.h"
 
 ctrl_mab_config_t ctrl_mab_default_config(void)
 {
@@ -10,6 +11,9 @@ ctrl_mab_config_t ctrl_mab_default_config(void)
         .bandit = hh_bandit_default_config(),
         .decision = hh_decision_default_config(),
         .reward_scale_mps = CTRL_MAB_PERCENT_SCALE_MPS,
+        .teaming = false,
+        .team = hh_team_default_config(),
+        .share_window_ms = 150u, /* the Q learner's: three control ticks; not in the thesis */
     };
     ctrl_mab_apply_readings(&cfg, CTRL_MAB_READINGS_V3);
     return cfg;
@@ -70,6 +74,28 @@ static bool mab_valid(const ctrl_env_t *env)
     return ctrl_set_valid(env->set);
 }
 
+/* Sharing: the team for the heuristic now run (leaving any other). */
+static void team_follow(ctrl_mab_t *m, const ctrl_env_t *env, bhv_id_t running, uint32_t now_ms)
+{
+    const int h = bhv_set_index_of(env->set, running);
+    if (env->mab->teaming && h >= 0) {
+        hh_team_set(&m->team, (uint8_t)h, bhv_cooperative(running), now_ms);
+    }
+}
+
+/* Sharing: the team's queued messages, through the robot's port. */
+static void transmit_team(ctrl_mab_t *m, const ctrl_env_t *env)
+{
+    hh_team_msg_t t;
+    while (hh_team_pop(&m->team, &t)) {
+        proto_msg_t msg;
+        if (!q_radio_team_message(&t, env->set, hal_robot_id(env->hal), &msg) ||
+            env->radio.send(env->radio.owner, PROTO_TYPE_TEAM, &msg) != HAL_OK) {
+            m->tx_failed++;
+        }
+    }
+}
+
 /* Fresh scores over the set's heuristics (v1, v3: all the same, §4.4.2; v2:
  * random, §4.2.1, from the HAL's random word); the first heuristic is chosen
  * by the selection method (§4.2.1). */
@@ -85,26 +111,90 @@ static bhv_id_t mab_init(void *state, const ctrl_env_t *env)
     m->tx_failed = 0u;
     m->decisions = 0u;
     m->leading = false;
+    m->waiting = false;
+    m->wait_until_ms = 0u;
+    m->wait_arm = -1;
+    m->wait_f = 0.0f;
+    m->updates = 0u;
+    m->team_updates = 0u;
+    hh_team_init(&m->team, &env->mab->team, hal_robot_id(env->hal));
     const uint8_t arm = hh_bandit_select(&m->bandit, env->mab->decision.select, hal_random_u32(env->hal));
+    if (env->mab->teaming) {
+        team_follow(m, env, env->set->ids[arm], env->sense->now_ms);
+        transmit_team(m, env);
+    }
     return env->set->ids[arm];
 }
 
-/* Eq. 4.1-4.3 for the heuristic that ran, then (unless it is locked) the
- * group decides (§4.2.4, §4.4.2); its answer arrives in a later tick. */
-static void mab_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
-                             uint32_t now_ms, ctrl_answer_t *out)
+/* Eq. 4.1-4.3 for the arm that ran with reward r (f, or with sharing the
+ * team's average of n shares), then (unless it is locked) the group
+ * decides (§4.2.4, §4.4.2); its answer arrives in a later tick. */
+static void learn(ctrl_mab_t *m, const ctrl_env_t *env, int arm, float f, float r, uint8_t n, bool locked,
+                  uint32_t now_ms, ctrl_answer_t *out)
 {
-    (void)out; /* nothing to switch to until the group agrees */
-    ctrl_mab_t *m = state;
-    const int arm = bhv_set_index_of(env->set, ran);
-    const float f = f_mps / env->mab->reward_scale_mps;
     if (arm >= 0) {
-        hh_bandit_update(&m->bandit, &env->mab->bandit, (uint8_t)arm, f); /* Eq. 4.1-4.3 */
+        hh_bandit_update(&m->bandit, &env->mab->bandit, (uint8_t)arm, r); /* Eq. 4.1-4.3 */
     }
     m->weight += f;
     if (!locked) {
         hh_decision_start(&m->decision, &m->bandit, m->weight, now_ms, hal_random_u32(env->hal));
     }
+    if (env->mab->teaming && arm >= 0) {
+        out->updated = true;
+        out->update = (ctrl_update_t){ .interval = m->updates,
+                                       .heuristic = (uint8_t)arm,
+                                       .f = f,
+                                       .r = r,
+                                       .team = n,
+                                       .members = hh_team_size(&m->team) };
+        m->team_updates += n > 0u ? 1u : 0u;
+    }
+    m->updates++;
+}
+
+/* The interval that ran ends: with sharing and teammates, broadcast f and
+ * learn when their shares are in (mab_step); else learn now. */
+static void mab_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
+                             uint32_t now_ms, ctrl_answer_t *out)
+{
+    ctrl_mab_t *m = state;
+    if (m->waiting) { /* a window longer than the interval: close it first */
+        m->waiting = false;
+        uint8_t n = 0u;
+        const float r = hh_team_average(&m->team, m->wait_f, now_ms, &n);
+        learn(m, env, m->wait_arm, m->wait_f, r, n, locked, now_ms, out);
+    }
+    const int arm = bhv_set_index_of(env->set, ran);
+    const float f = f_mps / env->mab->reward_scale_mps;
+    if (env->mab->teaming && arm >= 0 && m->team.heuristic == (uint8_t)arm && hh_team_share(&m->team, f, now_ms)) {
+        m->waiting = true;
+        m->wait_until_ms = now_ms + env->mab->share_window_ms;
+        m->wait_arm = (int8_t)arm;
+        m->wait_f = f;
+        transmit_team(m, env);
+        return;
+    }
+    learn(m, env, arm, f, f, 0u, locked, now_ms, out);
+}
+
+/* Sharing: a team frame heard (true: it was one, taken or refused). */
+static bool receive_team(ctrl_mab_t *m, const ctrl_env_t *env, const uint8_t *buf, size_t len, uint32_t now_ms)
+{
+    proto_frame_header_t hdr;
+    proto_msg_t msg;
+    if (proto_frame_decode(buf, len, &hdr, &msg) != PROTO_FRAME_OK || hdr.type != PROTO_TYPE_TEAM) {
+        return false;
+    }
+    if (hdr.sender_id == hal_robot_id(env->hal)) {
+        return true; /* our own frame, echoed */
+    }
+    hh_team_msg_t t;
+    if (!q_radio_team_from(&msg.team, env->set, &t) || t.from != hdr.sender_id) {
+        m->rx_refused++;
+        return true;
+    }
+    hh_team_receive(&m->team, &t, now_ms);
+    return true;
 }
 
 static void receive(ctrl_mab_t *m, const ctrl_env_t *env, uint32_t now_ms)
@@ -112,6 +202,9 @@ static void receive(ctrl_mab_t *m, const ctrl_env_t *env, uint32_t now_ms)
     uint8_t buf[HAL_RADIO_FRAME_MAX];
     size_t len;
     while ((len = hal_radio_receive(env->hal, HAL_RADIO_HH, buf, sizeof buf)) > 0u) {
+        if (env->mab->teaming && receive_team(m, env, buf, len, now_ms)) {
+            continue;
+        }
         hh_msg_t msg;
         if (!group_radio_decode(buf, len, env->set, &msg)) {
             m->rx_refused++;
@@ -143,6 +236,15 @@ static void mab_step(void *state, const ctrl_env_t *env, bool locked, uint32_t n
 {
     ctrl_mab_t *m = state;
     receive(m, env, now_ms);
+    if (env->mab->teaming) {
+        hh_team_tick(&m->team, now_ms);
+        if (m->waiting && (int32_t)(now_ms - m->wait_until_ms) >= 0) {
+            m->waiting = false;
+            uint8_t n = 0u;
+            const float r = hh_team_average(&m->team, m->wait_f, now_ms, &n); /* Alg. 11 line 13's r_a */
+            learn(m, env, m->wait_arm, m->wait_f, r, n, locked, now_ms, out);
+        }
+    }
     hh_decision_tick(&m->decision, &m->bandit, now_ms, hal_random_u32(env->hal));
     transmit(m, env);
 
@@ -172,6 +274,10 @@ static void mab_step(void *state, const ctrl_env_t *env, bool locked, uint32_t n
         m->pending = false;
         out->apply = true;
         out->next = m->pending_id;
+        team_follow(m, env, m->pending_id, now_ms);
+    }
+    if (env->mab->teaming) {
+        transmit_team(m, env);
     }
 }
 

@@ -19,6 +19,7 @@
 #include "controller/controller_ops.h"
 #include "hh/hh_bandit.h"
 #include "hh/hh_decision.h"
+#include "hh/hh_team.h"
 
 typedef struct ctrl_mab_config {
     hh_bandit_config_t bandit;      /* Eq. 4.1-4.3, Table 4.2 */
@@ -46,6 +47,20 @@ typedef struct ctrl_mab_config {
      *    earns (0.01-0.33 on `obstacles`), and the scores stay within ~7 %
      *    of each other over 50 intervals (measured on `obstacles`). */
     float reward_scale_mps;
+    /* §5.5.3 compares Q with "the MAB-based online learning ... adjusted
+     * to have the same time interval length as the Q-learning
+     * hyper-heuristic and the same reward averaging mechanism among
+     * cooperating robots". With `teaming` (the spec's `share`), a robot
+     * whose heuristic is cooperative joins a team for it by the Q
+     * learner's handshake (hh/hh_team.h, the same messages); at an
+     * interval's end it broadcasts its f and waits share_window_ms for its
+     * teammates', and Eq. 4.1 learns from the average of those that came
+     * (its own f when none did). The decision's weight (§4.2.4) stays the
+     * robot's own Σ f: sharing changes what the bandit learns, not whose
+     * voice counts. Off by default: chapter 4 has no sharing. */
+    bool teaming;
+    hh_team_config_t team;
+    uint32_t share_window_ms;
 } ctrl_mab_config_t;
 
 /* Eq. 3.4 with D_t in percent: f = L_t[m/s] · 100 D_t = f_mps / 0.01 m/s. */
@@ -78,6 +93,14 @@ typedef struct ctrl_mab {
     uint32_t tx_failed;           /* messages the radio queue refused */
     uint32_t decisions;           /* results taken */
     bool leading;                 /* leading a decision, as last reported (ctrl_answer_t.lead_changed) */
+    /* Sharing (ctrl_mab_config_t.teaming): */
+    hh_team_t team;
+    bool waiting;                 /* an interval's f shared, its update waits for teammates' shares */
+    uint32_t wait_until_ms;
+    int8_t wait_arm;              /* the arm that ran (-1: not in the set) */
+    float wait_f;                 /* its own f */
+    uint32_t updates;             /* bandit updates made */
+    uint32_t team_updates;        /* ... from an average over at least one teammate */
 } ctrl_mab_t;
 
 ctrl_mab_config_t ctrl_mab_default_config(void);

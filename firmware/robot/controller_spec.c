@@ -12,7 +12,7 @@
 #include <stdint.h>
 #include <string.h>
 
-_Static_assert(2u + 18u + 18u + 20u + 16u + 10u + 6u + 7u >= 4u + 3u + 7u + 19u + 8u + 12u + 16u + 14u,
+_Static_assert(2u + 18u + 18u + 20u + 16u + 10u + 6u + 7u >= 4u + 3u + 7u + 19u + 8u + 12u + 16u + 14u + 6u,
                "q's longest options are longer than mab's");
 
 /* ---- Bounded text ------------------------------------------------------- */
@@ -81,6 +81,7 @@ static const char *const reward_words[REWARD_MOTION_COUNT] = {
 #define SPEC_GAMMA "gamma="
 #define SPEC_H0 "h0="               /* every heuristic's initial score, [0, SPEC_GAMMA_MAX] */
 #define SPEC_ROUNDS "rounds="
+#define SPEC_SHARE "share"          /* mab: team reward averaging (§5.5.3, controller/mab.h) */
 #define SPEC_ROUNDS_MAX 65535u /* hh_decision_config_t.max_rounds is a uint16_t */
 #define SPEC_GAMMA_MAX 10.0f        /* γ's range is [0, SPEC_GAMMA_MAX] */
 #define SPEC_Q0_MAX 1000.0f         /* q0's range: Q ≤ r_max / (1 − γ) = 50 / 0.3 ≈ 167 at Table 5.2's γ */
@@ -576,9 +577,9 @@ static bool once(bool *have, const char *kind, const char *opt, size_t n, spec_t
 }
 
 /* One mab option, the n bytes at opt. */
-static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool have[7], spec_text_t *why)
+static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool have[8], spec_text_t *why)
 {
-    enum { HAVE_SELECT, HAVE_DECIDE, HAVE_SET, HAVE_GAMMA, HAVE_UCB, HAVE_READINGS, HAVE_H0 };
+    enum { HAVE_SELECT, HAVE_DECIDE, HAVE_SET, HAVE_GAMMA, HAVE_UCB, HAVE_READINGS, HAVE_H0, HAVE_SHARE };
     const size_t h0_len = strlen(SPEC_H0);
     const size_t readings_len = strlen(SPEC_READINGS);
     const int select = word_index(select_words, HH_SELECT_COUNT, opt, n);
@@ -594,6 +595,11 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
             return false;
         }
         f->mab.decision.decide = (hh_decide_t)decide;
+    } else if (token_is(opt, n, SPEC_SHARE)) {
+        if (!once(&have[HAVE_SHARE], "share option", opt, n, why)) {
+            return false;
+        }
+        f->mab.teaming = true;
     } else if (token_is(opt, n, SPEC_UCB_ALL) || token_is(opt, n, SPEC_UCB_RAN)) {
         if (!once(&have[HAVE_UCB], "ucb reading", opt, n, why)) {
             return false;
@@ -680,7 +686,7 @@ static bool parse_mab_option(const char *opt, size_t n, spec_fields_t *f, bool h
             text_str(why, "mab: '");
             text_mem(why, opt, n);
             text_str(why, "' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                          "heuristic set (" SPEC_SET_FORMS "), gamma=G, h0=X, rounds=N, ucb=ran|all or readings=v1|v2|v3");
+                          "heuristic set (" SPEC_SET_FORMS "), gamma=G, h0=X, rounds=N, ucb=ran|all, readings=v1|v2|v3 or share");
             const char *close = closest_heuristic(opt, n);
             if (text_if_primitive(why, opt, n)) {
                 close = NULL; /* a one-name set of the action primitive */
@@ -703,7 +709,7 @@ static bool parse_mab(const char *options, spec_fields_t *f, spec_text_t *why)
     f->set = bhv_set_table_7_1();
     f->mab.decision.select = HH_SELECT_RW;
     f->mab.decision.decide = HH_DECIDE_VOTE;
-    bool have[7] = { false, false, false, false, false, false, false };
+    bool have[8] = { false, false, false, false, false, false, false, false };
     const char *at = options;
     while (*at != '\0') { /* at a ':' */
         const char *opt = at + 1;
@@ -1178,6 +1184,9 @@ bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
                 text_str(&t, ":" SPEC_ROUNDS);
                 text_mem(&t, digits + k, sizeof digits - k);
             }
+        }
+        if (ok && cfg->mab.teaming) {
+            text_str(&t, ":" SPEC_SHARE);
         }
     }
     if (cfg->controller == ROBOT_CTRL_Q || cfg->controller == ROBOT_CTRL_Q_ACTIONS) {

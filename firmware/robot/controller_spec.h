@@ -39,6 +39,11 @@
  *                                            whole number in [1, 65535];
  *                                            default 32, written back only
  *                                            when not 32
+ *                     share                  team reward averaging among
+ *                                            robots on the same cooperative
+ *                                            heuristic (§5.5.3,
+ *                                            controller/mab.h); off
+ *                                            without it
  *                   in any order, each kind at most once. Defaults: rw,
  *                   vote, 9; γ, the readings and the UCB reading as the
  *                   caller's config had them (robot_default_config: Table
@@ -109,7 +114,7 @@
 /* Longest canonical text controller_spec_format writes, NUL included: the
  * longer of mab's ("mab:" "rw:" "maxsum:", a set of BHV_SET_MAX names with
  * commas, ":gamma=10.123456789", ":ucb=ran", ":readings=v1",
- * ":h0=10.123456789", ":rounds=65535") and q's ("q:", the set,
+ * ":h0=10.123456789", ":rounds=65535", ":share") and q's ("q:", the set,
  * ":alpha=0.123456789", ":gamma=0.123456789", ":epsilon=0.123456789",
  * ":q0=10.123456789", ":decay=sub", ":alone", ":advise"; q:actions's is
  * q's with "actions" for the set), then ":reward=odometry_gps". */

@@ -211,6 +211,9 @@ static void apply_answer(robot_t *robot, const ctrl_answer_t *a, const bhv_ctx_t
     if (a->iterated) {
         telemetry_q_iteration(robot->hal, now_ms, &robot->cfg.set, &a->iteration);
     }
+    if (a->updated) {
+        telemetry_mab_update(robot->hal, now_ms, &robot->cfg.set, &a->update);
+    }
     if (a->act) { /* the action primitive runs it from its next step on */
         robot->action = a->action < ACTION_COUNT ? a->action : (uint8_t)ACTION_STOP;
     }

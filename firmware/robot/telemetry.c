@@ -105,3 +105,20 @@ void telemetry_q_iteration(const hal_t *hal, uint32_t now_ms, const bhv_set_t *s
     };
     emit(hal, PROTO_TYPE_Q_ITERATION, &m);
 }
+
+void telemetry_mab_update(const hal_t *hal, uint32_t now_ms, const bhv_set_t *set, const ctrl_update_t *u)
+{
+    const int ran = (int)(u->heuristic < set->count ? set->ids[u->heuristic] : BHV_COUNT);
+    const uint8_t members = u->members < u->team ? u->team : u->members;
+    swarmhh_telemetry_mab_update_t m = {
+        .time_ms = (int64_t)now_ms,
+        .robot_id = (int16_t)hal_robot_id(hal),
+        .interval = (int32_t)(u->interval > 0x7FFFFFFFu ? 0x7FFFFFFFu : u->interval),
+        .heuristic = (int8_t)ran,
+        .reward_local = u->f,
+        .reward = u->r,
+        .team = count8(u->team),
+        .members = count8(members),
+    };
+    emit(hal, PROTO_TYPE_MAB_UPDATE, &m);
+}

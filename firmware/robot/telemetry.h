@@ -32,4 +32,8 @@ void telemetry_group_lead(const hal_t *hal, uint32_t now_ms, uint8_t method, boo
  * (behaviours/action.h) with `actions` set. */
 void telemetry_q_iteration(const hal_t *hal, uint32_t now_ms, const bhv_set_t *set, const ctrl_iteration_t *it);
 
+/* A sharing MAB's bandit update (swarmhh_telemetry_mab_update_t), its
+ * heuristic as a repository id through `set`. */
+void telemetry_mab_update(const hal_t *hal, uint32_t now_ms, const bhv_set_t *set, const ctrl_update_t *u);
+
 #endif /* SWARMHH_FIRMWARE_ROBOT_TELEMETRY_H */

@@ -25,7 +25,8 @@
     X(PROTO_TYPE_GROUP_DECISION, swarmhh_telemetry_group_decision_t, group_decision,               \
       PROTO_CHANNEL_COUNT)                                                                         \
     X(PROTO_TYPE_GROUP_LEAD, swarmhh_telemetry_group_lead_t, group_lead, PROTO_CHANNEL_COUNT)      \
-    X(PROTO_TYPE_Q_ITERATION, swarmhh_telemetry_q_iteration_t, q_iteration, PROTO_CHANNEL_COUNT)
+    X(PROTO_TYPE_Q_ITERATION, swarmhh_telemetry_q_iteration_t, q_iteration, PROTO_CHANNEL_COUNT)   \
+    X(PROTO_TYPE_MAB_UPDATE, swarmhh_telemetry_mab_update_t, mab_update, PROTO_CHANNEL_COUNT)
 
 #define COUNT_ONE(id, ctype, member, channel) +1
 static_assert(0 PROTO_TYPE_TABLE(COUNT_ONE) == PROTO_TYPE_COUNT, "PROTO_TYPE_TABLE lists every proto_type_t");
@@ -146,6 +147,12 @@ static bool validate_q_iteration(const swarmhh_telemetry_q_iteration_t *m)
 {
     return is_bool(m->asked) && is_bool(m->advised) && is_bool(m->locked) && is_bool(m->actions) &&
            is_bool(m->capped) && m->stretch >= 0 && (m->locked != 0) == (m->stretch == 0);
+}
+
+static bool validate_mab_update(const swarmhh_telemetry_mab_update_t *m)
+{
+    return m->interval >= 0 && m->team >= 0 && m->members >= 0 && m->team <= m->members &&
+           is_finite(m->reward_local) && is_finite(m->reward);
 }
 
 /* ---- Type properties -------------------------------------------------------- */

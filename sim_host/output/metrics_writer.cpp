@@ -159,6 +159,15 @@ void MetricsWriter::on_finish(const Simulation &sim)
                            {"states", q.states},           {"states_alone", q.states_alone},
                            {"reward_mean", json_double(q.reward_sum / static_cast<double>(q.iterations))}};
         }
+        const MabMind &b = r.mind().mab;
+        if (b.updates > 0) {  // a sharing MAB robot (mab:...:share): how often its update was a team average
+            const double n = static_cast<double>(b.updates);
+            jr["mab"] = Json{{"updates", b.updates},
+                             {"team_updates", b.team_updates},
+                             {"teammates", b.teammates},
+                             {"reward_mean", json_double(b.reward_sum / n)},
+                             {"learnt_mean", json_double(b.learnt_sum / n)}};
+        }
         per_robot.push_back(std::move(jr));
     }
     Json falls = Json::array();

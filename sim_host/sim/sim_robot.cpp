@@ -159,6 +159,14 @@ void SimRobot::hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len
                                                 leader, in_range);
         } else if (type_id == PROTO_TYPE_GROUP_LEAD) {
             sim_.metrics_.decisions().on_lead(index_, m.group_lead.leading != 0);
+        } else if (type_id == PROTO_TYPE_MAB_UPDATE) {
+            const swarmhh_telemetry_mab_update_t &u = m.mab_update;
+            MabMind &b = mind_.mab;
+            b.updates++;
+            b.team_updates += u.team > 0 ? 1u : 0u;
+            b.teammates += static_cast<uint64_t>(std::max<int8_t>(u.team, 0));
+            b.reward_sum += static_cast<double>(u.reward_local);
+            b.learnt_sum += static_cast<double>(u.reward);
         } else if (type_id == PROTO_TYPE_Q_ITERATION) {
             const swarmhh_telemetry_q_iteration_t &it = m.q_iteration;
             QMind &q = mind_.q;

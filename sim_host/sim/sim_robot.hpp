@@ -41,12 +41,22 @@ struct QMind {
     double reward_sum = 0.0;         // sum of r_u (percent units, controller/q.h)
 };
 
+// What a sharing MAB robot's mab_update_t telemetry adds up to (mab:...:share).
+struct MabMind {
+    uint64_t updates = 0;            // bandit updates
+    uint64_t team_updates = 0;       // ... learnt from a team average (>= 1 teammate's share)
+    uint64_t teammates = 0;          // sum over updates of the teammates averaged
+    double reward_sum = 0.0;         // sum of the robot's own f (percent units, controller/mab.h)
+    double learnt_sum = 0.0;         // sum of what Eq. 4.1 learnt from
+};
+
 struct RobotMind {
     int heuristic = -1;
     bool locked = false;
     int32_t last_interval = -1;
     float last_reward = 0.0f;        // Eq. 3.4 f of the last interval [m/s]
     QMind q;
+    MabMind mab;
 };
 
 // A test's stand-in for the firmware: called every tick with the robot's HAL.

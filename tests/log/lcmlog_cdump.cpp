@@ -80,6 +80,15 @@ void print_q_iteration(const proto_msg_t &msg)
                 m.answers, m.advised, m.given, m.locked, m.stretch, m.capped, static_cast<double>(m.epsilon));
 }
 
+void print_mab_update(const proto_msg_t &msg)
+{
+    const auto &m = msg.mab_update;
+    std::printf("\"time_ms\": %" PRId64 ", \"robot_id\": %d, \"interval\": %" PRId32 ", \"heuristic\": %d, "
+                "\"reward_local\": %.9g, \"reward\": %.9g, \"team\": %d, \"members\": %d",
+                m.time_ms, m.robot_id, m.interval, m.heuristic, static_cast<double>(m.reward_local),
+                static_cast<double>(m.reward), m.team, m.members);
+}
+
 // Every telemetry type with a channel: its printer.
 struct Printer {
     proto_type_t type;
@@ -89,7 +98,7 @@ constexpr Printer kPrinters[] = {
     {PROTO_TYPE_ROBOT_POSE, print_pose},           {PROTO_TYPE_ROBOT_LED, print_led},
     {PROTO_TYPE_ROBOT_HEURISTIC, print_heuristic}, {PROTO_TYPE_INTERVAL_REWARD, print_reward},
     {PROTO_TYPE_GROUP_DECISION, print_decision},   {PROTO_TYPE_GROUP_LEAD, print_lead},
-    {PROTO_TYPE_Q_ITERATION, print_q_iteration},
+    {PROTO_TYPE_Q_ITERATION, print_q_iteration},   {PROTO_TYPE_MAB_UPDATE, print_mab_update},
 };
 
 const Printer *printer_of_channel(const std::string &channel)

@@ -13,6 +13,7 @@
 #include "hal_fake.h"
 #include "controller/controller.h"
 #include "controller/group_radio.h"
+#include "perception/sense.h"
 #include "swarmhh/proto/frame.h"
 
 typedef struct fixture {
@@ -296,6 +297,126 @@ static void test_a_message_the_radio_refuses_is_counted(void **state)
     assert_int_equal(ctrl_counters_of(&f.c).tx_failed, 1u);
 }
 
+/* Sharing (mab:...:share, §5.5.3): two robots on one cooperative
+ * heuristic shake hands as Q's teams do (hh_team), share their f at the
+ * interval's end and both learn from the average; a robot without
+ * teammates learns from its own f at once. */
+typedef struct sharer {
+    fixture_t f;
+    sense_t sense;
+} sharer_t;
+
+static ctrl_env_t share_env(sharer_t *r)
+{
+    ctrl_env_t env = env_of(&r->f);
+    sense_read(&r->f.fake.hal, &r->sense);
+    env.sense = &r->sense;
+    return env;
+}
+
+static void share_setup(sharer_t *r, uint16_t id)
+{
+    memset(r, 0, sizeof *r);
+    hal_fake_init(&r->f.fake);
+    r->f.fake.robot_id = id;
+    r->f.cfg = ctrl_mab_default_config();
+    r->f.cfg.teaming = true;
+    assert_true(bhv_set_parse("bridging_h", &r->f.set)); /* cooperative: teams form */
+    const ctrl_env_t env = share_env(r);
+    bhv_id_t first = BHV_COUNT;
+    assert_true(ctrl_init(&r->f.c, ROBOT_CTRL_MAB, &env, &first));
+    assert_int_equal(first, BHV_BRIDGING_H);
+}
+
+/* Every frame a sent so far into b's receive queue. */
+static void deliver(sharer_t *a, sharer_t *b)
+{
+    for (unsigned k = 0; k < a->f.fake.sent_count; ++k) {
+        assert_true(hal_fake_push_rx(&b->f.fake, a->f.fake.sent[k].channel, a->f.fake.sent[k].bytes,
+                                     a->f.fake.sent[k].len));
+    }
+    a->f.fake.sent_count = 0u;
+}
+
+static void share_step(sharer_t *r, uint32_t now_ms)
+{
+    r->f.fake.now_ms = now_ms;
+    const ctrl_env_t env = share_env(r);
+    ctrl_step(&r->f.c, &env, false, now_ms, &r->f.last);
+}
+
+static void test_sharing_robots_learn_from_the_team_average(void **state)
+{
+    (void)state;
+    static sharer_t a, b;
+    share_setup(&a, 3u);
+    share_setup(&b, 4u);
+    deliver(&a, &b); /* a's CALL */
+    deliver(&b, &a); /* b's CALL */
+    share_step(&a, 50u);
+    share_step(&b, 50u); /* each answers the other's CALL with a JOIN */
+    deliver(&a, &b);
+    deliver(&b, &a);
+    share_step(&a, 100u);
+    share_step(&b, 100u);
+    assert_int_equal(hh_team_size(&a.f.c.state.mab.team), 1);
+    assert_int_equal(hh_team_size(&b.f.c.state.mab.team), 1);
+
+    /* f = 10 and 30 (percent units): both learn from 20. */
+    a.f.fake.now_ms = b.f.fake.now_ms = 1000u;
+    ctrl_env_t env = share_env(&a);
+    ctrl_interval_end(&a.f.c, &env, BHV_BRIDGING_H, 0.1f, false, 1000u, &a.f.last);
+    env = share_env(&b);
+    ctrl_interval_end(&b.f.c, &env, BHV_BRIDGING_H, 0.3f, false, 1000u, &b.f.last);
+    assert_false(a.f.last.updated); /* waiting for the teammate's share */
+    assert_int_equal(hh_bandit_uses(&a.f.c.state.mab.bandit, 0u), 0u);
+    deliver(&a, &b);
+    deliver(&b, &a);
+    share_step(&a, 1100u);
+    assert_false(a.f.last.updated); /* the window is 150 ms */
+    share_step(&a, 1150u);
+    share_step(&b, 1150u);
+    for (int i = 0; i < 2; ++i) {
+        const sharer_t *r = i == 0 ? &a : &b;
+        assert_true(r->f.last.updated);
+        assert_int_equal(r->f.last.update.team, 1);
+        assert_int_equal(r->f.last.update.interval, 0);
+        assert_float_equal(r->f.last.update.r, 20.0f, 1e-4f);
+        assert_float_equal(hh_bandit_score(&r->f.c.state.mab.bandit, 0u), 0.29f * 19.8f + 0.71f * 1.0f, 1e-4f);
+        assert_int_equal(r->f.c.state.mab.team_updates, 1u);
+    }
+    assert_float_equal(a.f.last.update.f, 10.0f, 1e-4f);
+    assert_float_equal(b.f.last.update.f, 30.0f, 1e-4f);
+    assert_float_equal(a.f.c.state.mab.weight, 10.0f, 1e-4f); /* the decision's weight stays its own */
+
+    /* b falls silent: a's next share finds no teammate's and a learns from its own f. */
+    a.f.fake.sent_count = 0u;
+    a.f.fake.now_ms = 2000u;
+    env = share_env(&a);
+    ctrl_interval_end(&a.f.c, &env, BHV_BRIDGING_H, 0.1f, false, 2000u, &a.f.last);
+    share_step(&a, 2150u);
+    assert_true(a.f.last.updated);
+    assert_int_equal(a.f.last.update.team, 0);
+    assert_float_equal(a.f.last.update.r, 10.0f, 1e-4f);
+}
+
+/* Without share, no update is reported and no team frame is sent. */
+static void test_without_share_no_team_frames_and_no_update_reports(void **state)
+{
+    (void)state;
+    fixture_t f;
+    (void)setup(&f, HH_DECIDE_VOTE);
+    f.fake.now_ms = 1000u;
+    interval_end(&f, BHV_CIRCLING, 0.2f, false);
+    assert_false(f.last.updated);
+    for (unsigned k = 0; k < f.fake.sent_count; ++k) {
+        proto_frame_header_t hdr;
+        proto_msg_t msg;
+        assert_int_equal(proto_frame_decode(f.fake.sent[k].bytes, f.fake.sent[k].len, &hdr, &msg), PROTO_FRAME_OK);
+        assert_int_not_equal(hdr.type, PROTO_TYPE_TEAM);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -309,6 +430,8 @@ int main(void)
         cmocka_unit_test(test_frames_for_another_set_are_counted_and_ignored),
         cmocka_unit_test(test_its_frames_take_the_robots_sequence_numbers),
         cmocka_unit_test(test_a_message_the_radio_refuses_is_counted),
+        cmocka_unit_test(test_sharing_robots_learn_from_the_team_average),
+        cmocka_unit_test(test_without_share_no_team_frames_and_no_update_reports),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -102,6 +102,11 @@ static void test_mab_options_in_any_order(void **state)
     assert_int_equal(cfg.set.count, 2);
     assert_int_equal(cfg.set.ids[1], BHV_FLOCKING);
     assert_false(cfg.mab.bandit.ucb_every_arm);
+    assert_false(cfg.mab.teaming); /* sharing only when named */
+
+    assert_int_equal(parse("mab:share:rw:vote:8", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_true(cfg.mab.teaming);
+    assert_int_equal(cfg.set.count, 8);
 }
 
 /* Every field of two bandit configurations (not memcmp: the struct has
@@ -188,12 +193,13 @@ static void test_every_error_has_the_simulators_text(void **state)
     expect_error("random:exploring,", "'exploring,' is not a heuristic set (9, 8, 5 or a comma list of names): "
                                       "an empty name (a comma too many?)");
     expect_error("mab:xx", "mab: 'xx' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                           "heuristic set (9, 8, 5 or a comma list of names), gamma=G, h0=X, rounds=N, ucb=ran|all or readings=v1|v2|v3");
+                           "heuristic set (9, 8, 5 or a comma list of names), gamma=G, h0=X, rounds=N, ucb=ran|all, readings=v1|v2|v3 or share");
     expect_error("mab:", "mab: '' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                         "heuristic set (9, 8, 5 or a comma list of names), gamma=G, h0=X, rounds=N, ucb=ran|all or readings=v1|v2|v3");
+                         "heuristic set (9, 8, 5 or a comma list of names), gamma=G, h0=X, rounds=N, ucb=ran|all, readings=v1|v2|v3 or share");
     expect_error("mab:rw:gr", "mab: two selection methods given ('gr')");
     expect_error("mab:vote:maxsum", "mab: two decision methods given ('maxsum')");
     expect_error("mab:9:5", "mab: two heuristic sets given ('5')");
+    expect_error("mab:share:8:share", "mab: two share options given ('share')");
     expect_error("mab:9:xx", "mab: two heuristic sets given ('xx')"); /* the kind is counted first */
     expect_error("mab:ucb=all:ucb=ran", "mab: two ucb readings given ('ucb=ran')");
     expect_error("mab:gamma=1:gamma=2", "mab: two gammas given ('gamma=2')");
@@ -223,8 +229,8 @@ static void test_an_unknown_name_is_answered_with_the_closest_and_every_name(voi
     expect_error("mab:rw:exploring,foo", "mab: 'exploring,foo' is not a heuristic set (9, 8, 5 or a comma list of "
                                          "names): no heuristic named 'foo'" NAMES);
     expect_error("mab:explore", "mab: 'explore' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), a "
-                                "heuristic set (9, 8, 5 or a comma list of names), gamma=G, h0=X, rounds=N, ucb=ran|all "
-                                "or readings=v1|v2|v3 (did you mean the heuristic 'exploring'?)");
+                                "heuristic set (9, 8, 5 or a comma list of names), gamma=G, h0=X, rounds=N, ucb=ran|all, "
+                                "readings=v1|v2|v3 or share (did you mean the heuristic 'exploring'?)");
 }
 
 static void test_a_long_unknown_name_is_quoted_cut_and_the_message_fits(void **state)
@@ -265,7 +271,7 @@ static void test_spec_length_plus_extra_holds_any_message(void **state)
     assert_non_null(why);
     robot_config_t cfg = robot_default_config();
     assert_int_equal(controller_spec_parse(spec, &cfg, why, cap), CONTROLLER_SPEC_INVALID);
-    assert_non_null(strstr(why, "ucb=ran|all or readings=v1|v2|v3")); /* the end arrived */
+    assert_non_null(strstr(why, "ucb=ran|all, readings=v1|v2|v3 or share")); /* the end arrived */
     free(why);
 }
 
@@ -327,6 +333,8 @@ static void test_format_writes_the_canonical_spec(void **state)
     assert_int_equal(parse("mab:sr:maxsum:exploring,circling,neighbourhood:gamma=0.000000001", &cfg, why),
                      CONTROLLER_SPEC_OK);
     expect_format(&cfg, "mab:sr:maxsum:exploring,circling,neighbourhood:gamma=0.000000001:ucb=all:readings=v3");
+    assert_int_equal(parse("mab:share:rw:vote:8", &cfg, why), CONTROLLER_SPEC_OK);
+    expect_format(&cfg, "mab:rw:vote:8:gamma=0.9:ucb=all:readings=v3:share");
 }
 
 /* The controller fields the spec names compare equal after a round trip. */
@@ -743,7 +751,7 @@ static void test_q_actions_refuses_what_does_not_apply_and_the_primitive_is_no_h
                              "decay=mul|sub, hold=S or a heuristic set (9, 8, 5 or a comma list of names): " PRIMITIVE);
     expect_error("mab:action", "mab: 'action' is not a selection (sr, gr, rw), a decision (vote, maxsum, maxmin), "
                                "a heuristic set (9, 8, 5 or a comma list of names), gamma=G, h0=X, rounds=N, "
-                               "ucb=ran|all or readings=v1|v2|v3: " PRIMITIVE);
+                               "ucb=ran|all, readings=v1|v2|v3 or share: " PRIMITIVE);
 #undef PRIMITIVE
     /* No spec for a fixed primitive or a set holding it. */
     robot_config_t cfg = robot_default_config();

@@ -143,6 +143,18 @@ void proto_assert_msg_equal(proto_type_t type, const proto_msg_t *want, const pr
         ASSERT_FIELD_EQUAL(a, b, epsilon);
         return;
     }
+    case PROTO_TYPE_MAB_UPDATE: {
+        const swarmhh_telemetry_mab_update_t *a = &want->mab_update, *b = &got->mab_update;
+        ASSERT_FIELD_EQUAL(a, b, time_ms);
+        ASSERT_FIELD_EQUAL(a, b, robot_id);
+        ASSERT_FIELD_EQUAL(a, b, interval);
+        ASSERT_FIELD_EQUAL(a, b, heuristic);
+        ASSERT_FIELD_EQUAL(a, b, reward_local);
+        ASSERT_FIELD_EQUAL(a, b, reward);
+        ASSERT_FIELD_EQUAL(a, b, team);
+        ASSERT_FIELD_EQUAL(a, b, members);
+        return;
+    }
     case PROTO_TYPE_COUNT:
         break;
     }

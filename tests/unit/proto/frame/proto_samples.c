@@ -160,6 +160,18 @@ void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
         m->epsilon = sample_float(variant, 82u);
         break;
     }
+    case PROTO_TYPE_MAB_UPDATE: {
+        swarmhh_telemetry_mab_update_t *m = &out->mab_update;
+        m->time_ms = time_ms;
+        m->robot_id = id;
+        m->interval = (int32_t)(0x00020304 + (int32_t)variant);
+        m->heuristic = (int8_t)(variant % 9u);
+        m->reward_local = sample_float(variant, 90u);
+        m->reward = sample_float(variant, 91u);
+        m->team = (int8_t)(v % 5u);
+        m->members = (int8_t)(m->team + 1 + v % 3u);
+        break;
+    }
     case PROTO_TYPE_COUNT:
         break;
     }
@@ -181,6 +193,7 @@ const char *proto_sample_type_name(proto_type_t type)
     case PROTO_TYPE_GROUP_DECISION: return "group_decision";
     case PROTO_TYPE_GROUP_LEAD: return "group_lead";
     case PROTO_TYPE_Q_ITERATION: return "q_iteration";
+    case PROTO_TYPE_MAB_UPDATE: return "mab_update";
     case PROTO_TYPE_COUNT: break;
     }
     return "unknown";

@@ -73,6 +73,7 @@ static void test_every_type_has_an_lcm_size_that_fits_a_frame(void **state)
         [PROTO_TYPE_GROUP_DECISION] = 8 + 8 + 2 + 1 + 1 + 1 + 2 + 4 + 2,
         [PROTO_TYPE_GROUP_LEAD] = 8 + 8 + 2 + 1 + 1,
         [PROTO_TYPE_Q_ITERATION] = 8 + 8 + 2 + 4 + 2 + 2 + 1 + 1 + 1 + 4 + 4 + 7 * 1 + 2 + 1 + 4,
+        [PROTO_TYPE_MAB_UPDATE] = 8 + 8 + 2 + 4 + 1 + 4 + 4 + 1 + 1,
     };
     for (int t = 0; t < (int)PROTO_TYPE_COUNT; t++) {
         assert_int_equal(proto_payload_size((proto_type_t)t), expected[t]);
@@ -258,6 +259,15 @@ static void q_iteration_locked_with_stretch(proto_msg_t *m)
     m->q_iteration.stretch = 3;
 }
 
+static void mab_update_team_negative(proto_msg_t *m) { m->mab_update.team = -1; }
+static void mab_update_team_over_members(proto_msg_t *m)
+{
+    m->mab_update.members = 2;
+    m->mab_update.team = 3;
+}
+static void mab_update_interval_negative(proto_msg_t *m) { m->mab_update.interval = -1; }
+static void mab_update_reward_nan(proto_msg_t *m) { m->mab_update.reward = NAN; }
+
 static const bad_field_t bad_fields[] = {
     {"voting.verdict = 3", PROTO_TYPE_VOTING, voting_verdict_3},
     {"voting.verdict = -1", PROTO_TYPE_VOTING, voting_verdict_negative},
@@ -292,6 +302,10 @@ static const bad_field_t bad_fields[] = {
     {"q_iteration.capped = 2", PROTO_TYPE_Q_ITERATION, q_iteration_capped_2},
     {"q_iteration.stretch = -1", PROTO_TYPE_Q_ITERATION, q_iteration_stretch_negative},
     {"q_iteration.locked = 1 with stretch = 3", PROTO_TYPE_Q_ITERATION, q_iteration_locked_with_stretch},
+    {"mab_update.team = -1", PROTO_TYPE_MAB_UPDATE, mab_update_team_negative},
+    {"mab_update.team = 3 of 2 members", PROTO_TYPE_MAB_UPDATE, mab_update_team_over_members},
+    {"mab_update.interval = -1", PROTO_TYPE_MAB_UPDATE, mab_update_interval_negative},
+    {"mab_update.reward = NaN", PROTO_TYPE_MAB_UPDATE, mab_update_reward_nan},
 };
 
 /* Raw LCM encoding, bypassing the codec's validation, as a faulty or hostile
@@ -311,6 +325,7 @@ static int lcm_encode_raw(proto_type_t type, const proto_msg_t *m, uint8_t *buf,
         return swarmhh_telemetry_group_decision_t_encode(buf, 0, cap, &m->group_decision);
     case PROTO_TYPE_GROUP_LEAD: return swarmhh_telemetry_group_lead_t_encode(buf, 0, cap, &m->group_lead);
     case PROTO_TYPE_Q_ITERATION: return swarmhh_telemetry_q_iteration_t_encode(buf, 0, cap, &m->q_iteration);
+    case PROTO_TYPE_MAB_UPDATE: return swarmhh_telemetry_mab_update_t_encode(buf, 0, cap, &m->mab_update);
     default: break;
     }
     fail_msg("lcm_encode_raw: no case for type %d", (int)type);

@@ -25,6 +25,7 @@
 #include "swarmhh_telemetry_group_decision_t.h"
 #include "swarmhh_telemetry_group_lead_t.h"
 #include "swarmhh_telemetry_q_iteration_t.h"
+#include "swarmhh_telemetry_mab_update_t.h"
 #include "swarmhh_telemetry_interval_reward_t.h"
 #include "swarmhh_telemetry_robot_heuristic_t.h"
 #include "swarmhh_telemetry_robot_led_t.h"
@@ -51,6 +52,7 @@ typedef enum proto_type {
     PROTO_TYPE_GROUP_DECISION,   /* swarmhh_telemetry_group_decision_t */
     PROTO_TYPE_GROUP_LEAD,       /* swarmhh_telemetry_group_lead_t */
     PROTO_TYPE_Q_ITERATION,      /* swarmhh_telemetry_q_iteration_t */
+    PROTO_TYPE_MAB_UPDATE,       /* swarmhh_telemetry_mab_update_t */
     PROTO_TYPE_COUNT
 } proto_type_t;
 
@@ -84,6 +86,7 @@ typedef union proto_msg {
     swarmhh_telemetry_group_decision_t group_decision;
     swarmhh_telemetry_group_lead_t group_lead;
     swarmhh_telemetry_q_iteration_t q_iteration;
+    swarmhh_telemetry_mab_update_t mab_update;
 } proto_msg_t;
 
 /* True for the types that travel in radio frames. */
