@@ -61,6 +61,7 @@ def load_campaign(folder: Path):
                 "dirt_left_m2": float(meta["totals"]["dirt_remaining_m2"]),
                 "falls": int(meta["totals"]["falls"]),
                 "q": [r.get("q") for r in meta["totals"].get("robots", []) if r.get("q")],
+                "mab": [r.get("mab") for r in meta["totals"].get("robots", []) if r.get("mab")],
                 "usage": usage(seed_dir),
             })
         env = cond["factors"].get("scenario", cond["label"].split(" / ")[0])
@@ -128,6 +129,7 @@ def main(argv=None):
                  "stretches_per_run", "capped_per_run", "p_head", "p_head_holm", "A_head",
                  "p_tail", "p_tail_holm", "A_tail", "p_cleaned", "p_cleaned_holm", "A_cleaned"]]
     held_md = []
+    share_md = []
     for env in envs:
         cs = [c for c in conds if c["env"] == env and c["runs"]]
         ref = next((c for c in cs if c["strategy"] == a.reference), None)
@@ -174,6 +176,13 @@ def main(argv=None):
                 capped = sum(x.get("capped", 0) for q in qs for x in q) / len(qs)
                 if not c["strategy"].startswith("Q over actions"):
                     held_md.append(f"| {env} | {c['strategy']} | {held:.1f} % | {stretches:.1f} | {capped:.1f} |")
+            ms = [x for r in c["runs"] for x in r["mab"]]
+            if ms:
+                ups = sum(x["updates"] for x in ms)
+                team = sum(x["team_updates"] for x in ms)
+                mates = sum(x["teammates"] for x in ms)
+                share_md.append(f"| {env} | {c['strategy']} | {100.0 * team / max(ups, 1):.1f} % | "
+                                f"{mates / max(team, 1):.2f} | {ups / len(c['runs']):.0f} |")
             csv_rows.append([env, c["strategy"], len(c["runs"]), c["head"].mean(), c["head"].std(ddof=1),
                              c["tail"].mean(), c["tail"].std(ddof=1), c["cleaned"].mean(), c["cleaned"].std(ddof=1),
                              left, falls, held, stretches, capped]
@@ -206,6 +215,13 @@ def main(argv=None):
         md.append("| --- | --- | ---: | ---: | ---: |")
         md += held_md
         md.append("")
+    if share_md:
+        md.append("### MAB with team reward averaging (§5.5.3): bandit updates learnt from a team average\n")
+        md.append("| environment | strategy | robot-updates from a team average | teammates averaged, mean | "
+                  "robot-updates / run |")
+        md.append("| --- | --- | ---: | ---: | ---: |")
+        md += share_md
+        md.append("")
     # Table 7.2: heuristic use of the learners, against the thesis's rows.
     from scipy import stats as sps
     md.append("### Heuristic use (Table 7.2's form): percent of robot-iterations\n")
@@ -213,14 +229,14 @@ def main(argv=None):
               " | Spearman ρ with the thesis's row |")
     md.append("| --- |" + " ---: |" * (len(TABLE_7_2_ORDER) + 1))
     for c in conds:
-        if not c["runs"] or c["strategy"] not in ("Q", "Q + advising", "MAB"):
+        if not c["runs"] or c["strategy"] not in ("Q", "Q + advising", "MAB", "MAB + sharing"):
             continue
         u = np.mean([r["usage"] for r in c["runs"]], axis=0)
-        key = (c["env"].split()[0], "MAB" if c["strategy"] == "MAB" else "Q")
+        key = (c["env"].split()[0], "MAB" if c["strategy"].startswith("MAB") else "Q")
         ref_row = TABLE_7_2.get(key)
         rho = sps.spearmanr(u, ref_row).statistic if ref_row else math.nan
         md.append(f"| {c['env']}, {c['strategy']} | " + " | ".join(f"{v:.1f}" for v in u) + f" | {fmt(rho)} |")
-        if ref_row and c["strategy"] != "Q + advising":
+        if ref_row and c["strategy"] in ("Q", "MAB"):
             md.append(f"| *thesis: {key[0]}, {key[1]} HH* | " + " | ".join(f"{v:.1f}" for v in ref_row) + " | |")
     md.append("")
     (a.into / "tables.md").write_text("\n".join(md) + "\n", encoding="utf-8")
