@@ -274,6 +274,14 @@ static void mab_step(void *state, const ctrl_env_t *env, bool locked, uint32_t n
         m->pending = false;
         out->apply = true;
         out->next = m->pending_id;
+        if (m->waiting && m->wait_arm >= 0 && env->set->ids[m->wait_arm] != m->pending_id) {
+            /* A switch inside the share window: leaving the team would
+             * drop the shares that came; learn from them now. */
+            m->waiting = false;
+            uint8_t n = 0u;
+            const float r_a = hh_team_average(&m->team, m->wait_f, now_ms, &n);
+            learn(m, env, m->wait_arm, m->wait_f, r_a, n, locked, now_ms, out);
+        }
         team_follow(m, env, m->pending_id, now_ms);
     }
     if (env->mab->teaming) {

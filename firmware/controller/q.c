@@ -241,9 +241,17 @@ static void q_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, flo
     }
     q->request.open = false;
     /* No advice for a choice the hold makes (Alg. 12 asks only to choose).
-     * A share window can move the choice past the cap; the robot then
-     * chooses from its own table. */
-    if (env->q->advising && hold_due(q, env, locked, now_ms) != HOLD_KEEP && q_state_neighbours(q->next_state) > 0u &&
+     * The choice is made when the windows close, up to the longer of the
+     * two after now: the cap is read at that time (hold_due is monotone in
+     * time), so a robot the cap will release asks. An engagement or a lock
+     * that begins inside the window is not foreseen: that robot asks, is
+     * kept, and its answers are dropped (rare: 1 in 1341 held iterations
+     * in an audit's run with hold=40, none at the default). */
+    const uint32_t windows_ms = env->q->share_window_ms > env->q->advice.reply_window_ms
+                                    ? env->q->share_window_ms
+                                    : env->q->advice.reply_window_ms;
+    const uint32_t choice_ms = now_ms + (q->shared || env->q->advising ? windows_ms : 0u);
+    if (env->q->advising && hold_due(q, env, locked, choice_ms) != HOLD_KEEP && q_state_neighbours(q->next_state) > 0u &&
         hh_advice_should_ask(&env->q->advice, hh_qtable_visits(&q->table, q->next_state),
                              hal_random_u32(env->hal))) {
         hh_advice_open(&q->request, &env->q->advice, q->next_state, now_ms); /* Alg. 12 lines 4-10 */

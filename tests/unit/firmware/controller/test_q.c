@@ -532,6 +532,65 @@ static void test_advice_is_not_asked_while_held_and_is_when_engaged_but_not_held
     assert_false(a->last.iteration.locked);
 }
 
+/* A teamed robot whose hold ends at the cap asks for advice for that
+ * choice: the cap is read at the time the choice is made, after the share
+ * window, not at the interval's end. */
+static void advising_team_hold_3_s(ctrl_q_config_t *c)
+{
+    c->advising = true;
+    c->teaming = true;
+    c->hold_max_ms = 3000u;
+    c->table.epsilon0 = 0.0f;
+    c->table.epsilon_min = 0.0f;
+}
+
+static void test_a_teamed_robot_released_by_the_cap_asks_for_advice(void **state)
+{
+    (void)state;
+    const neighbour_t other = { .id = 9u, .heuristic = 0, .state = 0, .x_m = 1.0f, .y_m = 0.0f, .heading_rad = 0.0f,
+                                .heard_ms = 0u };
+    for (unsigned i = 0; i < 2u; ++i) {
+        setup(i, advising_team_hold_3_s);
+        force_bridging(i);
+        g_bots[i].engaged = true; /* a line assembling, a gap in sight */
+        neighbours_heard(&g_bots[i].nb, &other, 0u);
+    }
+    for (uint32_t t = 50u; t <= 950u; t += 50u) { /* the handshake */
+        for (unsigned i = 0; i < 2u; ++i) {
+            g_bots[i].fake.now_ms = t;
+            step(i);
+        }
+        radio(2u);
+    }
+    assert_int_equal(hh_team_size(&g_bots[0].c.state.q.team), 1);
+    bool capped_seen = false;
+    for (uint32_t k = 1u; k <= 6u && !capped_seen; ++k) {
+        for (unsigned i = 0; i < 2u; ++i) {
+            g_bots[i].fake.now_ms = 1000u * k;
+            interval_end(i, 0.1f, false);
+        }
+        radio(2u);
+        for (uint32_t t = 1000u * k + 50u; t <= 1000u * k + 150u; t += 50u) {
+            for (unsigned i = 0; i < 2u; ++i) {
+                g_bots[i].fake.now_ms = t;
+                step(i);
+            }
+            radio(2u);
+        }
+        const ctrl_iteration_t *it = &g_bots[0].last.iteration;
+        assert_true(g_bots[0].last.iterated);
+        if (it->locked) {
+            assert_false(it->asked); /* held: no advice */
+        }
+        if (it->capped) {
+            capped_seen = true;
+            assert_true(it->asked); /* released: the choice is advised */
+        }
+    }
+    assert_true(capped_seen);
+    assert_int_equal(g_bots[0].c.state.q.counters.hold_capped, 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -545,6 +604,7 @@ int main(void)
         cmocka_unit_test(test_a_new_state_asks_and_the_advisers_answer_is_followed),
         cmocka_unit_test(test_a_lost_request_times_out_to_the_robots_own_choice),
         cmocka_unit_test(test_advice_is_not_asked_while_held_and_is_when_engaged_but_not_held),
+        cmocka_unit_test(test_a_teamed_robot_released_by_the_cap_asks_for_advice),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
