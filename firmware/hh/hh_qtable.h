@@ -46,7 +46,9 @@
  *    reading it is never reached in a run (0.5·0.8^73 = 4e-8 at 14700
  *    iterations); under the subtractive one it holds ε at 0 from 600 on.
  *  - Initial Q. Alg. 11 line 2, "Initialise Q(s_u, h_u)", gives no value:
- *    q_initial = 0, the usual choice, the same for every heuristic.
+ *    this layer's default is q_initial = 0, the same for every heuristic;
+ *    the Q controllers set 20 (CTRL_Q_INITIAL, controller/q.h: chosen by
+ *    pilot runs).
  *  - Alg. 11 lines 4-8: u uniform in [0, 1) from the word's top 24 bits;
  *    u < ε explores (a uniformly random heuristic, the greedy one among
  *    them), else the heuristic of maximum Q(s, ·). (The listing's
