@@ -53,6 +53,8 @@ def load_campaign(folder: Path):
                 rows = [r for r in csv.DictReader(f) if r.get("partial") != "1"]
             meta = json.loads((seed_dir / "metrics.json").read_text(encoding="utf-8"))
             reward = np.array([float(r["team_reward"]) for r in rows]) * PERCENT_PER_MPS
+            group = {k: sum(float(r.get(k) or 0) for r in rows)
+                     for k in ("decisions", "agreed", "forced", "alone", "fallbacks", "censored")}
             runs.append({
                 "seed": seed_dir.name,
                 "reward": reward,
@@ -63,9 +65,13 @@ def load_campaign(folder: Path):
                 "q": [r.get("q") for r in meta["totals"].get("robots", []) if r.get("q")],
                 "mab": [r.get("mab") for r in meta["totals"].get("robots", []) if r.get("mab")],
                 "usage": usage(seed_dir),
+                "group": group,
             })
         env = cond["factors"].get("scenario", cond["label"].split(" / ")[0])
         strategy = cond["factors"].get("controller", cond["label"])
+        extra = [f"{k} {v}" for k, v in cond["factors"].items() if k not in ("scenario", "controller")]
+        if extra:  # a grid factor (a pilot's interval): part of the strategy's name
+            strategy += ", " + ", ".join(extra)
         out.append({"env": env, "strategy": strategy, "runs": runs, "seconds": camp["seconds"]})
     return out
 
@@ -130,6 +136,7 @@ def main(argv=None):
                  "p_tail", "p_tail_holm", "A_tail", "p_cleaned", "p_cleaned_holm", "A_cleaned"]]
     held_md = []
     share_md = []
+    how_md = []
     for env in envs:
         cs = [c for c in conds if c["env"] == env and c["runs"]]
         ref = next((c for c in cs if c["strategy"] == a.reference), None)
@@ -176,6 +183,21 @@ def main(argv=None):
                 capped = sum(x.get("capped", 0) for q in qs for x in q) / len(qs)
                 if not c["strategy"].startswith("Q over actions"):
                     held_md.append(f"| {env} | {c['strategy']} | {held:.1f} % | {stretches:.1f} | {capped:.1f} |")
+            n_runs = len(c["runs"])
+            g = {k: sum(r["group"][k] for r in c["runs"]) for k in c["runs"][0]["group"]}
+            if g["decisions"] > 0:  # a MAB: how its group decisions ended (team.csv)
+                d = g["decisions"]
+                how_md.append(f"| {env} | {c['strategy']} | {d / n_runs:.0f} | {100 * g['agreed'] / d:.1f} % | "
+                              f"{100 * g['forced'] / d:.1f} % | {100 * g['alone'] / d:.2f} % | "
+                              f"{g['fallbacks'] / n_runs:.1f} | {g['censored'] / n_runs:.1f} | — | — | — |")
+            if qs and any(x.get("asked", 0) for q in qs for x in q):  # advising: requests and answers
+                asked = sum(x.get("asked", 0) for q in qs for x in q)
+                answers = sum(x.get("answers", 0) for q in qs for x in q)
+                advised = sum(x.get("advised", 0) for q in qs for x in q)
+                its = sum(x.get("iterations", 0) for q in qs for x in q)
+                how_md.append(f"| {env} | {c['strategy']} | — | — | — | — | — | — | {asked / n_runs:.0f} "
+                              f"({100 * asked / max(its, 1):.1f} % of iterations) | {100 * (asked - advised) / max(asked, 1):.0f} % | "
+                              f"{answers / max(asked, 1):.2f} |")
             ms = [x for r in c["runs"] for x in r["mab"]]
             if ms:
                 ups = sum(x["updates"] for x in ms)
@@ -214,6 +236,14 @@ def main(argv=None):
         md.append("| environment | strategy | robot-iterations held | stretches / run | ended by the cap / run |")
         md.append("| --- | --- | ---: | ---: | ---: |")
         md += held_md
+        md.append("")
+    if how_md:
+        md.append("### How decisions ended: the MAB's group decisions (team.csv) and Q's advice requests\n")
+        md.append("| environment | strategy | group decisions / run | agreed | forced (round cap) | decided alone | "
+                  "followers' fallbacks / run | open at the end / run | advice requests / run | "
+                  "requests with no answer | answers heard per request (all requests for the same state share them) |")
+        md.append("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+        md += how_md
         md.append("")
     if share_md:
         md.append("### MAB with team reward averaging (§5.5.3): bandit updates learnt from a team average\n")
