@@ -22,6 +22,10 @@ if(NOT CMAKE_CROSSCOMPILING)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
   set(CMAKE_CXX_EXTENSIONS OFF)
   include(cmake/Dependencies.cmake)
+  # Position-independent code everywhere on the host: the simulator's static
+  # libraries are linked into the Python module (python/), a shared object.
+  # It changes no result (no FMA on x86-64's baseline; fingerprints pass).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   if(SWARMHH_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
@@ -45,4 +49,5 @@ else()
   add_subdirectory(tools/train)
   add_subdirectory(tests)
   add_subdirectory(bench)
+  add_subdirectory(python)
 endif()

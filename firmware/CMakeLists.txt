@@ -39,6 +39,7 @@ add_library(swarmhh_firmware STATIC
   controller/q_radio.c
   controller/q.c
   controller/q_actions.c
+  controller/host.c
   robot/reward.c
   robot/telemetry.c
   robot/robot.c

@@ -2,7 +2,8 @@
 # Install the Debian 12 packages swarmhh builds with, if any is missing, and
 # make the project-local Python environment .venv/ (Debian's python3 with its
 # packages, plus tools/python-requirements.txt: LCM's Python module, which
-# Debian 12 does not ship) if it is missing or out of date.
+# Debian 12 does not ship, PettingZoo and Gymnasium) if it is missing or out
+# of date, with the release build's swarmhh package on its path.
 # Idempotent and non-interactive: with everything present it changes nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +18,8 @@ packages=(
   libcairo2-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev  # simulator: pictures, CLI, scenario files
   python3 python3-numpy python3-scipy python3-matplotlib python3-tqdm  # campaigns and reports
   python3-pytest python3-dask python3-distributed
-  python3-venv                        # .venv/ below (tools/swarmhh-log)
+  python3-venv                        # .venv/ below (tools/swarmhh-log, the swarmhh package)
+  pybind11-dev python3-pybind11 python3-dev  # the swarmhh Python package's bindings (python/)
 )
 
 missing=()
@@ -52,13 +54,25 @@ fi
 venv=.venv
 requirements=tools/python-requirements.txt
 stamp="$venv/swarmhh-requirements.txt"
-if cmp -s "$requirements" "$stamp" && "$venv/bin/python3" -c 'import lcm' 2>/dev/null; then
+if cmp -s "$requirements" "$stamp" && "$venv/bin/python3" -c 'import lcm, pettingzoo, gymnasium' 2>/dev/null; then
   echo "install_deps: $venv up to date ($requirements)"
 else
   echo "install_deps: making $venv from $requirements"
   /usr/bin/python3 -m venv --clear --system-site-packages "$venv"
   "$venv/bin/python3" -m pip install --quiet --disable-pip-version-check --no-input \
     --require-hashes --only-binary=:all: --no-deps -r "$requirements"
-  "$venv/bin/python3" -c 'import lcm'
+  "$venv/bin/python3" -c 'import lcm, pettingzoo, gymnasium'
   cp "$requirements" "$stamp"
+fi
+
+# The swarmhh package (python/) is assembled by the release build in
+# build/release/python/swarmhh; a .pth file puts that folder on .venv's path,
+# so `.venv/bin/python3 -c "import swarmhh"` works once the build has run
+# (tools/main.sh and tools/test.sh build it), with no install step.
+site=$("$venv/bin/python3" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+pth="$site/swarmhh.pth"
+want="$PWD/build/release/python"
+if [ "$(cat "$pth" 2>/dev/null)" != "$want" ]; then
+  echo "$want" > "$pth"
+  echo "install_deps: $pth -> $want"
 fi

@@ -39,6 +39,7 @@
 
 #include "controller/controller_ops.h"
 #include "controller/fixed.h"
+#include "controller/host.h"
 #include "controller/mab.h"
 #include "controller/q.h"
 #include "controller/q_actions.h"
@@ -53,7 +54,9 @@
     X(RANDOM, random)       /* random: Simple Random over cfg.set every interval (§4.5.3) */ \
     X(MAB, mab)             /* mab: bandit scores + group decision over cfg.set (§4.2, §4.4) */ \
     X(Q, q)                 /* q: tabular Q over cfg.set, teaming, advising (§5.2, §5.3) */  \
-    X(Q_ACTIONS, q_actions) /* q:actions: tabular Q over Eq. 5.2's action bins (§5.1) */
+    X(Q_ACTIONS, q_actions) /* q:actions: tabular Q over Eq. 5.2's action bins (§5.1) */          \
+    X(HOST, host)           /* host[:SET]: the heuristic a host agent chooses (through the HAL) */ \
+    X(HOST_ACTIONS, host_actions) /* host:actions: the action bin a host agent chooses */
 
 /* robot_config_t's `controller` (the name is the robot's: the field and
  * its values predate the seam). */

@@ -980,6 +980,31 @@ static bool parse_q(const char *options, spec_fields_t *f, spec_text_t *why)
     return set_implemented(&f->set, "q", why);
 }
 
+/* host[:SET] (default Table 7.2's eight, as q) or host:actions: the choice
+ * comes from a host agent through the HAL (controller/host.h). */
+static bool parse_host(const char *rest, spec_fields_t *f, spec_text_t *why)
+{
+    if (strcmp(rest, "") == 0) {
+        rest = ":8";
+    }
+    if (strcmp(rest, ":" SPEC_Q_ACTIONS) == 0) {
+        f->controller = ROBOT_CTRL_HOST_ACTIONS;
+        return true;
+    }
+    f->controller = ROBOT_CTRL_HOST;
+    const char *set = rest + 1;
+    if (!bhv_set_parse(set, &f->set)) {
+        text_str(why, "host: '");
+        text_str(why, set);
+        text_str(why, "' is not actions or a heuristic set (" SPEC_SET_FORMS ")");
+        if (looks_like_name_list(set, strlen(set))) {
+            text_set_problem(why, set, strlen(set));
+        }
+        return false;
+    }
+    return set_implemented(&f->set, "host", why);
+}
+
 controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t *cfg,
                                                char *why, size_t why_cap)
 {
@@ -1037,10 +1062,12 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
         ok = parse_mab(spec + strlen("mab"), &f, &msg);
     } else if (strcmp(spec, "q") == 0 || starts_with(spec, "q:")) {
         ok = parse_q(spec + strlen("q"), &f, &msg);
+    } else if (strcmp(spec, "host") == 0 || starts_with(spec, "host:")) {
+        ok = parse_host(spec + strlen("host"), &f, &msg);
     } else {
         text_str(&msg, "'");
         text_str(&msg, spec);
-        text_str(&msg, "' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
+        text_str(&msg, "' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], host[:SET], host:actions, none");
     }
     if (!ok) {
         return CONTROLLER_SPEC_INVALID;
@@ -1132,6 +1159,12 @@ bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
     } else if (cfg->controller == ROBOT_CTRL_RANDOM) {
         text_str(&t, "random:");
         ok = format_set(&t, &cfg->set);
+    } else if (cfg->controller == ROBOT_CTRL_HOST) {
+        text_str(&t, "host:");
+        ok = format_set(&t, &cfg->set);
+    } else if (cfg->controller == ROBOT_CTRL_HOST_ACTIONS) {
+        text_str(&t, "host:" SPEC_Q_ACTIONS);
+        ok = true;
     } else if (cfg->controller == ROBOT_CTRL_MAB) {
         const hh_decision_config_t *d = &cfg->mab.decision;
         ok = (unsigned)d->select < HH_SELECT_COUNT && (unsigned)d->decide < HH_DECIDE_COUNT;

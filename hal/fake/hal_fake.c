@@ -133,6 +133,8 @@ static void fake_telemetry(void *ctx, uint8_t type_id, const uint8_t *payload, s
     memcpy(slot->bytes, payload, len);
 }
 
+static int32_t fake_host_choice(void *ctx) { return as_fake(ctx)->host_choice; }
+
 static const hal_ops_t fake_ops = {
     .robot_id = fake_robot_id,
     .motor_set = fake_motor_set,
@@ -151,6 +153,7 @@ static const hal_ops_t fake_ops = {
     .clock_ms = fake_clock_ms,
     .random_u32 = fake_random_u32,
     .telemetry = fake_telemetry,
+    .host_choice = fake_host_choice,
 };
 
 void hal_fake_init(hal_fake_t *fake)
@@ -162,6 +165,7 @@ void hal_fake_init(hal_fake_t *fake)
     fake->gripper = HAL_GRIPPER_OPEN;
     fake->random_seed = 1u;
     fake->radio_tx_capacity = HAL_FAKE_LOG_MAX;
+    fake->host_choice = HAL_HOST_CHOICE_NONE;
     fake->hal.ops = &fake_ops;
     fake->hal.ctx = fake;
 }

@@ -48,6 +48,7 @@ typedef struct hal_fake {
     unsigned random_script_pos;
     uint32_t random_seed;
     size_t radio_tx_capacity;        /* sends beyond this return HAL_ERR_FULL */
+    int32_t host_choice;             /* what host_choice returns (init: HAL_HOST_CHOICE_NONE) */
 
     /* ---- recorded outputs (tests read these) ---- */
     hal_fake_motor_cmd_t motor[HAL_FAKE_LOG_MAX];

@@ -24,7 +24,8 @@ double sim_interval_s(const SimConfig &c)
     if (c.interval_s > 0.0) return c.interval_s;
     const std::string &spec = c.controller;
     const bool q = spec == "q" || spec.rfind("q:", 0) == 0;  // q:actions too: the same iteration
-    return q ? 1.0 : 40.0;  // §5.5.1; Table 4.2
+    const bool host = spec == "host" || spec.rfind("host:", 0) == 0;  // a host learner steps as q (controller/host.h)
+    return q || host ? 1.0 : 40.0;  // §5.5.1; Table 4.2
 }
 
 bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why)

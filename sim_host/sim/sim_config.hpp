@@ -67,8 +67,8 @@ struct SimConfig {
 bool firmware_config(const SimConfig &c, robot_config_t &rc, std::string &why);
 
 // The run's interval T [s]: c.interval_s when it is set, else the
-// controller's: 1 s for q (§5.5.1: "each time interval is 1 second"), 40 s
-// for every other (Table 4.2). One T for every robot of a run.
+// controller's: 1 s for q and host (§5.5.1: "each time interval is 1
+// second"), 40 s for every other (Table 4.2). One T for every robot of a run.
 double sim_interval_s(const SimConfig &c);
 
 // The controller robot i runs: its override, or c.controller.

@@ -101,6 +101,11 @@ public:
     uint32_t hal_clock_ms() override;
     uint32_t hal_random_u32() override;
     void hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len) override;
+    int32_t hal_host_choice() override { return host_choice_; }
+
+    // What a host agent chose for this robot (hal.h's host_choice, read by
+    // the `host` controller): an index, or HAL_HOST_CHOICE_NONE.
+    void set_host_choice(int32_t choice) { host_choice_ = choice; }
 
 private:
     friend class Simulation;
@@ -129,6 +134,7 @@ private:
     Pose pose_;           // after the last physics step (or where it fell)
     RobotMind mind_;
     double cleaned_m2_ = 0.0;
+    int32_t host_choice_ = HAL_HOST_CHOICE_NONE;
 };
 
 }  // namespace swarmhh::sim

@@ -306,6 +306,13 @@ static void board_telemetry(void *ctx, uint8_t type_id, const uint8_t *payload, 
     }
 }
 
+/* No host agent on the board: nothing is ever chosen for it. */
+static int32_t board_host_choice(void *ctx)
+{
+    (void)ctx;
+    return HAL_HOST_CHOICE_NONE;
+}
+
 static const hal_ops_t board_ops = {
     .robot_id = board_robot_id,
     .motor_set = board_motor_set,
@@ -324,6 +331,7 @@ static const hal_ops_t board_ops = {
     .clock_ms = board_clock_ms,
     .random_u32 = board_random_u32,
     .telemetry = board_telemetry,
+    .host_choice = board_host_choice,
 };
 
 /* ---- Board control -------------------------------------------------------- */

@@ -36,6 +36,7 @@ extern "C" {
  * HAL_IR_SPACING_RAD, HAL_V_MAX_MPS, ...) are in robot_facts.h, once. */
 
 #define HAL_RADIO_FRAME_MAX 128u    /* bytes in one radio frame, all headers included */
+#define HAL_HOST_CHOICE_NONE (-1)   /* host_choice: nothing chosen */
 
 /* Result of HAL calls that can fail. */
 typedef enum hal_status {
@@ -163,6 +164,15 @@ typedef struct hal_ops {
      * proto_type_t of the payload. Best effort: may be dropped. */
     void (*telemetry)(void *ctx, uint8_t type_id, const uint8_t *payload,
                       size_t len);
+
+    /* Host choice: what an agent outside the robot (a learner on the host
+     * driving a simulated swarm, an operator's console) has chosen for this
+     * robot to run, as an index into the choices of the controller that
+     * reads it (controller/host.h: its heuristic set, or the action bins),
+     * or HAL_HOST_CHOICE_NONE while nothing is chosen. Held until the agent
+     * changes it. Only the `host` controller reads it; a platform with no
+     * such agent returns HAL_HOST_CHOICE_NONE. */
+    int32_t (*host_choice)(void *ctx);
 } hal_ops_t;
 
 /* A bound HAL instance. */
@@ -213,6 +223,7 @@ static inline void hal_telemetry(const hal_t *h, uint8_t type_id, const uint8_t 
 {
     h->ops->telemetry(h->ctx, type_id, payload, len);
 }
+static inline int32_t hal_host_choice(const hal_t *h) { return h->ops->host_choice(h->ctx); }
 
 /* Bearing [rad] of IR sensor i, CCW from straight ahead. */
 static inline float hal_ir_bearing_rad(unsigned i) { return (float)i * HAL_IR_SPACING_RAD; }

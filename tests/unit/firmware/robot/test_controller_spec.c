@@ -183,9 +183,9 @@ static void test_none_runs_no_firmware_and_leaves_the_config(void **state)
 static void test_every_error_has_the_simulators_text(void **state)
 {
     (void)state;
-    expect_error("teleport", "'teleport' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
-    expect_error("", "'' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
-    expect_error("mabx", "'mabx' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
+    expect_error("teleport", "'teleport' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], host[:SET], host:actions, none");
+    expect_error("", "'' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], host[:SET], host:actions, none");
+    expect_error("mabx", "'mabx' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], host[:SET], host:actions, none");
     expect_error("fixed:teleporting", "no heuristic named 'teleporting'" NAMES);
     expect_error("fixed:", "no heuristic named ''" NAMES);
     expect_error("random:", "'' is not a heuristic set (9, 8, 5 or a comma list of names)");
@@ -501,7 +501,7 @@ static void test_every_controller_takes_a_trailing_reward_reading(void **state)
     expect_error("fixed:circling:reward=wheels",
                  "'reward=wheels': the reward reading is one of gps, odometry, odometry_gps");
     expect_error("fixed:circling:reward=", "'reward=': the reward reading is one of gps, odometry, odometry_gps");
-    expect_error("fixed:reward=gps", "'fixed' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
+    expect_error("fixed:reward=gps", "'fixed' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], host[:SET], host:actions, none");
     /* Only as the last part: elsewhere it is no mab option. */
     assert_int_equal(parse("mab:reward=gps:gr", &cfg, why), CONTROLLER_SPEC_INVALID);
 }
