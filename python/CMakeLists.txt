@@ -38,7 +38,8 @@ set(SWARMHH_VENV_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python3)
 set(py_tests
   python_parallel_api test_parallel_api.py
   python_seed_determinism test_determinism.py
-  python_env_contents test_env.py)
+  python_env_contents test_env.py
+  python_example_q_over_heuristics test_example.py)
 while(py_tests)
   list(POP_FRONT py_tests name file)
   add_test(NAME ${name}

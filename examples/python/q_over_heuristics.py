@@ -28,14 +28,14 @@ curve, t = defaultdict(list), 1
 while env.agents:
     eps = EPS0 * DECAY ** (t // EVERY)
     act = {a: int(rng.integers(n)) if rng.random() < eps else int(np.argmax(Q[a][state[a]])) for a in env.agents}
-    obs, rew, term, trunc, _ = env.step(act)
-    t += 1
+    obs, rew, term, trunc, info = env.step(act)
+    t += 1  # the iteration just ended at t s
     for a, r in rew.items():
         s2 = key(obs[a])
         q = Q[a][state[a]]
         q[act[a]] += ALPHA * (r + GAMMA * Q[a][s2].max() - q[act[a]])  # Eq. 5.6 (alone: r = r_u)
         state[a] = s2
-        curve[t // args.window].append(r)
+        curve[(t - 1) // args.window].append(r)
 
 # The firmware's q over the same set, scenario, robots and seed, through the CLI.
 with tempfile.TemporaryDirectory() as tmp:
@@ -44,16 +44,17 @@ with tempfile.TemporaryDirectory() as tmp:
                     str(args.seed), "--quiet", "--out", f"{tmp}/q"], check=True)
     fw = defaultdict(list)
     for row in csv.DictReader(open(f"{tmp}/q/metrics.csv")):
-        fw[int(float(row["end_s"])) // args.window].append(float(row["reward"]) / 0.01)  # f [m/s] -> percent
+        fw[(round(float(row["end_s"])) - 1) // args.window].append(float(row["reward"]) / 0.01)  # f [m/s] -> percent
 
+print(f"team cleaned: {next(iter(info.values()))['team_cleaned_m2']:.1f} m² (python Q)")
 print(f"mean reward per robot and iteration (Eq. 5.3, percent units), {args.window} s windows")
 print(f"{'until [s]':>9} {'python Q':>9} {'firmware q':>10}")
 rows = [(k, np.mean(curve[k]), np.mean(fw[k])) for k in sorted(set(curve) & set(fw))]
 for k, p, f in rows:
-    print(f"{(k + 1) * args.window:9d} {p:9.2f} {f:10.2f}")
+    print(f"{min((k + 1) * args.window, args.seconds):9d} {p:9.2f} {f:10.2f}")
 if args.plot:
     import matplotlib; matplotlib.use("Agg"); import matplotlib.pyplot as plt
-    x = [(k + 1) * args.window for k, _, _ in rows]
+    x = [min((k + 1) * args.window, args.seconds) for k, _, _ in rows]
     plt.plot(x, [p for _, p, _ in rows], label="Python tabular Q via parallel_env")
     plt.plot(x, [f for _, _, f in rows], label="firmware q:8:alone via swarmhh-sim")
     plt.xlabel("simulated time [s]"); plt.ylabel("mean r_u per robot-iteration [%]"); plt.legend()
