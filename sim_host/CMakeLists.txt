@@ -41,6 +41,7 @@ add_library(swarmhh_sim_output STATIC
   output/telemetry_log.cpp
   output/map_picture.cpp
   output/progress_bar.cpp
+  output/replay_trace.cpp
 )
 # fontconfig: cairo's text loads fonts through it; we free its caches at exit.
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)

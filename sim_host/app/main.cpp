@@ -24,6 +24,7 @@
 #include "output/metrics_writer.hpp"
 #include "output/policy_file.hpp"
 #include "output/progress_bar.hpp"
+#include "output/replay_trace.hpp"
 #include "output/run_folder.hpp"
 #include "output/run_info.hpp"
 #include "output/telemetry_log.hpp"
@@ -67,6 +68,7 @@ struct Options {
     std::vector<std::string> failures;
     bool trajectories = false;
     bool quiet = false;
+    bool replay_trace = false;
     bool replace = false;
     int image_px = out::map_default_style().longer_side_px;
     std::string dirt;
@@ -322,6 +324,8 @@ int run(int argc, char **argv)
     app.add_option("--save-policy", o.save_policy,
                    "Save every q robot's policy at the end of the run: DIR/robot_<id>.qpol, each written "
                    "atomically (DIR is created)");
+    app.add_flag("--replay-trace", o.replay_trace,
+                 "Also write replay.json (obstacles, dirt map every 10 s, gripper links) for swarmhh-view");
     app.add_flag("--quiet", o.quiet, "No progress bar (it is drawn only when stderr is a terminal)");
     app.footer("Exit status: 0 done, 2 bad flags or configuration, or an --out that holds files or cannot be written "
                "(nothing written), 1 failure while running, 128 + N stopped by signal N (SIGINT, SIGTERM: nothing "
@@ -428,6 +432,11 @@ int run(int argc, char **argv)
             sim->add_observer(&telemetry);
             sim->add_observer(&pictures);
             sim->add_observer(&progress);
+            std::unique_ptr<out::ReplayTrace> replay;
+            if (o.replay_trace) {
+                replay = std::make_unique<out::ReplayTrace>(folder->temp_dir(), out::ReplayTraceConfig{});
+                sim->add_observer(replay.get());
+            }
             complete = sim->run(&g_stop_signal);
         }  // the writers close (an uncommitted file is removed) before the folder moves
         if (!complete) {

@@ -1,0 +1,1 @@
+"""swarmhh-view: a run's replay as one self-contained HTML page."""
