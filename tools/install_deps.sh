@@ -20,6 +20,7 @@ packages=(
   python3-pytest python3-dask python3-distributed
   python3-venv                        # .venv/ below (tools/swarmhh-log, the swarmhh package)
   pybind11-dev python3-pybind11 python3-dev  # the swarmhh Python package's bindings (python/)
+  chromium python3-pil                # swarmhh-view's browser test (headless) and its pixel checks
 )
 
 missing=()

@@ -25,5 +25,6 @@ done
 
 echo "=== run: a 600 s simulator demo into runs/demo"
 build/release/sim_host/swarmhh-sim --scenario gaps --robots 5 --controller mab:rw:vote:9 \
-  --seconds 600 --seed 1 --snapshot 120,300 --trajectories --replace --out runs/demo
+  --seconds 600 --seed 1 --snapshot 120,300 --trajectories --replay-trace --replace --out runs/demo
+tools/swarmhh-view runs/demo
 ls -l runs/demo

@@ -133,6 +133,11 @@ def test_report_into_another_folder_is_self_contained(tmp_path, sim):
     html_text = (dest / "index.html").read_text()
     assert "../" not in html_text and str(out) not in html_text
     assert (dest / "snapshots" / "empty__fixed-exploring" / "snapshot_0000020s.png").exists()
+    # Each run's replay (swarmhh-view), copied in and linked.
+    for seed in (1, 2):
+        assert f'href="replays/empty__fixed-exploring/seed-{seed:04d}.html"' in html_text
+        page = (dest / "replays" / "empty__fixed-exploring" / f"seed-{seed:04d}.html").read_text()
+        assert 'id="replay-data"' in page
 
 
 def test_the_default_report_is_markdown_csv_and_the_figures_it_shows(tmp_path, sim):

@@ -75,6 +75,10 @@ class Document:
     def bullets(self, items):
         self.blocks.append(("ul", list(items)))
 
+    def links(self, rows):
+        """rows: [(label, [(text, href)])]: a list of labelled links."""
+        self.blocks.append(("links", [(label, list(ls)) for label, ls in rows]))
+
     # --- Markdown
     def markdown(self) -> str:
         out = [f"# {self.title}", ""]
@@ -111,6 +115,8 @@ class Document:
                 out += ["```", b[1].rstrip("\n"), "```", ""]
             elif kind == "ul":
                 out += [f"- {_md_inline(i)}" for i in b[1]] + [""]
+            elif kind == "links":
+                out += [f"- {label}: " + ", ".join(f"[{t}]({h})" for t, h in ls) for label, ls in b[1]] + [""]
         return "\n".join(out).rstrip("\n") + "\n"
 
     # --- HTML
@@ -167,5 +173,10 @@ class Document:
                 out.append(f"<pre>{html.escape(b[1])}</pre>")
             elif kind == "ul":
                 out.append("<ul>" + "".join(f"<li>{_html_inline(i)}</li>" for i in b[1]) + "</ul>")
+            elif kind == "links":
+                out.append("<ul>" + "".join(
+                    f"<li>{html.escape(label)}: "
+                    + ", ".join(f'<a href="{html.escape(h)}">{html.escape(t)}</a>' for t, h in ls) + "</li>"
+                    for label, ls in b[1]) + "</ul>")
         out.append("</body></html>")
         return "\n".join(out) + "\n"

@@ -27,6 +27,7 @@ import csv
 import io
 import math
 import shutil
+import subprocess
 import time
 from pathlib import Path
 
@@ -53,7 +54,7 @@ USAGE_BINS = 10
 FEW_SEEDS = 10
 FIG_DPI = 110
 UNIT_AREA_M2 = 2.98  # §4.5.2: one robot at full speed for one interval of 40 s
-GENERATED = ("figures", "snapshots", "tables")
+GENERATED = ("figures", "snapshots", "tables", "replays")
 SNAPSHOTS_HINT = ("Pictures of the arena for one seed per condition at the recorded times and at the end "
                   "(the form of Fig. 4.13) are not in this report: `swarmhh-campaign report DIR --snapshots` "
                   "copies them in from the campaign folder.")
@@ -196,7 +197,7 @@ def build(out_dir, into=None, html=False, snapshots=False) -> Path:
     for sub in GENERATED:
         store.remove_tree(rep / sub)
     for sub in GENERATED:
-        if sub != "snapshots" or snapshots:
+        if (sub != "snapshots" or snapshots) and (sub != "replays" or html):
             (rep / sub).mkdir()
     d = _Design(data)
     camp = data.campaign
@@ -212,6 +213,7 @@ def build(out_dir, into=None, html=False, snapshots=False) -> Path:
     _usage(doc, data, d, rep, rspec)
     _consensus(doc, data, d, rep)
     _snapshots(doc, data, d, rep, snapshots)
+    _replays(doc, data, d, rep, html)
     _failures(doc, data)
 
     (rep / "report.md").write_text(doc.markdown(), encoding="utf-8")
@@ -829,6 +831,39 @@ def _snapshots(doc, data, d, rep, wanted):
     doc.para("The arena of one seed per condition at the recorded times and at the end: cleaned area, "
              "obstacles and gaps as the simulator draws them (the form of Fig. 4.13).")
     doc.grid(["Condition"] + [f"{t:g} s" for t in times] + ["final"], shown)
+
+
+def _replays(doc, data, d, rep, wanted):
+    """index.html links each finished run's replay page (swarmhh-view RUN_DIR), made here
+    when it is missing or older than the run's telemetry log, and copied into the report's
+    replays/ (each page is self-contained), so the report links nothing outside itself."""
+    doc.heading(1, "Replays")
+    if not wanted:
+        doc.para("Each run's replay in the browser is linked from this report's index.html "
+                 "(`swarmhh-campaign report DIR --html`); `tools/swarmhh-view RUN_DIR` writes one by hand.")
+        return
+    view = REPO_ROOT / "tools" / "swarmhh-view"
+    rows = []
+    for c in d.conds:
+        links = []
+        for r in d.runs(c):
+            page, log = Path(r.path) / "replay.html", Path(r.path) / "telemetry.lcmlog"
+            if log.is_file() and (not page.is_file() or page.stat().st_mtime < log.stat().st_mtime):
+                subprocess.run([str(view), str(r.path)], check=False, stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL)
+            if page.is_file():
+                dest = rep / "replays" / c["id"]
+                dest.mkdir(parents=True, exist_ok=True)
+                shutil.copyfile(page, dest / f"seed-{r.seed:04d}.html")
+                links.append((f"seed {r.seed}", f"replays/{c['id']}/seed-{r.seed:04d}.html"))
+        if links:
+            rows.append((c["label"], links))
+    if not rows:
+        doc.para("No run has a replay (no telemetry log).")
+        return
+    doc.para("Each run replayed in the browser from its telemetry log and metrics (swarmhh-view): the map with "
+             "robots, heuristics, LEDs, gripper links and falls, the cleaned area and heuristic usage over time.")
+    doc.links(rows)
 
 
 def _failures(doc, data):

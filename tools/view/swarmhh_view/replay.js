@@ -55,8 +55,13 @@
       dirtImages.push({ t: fr.t_s, canvas: c, w: fr.w * fr.cell_m, h: fr.h * fr.cell_m });
     });
   }
+  var only = null;  // "dirt" or "robots": draw that layer alone (#only=..., for tests)
   function drawMap(t) {
-    ctx.fillStyle = "#b58a55"; ctx.fillRect(0, 0, map.width, map.height);
+    ctx.fillStyle = only === "robots" ? "#ffffff" : "#b58a55"; ctx.fillRect(0, 0, map.width, map.height);
+    if (only !== "robots") drawGround(t);
+    if (only !== "dirt") drawRobots(t);
+  }
+  function drawGround(t) {
     var di = null;
     for (var k = 0; k < dirtImages.length; k++) if (dirtImages[k].t <= t + 1e-9) di = dirtImages[k];
     if (di) { ctx.imageSmoothingEnabled = false; ctx.drawImage(di.canvas, 0, py(di.h), px(di.w), px(di.h)); }
@@ -71,6 +76,10 @@
         ctx.beginPath(); ctx.arc(px(c[0]), py(c[1]), px(T.obstacle_radius_m), 0, 2 * Math.PI);
         ctx.fillStyle = "#8d8d8d"; ctx.fill(); ctx.strokeStyle = "#555"; ctx.stroke();
       });
+    }
+  }
+  function drawRobots(t) {
+    if (T) {
       var s = at(T.samples, t);
       if (s) s.links.forEach(function (l) {
         var a = pose(D.poses[l[0] - 1], t), b = pose(D.poses[l[1] - 1], t);
@@ -208,6 +217,7 @@
   // #t=SECONDS[&robot=K]: open at that time (and robot), through the same interface.
   var hash = {};
   location.hash.replace(/^#/, "").split("&").forEach(function (kv) { var p = kv.split("="); if (p[0]) hash[p[0]] = p[1]; });
+  if (hash.only === "dirt" || hash.only === "robots") only = hash.only;
   if (hash.robot !== undefined) selected = Math.max(0, Math.min(D.robots - 1, Number(hash.robot) - 1));
   setTime(hash.t !== undefined ? Number(hash.t) : 0);
   // The state a test reads from the DOM (chromium --dump-dom): the time shown and every script error.
