@@ -12,6 +12,7 @@ target_compile_definitions(test_sim_output_metrics_writer PRIVATE SWARMHH_VERSIO
 swarmhh_add_cmocka_test(test_sim_output_telemetry_log SOURCES test_telemetry_log.cpp LIBS ${out_libs})
 swarmhh_add_cmocka_test(test_sim_output_map_picture SOURCES test_map_picture.cpp LIBS ${out_libs})
 swarmhh_add_cmocka_test(test_sim_output_progress_bar SOURCES test_progress_bar.cpp LIBS ${out_libs})
+swarmhh_add_cmocka_test(test_sim_output_replay_trace SOURCES test_replay_trace.cpp LIBS ${out_libs})
 
 swarmhh_add_cmocka_test(test_sim_app_cli SOURCES test_cli.cpp LIBS ${out_libs})
 target_compile_definitions(test_sim_app_cli PRIVATE SWARMHH_SIM_EXE="$<TARGET_FILE:swarmhh-sim>")
