@@ -4,8 +4,10 @@ The run: SCENARIO with N robots, seed 1, every robot on the host controller with
 {exploring} for SECONDS (`host:exploring` in swarmhh-sim, whose robots get no host choice and
 keep choice 0; action 0 every step through the env): the same run, which the bench checks
 (the team's cleaned area agrees). Three timings, wall clock on one core, best of REPEAT:
-  cli     swarmhh-sim --controller host:exploring ... --out DIR (process start and every
-          output file included: metrics, telemetry log, final picture)
+  cli     swarmhh-sim --controller host:exploring --seconds SECONDS+0.05 ... --out DIR (process
+          start and every output file included: metrics, telemetry log, final picture); the
+          env's run is one 50 ms tick longer than SECONDS (the tick in which the firmware
+          reports the last iteration), so the CLI runs that too
   core    swarmhh._core.Run.advance() per iteration, no PettingZoo layer
   env     parallel_env step() per iteration (observations, rewards, infos as dicts)
 A step is one 1 s iteration of the whole team. Prints figures, never judges them.
@@ -32,7 +34,7 @@ def timed(fn):
 def cli():
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([str(ROOT / "build/release/sim_host/swarmhh-sim"), "--scenario", scenario, "--robots",
-                        str(robots), "--controller", SPEC, "--seconds", str(seconds), "--seed", "1", "--quiet",
+                        str(robots), "--controller", SPEC, "--seconds", str(seconds + 0.05), "--seed", "1", "--quiet",
                         "--out", f"{tmp}/run"], check=True, stdout=subprocess.DEVNULL)
         return json.load(open(f"{tmp}/run/metrics.json"))["totals"]["team_cleaned_m2"], seconds
 

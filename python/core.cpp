@@ -77,7 +77,11 @@ public:
         cfg_.robots = robots;
         cfg_.controller = controller;
         cfg_.seed = seed;
-        cfg_.seconds = seconds;
+        // One tick more than `seconds`: the firmware reports the iteration that
+        // ends at `seconds` in the tick after it (its interval end is read at
+        // the start of a tick), so the last step gets a fresh report.
+        cfg_.seconds = seconds + 1.0 / cfg_.control_hz;
+        horizon_s_ = seconds;
         cfg_.noise.enabled = noise;
         cfg_.gap_avoidance = gap_avoidance;  // firmware Alg. 5 (the CLI's --no-gap-avoidance turns it off)
         if (const std::vector<std::string> p = sim_config_problems(cfg_); !p.empty()) {
@@ -146,6 +150,7 @@ public:
         return -1;
     }
     uint64_t interval_ticks() const { return interval_ticks_; }
+    double horizon_s() const { return horizon_s_; }
 
     py::array_t<uint8_t> render(int px)
     {
@@ -175,6 +180,7 @@ private:
     std::unique_ptr<Simulation> sim_;
     std::unique_ptr<IterationLog> log_;
     uint64_t interval_ticks_ = 1;
+    double horizon_s_ = 0.0;
     std::vector<std::string> choices_;
     std::vector<int> set_ids_;  // host[:SET]: the set's repository ids, index order
 };
@@ -216,6 +222,7 @@ PYBIND11_MODULE(_core, m)
         .def_property_readonly("robot_count", [](Run &r) { return r.sim().robot_count(); })
         .def_property_readonly("choices", &Run::choices, "the names of the choices in index order: the set's heuristics, or the action bins")
         .def_property_readonly("interval_ticks", &Run::interval_ticks)
+        .def_property_readonly("horizon_s", &Run::horizon_s, "the seconds asked for (the run is one tick longer)")
         .def_property_readonly("ticks", [](Run &r) { return r.sim().ticks(); })
         .def_property_readonly("total_ticks", [](Run &r) { return r.sim().total_ticks(); })
         .def_property_readonly("time_s", [](Run &r) { return r.sim().time_s(); })

@@ -18,7 +18,9 @@ telemetry. A robot that falls into a gap, or fails, is terminated and leaves
 ``agents``; every agent is truncated when the run reaches ``seconds``.
 ``render()`` returns the cleaning map (the simulator's picture) as an RGB
 array. The first observation is the state after one iteration of choice 0
-(the robots' sensors and neighbour tables need an iteration to fill).
+(the robots' sensors and neighbour tables need an iteration to fill). The
+simulation runs one control tick past ``seconds``: the firmware reports an
+iteration in the tick after it ends.
 """
 from __future__ import annotations
 

@@ -45,3 +45,32 @@ def test_render_is_the_cleaning_map_as_rgb():
     assert before.dtype == np.uint8 and before.ndim == 3 and before.shape[2] == 3
     assert before.shape == after.shape and before.shape[1] >= 200
     assert np.count_nonzero(np.any(before != after, axis=2)) > 100  # the robots cleaned and moved
+
+
+def test_the_envs_run_is_the_clis_run(tmp_path):
+    """swarmhh-sim --controller host:exploring (no host choice: choice 0 throughout) and the env
+    with action 0 are the same run (the env's is one tick longer than its seconds, so the CLI's
+    is asked for 30.05 s): the same area cleaned, and each robot's reward per iteration is the
+    CLI's metrics.csv reward (Eq. 3.4's f [m/s]) in percent units (Eq. 5.3), the last one too."""
+    import csv
+    import json
+    import subprocess
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[2]
+    subprocess.run([str(root / "build/release/sim_host/swarmhh-sim"), "--scenario", "obstacles", "--robots", "3",
+                    "--controller", "host:exploring", "--seconds", "30.05", "--seed", "4", "--quiet",
+                    "--out", str(tmp_path / "run")], check=True, stdout=subprocess.DEVNULL)
+    cli = {(int(r["interval"]), int(r["robot"])): float(r["reward"])
+           for r in csv.DictReader(open(tmp_path / "run" / "metrics.csv"))}
+    env = swarmhh.parallel_env(scenario="obstacles", robots=3, seed=4, seconds=30, heuristics="exploring")
+    env.reset()
+    k = 1  # reset ran interval 0
+    while env.agents:
+        _, rew, _, _, infos = env.step({a: 0 for a in env.agents})
+        for a, r in rew.items():
+            assert abs(r - cli[(k, int(a.split("_")[1]))] / 0.01) < 1e-3, (k, a)
+            assert abs(infos[a]["time_s"] - (k + 1)) < 1e-9  # a fresh report of this iteration
+        k += 1
+    assert k == 30
+    total = json.load(open(tmp_path / "run" / "metrics.json"))["totals"]["team_cleaned_m2"]
+    assert abs(infos["robot_1"]["team_cleaned_m2"] - total) < 1e-8 * total  # metrics.json keeps 9 digits
