@@ -71,7 +71,7 @@ Scenario load_scenario(const std::string &arg)
 class Run {
 public:
     Run(const std::string &scenario, int robots, const std::string &controller, uint64_t seed, double seconds,
-        bool noise, bool gap_avoidance)
+        bool noise, bool gap_avoidance, double interval_s)
     {
         cfg_.scenario = load_scenario(scenario);
         cfg_.robots = robots;
@@ -84,6 +84,7 @@ public:
         horizon_s_ = seconds;
         cfg_.noise.enabled = noise;
         cfg_.gap_avoidance = gap_avoidance;  // firmware Alg. 5 (the CLI's --no-gap-avoidance turns it off)
+        cfg_.interval_s = interval_s;        // one step [s]; 0: the controller's (1 s), as the CLI's --interval
         if (const std::vector<std::string> p = sim_config_problems(cfg_); !p.empty()) {
             std::string all;
             for (const std::string &s : p) all += (all.empty() ? "" : "; ") + s;
@@ -194,9 +195,9 @@ PYBIND11_MODULE(_core, m)
     m.def("scenario_presets", &scenario_preset_names);
     m.def("heuristic_label", &out::heuristic_label);
     py::class_<Run>(m, "Run")
-        .def(py::init<const std::string &, int, const std::string &, uint64_t, double, bool, bool>(),
+        .def(py::init<const std::string &, int, const std::string &, uint64_t, double, bool, bool, double>(),
              py::arg("scenario"), py::arg("robots"), py::arg("controller"), py::arg("seed"), py::arg("seconds"),
-             py::arg("noise") = true, py::arg("gap_avoidance") = true)
+             py::arg("noise") = true, py::arg("gap_avoidance") = true, py::arg("interval_s") = 0.0)
         .def("advance", &Run::advance, "tick to the end of the next iteration of every running robot; ticks run")
         .def("tick", [](Run &r) { r.sim().tick(); })
         .def("set_choice",

@@ -45,13 +45,14 @@ class SwarmParallelEnv(ParallelEnv):
 
     def __init__(self, scenario: str = "empty", robots: int = 5, level: str = "heuristic",
                  seed: int | None = None, seconds: float = 600.0, heuristics: str = "8",
-                 noise: bool = True, gap_avoidance: bool = True, render_mode: str | None = "rgb_array", render_px: int = 400):
+                 noise: bool = True, gap_avoidance: bool = True, interval_s: float = 0.0, render_mode: str | None = "rgb_array", render_px: int = 400):
         if level not in LEVELS:
             raise ValueError(f"level must be one of {LEVELS}, not {level!r}")
         if render_mode not in (None, "rgb_array"):
             raise ValueError("render_mode is 'rgb_array' or None")
         self.scenario, self.robots, self.level = scenario, int(robots), level
         self.seconds, self.noise, self.gap_avoidance = float(seconds), bool(noise), bool(gap_avoidance)
+        self.interval_s = float(interval_s)  # one step [s]; 0: 1 s (§5.5.1); 40: the MAB's T (Table 4.2)
         self.render_mode, self.render_px = render_mode, int(render_px)
         self.controller = "host:actions" if level == "action" else f"host:{heuristics}"
         self._seed = 1 if seed is None else int(seed)
@@ -65,7 +66,7 @@ class SwarmParallelEnv(ParallelEnv):
 
     def _make(self, seconds):
         return _core.Run(self.scenario, self.robots, self.controller, self._seed, seconds, self.noise,
-                         self.gap_avoidance)
+                         self.gap_avoidance, self.interval_s)
 
     # Spaces: the same for every robot.
     @functools.lru_cache(maxsize=None)

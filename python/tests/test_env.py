@@ -74,3 +74,16 @@ def test_the_envs_run_is_the_clis_run(tmp_path):
     assert k == 30
     total = json.load(open(tmp_path / "run" / "metrics.json"))["totals"]["team_cleaned_m2"]
     assert abs(infos["robot_1"]["team_cleaned_m2"] - total) < 1e-8 * total  # metrics.json keeps 9 digits
+
+
+def test_a_step_can_be_the_mabs_t():
+    env = swarmhh.parallel_env(scenario="empty", robots=2, seed=1, seconds=200, interval_s=40.0)
+    _, infos = env.reset()
+    assert abs(infos["robot_1"]["time_s"] - 40.0) < 1e-9
+    steps = 0
+    while env.agents:
+        _, rew, _, _, infos = env.step({a: env.choices.index("exploring") for a in env.agents})
+        steps += 1
+        assert abs(infos["robot_1"]["time_s"] - 40.0 * (steps + 1)) < 1e-9
+        assert all(0.0 < r <= 50.0 for r in rew.values())  # Eq. 5.3 over 40 s: still percent of V_max·D
+    assert steps == 4
