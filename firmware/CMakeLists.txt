@@ -39,6 +39,9 @@ add_library(swarmhh_firmware STATIC
   controller/q_radio.c
   controller/q.c
   controller/q_actions.c
+  controller/dqn_learner.c
+  controller/dqn.c
+  controller/dqn_actions.c
   robot/reward.c
   robot/telemetry.c
   robot/robot.c
@@ -46,7 +49,7 @@ add_library(swarmhh_firmware STATIC
 )
 target_include_directories(swarmhh_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmhh_firmware
-  PUBLIC swarmhh_hal swarmhh_proto swarmhh_hh
+  PUBLIC swarmhh_hal swarmhh_proto swarmhh_hh swarmhh_nn
   PRIVATE swarmhh_firmware_warnings)
 # libm: glibc on the host, newlib on the board.
 target_link_libraries(swarmhh_firmware PUBLIC m)

@@ -24,7 +24,10 @@ set(swarmhh_lcm_files
   telemetry/interval_reward_t.lcm
   telemetry/group_decision_t.lcm
   telemetry/group_lead_t.lcm
-  telemetry/q_iteration_t.lcm)
+  telemetry/q_iteration_t.lcm
+  telemetry/dqn_transition_t.lcm
+  # Host to robot: model blobs on the model channel (hal_ops_t.model_receive).
+  model/model_chunk_t.lcm)
 
 swarmhh_lcm_generate(swarmhh_proto_types LCM_FILES ${swarmhh_lcm_files})
 

@@ -20,11 +20,12 @@ add_library(swarmhh_sim STATIC
   sim/interval_metrics.cpp
   sim/decision_tracker.cpp
   sim/simulation.cpp
+  sim/dqn_host.cpp
   ${PROJECT_SOURCE_DIR}/hal/sim/hal_sim.cpp
 )
 target_include_directories(swarmhh_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/hal/sim)
 target_link_libraries(swarmhh_sim
-  PUBLIC swarmhh_firmware swarmhh_proto box2d::box2d PkgConfig::TOMLPP nlohmann_json::nlohmann_json
+  PUBLIC swarmhh_firmware swarmhh_proto swarmhh_train box2d::box2d PkgConfig::TOMLPP nlohmann_json::nlohmann_json
          PkgConfig::CAIRO PkgConfig::LCM
   PRIVATE swarmhh_warnings)
 

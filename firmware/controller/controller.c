@@ -55,7 +55,7 @@ static ctrl_answer_t no_answer(void)
 {
     return (ctrl_answer_t){
         .apply = false, .next = BHV_COUNT, .act = false, .action = 0u, .decided = false, .lead_changed = false,
-        .iterated = false
+        .iterated = false, .transition = false, .model_sequence = 0u
     };
 }
 

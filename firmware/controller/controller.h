@@ -38,6 +38,8 @@
 #include <stdint.h>
 
 #include "controller/controller_ops.h"
+#include "controller/dqn.h"
+#include "controller/dqn_actions.h"
 #include "controller/fixed.h"
 #include "controller/mab.h"
 #include "controller/q.h"
@@ -53,7 +55,9 @@
     X(RANDOM, random)       /* random: Simple Random over cfg.set every interval (§4.5.3) */ \
     X(MAB, mab)             /* mab: bandit scores + group decision over cfg.set (§4.2, §4.4) */ \
     X(Q, q)                 /* q: tabular Q over cfg.set, teaming, advising (§5.2, §5.3) */  \
-    X(Q_ACTIONS, q_actions) /* q:actions: tabular Q over Eq. 5.2's action bins (§5.1) */
+    X(Q_ACTIONS, q_actions) /* q:actions: tabular Q over Eq. 5.2's action bins (§5.1) */        \
+    X(DQN, dqn)             /* dqn: int8 network over cfg.set, Q's teams and holds (§6.1, Alg. 14) */ \
+    X(DQN_ACTIONS, dqn_actions) /* dqn:actions: int8 network over the action bins (Alg. 13) */
 
 /* robot_config_t's `controller` (the name is the robot's: the field and
  * its values predate the seam). */
@@ -80,7 +84,7 @@ typedef struct ctrl {
 const ctrl_ops_t *ctrl_ops_for(robot_controller_t kind);
 
 /* The controller's name as the spec spells it ("fixed", "random", "mab",
- * "q", "q:actions"), or NULL. */
+ * "q", "q:actions", "dqn", "dqn:actions"), or NULL. */
 const char *ctrl_name(robot_controller_t kind);
 
 /* Controller `kind`'s own iteration [ms] (ctrl_ops_t.iteration_ms), 0 for

@@ -36,6 +36,8 @@ typedef struct ctrl_storage {
     size_t values_len;            /* elements of values */
     uint16_t *counts;
     size_t counts_len;            /* elements of counts */
+    uint32_t *model;              /* the DQN controllers' model buffers (controller/dqn_learner.h) */
+    size_t model_words;           /* elements of model */
 } ctrl_storage_t;
 
 /* What a controller is given on every call: the HAL (random source, robot
@@ -109,6 +111,11 @@ typedef struct ctrl_answer {
     bool leading;
     bool iterated;              /* a learning iteration ended: report `iteration` */
     ctrl_iteration_t iteration;
+    /* A DQN controller learnt from the iteration (stretch > 0): report it
+     * as a transition for the host trainer too (proto dqn_transition_t),
+     * with the sequence of the model it acted with (0: none yet). */
+    bool transition;
+    uint32_t model_sequence;
 } ctrl_answer_t;
 
 /* What a controller has done since init, for a console or a test. */

@@ -75,20 +75,31 @@ static void team_follow(ctrl_q_t *q, const ctrl_env_t *env, uint32_t now_ms)
     }
 }
 
-static bhv_id_t q_init(void *state, const ctrl_env_t *env)
+void ctrl_q_begin(ctrl_q_t *q, const ctrl_env_t *env)
 {
-    ctrl_q_t *q = state;
     memset(q, 0, sizeof *q);
-    const uint8_t k = env->set->count;
-    (void)hh_qtable_init(&q->table, &env->q->table, k, env->storage.values, env->storage.values_len,
-                         env->storage.counts, env->storage.counts_len); /* sizes checked by valid */
     q->self = hal_robot_id(env->hal);
     hh_team_init(&q->team, &env->q->team, q->self);
     q->state = observe(env);
-    q->running = hh_qtable_select(&q->table, q->state, hal_random_u32(env->hal)); /* Alg. 11 lines 4-8 */
+}
+
+bhv_id_t ctrl_q_started(ctrl_q_t *q, const ctrl_env_t *env, uint8_t first)
+{
+    q->running = first;
     team_follow(q, env, env->sense->now_ms);
     transmit_team(q, env);
     return env->set->ids[q->running];
+}
+
+static bhv_id_t q_init(void *state, const ctrl_env_t *env)
+{
+    ctrl_q_t *q = state;
+    ctrl_q_begin(q, env);
+    const uint8_t k = env->set->count;
+    (void)hh_qtable_init(&q->table, &env->q->table, k, env->storage.values, env->storage.values_len,
+                         env->storage.counts, env->storage.counts_len); /* sizes checked by valid */
+    /* Alg. 11 lines 4-8 */
+    return ctrl_q_started(q, env, hh_qtable_select(&q->table, q->state, hal_random_u32(env->hal)));
 }
 
 /* Whether the iteration ending now keeps the running heuristic (q.h's
@@ -118,10 +129,7 @@ static bool held(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_m
     return true;
 }
 
-/* Alg. 11 lines 11-17 and the choice of the next heuristic (lines 4-8, or
- * Alg. 12's over advice); the running one while it is held. A stretch
- * of held iterations and the one that ends it make one update. */
-static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
+void ctrl_q_close(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_q_outcome_t *c)
 {
     q->waiting = false;
     uint8_t n = 0u;
@@ -129,8 +137,6 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
     if (q->shared) {
         r = hh_team_average(&q->team, q->r_u, now_ms, &n); /* line 13 */
     }
-    const uint16_t s = q->state;
-    const uint16_t s_next = q->next_state;
     q->counters.iterations++;
     if (n > 0u) {
         q->counters.team_updates++;
@@ -147,9 +153,6 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
     if (!keep) {
         stretch = q->held_n;
         learnt = q->held_sum / (float)q->held_n; /* r itself unless a held stretch ends here */
-        for (uint16_t k = 0u; k < q->held_n; ++k) {
-            (void)hh_qtable_update(&q->table, s, q->ran, learnt, s_next); /* Eq. 5.6, line 14 or 16 */
-        }
         q->counters.updates++;
         if (q->held_n > 1u) {
             q->counters.episodes++;
@@ -157,29 +160,30 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
         q->held_sum = 0.0f;
         q->held_n = 0u;
     }
+    *c = (ctrl_q_outcome_t){ .s = q->state,
+                           .s_next = q->next_state,
+                           .ran = q->ran,
+                           .r = learnt,
+                           .stretch = stretch,
+                           .keep = keep,
+                           .capped = capped,
+                           .team = n };
+}
 
-    const bool asked = q->request.open;
-    const uint8_t answers = q->request.answers;
-    bool advised = false;
-    uint8_t next;
-    const uint32_t word = hal_random_u32(env->hal);
-    if (keep) {
-        next = q->ran; /* §5.4.2 and q.h: a held heuristic is kept, its choice state s with it */
-        q->request.open = false;
+void ctrl_q_chosen(ctrl_q_t *q, const ctrl_env_t *env, const ctrl_q_outcome_t *c, uint8_t next,
+                   const ctrl_q_advice_seen_t *advice, float epsilon, uint32_t now_ms, ctrl_answer_t *out)
+{
+    if (c->keep) {
         q->counters.locked_kept++;
-    } else if (asked) {
-        next = hh_advice_choose(&q->request, &q->table, word, &advised); /* Alg. 12 lines 12-24 */
-    } else {
-        next = hh_qtable_select(&q->table, s_next, word); /* Alg. 11 lines 4-8 */
     }
-    if (advised) {
+    if (advice->advised) {
         q->counters.advised++;
     }
-    if (next != q->ran) {
+    if (next != c->ran) {
         q->cap_spent = false; /* left: a new engagement may be held */
     }
-    if (!keep) {
-        q->state = s_next;
+    if (!c->keep) {
+        q->state = c->s_next;
     }
     q->running = next;
     q->decisions++;
@@ -191,33 +195,53 @@ static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now
     out->next = env->set->ids[next];
     out->iterated = true;
     out->iteration = (ctrl_iteration_t){ .iteration = q->counters.iterations - 1u,
-                                         .state = s,
-                                         .next_state = s_next,
-                                         .heuristic = q->ran,
+                                         .state = c->s,
+                                         .next_state = c->s_next,
+                                         .heuristic = c->ran,
                                          .chosen = next,
                                          .r_u = q->r_u,
-                                         .r = learnt,
-                                         .team = n,
+                                         .r = c->r,
+                                         .team = c->team,
                                          .members = hh_team_size(&q->team),
-                                         .asked = asked,
-                                         .answers = answers,
-                                         .advised = advised,
+                                         .asked = advice->asked,
+                                         .answers = advice->answers,
+                                         .advised = advice->advised,
                                          .given = given,
-                                         .locked = keep,
-                                         .stretch = stretch,
-                                         .capped = capped,
-                                         .epsilon = hh_qtable_epsilon(&q->table) };
+                                         .locked = c->keep,
+                                         .stretch = c->stretch,
+                                         .capped = c->capped,
+                                         .epsilon = epsilon };
+}
+
+/* Alg. 11 lines 11-17 and the choice of the next heuristic (lines 4-8, or
+ * Alg. 12's over advice); the running one while it is held. A stretch
+ * of held iterations and the one that ends it make one update, applied
+ * once per iteration of the stretch (q.h). */
+static void finish(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
+{
+    ctrl_q_outcome_t c;
+    ctrl_q_close(q, env, locked, now_ms, &c);
+    for (uint16_t k = 0u; k < c.stretch; ++k) {
+        (void)hh_qtable_update(&q->table, c.s, c.ran, c.r, c.s_next); /* Eq. 5.6, line 14 or 16 */
+    }
+    ctrl_q_advice_seen_t advice = { .asked = q->request.open, .answers = q->request.answers, .advised = false };
+    uint8_t next;
+    const uint32_t word = hal_random_u32(env->hal);
+    if (c.keep) {
+        next = c.ran; /* §5.4.2 and q.h: a held heuristic is kept, its choice state s with it */
+        q->request.open = false;
+    } else if (advice.asked) {
+        next = hh_advice_choose(&q->request, &q->table, word, &advice.advised); /* Alg. 12 lines 12-24 */
+    } else {
+        next = hh_qtable_select(&q->table, c.s_next, word); /* Alg. 11 lines 4-8 */
+    }
+    ctrl_q_chosen(q, env, &c, next, &advice, hh_qtable_epsilon(&q->table), now_ms, out);
 }
 
 /* An iteration ended (Alg. 11 line 10): observe s' and r_u, share r_u with
  * the team, maybe ask for advice; finish now unless something is awaited. */
-static void q_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
-                           uint32_t now_ms, ctrl_answer_t *out)
+bool ctrl_q_open(ctrl_q_t *q, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked, uint32_t now_ms)
 {
-    ctrl_q_t *q = state;
-    if (q->waiting) {
-        finish(q, env, locked, now_ms, out); /* a window longer than the interval: close it first */
-    }
     const int h = bhv_set_index_of(env->set, ran);
     q->ran = h >= 0 ? (uint8_t)h : q->running;
     q->r_u = f_mps / env->q->reward_scale_mps;
@@ -240,12 +264,24 @@ static void q_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, flo
     }
     transmit_team(q, env);
     if (wait_ms == 0u) {
-        finish(q, env, locked, now_ms, out);
-        transmit_team(q, env);
-        return;
+        return true;
     }
     q->waiting = true;
     q->wait_until_ms = now_ms + wait_ms;
+    return false;
+}
+
+static void q_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked,
+                           uint32_t now_ms, ctrl_answer_t *out)
+{
+    ctrl_q_t *q = state;
+    if (q->waiting) {
+        finish(q, env, locked, now_ms, out); /* a window longer than the interval: close it first */
+    }
+    if (ctrl_q_open(q, env, ran, f_mps, locked, now_ms)) {
+        finish(q, env, locked, now_ms, out);
+        transmit_team(q, env);
+    }
 }
 
 /* A request from another robot (Eq. 5.8, 5.9), or an answer to ours. */
@@ -305,14 +341,21 @@ static void receive(ctrl_q_t *q, const ctrl_env_t *env, uint32_t now_ms)
     }
 }
 
-static void q_step(void *state, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
+bool ctrl_q_poll(ctrl_q_t *q, const ctrl_env_t *env, uint32_t now_ms)
 {
-    ctrl_q_t *q = state;
     receive(q, env, now_ms);
     if (env->q->teaming) {
         hh_team_tick(&q->team, now_ms);
     }
-    if (q->waiting && (int32_t)(now_ms - q->wait_until_ms) >= 0) {
+    return q->waiting && (int32_t)(now_ms - q->wait_until_ms) >= 0;
+}
+
+void ctrl_q_transmit(ctrl_q_t *q, const ctrl_env_t *env) { transmit_team(q, env); }
+
+static void q_step(void *state, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
+{
+    ctrl_q_t *q = state;
+    if (ctrl_q_poll(q, env, now_ms)) {
         finish(q, env, locked, now_ms, out);
     }
     transmit_team(q, env);

@@ -145,6 +145,51 @@ typedef struct ctrl_q {
 bool ctrl_q_env_fits(const ctrl_env_t *env, uint8_t k);
 uint16_t ctrl_q_observe(const ctrl_env_t *env);
 
+/* The Q controller's iteration in parts, for the controllers that learn
+ * with something else on the same state, reward, teams, shares and holds
+ * (the DQN controller over heuristics, controller/dqn.h). They call these
+ * in q.c's order and learn and choose themselves:
+ *   init:         ctrl_q_begin (fresh state: id, team, s); choose the
+ *                 first heuristic; ctrl_q_started with it;
+ *   step:         if ctrl_q_poll (radio in, team timers; true: the waiting
+ *                 iteration is due) close and choose; then ctrl_q_transmit;
+ *   interval end: if it waits, close and choose first; if ctrl_q_open
+ *                 (s', r_u, the share sent; true: nothing to wait for)
+ *                 close and choose, then ctrl_q_transmit;
+ *   close and choose: ctrl_q_close (the team average and the hold: what
+ *                 to learn from, and whether the running heuristic is
+ *                 kept); learn from it unless held (stretch > 0); draw one
+ *                 random word and choose (the running one when kept);
+ *                 ctrl_q_chosen (the new state, the team for the choice,
+ *                 the answer and its iteration).
+ * Advising is the Q table's (hh_advice.h): ctrl_q_open asks only with
+ * cfg.advising, which the other learners refuse. */
+typedef struct ctrl_q_outcome {
+    uint16_t s;                   /* the state the running choice was made in */
+    uint16_t s_next;              /* s' */
+    uint8_t ran;                  /* the heuristic that ran, its set index */
+    float r;                      /* the reward to learn from (a stretch's mean) */
+    uint16_t stretch;             /* iterations it averaged; 0: held, no update */
+    bool keep;                    /* held: the running heuristic is kept */
+    bool capped;                  /* the hold's cap ended the stretch */
+    uint8_t team;                 /* teammates whose share was averaged */
+} ctrl_q_outcome_t;
+
+typedef struct ctrl_q_advice_seen {
+    bool asked;                   /* advice was requested for s' */
+    uint8_t answers;              /* answers received */
+    bool advised;                 /* the choice was made over them */
+} ctrl_q_advice_seen_t;
+
+void ctrl_q_begin(ctrl_q_t *q, const ctrl_env_t *env);
+bhv_id_t ctrl_q_started(ctrl_q_t *q, const ctrl_env_t *env, uint8_t first);
+bool ctrl_q_poll(ctrl_q_t *q, const ctrl_env_t *env, uint32_t now_ms);
+void ctrl_q_transmit(ctrl_q_t *q, const ctrl_env_t *env);
+bool ctrl_q_open(ctrl_q_t *q, const ctrl_env_t *env, bhv_id_t ran, float f_mps, bool locked, uint32_t now_ms);
+void ctrl_q_close(ctrl_q_t *q, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_q_outcome_t *c);
+void ctrl_q_chosen(ctrl_q_t *q, const ctrl_env_t *env, const ctrl_q_outcome_t *c, uint8_t next,
+                   const ctrl_q_advice_seen_t *advice, float epsilon, uint32_t now_ms, ctrl_answer_t *out);
+
 /* Table 5.2 (hh_qtable.h's readings), teaming on, advising off. */
 ctrl_q_config_t ctrl_q_default_config(void);
 

@@ -32,27 +32,47 @@ static bhv_id_t qa_init(void *state, const ctrl_env_t *env)
     return BHV_ACTION;
 }
 
-/* Nothing on the hyper-heuristic channel is for this controller. */
-static void drain(ctrl_q_actions_t *q, const ctrl_env_t *env)
+void ctrl_q_actions_drain(const ctrl_env_t *env, uint32_t *rx_refused)
 {
     uint8_t buf[HAL_RADIO_FRAME_MAX];
     size_t len;
     while ((len = hal_radio_receive(env->hal, HAL_RADIO_HH, buf, sizeof buf)) > 0u) {
-        q->rx_refused++;
+        (*rx_refused)++;
     }
+}
+
+void ctrl_q_actions_act(uint8_t action, bool locked, ctrl_answer_t *out)
+{
+    out->apply = !locked;
+    out->next = BHV_ACTION;
+    out->act = true;
+    out->action = action;
+}
+
+ctrl_iteration_t ctrl_q_actions_iteration(uint32_t iteration, uint16_t s, uint16_t s_next, uint8_t a, uint8_t next,
+                                          float r_u, float epsilon)
+{
+    return (ctrl_iteration_t){ .iteration = iteration,
+                               .state = s,
+                               .next_state = s_next,
+                               .actions = true,
+                               .heuristic = a,
+                               .chosen = next,
+                               .r_u = r_u,
+                               .r = r_u, /* alone: no team average */
+                               .locked = false, /* every iteration is an update */
+                               .stretch = 1u,
+                               .epsilon = epsilon };
 }
 
 static void qa_step(void *state, const ctrl_env_t *env, bool locked, uint32_t now_ms, ctrl_answer_t *out)
 {
     ctrl_q_actions_t *q = state;
     (void)now_ms;
-    drain(q, env);
+    ctrl_q_actions_drain(env, &q->rx_refused); /* nothing on the hyper-heuristic channel is for it */
     if (!q->announced) { /* the action chosen at init (Alg. 10 line 9) */
         q->announced = true;
-        out->apply = !locked;
-        out->next = BHV_ACTION;
-        out->act = true;
-        out->action = q->running;
+        ctrl_q_actions_act(q->running, locked, out);
     }
 }
 
@@ -70,27 +90,14 @@ static void qa_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, fl
     const uint8_t next = hh_qtable_select(&q->table, s_next, hal_random_u32(env->hal)); /* lines 4-8 */
     if (learnt) {
         out->iterated = true;
-        out->iteration = (ctrl_iteration_t){ .iteration = q->iterations,
-                                             .state = s,
-                                             .next_state = s_next,
-                                             .actions = true,
-                                             .heuristic = a,
-                                             .chosen = next,
-                                             .r_u = r_u,
-                                             .r = r_u, /* alone: no team average */
-                                             .locked = false, /* every iteration is an update */
-                                             .stretch = 1u,
-                                             .epsilon = hh_qtable_epsilon(&q->table) };
+        out->iteration = ctrl_q_actions_iteration(q->iterations, s, s_next, a, next, r_u, hh_qtable_epsilon(&q->table));
         q->iterations++;
     }
     q->state = s_next;
     q->running = next;
     q->announced = true;
     q->decisions++;
-    out->apply = !locked;
-    out->next = BHV_ACTION;
-    out->act = true;
-    out->action = next;
+    ctrl_q_actions_act(next, locked, out);
 }
 
 static ctrl_counters_t qa_counters(const void *state)

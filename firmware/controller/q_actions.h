@@ -64,6 +64,16 @@ typedef struct ctrl_q_actions {
     uint32_t rx_refused;          /* hyper-heuristic frames (none is for this controller) */
 } ctrl_q_actions_t;
 
+/* The parts of its iteration the DQN controller over actions
+ * (controller/dqn_actions.h) shares: drain the hyper-heuristic channel
+ * (every frame counted in *rx_refused); answer `action` through the action
+ * primitive (not switched to while locked); the iteration an update over
+ * actions reports (alone: r = r_u, never held). */
+void ctrl_q_actions_drain(const ctrl_env_t *env, uint32_t *rx_refused);
+void ctrl_q_actions_act(uint8_t action, bool locked, ctrl_answer_t *out);
+ctrl_iteration_t ctrl_q_actions_iteration(uint32_t iteration, uint16_t s, uint16_t s_next, uint8_t a, uint8_t next,
+                                          float r_u, float epsilon);
+
 extern const ctrl_ops_t ctrl_q_actions_ops;
 
 #endif /* SWARMHH_FIRMWARE_CONTROLLER_Q_ACTIONS_H */

@@ -109,9 +109,9 @@ uint8_t hh_qtable_select(const hh_qtable_t *t, uint16_t s, uint32_t random_word)
     if (t->k == 0u) {
         return 0u;
     }
-    const float u = (float)(random_word >> 8) * HH_QTABLE_UNIT_SCALE;
-    const uint32_t index_word = hh_random_mix(random_word); /* independent of u's bits */
-    if (s >= HH_QTABLE_STATES || u < t->epsilon) {
+    uint32_t index_word = 0u;
+    const bool explore = hh_qtable_explores(t->epsilon, random_word, &index_word);
+    if (s >= HH_QTABLE_STATES || explore) {
         return hh_random_select(index_word, t->k); /* Alg. 11 line 7 */
     }
     return hh_qtable_greedy(t, s, index_word);     /* Alg. 11 line 5 */
@@ -120,13 +120,24 @@ uint8_t hh_qtable_select(const hh_qtable_t *t, uint16_t s, uint32_t random_word)
 /* Table 5.2's schedule: after every epsilon_period-th iteration. */
 static void decay_epsilon(hh_qtable_t *t)
 {
-    const hh_qtable_config_t *c = &t->cfg;
-    if (t->iterations % c->epsilon_period != 0u) {
-        return;
+    t->epsilon = hh_qtable_epsilon_after(&t->cfg, t->epsilon, t->iterations);
+}
+
+float hh_qtable_epsilon_after(const hh_qtable_config_t *c, float epsilon, uint32_t iterations)
+{
+    if (c->epsilon_period == 0u || iterations % c->epsilon_period != 0u) {
+        return epsilon;
     }
-    float e = c->decay == HH_QTABLE_DECAY_SUBTRACTIVE ? t->epsilon - c->epsilon_decay
-                                                      : t->epsilon * (1.0f - c->epsilon_decay);
-    t->epsilon = e > c->epsilon_min ? e : c->epsilon_min;
+    float e = c->decay == HH_QTABLE_DECAY_SUBTRACTIVE ? epsilon - c->epsilon_decay
+                                                      : epsilon * (1.0f - c->epsilon_decay);
+    return e > c->epsilon_min ? e : c->epsilon_min;
+}
+
+bool hh_qtable_explores(float epsilon, uint32_t random_word, uint32_t *index_word)
+{
+    const float u = (float)(random_word >> 8) * HH_QTABLE_UNIT_SCALE;
+    *index_word = hh_random_mix(random_word); /* independent of u's bits */
+    return u < epsilon;
 }
 
 bool hh_qtable_update(hh_qtable_t *t, uint16_t s, uint8_t h, float r, uint16_t s_next)

@@ -131,6 +131,16 @@ uint8_t hh_qtable_greedy(const hh_qtable_t *t, uint16_t s, uint32_t random_word)
  * new Q that would not be finite. */
 bool hh_qtable_update(hh_qtable_t *t, uint16_t s, uint8_t h, float r, uint16_t s_next);
 
+/* Table 5.2's schedule and Alg. 11's draw on their own, for a learner
+ * that keeps no table (the DQN controllers, controller/dqn_learner.h),
+ * with the arithmetic hh_qtable_update and hh_qtable_select use:
+ * ε after the iterations-th update given ε before it (decayed when
+ * iterations is a multiple of epsilon_period); and whether random_word
+ * explores at ε (u from its top 24 bits below ε), with *index_word the
+ * mixed word to choose the explored index from (hh_random_select). */
+float hh_qtable_epsilon_after(const hh_qtable_config_t *cfg, float epsilon, uint32_t iterations);
+bool hh_qtable_explores(float epsilon, uint32_t random_word, uint32_t *index_word);
+
 /* Set one Q(s, h) (a loaded policy, prior knowledge); ignored (false) for
  * bad indices or a non-finite value. */
 bool hh_qtable_set(hh_qtable_t *t, uint16_t s, uint8_t h, float value);

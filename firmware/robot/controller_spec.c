@@ -947,13 +947,9 @@ static bool finish_q_actions(const bool have[Q_HAVE_COUNT], const bhv_set_t *cal
 /* `options` is "" or ":OPT[:OPT...]"; the defaults are Table 5.2's and
  * Table 7.2's eight heuristics, teaming on, advising off; with `actions`
  * among them, the learner over actions (finish_q_actions). */
-static bool parse_q(const char *options, spec_fields_t *f, spec_text_t *why)
+/* Every ":OPT" of `options` through parse_q_option. */
+static bool parse_q_options(const char *options, spec_fields_t *f, bool have[Q_HAVE_COUNT], spec_text_t *why)
 {
-    const bhv_set_t callers_set = f->set;
-    f->controller = ROBOT_CTRL_Q;
-    f->set = bhv_set_table_7_2();
-    f->q = ctrl_q_default_config();
-    bool have[Q_HAVE_COUNT] = { false };
     const char *at = options;
     while (*at != '\0') { /* at a ':' */
         const char *opt = at + 1;
@@ -964,6 +960,19 @@ static bool parse_q(const char *options, spec_fields_t *f, spec_text_t *why)
             return false;
         }
     }
+    return true;
+}
+
+static bool parse_q(const char *options, spec_fields_t *f, spec_text_t *why)
+{
+    const bhv_set_t callers_set = f->set;
+    f->controller = ROBOT_CTRL_Q;
+    f->set = bhv_set_table_7_2();
+    f->q = ctrl_q_default_config();
+    bool have[Q_HAVE_COUNT] = { false };
+    if (!parse_q_options(options, f, have, why)) {
+        return false;
+    }
     if (have[Q_HAVE_ACTIONS]) {
         return finish_q_actions(have, &callers_set, f, why);
     }
@@ -972,6 +981,52 @@ static bool parse_q(const char *options, spec_fields_t *f, spec_text_t *why)
         return false;
     }
     return set_implemented(&f->set, "q", why);
+}
+
+/* ---- dqn ----------------------------------------------------------------- */
+
+/* `options` as for q; the options that are the Q table's (its learning
+ * rate, discount, initial value: the trainer has Table 6.1's own) and
+ * advising (over a Q table, §5.3) are refused; with `actions`, dqn:actions
+ * (the set, hold and alone refused as for q:actions). */
+static bool parse_dqn(const char *options, spec_fields_t *f, spec_text_t *why)
+{
+    spec_text_t attempt = *why;
+    if (!parse_q(options, f, &attempt)) {
+        /* parse_q's messages name "q" or "q:actions": say which spec it was. */
+        text_str(why, "dqn (its options are q's): ");
+        spec_text_t again = *why;
+        spec_fields_t discard = *f;
+        (void)parse_q(options, &discard, &again);
+        *why = again;
+        return false;
+    }
+    bool have[Q_HAVE_COUNT] = { false };
+    spec_fields_t probe = *f;
+    spec_text_t none;
+    text_init(&none, NULL, 0u);
+    (void)parse_q_options(options, &probe, have, &none);
+    static const struct {
+        int kind;
+        const char *msg;
+    } refused[] = {
+        { Q_HAVE_ADVISE, "dqn: advise is importance advising over a Q table (§5.3); the DQN controllers have none" },
+        { Q_HAVE_ALPHA, "dqn: alpha is the Q table's learning rate; the trainer's is Adam's (Table 6.1, tools/train)" },
+        { Q_HAVE_GAMMA, "dqn: gamma is the Q table's discount; the trainer's is Table 6.1's 0.99 (tools/train)" },
+        { Q_HAVE_Q0, "dqn: q0 is the Q table's initial value; a DQN robot has no table" },
+    };
+    for (size_t i = 0; i < sizeof refused / sizeof refused[0]; ++i) {
+        if (have[refused[i].kind]) {
+            text_str(why, refused[i].msg);
+            return false;
+        }
+    }
+    f->controller = f->controller == ROBOT_CTRL_Q_ACTIONS ? ROBOT_CTRL_DQN_ACTIONS : ROBOT_CTRL_DQN;
+    if (f->controller == ROBOT_CTRL_DQN && f->set.count > CTRL_DQN_OUTPUTS_MAX) {
+        text_str(why, "dqn: a set of more than 16 heuristics");
+        return false;
+    }
+    return true;
 }
 
 controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t *cfg,
@@ -1031,10 +1086,13 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
         ok = parse_mab(spec + strlen("mab"), &f, &msg);
     } else if (strcmp(spec, "q") == 0 || starts_with(spec, "q:")) {
         ok = parse_q(spec + strlen("q"), &f, &msg);
+    } else if (strcmp(spec, "dqn") == 0 || starts_with(spec, "dqn:")) {
+        ok = parse_dqn(spec + strlen("dqn"), &f, &msg);
     } else {
         text_str(&msg, "'");
         text_str(&msg, spec);
-        text_str(&msg, "' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
+        text_str(&msg, "' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], "
+                       "dqn[:OPTIONS], dqn:actions[:OPTIONS], none");
     }
     if (!ok) {
         return CONTROLLER_SPEC_INVALID;
@@ -1055,7 +1113,7 @@ controller_spec_result_t controller_spec_parse(const char *spec, robot_config_t 
  * A:gamma=G:epsilon=E", then ":q0=X", ":decay=sub" (teaming is not read;
  * advising cannot run). Thresholds, windows and the ε schedule's period
  * and rate have no spec words: they must be the defaults. */
-static bool format_q(spec_text_t *t, const robot_config_t *cfg, bool actions)
+static bool format_q(spec_text_t *t, const robot_config_t *cfg, bool actions, bool dqn)
 {
     const ctrl_q_config_t *q = &cfg->q;
     const ctrl_q_config_t d = ctrl_q_default_config();
@@ -1066,21 +1124,24 @@ static bool format_q(spec_text_t *t, const robot_config_t *cfg, bool actions)
         !(qt->q_initial >= 0.0f && qt->q_initial <= SPEC_Q0_MAX)) {
         return false;
     }
-    if (actions && q->advising) {
+    if ((actions || dqn) && q->advising) {
         return false;
     }
-    text_str(t, "q:");
+    if (dqn && (qt->alpha != d.table.alpha || qt->gamma != d.table.gamma || qt->q_initial != d.table.q_initial)) {
+        return false; /* a DQN spec has no words for the Q table's parameters */
+    }
+    text_str(t, dqn ? "dqn:" : "q:");
     bool ok = true;
     if (actions) {
         text_str(t, SPEC_Q_ACTIONS);
     } else {
         ok = format_set(t, &cfg->set);
     }
-    if (ok) {
+    if (ok && !dqn) {
         text_str(t, ":" SPEC_Q_ALPHA);
         ok = format_decimal(t, qt->alpha);
     }
-    if (ok) {
+    if (ok && !dqn) {
         text_str(t, ":" SPEC_Q_GAMMA);
         ok = format_decimal(t, qt->gamma);
     }
@@ -1181,7 +1242,10 @@ bool controller_spec_format(const robot_config_t *cfg, char *out, size_t cap)
         }
     }
     if (cfg->controller == ROBOT_CTRL_Q || cfg->controller == ROBOT_CTRL_Q_ACTIONS) {
-        ok = format_q(&t, cfg, cfg->controller == ROBOT_CTRL_Q_ACTIONS);
+        ok = format_q(&t, cfg, cfg->controller == ROBOT_CTRL_Q_ACTIONS, false);
+    }
+    if (cfg->controller == ROBOT_CTRL_DQN || cfg->controller == ROBOT_CTRL_DQN_ACTIONS) {
+        ok = format_q(&t, cfg, cfg->controller == ROBOT_CTRL_DQN_ACTIONS, true);
     }
     /* The reward reading, when it is not the default one. */
     if (ok && cfg->reward.motion != reward_default_config().motion) {

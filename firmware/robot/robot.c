@@ -210,6 +210,9 @@ static void apply_answer(robot_t *robot, const ctrl_answer_t *a, const bhv_ctx_t
     }
     if (a->iterated) {
         telemetry_q_iteration(robot->hal, now_ms, &robot->cfg.set, &a->iteration);
+        if (a->transition) {
+            telemetry_dqn_transition(robot->hal, now_ms, &a->iteration, a->model_sequence);
+        }
     }
     if (a->act) { /* the action primitive runs it from its next step on */
         robot->action = a->action < ACTION_COUNT ? a->action : (uint8_t)ACTION_STOP;
@@ -238,6 +241,59 @@ hh_policy_status_t robot_policy_load(robot_t *robot, const uint8_t *blob, size_t
         return HH_POLICY_ERR_ARG;
     }
     return ctrl_q_policy_load(&robot->ctrl.state.q, &robot->cfg.set, blob, len);
+}
+
+/* The DQN controllers' learner, or NULL for any other controller. */
+static const ctrl_dqn_learner_t *dqn_learner(const robot_t *robot)
+{
+    if (robot->ctrl.kind == ROBOT_CTRL_DQN) {
+        return &robot->ctrl.state.dqn.learner;
+    }
+    if (robot->ctrl.kind == ROBOT_CTRL_DQN_ACTIONS) {
+        return &robot->ctrl.state.dqn_actions.learner;
+    }
+    return NULL;
+}
+
+size_t robot_model_blob(const robot_t *robot, const uint8_t **blob)
+{
+    const ctrl_dqn_learner_t *l = dqn_learner(robot);
+    *blob = NULL;
+    if (l == NULL || !l->model.has_model) {
+        return 0u;
+    }
+    const uint8_t *bytes = (const uint8_t *)l->model.buf[l->model.active];
+    /* Accepted, so valid: its total_bytes (nn_blob.h, offset 12, little-endian) is its length. */
+    const uint32_t total = (uint32_t)bytes[12] | (uint32_t)bytes[13] << 8 | (uint32_t)bytes[14] << 16 |
+                           (uint32_t)bytes[15] << 24;
+    *blob = bytes;
+    return (size_t)total;
+}
+
+nn_blob_status_t robot_model_load(robot_t *robot, const uint8_t *blob, size_t len)
+{
+    ctrl_dqn_learner_t *l = (ctrl_dqn_learner_t *)dqn_learner(robot);
+    if (l == NULL) {
+        return NN_BLOB_ERR_ARG;
+    }
+    const nn_blob_status_t st = nn_model_offer(&l->model, blob, len);
+    if (st == NN_BLOB_OK) {
+        (void)nn_model_commit(&l->model);
+    }
+    return st;
+}
+
+const ctrl_dqn_counters_t *robot_dqn_counters(const robot_t *robot, const nn_model_t **model)
+{
+    const ctrl_dqn_learner_t *l = dqn_learner(robot);
+    *model = l != NULL ? &l->model : NULL;
+    return l != NULL ? &l->counters : NULL;
+}
+
+size_t robot_ctrl_storage_model_words(const robot_config_t *cfg)
+{
+    const bool dqn = cfg->controller == ROBOT_CTRL_DQN || cfg->controller == ROBOT_CTRL_DQN_ACTIONS;
+    return dqn ? CTRL_DQN_STORAGE_WORDS : 0u;
 }
 
 size_t robot_q_storage_values(uint8_t k) { return HH_QTABLE_VALUES(k); }

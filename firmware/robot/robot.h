@@ -103,6 +103,19 @@ size_t robot_policy_size(const robot_t *robot);
 hh_policy_status_t robot_policy_save(const robot_t *robot, uint8_t *buf, size_t cap, size_t *len_out);
 hh_policy_status_t robot_policy_load(robot_t *robot, const uint8_t *blob, size_t len);
 
+/* The DQN controllers (controller/dqn_learner.h): the words of
+ * ctrl_storage_t.model cfg's controller needs (0 for any other); the
+ * acting model blob (its length, 0 with none or another controller; *blob
+ * points into the robot's storage until its next step); a blob loaded as
+ * the acting model at once, with the holder's checks (nn_model_offer, then
+ * a commit; NN_BLOB_ERR_ARG for another controller; a rejected blob leaves
+ * the model as it was and is counted); and the learner's counters and
+ * model holder (NULL for another controller). */
+size_t robot_ctrl_storage_model_words(const robot_config_t *cfg);
+size_t robot_model_blob(const robot_t *robot, const uint8_t **blob);
+nn_blob_status_t robot_model_load(robot_t *robot, const uint8_t *blob, size_t len);
+const ctrl_dqn_counters_t *robot_dqn_counters(const robot_t *robot, const nn_model_t **model);
+
 /* One control tick. */
 void robot_step(robot_t *robot);
 

@@ -6,6 +6,7 @@
 #include "swarmhh_telemetry_group_lead_t.h"
 #include "swarmhh_telemetry_interval_reward_t.h"
 #include "swarmhh_telemetry_robot_heuristic_t.h"
+#include "swarmhh_telemetry_dqn_transition_t.h"
 #include "swarmhh/proto/frame.h"
 
 /* The HAL and the frame codec agree on the radio's facts. */
@@ -104,4 +105,21 @@ void telemetry_q_iteration(const hal_t *hal, uint32_t now_ms, const bhv_set_t *s
         .epsilon = it->epsilon,
     };
     emit(hal, PROTO_TYPE_Q_ITERATION, &m);
+}
+
+void telemetry_dqn_transition(const hal_t *hal, uint32_t now_ms, const ctrl_iteration_t *it, uint32_t model_sequence)
+{
+    swarmhh_telemetry_dqn_transition_t m = {
+        .time_ms = (int64_t)now_ms,
+        .robot_id = (int16_t)hal_robot_id(hal),
+        .iteration = (int32_t)(it->iteration > 0x7FFFFFFFu ? 0x7FFFFFFFu : it->iteration),
+        .state = (int16_t)it->state,
+        .choice = (int8_t)it->heuristic, /* the set index (dqn) or the action (dqn:actions) */
+        .actions = it->actions ? 1 : 0,
+        .reward = it->r,
+        .next_state = (int16_t)it->next_state,
+        .stretch = (int16_t)(it->stretch > 0x7FFFu ? 0x7FFFu : it->stretch),
+        .model_sequence = (int32_t)(model_sequence > 0x7FFFFFFFu ? 0x7FFFFFFFu : model_sequence),
+    };
+    emit(hal, PROTO_TYPE_DQN_TRANSITION, &m);
 }

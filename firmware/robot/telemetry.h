@@ -32,4 +32,9 @@ void telemetry_group_lead(const hal_t *hal, uint32_t now_ms, uint8_t method, boo
  * (behaviours/action.h) with `actions` set. */
 void telemetry_q_iteration(const hal_t *hal, uint32_t now_ms, const bhv_set_t *set, const ctrl_iteration_t *it);
 
+/* A DQN controller's transition (swarmhh_telemetry_dqn_transition_t) from
+ * the iteration it learnt from: s, the set index or action that ran, r,
+ * s', the stretch, and the sequence of the model it acted with. */
+void telemetry_dqn_transition(const hal_t *hal, uint32_t now_ms, const ctrl_iteration_t *it, uint32_t model_sequence);
+
 #endif /* SWARMHH_FIRMWARE_ROBOT_TELEMETRY_H */

@@ -133,6 +133,23 @@ static void fake_telemetry(void *ctx, uint8_t type_id, const uint8_t *payload, s
     memcpy(slot->bytes, payload, len);
 }
 
+static size_t fake_model_receive(void *ctx, uint8_t *buf, size_t cap)
+{
+    hal_fake_t *f = as_fake(ctx);
+    if (f->model_count == 0u) {
+        return 0u;
+    }
+    const hal_fake_frame_t *slot = &f->model_rx[f->model_head];
+    f->model_head = (f->model_head + 1u) % HAL_FAKE_MODEL_MAX;
+    f->model_count--;
+    if (slot->len > cap || buf == NULL) {
+        f->model_dropped++; /* hal.h: never truncated */
+        return 0u;
+    }
+    memcpy(buf, slot->bytes, slot->len);
+    return slot->len;
+}
+
 static const hal_ops_t fake_ops = {
     .robot_id = fake_robot_id,
     .motor_set = fake_motor_set,
@@ -151,6 +168,7 @@ static const hal_ops_t fake_ops = {
     .clock_ms = fake_clock_ms,
     .random_u32 = fake_random_u32,
     .telemetry = fake_telemetry,
+    .model_receive = fake_model_receive,
 };
 
 void hal_fake_init(hal_fake_t *fake)
@@ -196,4 +214,17 @@ bool hal_fake_script_random(hal_fake_t *fake, const uint32_t *words, unsigned co
 const hal_fake_motor_cmd_t *hal_fake_last_motor(const hal_fake_t *fake)
 {
     return fake->motor_count == 0u ? NULL : &fake->motor[fake->motor_count - 1u];
+}
+
+bool hal_fake_push_model(hal_fake_t *fake, const uint8_t *bytes, size_t len)
+{
+    if (fake->model_count >= HAL_FAKE_MODEL_MAX || len == 0u || len > HAL_MODEL_MESSAGE_MAX || bytes == NULL) {
+        return false;
+    }
+    hal_fake_frame_t *slot = &fake->model_rx[(fake->model_head + fake->model_count) % HAL_FAKE_MODEL_MAX];
+    slot->channel = HAL_RADIO_HH; /* not a radio channel: unused */
+    slot->len = len;
+    memcpy(slot->bytes, bytes, len);
+    fake->model_count++;
+    return true;
 }

@@ -11,6 +11,7 @@
 #define HAL_FAKE_LOG_MAX 256u     /* entries kept per log */
 #define HAL_FAKE_RX_MAX 32u       /* inbound frames queued per channel */
 #define HAL_FAKE_RANDOM_MAX 64u   /* scripted random words */
+#define HAL_FAKE_MODEL_MAX 256u   /* inbound model-channel messages queued (a 22 KB blob in 88-byte chunks) */
 
 typedef struct hal_fake_motor_cmd {
     uint32_t time_ms;
@@ -73,6 +74,12 @@ typedef struct hal_fake {
     unsigned rx_count[HAL_RADIO_CHANNEL_COUNT];
     unsigned rx_dropped[HAL_RADIO_CHANNEL_COUNT]; /* popped but longer than the caller's buffer */
 
+    /* ---- inbound model channel (hal_ops_t.model_receive) ---- */
+    hal_fake_frame_t model_rx[HAL_FAKE_MODEL_MAX];
+    unsigned model_head;
+    unsigned model_count;
+    unsigned model_dropped;          /* popped but longer than the caller's buffer */
+
     hal_t hal;                       /* bound to this fake by hal_fake_init */
 } hal_fake_t;
 
@@ -85,6 +92,10 @@ void hal_fake_init(hal_fake_t *fake);
  * is full or len is 0 or above HAL_RADIO_FRAME_MAX. */
 bool hal_fake_push_rx(hal_fake_t *fake, hal_radio_channel_t channel,
                       const uint8_t *bytes, size_t len);
+
+/* Queue a model-channel message (a model chunk's payload). Returns false
+ * when the queue is full or len is 0 or above HAL_MODEL_MESSAGE_MAX. */
+bool hal_fake_push_model(hal_fake_t *fake, const uint8_t *bytes, size_t len);
 
 /* Script the next random words. Returns false (and scripts nothing) when
  * count exceeds HAL_FAKE_RANDOM_MAX. */

@@ -24,6 +24,7 @@ const hal_ops_t kSimOps = {
     [](void *c) { return be(c)->hal_clock_ms(); },
     [](void *c) { return be(c)->hal_random_u32(); },
     [](void *c, uint8_t t, const uint8_t *p, size_t n) { be(c)->hal_telemetry(t, p, n); },
+    [](void *c, uint8_t *b, size_t cap) { return be(c)->hal_model_receive(b, cap); },
 };
 
 }  // namespace

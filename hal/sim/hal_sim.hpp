@@ -28,6 +28,7 @@ public:
     virtual uint32_t hal_clock_ms() = 0;
     virtual uint32_t hal_random_u32() = 0;
     virtual void hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len) = 0;
+    virtual size_t hal_model_receive(uint8_t *buf, size_t cap) = 0;
 };
 
 // A hal_t whose calls reach `backend` (which must outlive it).

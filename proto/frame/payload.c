@@ -25,7 +25,10 @@
     X(PROTO_TYPE_GROUP_DECISION, swarmhh_telemetry_group_decision_t, group_decision,               \
       PROTO_CHANNEL_COUNT)                                                                         \
     X(PROTO_TYPE_GROUP_LEAD, swarmhh_telemetry_group_lead_t, group_lead, PROTO_CHANNEL_COUNT)      \
-    X(PROTO_TYPE_Q_ITERATION, swarmhh_telemetry_q_iteration_t, q_iteration, PROTO_CHANNEL_COUNT)
+    X(PROTO_TYPE_Q_ITERATION, swarmhh_telemetry_q_iteration_t, q_iteration, PROTO_CHANNEL_COUNT)      \
+    X(PROTO_TYPE_DQN_TRANSITION, swarmhh_telemetry_dqn_transition_t, dqn_transition,               \
+      PROTO_CHANNEL_COUNT)                                                                         \
+    X(PROTO_TYPE_MODEL_CHUNK, swarmhh_model_model_chunk_t, model_chunk, PROTO_CHANNEL_COUNT)
 
 #define COUNT_ONE(id, ctype, member, channel) +1
 static_assert(0 PROTO_TYPE_TABLE(COUNT_ONE) == PROTO_TYPE_COUNT, "PROTO_TYPE_TABLE lists every proto_type_t");
@@ -39,6 +42,8 @@ static_assert(ARRAY_LEN(((swarmhh_radio_heuristic_score_t *)0)->scores) ==
 static_assert(ARRAY_LEN(((swarmhh_radio_q_score_t *)0)->q_scores) ==
                   SWARMHH_RADIO_Q_SCORE_T_Q_SCORES_MAX,
               "q_score_t.lcm: Q_SCORES_MAX is the size of q_scores[]");
+static_assert(ARRAY_LEN(((swarmhh_model_model_chunk_t *)0)->data) == SWARMHH_MODEL_MODEL_CHUNK_T_DATA_MAX,
+              "model_chunk_t.lcm: DATA_MAX is the size of data[]");
 
 /* ---- Field checks ---------------------------------------------------------- */
 
@@ -146,6 +151,38 @@ static bool validate_q_iteration(const swarmhh_telemetry_q_iteration_t *m)
 {
     return is_bool(m->asked) && is_bool(m->advised) && is_bool(m->locked) && is_bool(m->actions) &&
            is_bool(m->capped) && m->stretch >= 0 && (m->locked != 0) == (m->stretch == 0);
+}
+
+/* A transition feeds a trainer: every field is checked, the reward finite
+ * (a NaN would poison the network). */
+static bool validate_dqn_transition(const swarmhh_telemetry_dqn_transition_t *m)
+{
+    const int16_t states = SWARMHH_TELEMETRY_DQN_TRANSITION_T_STATE_COUNT;
+    return m->state >= 0 && m->state < states && m->next_state >= 0 && m->next_state < states &&
+           m->choice >= 0 && m->choice < SWARMHH_TELEMETRY_DQN_TRANSITION_T_CHOICES_MAX && is_bool(m->actions) &&
+           is_finite(m->reward) && m->stretch >= 1 && m->iteration >= 0 && m->model_sequence >= 0;
+}
+
+/* A chunk reaches the firmware: its geometry is checked here, its place in
+ * a blob by the receiver (controller/dqn_learner.h). */
+static bool validate_model_chunk(const swarmhh_model_model_chunk_t *m)
+{
+    const int32_t data_max = SWARMHH_MODEL_MODEL_CHUNK_T_DATA_MAX;
+    if (m->sequence < 1 || m->total_bytes < 1 || m->total_bytes > SWARMHH_MODEL_MODEL_CHUNK_T_TOTAL_MAX ||
+        m->offset < 0 || m->offset % data_max != 0 || m->length < 1 || m->length > data_max ||
+        m->offset >= m->total_bytes || m->length > m->total_bytes - m->offset) {
+        return false;
+    }
+    const bool last = m->offset + m->length == m->total_bytes;
+    if (!last && m->length != data_max) {
+        return false;
+    }
+    for (int32_t i = m->length; i < data_max; i++) {
+        if (m->data[i] != 0u) {
+            return false; /* bytes after length are zero: one encoding per chunk */
+        }
+    }
+    return true;
 }
 
 /* ---- Type properties -------------------------------------------------------- */

@@ -78,6 +78,7 @@ enum class RngStream : uint64_t {
     kRadio = 3,
     kSensorBase = 1000,    // + robot index
     kFirmwareBase = 5000,  // + robot index: the robot's HAL random source
+    kDqnTrainerBase = 9000,  // + robot index: the in-process DQN trainer's seed (sim/dqn_host.hpp)
 };
 
 inline Rng make_rng(uint64_t seed, RngStream s, uint64_t offset = 0)

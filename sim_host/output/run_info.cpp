@@ -46,7 +46,8 @@ Json controller_heuristics_json(const SimConfig &c)
     if (c.controller == "none" || !firmware_config(c, rc, why)) return names;
     switch (rc.controller) {
     case ROBOT_CTRL_FIXED: names.push_back(heuristic_label(static_cast<int>(rc.heuristic))); break;
-    case ROBOT_CTRL_Q_ACTIONS: names.push_back(heuristic_label(static_cast<int>(BHV_ACTION))); break;
+    case ROBOT_CTRL_Q_ACTIONS:
+    case ROBOT_CTRL_DQN_ACTIONS: names.push_back(heuristic_label(static_cast<int>(BHV_ACTION))); break;
     default:
         for (uint8_t k = 0; k < rc.set.count; ++k) names.push_back(heuristic_label(static_cast<int>(rc.set.ids[k])));
         break;

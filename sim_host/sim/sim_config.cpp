@@ -23,7 +23,8 @@ double sim_interval_s(const SimConfig &c)
 {
     if (c.interval_s > 0.0) return c.interval_s;
     const std::string &spec = c.controller;
-    const bool q = spec == "q" || spec.rfind("q:", 0) == 0;  // q:actions too: the same iteration
+    const bool q = spec == "q" || spec.rfind("q:", 0) == 0 ||  // q:actions too: the same iteration
+                   spec == "dqn" || spec.rfind("dqn:", 0) == 0;  // and the DQN controllers (§6.2 keeps §5.5.1's)
     return q ? 1.0 : 40.0;  // §5.5.1; Table 4.2
 }
 

@@ -11,6 +11,7 @@
 #include "physics/physics_world.hpp"
 #include "radio/radio_channel.hpp"
 #include "sensors/sensing.hpp"
+#include "sim/dqn_training.hpp"
 
 extern "C" {
 #include "robot/robot.h"
@@ -60,6 +61,9 @@ struct SimConfig {
     std::vector<Failure> failures;
     // Pose telemetry sampling in the log [s].
     double pose_log_period_s = 1.0;
+    // The DQN controllers' in-process trainers (dqn, dqn:actions): one per
+    // such robot, fed by its transitions, sending it a blob every K steps.
+    DqnTrainingConfig dqn;
 };
 
 // The firmware configuration for c's controller; false with `why` if the

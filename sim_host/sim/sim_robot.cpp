@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/dqn_host.hpp"
 #include "sim/simulation.hpp"
 
 extern "C" {
@@ -30,7 +31,27 @@ SimRobot::SimRobot(Simulation &sim, int index, uint64_t seed)
     hal_ = hal_sim_bind(this);
 }
 
+SimRobot::~SimRobot() = default;
+
 Pose SimRobot::pose() const { return pose_; }
+
+void SimRobot::deliver_model_message(const uint8_t *bytes, size_t len)
+{
+    model_inbox_.emplace_back(bytes, bytes + len);
+}
+
+size_t SimRobot::hal_model_receive(uint8_t *buf, size_t cap)
+{
+    if (model_inbox_.empty()) return 0;
+    const std::vector<uint8_t> m = std::move(model_inbox_.front());
+    model_inbox_.pop_front();
+    if (m.size() > cap || buf == nullptr) {
+        model_dropped_++;  // hal.h: never truncated
+        return 0;
+    }
+    std::copy(m.begin(), m.end(), buf);
+    return m.size();
+}
 
 void SimRobot::hal_motor_set(float left_radps, float right_radps)
 {
@@ -159,6 +180,12 @@ void SimRobot::hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len
                                                 leader, in_range);
         } else if (type_id == PROTO_TYPE_GROUP_LEAD) {
             sim_.metrics_.decisions().on_lead(index_, m.group_lead.leading != 0);
+        } else if (type_id == PROTO_TYPE_DQN_TRANSITION) {
+            if (trainer_) {  // the host's answer: a blob every K steps, on the model channel
+                std::vector<std::vector<uint8_t>> msgs;
+                trainer_->on_transition(m.dqn_transition, msgs);
+                for (auto &msg : msgs) model_inbox_.push_back(std::move(msg));
+            }
         } else if (type_id == PROTO_TYPE_Q_ITERATION) {
             const swarmhh_telemetry_q_iteration_t &it = m.q_iteration;
             QMind &q = mind_.q;

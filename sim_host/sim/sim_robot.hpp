@@ -6,7 +6,9 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -20,6 +22,7 @@ extern "C" {
 namespace swarmhh::sim {
 
 class Simulation;
+class DqnHost;
 
 // What the robot's own telemetry says about its mind (DESIGN.md 8): the
 // simulator shows nothing else of the firmware.
@@ -55,6 +58,7 @@ using ScriptFn = std::function<void(const hal_t *hal, uint64_t tick)>;
 class SimRobot final : public HalSimBackend {
 public:
     SimRobot(Simulation &sim, int index, uint64_t seed);
+    ~SimRobot() override;
 
     int index() const { return index_; }
     uint16_t id() const { return static_cast<uint16_t>(index_ + 1); }
@@ -91,6 +95,16 @@ public:
     uint32_t hal_clock_ms() override;
     uint32_t hal_random_u32() override;
     void hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len) override;
+    size_t hal_model_receive(uint8_t *buf, size_t cap) override;
+
+    // The model channel (hal_ops_t.model_receive): queue one message (a
+    // model chunk's payload) for the firmware's next read. The in-process
+    // trainer sends its blobs here; tests may send anything.
+    void deliver_model_message(const uint8_t *bytes, size_t len);
+    // This robot's in-process trainer (sim/dqn_host.hpp), null when the run
+    // trains none.
+    const class DqnHost *trainer() const { return trainer_.get(); }
+    class DqnHost *trainer() { return trainer_.get(); }
 
 private:
     friend class Simulation;
@@ -107,6 +121,10 @@ private:
     bool has_fw_ = false;
     std::vector<float> table_values_;     // the Q controllers' table (q, q:actions; robot_init_with's storage)
     std::vector<uint16_t> table_counts_;
+    std::vector<uint32_t> model_words_;   // the DQN controllers' model buffers (robot_init_with's storage)
+    std::deque<std::vector<uint8_t>> model_inbox_;  // model-channel messages not yet read
+    uint64_t model_dropped_ = 0;          // ... popped but longer than the firmware's buffer
+    std::unique_ptr<DqnHost> trainer_;
     ScriptFn script_;
     Rng sensor_rng_;
     Rng fw_rng_;

@@ -10,7 +10,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/dqn_host.hpp"
+
 extern "C" {
+#include "behaviours/action.h"
 #include "swarmhh/proto/payload.h"
 #include "swarmhh_telemetry_robot_led_t.h"
 #include "swarmhh_telemetry_robot_pose_t.h"
@@ -62,13 +65,32 @@ Simulation::Simulation(const SimConfig &cfg)
             std::string why;
             firmware_config(one, rc, why);  // validated above
             // The Q controllers' table (q, q:actions): the platform's memory (no heap in firmware).
-            ctrl_storage_t storage{nullptr, 0, nullptr, 0};
+            ctrl_storage_t storage{nullptr, 0, nullptr, 0, nullptr, 0};
             const size_t values = robot_ctrl_storage_values(&rc);
             if (values > 0) {
                 r->table_values_.assign(values, 0.0f);
                 r->table_counts_.assign(robot_ctrl_storage_counts(&rc), 0);
                 storage = {r->table_values_.data(), r->table_values_.size(), r->table_counts_.data(),
-                           r->table_counts_.size()};
+                           r->table_counts_.size(), nullptr, 0};
+            }
+            // The DQN controllers' model buffers, and the robot's trainer (sim/dqn_host.hpp).
+            const size_t model_words = robot_ctrl_storage_model_words(&rc);
+            if (model_words > 0) {
+                r->model_words_.assign(model_words, 0u);
+                storage.model = r->model_words_.data();
+                storage.model_words = r->model_words_.size();
+                if (cfg_.dqn.enabled) {
+                    const bool actions = rc.controller == ROBOT_CTRL_DQN_ACTIONS;
+                    char text[CTRL_DQN_TEXT_MAX] = CTRL_DQN_ACTIONS_TARGET;
+                    if (!actions && !ctrl_q_set_text(&rc.set, text, sizeof text))
+                        throw std::invalid_argument("dqn: the set has no text");
+                    const int outputs = actions ? static_cast<int>(ACTION_COUNT) : static_cast<int>(rc.set.count);
+                    const uint64_t seed = make_rng(cfg_.seed, RngStream::kDqnTrainerBase,
+                                                   static_cast<uint64_t>(r->index_)).next_u64();
+                    r->trainer_ = std::make_unique<DqnHost>(
+                        r->id(), static_cast<uint8_t>(actions ? NN_BLOB_TARGET_ACTIONS : NN_BLOB_TARGET_HEURISTICS),
+                        text, outputs, seed, cfg_.dqn);
+                }
             }
             if (!robot_init_with(&r->fw_, &r->hal_, &rc, &storage))
                 throw std::invalid_argument("firmware refused the controller");

@@ -306,6 +306,15 @@ static void board_telemetry(void *ctx, uint8_t type_id, const uint8_t *payload, 
     }
 }
 
+/* The board has no host link for model blobs: its model is compiled in. */
+static size_t board_model_receive(void *ctx, uint8_t *buf, size_t cap)
+{
+    (void)ctx;
+    (void)buf;
+    (void)cap;
+    return 0u;
+}
+
 static const hal_ops_t board_ops = {
     .robot_id = board_robot_id,
     .motor_set = board_motor_set,
@@ -324,6 +333,7 @@ static const hal_ops_t board_ops = {
     .clock_ms = board_clock_ms,
     .random_u32 = board_random_u32,
     .telemetry = board_telemetry,
+    .model_receive = board_model_receive,
 };
 
 /* ---- Board control -------------------------------------------------------- */

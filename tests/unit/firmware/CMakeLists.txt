@@ -35,7 +35,7 @@ target_include_directories(swarmhh_firmware_with_standing PUBLIC ${PROJECT_SOURC
                            ${CMAKE_CURRENT_SOURCE_DIR}/behaviours/extra)
 target_compile_definitions(swarmhh_firmware_with_standing PUBLIC
   [[BHV_REPOSITORY_TEST_INCLUDE="repository_extra.h"]])
-target_link_libraries(swarmhh_firmware_with_standing PUBLIC swarmhh_hal swarmhh_proto swarmhh_hh m
+target_link_libraries(swarmhh_firmware_with_standing PUBLIC swarmhh_hal swarmhh_proto swarmhh_hh swarmhh_nn m
                       PRIVATE swarmhh_firmware_warnings)
 swarmhh_add_cmocka_test(test_fw_behaviours_registry_extra
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/behaviours/extra/test_standing.c

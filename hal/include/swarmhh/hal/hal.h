@@ -36,6 +36,7 @@ extern "C" {
  * HAL_IR_SPACING_RAD, HAL_V_MAX_MPS, ...) are in robot_facts.h, once. */
 
 #define HAL_RADIO_FRAME_MAX 128u    /* bytes in one radio frame, all headers included */
+#define HAL_MODEL_MESSAGE_MAX 128u  /* bytes in one model-channel message (a model chunk's payload) */
 
 /* Result of HAL calls that can fail. */
 typedef enum hal_status {
@@ -163,6 +164,14 @@ typedef struct hal_ops {
      * proto_type_t of the payload. Best effort: may be dropped. */
     void (*telemetry)(void *ctx, uint8_t type_id, const uint8_t *payload,
                       size_t len);
+
+    /* Model channel, host to robot (a trainer's model blobs, DESIGN.md's
+     * "model blobs" input): pop the oldest message delivered to this robot,
+     * one LCM-encoded proto model_chunk_t payload of at most
+     * HAL_MODEL_MESSAGE_MAX bytes, into buf (capacity cap); returns its
+     * length, 0 if none is waiting. A message longer than cap is dropped
+     * and counted, never truncated. A platform with no host link returns 0. */
+    size_t (*model_receive)(void *ctx, uint8_t *buf, size_t cap);
 } hal_ops_t;
 
 /* A bound HAL instance. */
@@ -212,6 +221,11 @@ static inline uint32_t hal_random_u32(const hal_t *h) { return h->ops->random_u3
 static inline void hal_telemetry(const hal_t *h, uint8_t type_id, const uint8_t *payload, size_t len)
 {
     h->ops->telemetry(h->ctx, type_id, payload, len);
+}
+
+static inline size_t hal_model_receive(const hal_t *h, uint8_t *buf, size_t cap)
+{
+    return h->ops->model_receive(h->ctx, buf, cap);
 }
 
 /* Bearing [rad] of IR sensor i, CCW from straight ahead. */

@@ -23,7 +23,7 @@ static hal_status_t no_send(void *owner, proto_type_t type, const proto_msg_t *m
 static void test_every_listed_controller_has_a_complete_ops_table(void **state)
 {
     (void)state;
-    const char *const names[] = { "fixed", "random", "mab", "q", "q:actions" }; /* DESIGN.md's controller table */
+    const char *const names[] = { "fixed", "random", "mab", "q", "q:actions", "dqn", "dqn:actions" }; /* DESIGN.md's controller table */
     assert_int_equal(ROBOT_CTRL_COUNT, sizeof names / sizeof names[0]);
     for (int k = 0; k < (int)ROBOT_CTRL_COUNT; ++k) {
         const ctrl_ops_t *ops = ctrl_ops_for((robot_controller_t)k);
@@ -39,6 +39,8 @@ static void test_every_listed_controller_has_a_complete_ops_table(void **state)
     /* §5.5.1: the Q learners iterate every second; the others at the robot's T. */
     assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_Q), 1000);
     assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_Q_ACTIONS), 1000);
+    assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_DQN), 1000); /* §6.2 keeps §5.5.1's second */
+    assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_DQN_ACTIONS), 1000);
     assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_MAB), 0);
     assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_FIXED), 0);
     assert_int_equal(ctrl_iteration_ms(ROBOT_CTRL_COUNT), 0);

@@ -178,9 +178,12 @@ static void test_none_runs_no_firmware_and_leaves_the_config(void **state)
 static void test_every_error_has_the_simulators_text(void **state)
 {
     (void)state;
-    expect_error("teleport", "'teleport' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
-    expect_error("", "'' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
-    expect_error("mabx", "'mabx' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
+    expect_error("teleport", "'teleport' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], "
+                 "dqn[:OPTIONS], dqn:actions[:OPTIONS], none");
+    expect_error("", "'' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], "
+                 "dqn[:OPTIONS], dqn:actions[:OPTIONS], none");
+    expect_error("mabx", "'mabx' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], "
+                 "dqn[:OPTIONS], dqn:actions[:OPTIONS], none");
     expect_error("fixed:teleporting", "no heuristic named 'teleporting'" NAMES);
     expect_error("fixed:", "no heuristic named ''" NAMES);
     expect_error("random:", "'' is not a heuristic set (9, 8, 5 or a comma list of names)");
@@ -493,7 +496,8 @@ static void test_every_controller_takes_a_trailing_reward_reading(void **state)
     expect_error("fixed:circling:reward=wheels",
                  "'reward=wheels': the reward reading is one of gps, odometry, odometry_gps");
     expect_error("fixed:circling:reward=", "'reward=': the reward reading is one of gps, odometry, odometry_gps");
-    expect_error("fixed:reward=gps", "'fixed' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], none");
+    expect_error("fixed:reward=gps", "'fixed' is not one of: fixed:NAME, random[:SET], mab[:OPTIONS], q[:OPTIONS], q:actions[:OPTIONS], "
+                 "dqn[:OPTIONS], dqn:actions[:OPTIONS], none");
     /* Only as the last part: elsewhere it is no mab option. */
     assert_int_equal(parse("mab:reward=gps:gr", &cfg, why), CONTROLLER_SPEC_INVALID);
 }
@@ -684,6 +688,47 @@ static void test_q_errors_name_the_option(void **state)
                  "or a heuristic set (9, 8, 5 or a comma list of names) (did you mean the heuristic 'circling'?)");
 }
 
+/* dqn and dqn:actions: q's options that are no Q table's, Table 5.2's ε
+ * schedule, teams and holds as q's; the Q table's options and advising
+ * refused with a message naming the problem; written back and parsed again
+ * to the same fields. */
+static void test_dqn_takes_qs_options_but_not_the_tables(void **state)
+{
+    (void)state;
+    robot_config_t cfg, again;
+    char why[WHY_CAP];
+    char text[CONTROLLER_SPEC_TEXT_MAX];
+    assert_int_equal(parse("dqn", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_DQN);
+    assert_int_equal(cfg.set.count, bhv_set_table_7_2().count);
+    assert_true(cfg.q.teaming);
+    assert_true(controller_spec_format(&cfg, text, sizeof text));
+    assert_string_equal(text, "dqn:8:epsilon=0.5");
+    assert_int_equal(parse("dqn:5:alone:hold=60:epsilon=0.25:decay=sub", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_DQN);
+    assert_false(cfg.q.teaming);
+    assert_int_equal(cfg.q.hold_max_ms, 60000);
+    assert_true(controller_spec_format(&cfg, text, sizeof text));
+    assert_int_equal(parse(text, &again, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(again.controller, ROBOT_CTRL_DQN);
+    assert_int_equal(again.q.hold_max_ms, 60000);
+    assert_false(again.q.teaming);
+    assert_true(again.q.table.epsilon0 == 0.25f);
+    assert_int_equal(again.q.table.decay, HH_QTABLE_DECAY_SUBTRACTIVE);
+    assert_int_equal(parse("dqn:actions:epsilon=0.3", &cfg, why), CONTROLLER_SPEC_OK);
+    assert_int_equal(cfg.controller, ROBOT_CTRL_DQN_ACTIONS);
+    assert_true(controller_spec_format(&cfg, text, sizeof text));
+    assert_string_equal(text, "dqn:actions:epsilon=0.3");
+    expect_error("dqn:advise", "dqn: advise is importance advising over a Q table (§5.3); the DQN controllers have none");
+    expect_error("dqn:alpha=0.1", "dqn: alpha is the Q table's learning rate; the trainer's is Adam's (Table 6.1, tools/train)");
+    expect_error("dqn:gamma=0.9", "dqn: gamma is the Q table's discount; the trainer's is Table 6.1's 0.99 (tools/train)");
+    expect_error("dqn:q0=3", "dqn: q0 is the Q table's initial value; a DQN robot has no table");
+    expect_error("dqn:actions:hold=5", "dqn (its options are q's): q:actions: hold keeps an engaged heuristic (a bridging "
+                                       "line); the learner over actions runs no heuristic to hold");
+    expect_error("dqn:epsilon=2", "dqn (its options are q's): q: 'epsilon=2': epsilon (the initial exploration factor) "
+                                  "must be a number in [0, 1]");
+}
+
 /* q:actions: Table 5.2 over the action bins; the set stays the caller's,
  * no teams, no advice; the learner's options in any order and back. */
 static void test_q_actions_is_table_5_2_over_the_action_bins(void **state)
@@ -783,6 +828,7 @@ int main(void)
         cmocka_unit_test(test_h0_sets_every_initial_score_over_the_bundle),
         cmocka_unit_test(test_the_longest_voting_spec_with_rounds_fits_text_max),
         cmocka_unit_test(test_q_actions_is_table_5_2_over_the_action_bins),
+        cmocka_unit_test(test_dqn_takes_qs_options_but_not_the_tables),
         cmocka_unit_test(test_q_actions_refuses_what_does_not_apply_and_the_primitive_is_no_heuristic),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -479,7 +479,7 @@ static void test_q_actions_robot_drives_the_chosen_action_and_reports_it(void **
     assert_int_equal(robot_ctrl_storage_counts(&cfg), HH_QTABLE_STATES);
     robot_t robot;
     assert_false(robot_init(&robot, &fake.hal, &cfg)); /* no table */
-    const ctrl_storage_t st = { g_qa_values, HH_QTABLE_VALUES(ACTION_COUNT), g_qa_counts, HH_QTABLE_STATES };
+    const ctrl_storage_t st = { g_qa_values, HH_QTABLE_VALUES(ACTION_COUNT), g_qa_counts, HH_QTABLE_STATES, NULL, 0u };
     assert_true(robot_init_with(&robot, &fake.hal, &cfg, &st));
     assert_int_equal(robot.bhv.id, BHV_ACTION);
     assert_int_equal(robot.action, ACTION_STOP); /* nothing named before the first step */

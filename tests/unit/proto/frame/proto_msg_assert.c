@@ -143,6 +143,30 @@ void proto_assert_msg_equal(proto_type_t type, const proto_msg_t *want, const pr
         ASSERT_FIELD_EQUAL(a, b, epsilon);
         return;
     }
+    case PROTO_TYPE_DQN_TRANSITION: {
+        const swarmhh_telemetry_dqn_transition_t *a = &want->dqn_transition, *b = &got->dqn_transition;
+        ASSERT_FIELD_EQUAL(a, b, time_ms);
+        ASSERT_FIELD_EQUAL(a, b, robot_id);
+        ASSERT_FIELD_EQUAL(a, b, iteration);
+        ASSERT_FIELD_EQUAL(a, b, state);
+        ASSERT_FIELD_EQUAL(a, b, choice);
+        ASSERT_FIELD_EQUAL(a, b, actions);
+        ASSERT_FIELD_EQUAL(a, b, reward);
+        ASSERT_FIELD_EQUAL(a, b, next_state);
+        ASSERT_FIELD_EQUAL(a, b, stretch);
+        ASSERT_FIELD_EQUAL(a, b, model_sequence);
+        return;
+    }
+    case PROTO_TYPE_MODEL_CHUNK: {
+        const swarmhh_model_model_chunk_t *a = &want->model_chunk, *b = &got->model_chunk;
+        ASSERT_FIELD_EQUAL(a, b, robot_id);
+        ASSERT_FIELD_EQUAL(a, b, sequence);
+        ASSERT_FIELD_EQUAL(a, b, total_bytes);
+        ASSERT_FIELD_EQUAL(a, b, offset);
+        ASSERT_FIELD_EQUAL(a, b, length);
+        assert_memory_equal(a->data, b->data, sizeof a->data);
+        return;
+    }
     case PROTO_TYPE_COUNT:
         break;
     }

@@ -160,6 +160,32 @@ void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
         m->epsilon = sample_float(variant, 82u);
         break;
     }
+    case PROTO_TYPE_DQN_TRANSITION: {
+        swarmhh_telemetry_dqn_transition_t *m = &out->dqn_transition;
+        m->time_ms = time_ms;
+        m->robot_id = id;
+        m->iteration = (int32_t)(0x00020304 + (int32_t)variant);
+        m->state = (int16_t)(8191 - 5 * v);
+        m->choice = (int8_t)(variant % 14u);
+        m->actions = (int8_t)(variant % 2u);
+        m->reward = sample_float(variant, 90u);
+        m->next_state = (int16_t)(17 + v);
+        m->stretch = (int16_t)(1 + 11 * (int)v);
+        m->model_sequence = (int32_t)(3 * v);
+        break;
+    }
+    case PROTO_TYPE_MODEL_CHUNK: {
+        swarmhh_model_model_chunk_t *m = &out->model_chunk;
+        m->robot_id = id;
+        m->sequence = (int32_t)(1 + v);
+        m->total_bytes = 16300 + (int32_t)v;
+        m->offset = 88 * (int32_t)(1 + v);
+        m->length = 88;
+        for (int i = 0; i < 88; i++) {
+            m->data[i] = (uint8_t)(i * 7 + (int)variant);
+        }
+        break;
+    }
     case PROTO_TYPE_COUNT:
         break;
     }
@@ -181,6 +207,8 @@ const char *proto_sample_type_name(proto_type_t type)
     case PROTO_TYPE_GROUP_DECISION: return "group_decision";
     case PROTO_TYPE_GROUP_LEAD: return "group_lead";
     case PROTO_TYPE_Q_ITERATION: return "q_iteration";
+    case PROTO_TYPE_DQN_TRANSITION: return "dqn_transition";
+    case PROTO_TYPE_MODEL_CHUNK: return "model_chunk";
     case PROTO_TYPE_COUNT: break;
     }
     return "unknown";

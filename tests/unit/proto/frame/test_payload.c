@@ -73,6 +73,8 @@ static void test_every_type_has_an_lcm_size_that_fits_a_frame(void **state)
         [PROTO_TYPE_GROUP_DECISION] = 8 + 8 + 2 + 1 + 1 + 1 + 2 + 4 + 2,
         [PROTO_TYPE_GROUP_LEAD] = 8 + 8 + 2 + 1 + 1,
         [PROTO_TYPE_Q_ITERATION] = 8 + 8 + 2 + 4 + 2 + 2 + 1 + 1 + 1 + 4 + 4 + 7 * 1 + 2 + 1 + 4,
+        [PROTO_TYPE_DQN_TRANSITION] = 8 + 8 + 2 + 4 + 2 + 1 + 1 + 4 + 2 + 2 + 4,
+        [PROTO_TYPE_MODEL_CHUNK] = 8 + 2 + 4 + 4 + 4 + 2 + 88,
     };
     for (int t = 0; t < (int)PROTO_TYPE_COUNT; t++) {
         assert_int_equal(proto_payload_size((proto_type_t)t), expected[t]);
@@ -252,6 +254,39 @@ static void q_iteration_actions_2(proto_msg_t *m) { m->q_iteration.actions = 2; 
 static void q_iteration_capped_2(proto_msg_t *m) { m->q_iteration.capped = 2; }
 static void q_iteration_stretch_negative(proto_msg_t *m) { m->q_iteration.stretch = -1; }
 /* kept (locked) and an update at once */
+static void dqn_state_negative(proto_msg_t *m) { m->dqn_transition.state = -1; }
+static void dqn_next_state_8192(proto_msg_t *m) { m->dqn_transition.next_state = 8192; }
+static void dqn_choice_16(proto_msg_t *m) { m->dqn_transition.choice = 16; }
+static void dqn_choice_negative(proto_msg_t *m) { m->dqn_transition.choice = -1; }
+static void dqn_actions_2(proto_msg_t *m) { m->dqn_transition.actions = 2; }
+static void dqn_reward_nan(proto_msg_t *m) { m->dqn_transition.reward = NAN; }
+static void dqn_reward_inf(proto_msg_t *m) { m->dqn_transition.reward = INFINITY; }
+static void dqn_stretch_0(proto_msg_t *m) { m->dqn_transition.stretch = 0; }
+static void dqn_sequence_negative(proto_msg_t *m) { m->dqn_transition.model_sequence = -1; }
+static void chunk_sequence_0(proto_msg_t *m) { m->model_chunk.sequence = 0; }
+static void chunk_total_0(proto_msg_t *m) { m->model_chunk.total_bytes = 0; }
+static void chunk_total_too_large(proto_msg_t *m) { m->model_chunk.total_bytes = 65537; }
+static void chunk_offset_unaligned(proto_msg_t *m) { m->model_chunk.offset = 89; }
+static void chunk_offset_negative(proto_msg_t *m) { m->model_chunk.offset = -88; }
+static void chunk_length_0(proto_msg_t *m) { m->model_chunk.length = 0; }
+static void chunk_length_89(proto_msg_t *m) { m->model_chunk.length = 89; }
+static void chunk_past_total(proto_msg_t *m)
+{
+    m->model_chunk.total_bytes = m->model_chunk.offset + 40;
+    m->model_chunk.length = 41;
+}
+static void chunk_short_not_last(proto_msg_t *m)
+{
+    m->model_chunk.length = 40;
+    memset(m->model_chunk.data + 40, 0, 48);
+}
+static void chunk_bytes_after_length(proto_msg_t *m)
+{
+    m->model_chunk.total_bytes = m->model_chunk.offset + 40;
+    m->model_chunk.length = 40; /* the last chunk, with data[40..] not zero */
+}
+static void chunk_offset_at_total(proto_msg_t *m) { m->model_chunk.total_bytes = m->model_chunk.offset; }
+
 static void q_iteration_locked_with_stretch(proto_msg_t *m)
 {
     m->q_iteration.locked = 1;
@@ -292,6 +327,26 @@ static const bad_field_t bad_fields[] = {
     {"q_iteration.capped = 2", PROTO_TYPE_Q_ITERATION, q_iteration_capped_2},
     {"q_iteration.stretch = -1", PROTO_TYPE_Q_ITERATION, q_iteration_stretch_negative},
     {"q_iteration.locked = 1 with stretch = 3", PROTO_TYPE_Q_ITERATION, q_iteration_locked_with_stretch},
+    {"dqn_transition.state = -1", PROTO_TYPE_DQN_TRANSITION, dqn_state_negative},
+    {"dqn_transition.next_state = 8192", PROTO_TYPE_DQN_TRANSITION, dqn_next_state_8192},
+    {"dqn_transition.choice = 16", PROTO_TYPE_DQN_TRANSITION, dqn_choice_16},
+    {"dqn_transition.choice = -1", PROTO_TYPE_DQN_TRANSITION, dqn_choice_negative},
+    {"dqn_transition.actions = 2", PROTO_TYPE_DQN_TRANSITION, dqn_actions_2},
+    {"dqn_transition.reward = NaN", PROTO_TYPE_DQN_TRANSITION, dqn_reward_nan},
+    {"dqn_transition.reward = inf", PROTO_TYPE_DQN_TRANSITION, dqn_reward_inf},
+    {"dqn_transition.stretch = 0", PROTO_TYPE_DQN_TRANSITION, dqn_stretch_0},
+    {"dqn_transition.model_sequence = -1", PROTO_TYPE_DQN_TRANSITION, dqn_sequence_negative},
+    {"model_chunk.sequence = 0", PROTO_TYPE_MODEL_CHUNK, chunk_sequence_0},
+    {"model_chunk.total_bytes = 0", PROTO_TYPE_MODEL_CHUNK, chunk_total_0},
+    {"model_chunk.total_bytes = 65537", PROTO_TYPE_MODEL_CHUNK, chunk_total_too_large},
+    {"model_chunk.offset = 89 (not a multiple of 88)", PROTO_TYPE_MODEL_CHUNK, chunk_offset_unaligned},
+    {"model_chunk.offset = -88", PROTO_TYPE_MODEL_CHUNK, chunk_offset_negative},
+    {"model_chunk.offset = total_bytes", PROTO_TYPE_MODEL_CHUNK, chunk_offset_at_total},
+    {"model_chunk.length = 0", PROTO_TYPE_MODEL_CHUNK, chunk_length_0},
+    {"model_chunk.length = 89", PROTO_TYPE_MODEL_CHUNK, chunk_length_89},
+    {"model_chunk past total_bytes", PROTO_TYPE_MODEL_CHUNK, chunk_past_total},
+    {"model_chunk short but not the last", PROTO_TYPE_MODEL_CHUNK, chunk_short_not_last},
+    {"model_chunk bytes after length not zero", PROTO_TYPE_MODEL_CHUNK, chunk_bytes_after_length},
 };
 
 /* Raw LCM encoding, bypassing the codec's validation, as a faulty or hostile
@@ -311,6 +366,9 @@ static int lcm_encode_raw(proto_type_t type, const proto_msg_t *m, uint8_t *buf,
         return swarmhh_telemetry_group_decision_t_encode(buf, 0, cap, &m->group_decision);
     case PROTO_TYPE_GROUP_LEAD: return swarmhh_telemetry_group_lead_t_encode(buf, 0, cap, &m->group_lead);
     case PROTO_TYPE_Q_ITERATION: return swarmhh_telemetry_q_iteration_t_encode(buf, 0, cap, &m->q_iteration);
+    case PROTO_TYPE_DQN_TRANSITION:
+        return swarmhh_telemetry_dqn_transition_t_encode(buf, 0, cap, &m->dqn_transition);
+    case PROTO_TYPE_MODEL_CHUNK: return swarmhh_model_model_chunk_t_encode(buf, 0, cap, &m->model_chunk);
     default: break;
     }
     fail_msg("lcm_encode_raw: no case for type %d", (int)type);

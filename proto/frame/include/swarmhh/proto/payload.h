@@ -29,6 +29,8 @@
 #include "swarmhh_telemetry_robot_heuristic_t.h"
 #include "swarmhh_telemetry_robot_led_t.h"
 #include "swarmhh_telemetry_robot_pose_t.h"
+#include "swarmhh_telemetry_dqn_transition_t.h"
+#include "swarmhh_model_model_chunk_t.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -51,6 +53,8 @@ typedef enum proto_type {
     PROTO_TYPE_GROUP_DECISION,   /* swarmhh_telemetry_group_decision_t */
     PROTO_TYPE_GROUP_LEAD,       /* swarmhh_telemetry_group_lead_t */
     PROTO_TYPE_Q_ITERATION,      /* swarmhh_telemetry_q_iteration_t */
+    PROTO_TYPE_DQN_TRANSITION,   /* swarmhh_telemetry_dqn_transition_t: a DQN robot's (s, h, r, s') */
+    PROTO_TYPE_MODEL_CHUNK,      /* swarmhh_model_model_chunk_t: host to robot, on the model channel */
     PROTO_TYPE_COUNT
 } proto_type_t;
 
@@ -84,6 +88,8 @@ typedef union proto_msg {
     swarmhh_telemetry_group_decision_t group_decision;
     swarmhh_telemetry_group_lead_t group_lead;
     swarmhh_telemetry_q_iteration_t q_iteration;
+    swarmhh_telemetry_dqn_transition_t dqn_transition;
+    swarmhh_model_model_chunk_t model_chunk;
 } proto_msg_t;
 
 /* True for the types that travel in radio frames. */
