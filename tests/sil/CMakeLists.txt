@@ -1,7 +1,7 @@
 # Software-in-the-loop tests: the real firmware on the simulator.
 set(SIL_TMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${SIL_TMP_DIR})
-foreach(name sensors falling cleaning radio world determinism scenario_files behaviours flocking mab bridging sweeping reward wide_gaps q q_actions)
+foreach(name sensors falling cleaning radio world determinism scenario_files behaviours flocking mab bridging sweeping reward wide_gaps q q_actions dqn)
   add_executable(test_sil_${name} test_${name}.cpp)
   target_link_libraries(test_sil_${name} PRIVATE swarmhh_sim swarmhh::cmocka swarmhh_warnings)
   target_compile_definitions(test_sil_${name} PRIVATE SIL_TMP_DIR="${SIL_TMP_DIR}")
