@@ -9,3 +9,8 @@ target_link_libraries(swarmhh-bench-rtf PRIVATE swarmhh_sim swarmhh_warnings)
 # (and PyTorch's, when it is installed): build/release/bench/swarmhh-bench-train
 add_executable(swarmhh-bench-train train_steps.cpp)
 target_link_libraries(swarmhh-bench-train PRIVATE swarmhh_train swarmhh_warnings)
+
+# The simulator's real-time factor for 5 DQN robots with in-process training
+# on, against the same run without, as a ratio: build/release/bench/swarmhh-bench-rtf-dqn
+add_executable(swarmhh-bench-rtf-dqn sim_rtf_dqn.cpp)
+target_link_libraries(swarmhh-bench-rtf-dqn PRIVATE swarmhh_sim swarmhh_warnings)
