@@ -35,6 +35,7 @@ target_link_libraries(swarmhh_sim
 add_library(swarmhh_sim_output STATIC
   output/atomic_file.cpp
   output/policy_file.cpp
+  output/model_file.cpp
   output/run_folder.cpp
   output/format.cpp
   output/run_info.cpp

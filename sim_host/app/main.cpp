@@ -22,12 +22,15 @@
 #include "output/format.hpp"
 #include "output/map_picture.hpp"
 #include "output/metrics_writer.hpp"
+#include "output/model_file.hpp"
 #include "output/policy_file.hpp"
 #include "output/progress_bar.hpp"
 #include "output/run_folder.hpp"
 #include "output/run_info.hpp"
 #include "output/telemetry_log.hpp"
+#include "sim/dqn_host.hpp"
 #include "sim/simulation.hpp"
+#include "trainer_state.hpp"
 
 extern "C" {
 #include "behaviours/heuristic.h"
@@ -61,6 +64,7 @@ void catch_stop_signals()
 struct Options {
     std::string load_policy;   // DIR[:ROBOTS]
     std::string save_policy;   // DIR
+    std::string dqn_train = "on";
     std::string scenario = "empty";
     std::string out_dir = "runs/latest";
     std::vector<double> snapshots_s;
@@ -169,6 +173,48 @@ int fail_usage(const std::string &msg)
     return kExitUsage;
 }
 
+// What a DQN robot's model must be: its blob identity (nn_blob.h) with
+// the target text in `text`.
+nn_blob_identity_t dqn_identity(const robot_t *fw, std::string &text)
+{
+    const bool actions = fw->ctrl.kind == ROBOT_CTRL_DQN_ACTIONS;
+    char buf[CTRL_DQN_TEXT_MAX] = CTRL_DQN_ACTIONS_TARGET;
+    if (!actions) (void)ctrl_q_set_text(&fw->cfg.set, buf, sizeof buf);
+    text = buf;
+    return nn_blob_identity_t{ static_cast<uint8_t>(actions ? NN_BLOB_TARGET_ACTIONS : NN_BLOB_TARGET_HEURISTICS),
+                               text.c_str(), static_cast<uint16_t>(Q_STATE_BITS),
+                               static_cast<uint16_t>(actions ? static_cast<unsigned>(ACTION_COUNT) : fw->cfg.set.count) };
+}
+
+// A dqn robot's model file (robot_<id>.nnmb) and, when the run trains, its
+// trainer's state (robot_<id>.ddqn), both required; "" when loaded.
+std::string load_dqn_model(Simulation &sim, int id, const std::string &dir)
+{
+    SimRobot &r = sim.robot(id - 1);
+    std::string text;
+    const nn_blob_identity_t want = dqn_identity(r.firmware(), text);
+    const std::string path = out::model_file_path(dir, static_cast<unsigned>(id));
+    const out::ModelRead read = out::read_model_file(path, want);
+    if (!read) return "--load-policy: " + read.error;
+    if (DqnHost *h = r.trainer()) {
+        const std::string tpath = out::trainer_file_path(dir, static_cast<unsigned>(id));
+        std::string why;
+        const auto bytes = out::read_bytes_file(tpath, why);
+        if (!bytes) return "--load-policy: trainer state " + tpath + ": " + why + " (a run that trains needs it; --dqn-train off acts on the model alone)";
+        uint32_t seq = 0;
+        try {
+            swarmhh::train::load_trainer_state(h->trainer(), *bytes, &seq);
+        } catch (const std::invalid_argument &e) {
+            return "--load-policy: trainer state " + tpath + ": " + e.what();
+        }
+        h->set_sequence(std::max(seq, read.sequence));  // the next blob is newer than the loaded one
+    }
+    const nn_blob_status_t st = sim.load_model(id - 1, *read.blob);
+    if (st != NN_BLOB_OK)
+        return "--load-policy: robot " + std::to_string(id) + " refused model " + path + ": " + nn_blob_status_str(st);
+    return "";
+}
+
 // --load-policy DIR[:ROBOTS]: every listed robot (1-based ids; all when no
 // list) must run q and its file must pass the firmware's loader under the
 // run's identity; "" when all loaded, else why not (nothing loaded then
@@ -208,8 +254,12 @@ std::string load_policies(Simulation &sim, const SimConfig &cfg, const std::stri
     if (dir.empty()) return "--load-policy: no folder given";
     for (int id : ids) {
         const robot_t *fw = sim.robot(id - 1).firmware();
+        if (fw != nullptr && (fw->ctrl.kind == ROBOT_CTRL_DQN || fw->ctrl.kind == ROBOT_CTRL_DQN_ACTIONS)) {
+            if (const std::string why = load_dqn_model(sim, id, dir); !why.empty()) return why;
+            continue;
+        }
         if (fw == nullptr || fw->ctrl.kind != ROBOT_CTRL_Q)
-            return "--load-policy: robot " + std::to_string(id) + " does not run the q controller";
+            return "--load-policy: robot " + std::to_string(id) + " does not run the q or a dqn controller";
         char set_text[BHV_SET_MAX * 32];
         if (!ctrl_q_set_text(&fw->cfg.set, set_text, sizeof set_text)) return "--load-policy: the set has no policy text";
         out::PolicyExpectation want;
@@ -263,6 +313,11 @@ int run(int argc, char **argv)
                    "standing still -- on the same state, 1 s iteration and reward as q, each robot alone, with gap "
                    "and collision avoidance on; OPT: alpha=A, gamma=G, epsilon=E, q0=X, decay=mul|sub as for q; "
                    "a SET, advise and alone are refused), "
+                   "dqn[:OPT...] (deep Q-learning over heuristics, chapter 6: q's state, reward, iteration, teams and "
+                   "holds with an int8 network a per-robot in-process DDQN trainer sends, see --dqn-train; OPT: a SET, "
+                   "alone, epsilon=E, decay=mul|sub, hold=S as for q; alpha, gamma, q0 and advise are the Q table's and "
+                   "refused), dqn:actions[:OPT...] (the same over q:actions' 14 action bins; OPT: epsilon=E, "
+                   "decay=mul|sub), "
                    "or none (no firmware); any of them may end in :reward=R, how the "
                    "firmware measures Eq. 3.4's distance L_t: odometry_gps (default: commanded wheel speeds, bounded "
                    "by GPS over 1 s), odometry, or gps (fix-to-fix GPS steps, the reading of earlier runs), e.g. "
@@ -318,10 +373,21 @@ int run(int argc, char **argv)
     app.add_option("--load-policy", o.load_policy,
                    "Start the q robots from saved policies: DIR[:ROBOTS], DIR holding robot_<id>.qpol "
                    "(docs/policy_format.md), ROBOTS a comma list of ids or ranges (e.g. 1-5,8; default: every "
-                   "robot); a missing, corrupt or mismatched file is refused and the run does not start");
+                   "robot); dqn robots from robot_<id>.nnmb (the model blob, docs/dqn.md) and, when they train, "
+                   "robot_<id>.ddqn (the trainer's state); a missing, corrupt or mismatched file is refused and the "
+                   "run does not start");
     app.add_option("--save-policy", o.save_policy,
-                   "Save every q robot's policy at the end of the run: DIR/robot_<id>.qpol, each written "
+                   "Save every q robot's policy at the end of the run: DIR/robot_<id>.qpol; every dqn robot's "
+                   "model DIR/robot_<id>.nnmb and its trainer's state DIR/robot_<id>.ddqn; each written "
                    "atomically (DIR is created)");
+    app.add_option("--dqn-train", o.dqn_train,
+                   "dqn, dqn:actions: train each robot's network in process (docs/dqn.md: one DDQN gradient step per "
+                   "transition the robot reports, a new int8 blob every --dqn-blob-steps steps on its model channel); "
+                   "off: no trainer, the robots act on a --load-policy model, or at random without one")
+        ->check(CLI::IsMember({"on", "off"}));
+    app.add_option("--dqn-blob-steps", cfg.dqn.blob_period_steps,
+                   "dqn, dqn:actions: gradient steps between the blobs a trainer sends (K)")
+        ->check(kAtLeastOne);
     app.add_flag("--quiet", o.quiet, "No progress bar (it is drawn only when stderr is a terminal)");
     app.footer("Exit status: 0 done, 2 bad flags or configuration, or an --out that holds files or cannot be written "
                "(nothing written), 1 failure while running, 128 + N stopped by signal N (SIGINT, SIGTERM: nothing "
@@ -346,6 +412,7 @@ int run(int argc, char **argv)
     if (app.count("--height") > 0) cfg.scenario.height_m = o.height_m;
     if (!o.dirt.empty()) cfg.scenario.dirt = o.dirt == "patchy" ? DirtPattern::kPatchy : DirtPattern::kUniform;
     cfg.noise.enabled = !o.no_noise;
+    cfg.dqn.enabled = o.dqn_train == "on";
     cfg.gap_avoidance = !o.no_gap_avoidance;
     cfg.collision_avoidance = !o.no_collision_avoidance;
     for (const std::string &f : o.failures) {
@@ -400,9 +467,11 @@ int run(int argc, char **argv)
         bool any_q = false;
         for (int i = 0; i < sim->robot_count(); ++i) {
             const robot_t *fw = sim->robot(i).firmware();
-            any_q = any_q || (fw != nullptr && fw->ctrl.kind == ROBOT_CTRL_Q);
+            any_q = any_q || (fw != nullptr && (fw->ctrl.kind == ROBOT_CTRL_Q || fw->ctrl.kind == ROBOT_CTRL_DQN ||
+                                                fw->ctrl.kind == ROBOT_CTRL_DQN_ACTIONS));
         }
-        if (!any_q) return fail_usage("--save-policy: no robot runs the q controller, so there is no policy to save");
+        if (!any_q)
+            return fail_usage("--save-policy: no robot runs the q or a dqn controller, so there is no policy to save");
     }
 
     // From here a stop signal ends the run at the next tick; the temporary
@@ -445,6 +514,16 @@ int run(int argc, char **argv)
                 const std::vector<uint8_t> blob = sim->policy(i);
                 if (!blob.empty())
                     out::write_policy_file(out::policy_file_path(o.save_policy, sim->robot(i).id()), blob);
+                // A dqn robot: the model it acts with, and its trainer's state to continue training.
+                const std::vector<uint8_t> model = sim->model(i);
+                if (!model.empty()) out::write_bytes_file(out::model_file_path(o.save_policy, sim->robot(i).id()), model);
+                else if (const robot_t *fw = sim->robot(i).firmware();
+                         fw != nullptr && (fw->ctrl.kind == ROBOT_CTRL_DQN || fw->ctrl.kind == ROBOT_CTRL_DQN_ACTIONS))
+                    std::fprintf(stderr, "swarmhh-sim: --save-policy: robot %u was sent no model in the run: no %s\n",
+                                 sim->robot(i).id(), out::model_file_path(o.save_policy, sim->robot(i).id()).c_str());
+                if (const DqnHost *h = sim->robot(i).trainer())
+                    out::write_bytes_file(out::trainer_file_path(o.save_policy, sim->robot(i).id()),
+                                          swarmhh::train::save_trainer_state(h->trainer(), h->sequence()));
             }
         }
 

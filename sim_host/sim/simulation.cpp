@@ -128,6 +128,23 @@ hh_policy_status_t Simulation::load_policy(int i, const std::vector<uint8_t> &bl
     return robot_policy_load(&r.fw_, blob.data(), blob.size());
 }
 
+std::vector<uint8_t> Simulation::model(int i) const
+{
+    const SimRobot &r = *robots_.at(static_cast<size_t>(i));
+    if (!r.has_fw_) return {};
+    const uint8_t *blob = nullptr;
+    const size_t len = robot_model_blob(&r.fw_, &blob);
+    return len > 0 ? std::vector<uint8_t>(blob, blob + len) : std::vector<uint8_t>{};
+}
+
+nn_blob_status_t Simulation::load_model(int i, const std::vector<uint8_t> &blob)
+{
+    SimRobot &r = *robots_.at(static_cast<size_t>(i));
+    if (!r.has_fw_) return NN_BLOB_ERR_ARG;
+    // nn_model_offer copies; the source need not be aligned, the copy is.
+    return robot_model_load(&r.fw_, blob.data(), blob.size());
+}
+
 void Simulation::emit(int robot, uint8_t type_id, const uint8_t *payload, size_t len)
 {
     if (!started_) {  // robot_init reports before any observer is attached: keep it for tick 0

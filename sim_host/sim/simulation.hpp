@@ -65,6 +65,11 @@ public:
     // Load a policy blob into robot i's controller before the run
     // (robot_policy_load); HH_POLICY_ERR_ARG when it keeps none.
     hh_policy_status_t load_policy(int i, const std::vector<uint8_t> &blob);
+    // A DQN robot's acting model blob (robot_model_blob), empty when it has
+    // none or runs another controller; and a blob loaded as its acting
+    // model before the run (robot_model_load: the holder's checks).
+    std::vector<uint8_t> model(int i) const;
+    nn_blob_status_t load_model(int i, const std::vector<uint8_t> &blob);
 
     // One control tick: firmware, physics, cleaning, falling, schedule.
     void tick();

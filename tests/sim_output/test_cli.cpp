@@ -381,6 +381,83 @@ static void test_sigterm_mid_run_leaves_nothing_half_written(void **)
     assert_true(list_dir(scratch.str()) == std::vector<std::string>{"run"});
 }
 
+// dqn: --save-policy writes each robot's acting model and its trainer's
+// state; --load-policy takes them back, and refuses a truncated model, a
+// corrupted trainer state and a model trained for another set, naming the
+// file and the problem, without starting the run.
+static void test_dqn_models_are_saved_loaded_and_bad_ones_refused_by_name(void **)
+{
+    ScratchDir scratch;
+    const std::string pol = scratch / "pol";
+    const std::vector<std::string> base = {"--scenario", "gaps", "--controller", "dqn", "--quiet"};
+    std::vector<std::string> a = base;
+    for (const char *x : {"--seconds", "900", "--dqn-blob-steps", "50", "--save-policy"}) a.push_back(x);
+    a.push_back(pol);
+    Result r = run_sim(with_out(a, scratch / "first"), scratch);
+    assert_int_equal(r.status, 0);
+    // Which robots were sent a model: the ones with a model file.
+    std::vector<int> with_model;
+    for (int id = 1; id <= 5; ++id) {
+        assert_true(exists(pol + "/robot_" + std::to_string(id) + ".ddqn"));
+        if (exists(pol + "/robot_" + std::to_string(id) + ".nnmb")) with_model.push_back(id);
+        else assert_true(contains(r.err, "robot " + std::to_string(id) + " was sent no model"));
+    }
+    assert_false(with_model.empty());
+    const std::string one = std::to_string(with_model.front());
+    std::vector<std::string> load = base;
+    for (const char *x : {"--seconds", "60", "--load-policy"}) load.push_back(x);
+    load.push_back(pol + ":" + one);
+    r = run_sim(with_out(load, scratch / "again"), scratch);
+    if (r.status != 0) fail_msg("exit %d: %s", r.status, r.err.c_str());
+    // A truncated model.
+    const std::string model = pol + "/robot_" + one + ".nnmb";
+    const std::string bytes = read_file(model);
+    {
+        FILE *f = std::fopen(model.c_str(), "wb");
+        std::fwrite(bytes.data(), 1, bytes.size() / 2, f);
+        std::fclose(f);
+    }
+    r = run_sim(with_out(load, scratch / "bad1"), scratch);
+    assert_int_equal(r.status, 2);
+    assert_true(contains(r.err, "model " + model + ": truncated"));
+    assert_false(exists(scratch / "bad1"));
+    {
+        FILE *f = std::fopen(model.c_str(), "wb");
+        std::fwrite(bytes.data(), 1, bytes.size(), f);
+        std::fclose(f);
+    }
+    // A corrupted trainer state.
+    const std::string state = pol + "/robot_" + one + ".ddqn";
+    std::string sb = read_file(state);
+    sb[sb.size() / 2] = static_cast<char>(sb[sb.size() / 2] ^ 0x20);
+    {
+        FILE *f = std::fopen(state.c_str(), "wb");
+        std::fwrite(sb.data(), 1, sb.size(), f);
+        std::fclose(f);
+    }
+    r = run_sim(with_out(load, scratch / "bad2"), scratch);
+    assert_int_equal(r.status, 2);
+    assert_true(contains(r.err, "trainer state " + state + ": CRC mismatch"));
+    // Without training the model alone is enough.
+    std::vector<std::string> off = load;
+    off.push_back("--dqn-train");
+    off.push_back("off");
+    r = run_sim(with_out(off, scratch / "off"), scratch);
+    if (r.status != 0) fail_msg("exit %d: %s", r.status, r.err.c_str());
+    // A model trained for another set.
+    std::vector<std::string> five = load;
+    five[3] = "dqn:5";
+    r = run_sim(with_out(five, scratch / "bad3"), scratch);
+    assert_int_equal(r.status, 2);
+    assert_true(contains(r.err, "the run's robots choose among heuristics 'bridging_h,sweeping,exploring,flocking,circling'"));
+    // A model for dqn is no policy for q.
+    std::vector<std::string> q = load;
+    q[3] = "q";
+    r = run_sim(with_out(q, scratch / "bad4"), scratch);
+    assert_int_equal(r.status, 2);
+    assert_true(contains(r.err, "robot_" + one + ".qpol: cannot read"));
+}
+
 static void test_help_documents_every_flag(void **)
 {
     ScratchDir scratch;
@@ -389,7 +466,8 @@ static void test_help_documents_every_flag(void **)
     for (const char *flag : {"--scenario", "--robots", "--controller", "--seconds", "--seed", "--out", "--snapshot",
                              "--trajectories", "--no-noise", "--no-gap-avoidance", "--no-collision-avoidance",
                              "--radio-loss", "--radio-latency-ms", "--radio-bandwidth", "--radio-range", "--physics",
-                             "--interval", "--width", "--height", "--dirt", "--quiet", "--image-px", "--version"})
+                             "--interval", "--width", "--height", "--dirt", "--quiet", "--image-px", "--version",
+                             "--dqn-train", "--dqn-blob-steps", "--load-policy", "--save-policy"})
         if (!contains(r.out, flag)) fail_msg("--help does not mention %s", flag);
     assert_true(contains(r.out, "gaps_obstacles"));  // the preset names
     assert_true(contains(r.out, "--replace"));
@@ -479,6 +557,7 @@ int main(void)
         cmocka_unit_test(test_a_short_run_writes_every_output_and_a_summary),
         cmocka_unit_test(test_the_same_flags_give_identical_files_and_another_seed_differs),
         cmocka_unit_test(test_the_progress_bar_shows_only_on_a_terminal_and_changes_nothing),
+        cmocka_unit_test(test_dqn_models_are_saved_loaded_and_bad_ones_refused_by_name),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -3,7 +3,7 @@
 # replay.hpp, ddqn.*), and post-training quantisation to the firmware's
 # model blob with the integer reference of its arithmetic (quantise.*).
 # Host only; the firmware never links it. It links hh/ for the blobs' CRC.
-add_library(swarmhh_train STATIC ddqn.cpp quantise.cpp)
+add_library(swarmhh_train STATIC ddqn.cpp quantise.cpp trainer_state.cpp)
 target_include_directories(swarmhh_train PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Single-threaded and deterministic: Eigen's products use no threads here.
 target_compile_definitions(swarmhh_train PUBLIC EIGEN_DONT_PARALLELIZE)

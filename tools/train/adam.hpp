@@ -52,6 +52,19 @@ public:
     uint64_t steps() const { return t_; }
     const AdamConfig &config() const { return cfg_; }
 
+    // The moments and the step count, to save and restore a run
+    // (trainer_state.hpp): layer l's first and second moments of its
+    // weights and biases.
+    typename Net::Matrix &m_weight(int l) { return mw_[l]; }
+    typename Net::Matrix &v_weight(int l) { return vw_[l]; }
+    typename Net::Vector &m_bias(int l) { return mb_[l]; }
+    typename Net::Vector &v_bias(int l) { return vb_[l]; }
+    const typename Net::Matrix &m_weight(int l) const { return mw_[l]; }
+    const typename Net::Matrix &v_weight(int l) const { return vw_[l]; }
+    const typename Net::Vector &m_bias(int l) const { return mb_[l]; }
+    const typename Net::Vector &v_bias(int l) const { return vb_[l]; }
+    void set_steps(uint64_t t) { t_ = t; }
+
 private:
     template <typename M>
     void update(M &theta, const M &g, M &m, M &v, T c1, T c2)

@@ -73,6 +73,15 @@ public:
     // Multiply-adds of one train_step's matrix products (for the benchmark).
     double flops_per_step() const;
 
+    // What continuing a run needs (trainer_state.hpp writes and reads it):
+    // both networks, Adam's moments and step count, and the step count.
+    // The replay memory and the mini-batch generator are not part of it.
+    Mlp<float> &online_mut() { return online_; }
+    Mlp<float> &target_mut() { return target_; }
+    Adam<float> &adam() { return adam_; }
+    const Adam<float> &adam() const { return adam_; }
+    void set_steps(uint64_t s) { steps_ = s; }
+
 private:
     DdqnConfig cfg_;
     Rng rng_;
