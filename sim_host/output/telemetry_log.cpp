@@ -20,6 +20,7 @@ const char *telemetry_channel(uint8_t type_id)
     case PROTO_TYPE_GROUP_DECISION: return "SWARMHH_DECISION";
     case PROTO_TYPE_GROUP_LEAD: return "SWARMHH_LEAD";
     case PROTO_TYPE_Q_ITERATION: return "SWARMHH_Q";
+    case PROTO_TYPE_DQN_TRANSITION: return "SWARMHH_DQN";  // what swarmhh-train reads
     default: return nullptr;
     }
 }

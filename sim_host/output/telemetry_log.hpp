@@ -27,7 +27,9 @@ struct _lcm_eventlog_t;
 namespace swarmhh::sim::output {
 
 // The log's channel for a telemetry type: SWARMHH_POSE, SWARMHH_LED,
-// SWARMHH_HEURISTIC, SWARMHH_REWARD; nullptr for a radio or unknown type.
+// SWARMHH_HEURISTIC, SWARMHH_REWARD, SWARMHH_DECISION, SWARMHH_LEAD,
+// SWARMHH_Q, SWARMHH_DQN (a DQN robot's transitions); nullptr for a radio,
+// host-to-robot or unknown type.
 const char *telemetry_channel(uint8_t type_id);
 
 class TelemetryLog final : public RunObserver {

@@ -13,3 +13,9 @@ target_link_libraries(swarmhh_train PUBLIC Eigen3::Eigen swarmhh_hh PRIVATE swar
 # (hal/board/mps2_an386/board_nn_model.{c,h}, generated, checked in).
 add_executable(swarmhh-nn-board-model board_model.cpp)
 target_link_libraries(swarmhh-nn-board-model PRIVATE swarmhh_train swarmhh_warnings)
+
+# swarmhh-train: offline training from a run's logged transitions (LCM log
+# file) to model files swarmhh-sim --load-policy reads.
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(swarmhh-train swarmhh_train.cpp)
+target_link_libraries(swarmhh-train PRIVATE swarmhh_sim_output CLI11::CLI11 PkgConfig::LCM swarmhh_warnings)
