@@ -9,6 +9,7 @@
 
 #include "output/atomic_file.hpp"
 #include "output/format.hpp"
+#include "output/model_file.hpp"
 
 namespace swarmhh::sim::output {
 namespace {
@@ -151,22 +152,9 @@ std::string problem(const std::string &path, const std::string &what) { return "
 
 bool read_bytes(const std::string &path, std::vector<std::uint8_t> &bytes, std::string &why)
 {
-    std::FILE *f = std::fopen(path.c_str(), "rb");
-    if (f == nullptr) {
-        why = std::string("cannot read: ") + std::strerror(errno);
-        return false;
-    }
-    std::uint8_t chunk[1 << 16];
-    std::size_t got = 0;
-    while ((got = std::fread(chunk, 1, sizeof chunk, f)) > 0) bytes.insert(bytes.end(), chunk, chunk + got);
-    const bool bad = std::ferror(f) != 0;
-    const int err = errno;
-    std::fclose(f);
-    if (bad) {
-        why = std::string("cannot read: ") + std::strerror(err);
-        return false;
-    }
-    return true;
+    std::optional<std::vector<std::uint8_t>> got = read_bytes_file(path, why);
+    if (got) bytes = std::move(*got);
+    return got.has_value();
 }
 
 // The identity of an expectation, if its texts can be C strings.

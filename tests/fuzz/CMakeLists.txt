@@ -129,3 +129,46 @@ add_test(NAME fuzz_nn_blob
     -DMAX_LEN=${fuzz_nn_max_len}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 set_tests_properties(fuzz_nn_blob PROPERTIES LABELS "fuzz" TIMEOUT ${fuzz_nn_timeout})
+
+# ---- fuzz_model_channel: arbitrary messages on the DQN robot's model channel
+# The DQN controllers' receiver (decode, chunk reassembly, offer) of a robot
+# acting on a valid model (fuzz_model_channel.c says what is a finding).
+set(SWARMHH_FUZZ_MODEL_SECONDS 10 CACHE STRING "Wall time [s] the model-channel fuzz test runs")
+foreach(lib swarmhh_firmware swarmhh_hal_fake)
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  target_link_options(${lib} INTERFACE -fsanitize=fuzzer-no-link)
+endforeach()
+set(dqn_test_model_dir ${PROJECT_SOURCE_DIR}/tests/unit/firmware/controller)
+add_executable(fuzz_model_channel fuzz_model_channel.c)
+target_compile_options(fuzz_model_channel PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_model_channel PRIVATE -fsanitize=fuzzer,address,undefined)
+target_include_directories(fuzz_model_channel PRIVATE ${dqn_test_model_dir})
+target_link_libraries(fuzz_model_channel PRIVATE swarmhh_firmware swarmhh_hal_fake swarmhh_warnings)
+
+add_executable(fuzz_model_channel_seeds fuzz_model_channel_seeds.c)
+target_include_directories(fuzz_model_channel_seeds PRIVATE ${dqn_test_model_dir})
+target_link_libraries(fuzz_model_channel_seeds PRIVATE swarmhh_firmware swarmhh_hal_fake swarmhh_warnings)
+
+set(model_seeds ${CMAKE_CURRENT_BINARY_DIR}/fuzz_model_channel_corpus)
+add_custom_command(
+  OUTPUT ${model_seeds}.stamp
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${model_seeds}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${model_seeds}
+  COMMAND fuzz_model_channel_seeds ${model_seeds}
+  COMMAND ${CMAKE_COMMAND} -E touch ${model_seeds}.stamp
+  DEPENDS fuzz_model_channel_seeds
+  COMMENT "Writing the fuzz_model_channel seed corpus"
+  VERBATIM)
+add_custom_target(fuzz_model_channel_seeds_corpus ALL DEPENDS ${model_seeds}.stamp)
+
+# The seeds' one-layer blob is about 700 B, 9 records; room for longer streams.
+math(EXPR fuzz_model_timeout "${SWARMHH_FUZZ_MODEL_SECONDS} + 60")
+add_test(NAME fuzz_model_channel
+  COMMAND ${CMAKE_COMMAND}
+    -DFUZZER=$<TARGET_FILE:fuzz_model_channel>
+    -DSEEDS=${model_seeds}
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_model_channel_run
+    -DSECONDS=${SWARMHH_FUZZ_MODEL_SECONDS}
+    -DMAX_LEN=4096
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+set_tests_properties(fuzz_model_channel PROPERTIES LABELS "fuzz" TIMEOUT ${fuzz_model_timeout})
