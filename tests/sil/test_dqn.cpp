@@ -66,6 +66,13 @@ constexpr double kRunS = 1500.0;
 static void test_with_training_the_team_reward_rises_over_a_gaps_run(void **state)
 {
     (void)state;
+#ifndef __OPTIMIZE__
+    // Ten runs of 1500 s with training: minutes in the release build, far
+    // longer unoptimised under the sanitizers. The claim is the release
+    // preset's (docs/dqn.md's figures).
+    print_message("skipped: the 5-seed learning runs are for an optimised build (the release preset)\n");
+    skip();
+#endif
     double first = 0.0, last = 0.0, last_untrained = 0.0;
     for (uint64_t seed = 1; seed <= 5; ++seed) {
         Simulation s(dqn_config("dqn", kRunS, seed, true));

@@ -8,6 +8,13 @@ target_include_directories(swarmhh_train PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Single-threaded and deterministic: Eigen's products use no threads here.
 target_compile_definitions(swarmhh_train PUBLIC EIGEN_DONT_PARALLELIZE)
 target_link_libraries(swarmhh_train PUBLIC Eigen3::Eigen swarmhh_hh PRIVATE swarmhh_warnings)
+# Eigen unoptimised is some fifty times slower, and the simulator's DQN
+# robots train and quantise in process: the sanitizer (Debug) build compiles
+# the trainer at -O2 so its SIL tests run in minutes (the sanitizers still
+# instrument it).
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  target_compile_options(swarmhh_train PRIVATE -O2)
+endif()
 
 # The Cortex-M4 check image's compiled-in model and its reference outputs
 # (hal/board/mps2_an386/board_nn_model.{c,h}, generated, checked in).
