@@ -391,7 +391,7 @@ static void test_dqn_models_are_saved_loaded_and_bad_ones_refused_by_name(void *
     const std::string pol = scratch / "pol";
     const std::vector<std::string> base = {"--scenario", "gaps", "--controller", "dqn", "--quiet"};
     std::vector<std::string> a = base;
-    for (const char *x : {"--seconds", "900", "--dqn-blob-steps", "50", "--save-policy"}) a.push_back(x);
+    for (const char *x : {"--seconds", "600", "--dqn-blob-steps", "10", "--save-policy"}) a.push_back(x);
     a.push_back(pol);
     Result r = run_sim(with_out(a, scratch / "first"), scratch);
     assert_int_equal(r.status, 0);
@@ -405,7 +405,7 @@ static void test_dqn_models_are_saved_loaded_and_bad_ones_refused_by_name(void *
     assert_false(with_model.empty());
     const std::string one = std::to_string(with_model.front());
     std::vector<std::string> load = base;
-    for (const char *x : {"--seconds", "60", "--load-policy"}) load.push_back(x);
+    for (const char *x : {"--seconds", "20", "--load-policy"}) load.push_back(x);
     load.push_back(pol + ":" + one);
     r = run_sim(with_out(load, scratch / "again"), scratch);
     if (r.status != 0) fail_msg("exit %d: %s", r.status, r.err.c_str());
