@@ -38,6 +38,8 @@
 #include <stdint.h>
 
 #include "controller/controller_ops.h"
+#include "controller/dqn.h"
+#include "controller/dqn_actions.h"
 #include "controller/fixed.h"
 #include "controller/host.h"
 #include "controller/mab.h"
@@ -55,6 +57,8 @@
     X(MAB, mab)             /* mab: bandit scores + group decision over cfg.set (§4.2, §4.4) */ \
     X(Q, q)                 /* q: tabular Q over cfg.set, teaming, advising (§5.2, §5.3) */  \
     X(Q_ACTIONS, q_actions) /* q:actions: tabular Q over Eq. 5.2's action bins (§5.1) */          \
+    X(DQN, dqn)             /* dqn: int8 network over cfg.set, Q's teams and holds (§6.1, Alg. 14) */ \
+    X(DQN_ACTIONS, dqn_actions) /* dqn:actions: int8 network over the action bins (Alg. 13) */      \
     X(HOST, host)           /* host[:SET]: the heuristic a host agent chooses (through the HAL) */ \
     X(HOST_ACTIONS, host_actions) /* host:actions: the action bin a host agent chooses */
 
@@ -83,7 +87,7 @@ typedef struct ctrl {
 const ctrl_ops_t *ctrl_ops_for(robot_controller_t kind);
 
 /* The controller's name as the spec spells it ("fixed", "random", "mab",
- * "q", "q:actions"), or NULL. */
+ * "q", "q:actions", "dqn", "dqn:actions"), or NULL. */
 const char *ctrl_name(robot_controller_t kind);
 
 /* Controller `kind`'s own iteration [ms] (ctrl_ops_t.iteration_ms), 0 for

@@ -36,6 +36,8 @@ typedef struct ctrl_storage {
     size_t values_len;            /* elements of values */
     uint16_t *counts;
     size_t counts_len;            /* elements of counts */
+    uint32_t *model;              /* the DQN controllers' model buffers (controller/dqn_learner.h) */
+    size_t model_words;           /* elements of model */
 } ctrl_storage_t;
 
 /* What a controller is given on every call: the HAL (random source, robot
@@ -122,6 +124,11 @@ typedef struct ctrl_answer {
     ctrl_iteration_t iteration;
     bool updated;               /* a sharing MAB's bandit update: report `update` */
     ctrl_update_t update;
+    /* A DQN controller learnt from the iteration (stretch > 0): report it
+     * as a transition for the host trainer too (proto dqn_transition_t),
+     * with the sequence of the model it acted with (0: none yet). */
+    bool transition;
+    uint32_t model_sequence;
 } ctrl_answer_t;
 
 /* What a controller has done since init, for a console or a test. */

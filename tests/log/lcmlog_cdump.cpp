@@ -89,6 +89,16 @@ void print_mab_update(const proto_msg_t &msg)
                 static_cast<double>(m.reward), m.team, m.members);
 }
 
+void print_dqn_transition(const proto_msg_t &msg)
+{
+    const auto &m = msg.dqn_transition;
+    std::printf("\"time_ms\": %" PRId64 ", \"robot_id\": %d, \"iteration\": %" PRId32 ", \"state\": %d, "
+                "\"choice\": %d, \"actions\": %d, \"reward\": %.9g, \"next_state\": %d, \"stretch\": %d, "
+                "\"model_sequence\": %" PRId32,
+                m.time_ms, m.robot_id, m.iteration, m.state, m.choice, m.actions, static_cast<double>(m.reward),
+                m.next_state, m.stretch, m.model_sequence);
+}
+
 // Every telemetry type with a channel: its printer.
 struct Printer {
     proto_type_t type;
@@ -99,6 +109,7 @@ constexpr Printer kPrinters[] = {
     {PROTO_TYPE_ROBOT_HEURISTIC, print_heuristic}, {PROTO_TYPE_INTERVAL_REWARD, print_reward},
     {PROTO_TYPE_GROUP_DECISION, print_decision},   {PROTO_TYPE_GROUP_LEAD, print_lead},
     {PROTO_TYPE_Q_ITERATION, print_q_iteration},   {PROTO_TYPE_MAB_UPDATE, print_mab_update},
+    {PROTO_TYPE_DQN_TRANSITION, print_dqn_transition},
 };
 
 const Printer *printer_of_channel(const std::string &channel)

@@ -313,6 +313,15 @@ static int32_t board_host_choice(void *ctx)
     return HAL_HOST_CHOICE_NONE;
 }
 
+/* The board has no host link for model blobs: its model is compiled in. */
+static size_t board_model_receive(void *ctx, uint8_t *buf, size_t cap)
+{
+    (void)ctx;
+    (void)buf;
+    (void)cap;
+    return 0u;
+}
+
 static const hal_ops_t board_ops = {
     .robot_id = board_robot_id,
     .motor_set = board_motor_set,
@@ -332,6 +341,7 @@ static const hal_ops_t board_ops = {
     .random_u32 = board_random_u32,
     .telemetry = board_telemetry,
     .host_choice = board_host_choice,
+    .model_receive = board_model_receive,
 };
 
 /* ---- Board control -------------------------------------------------------- */

@@ -37,6 +37,7 @@ extern "C" {
 
 #define HAL_RADIO_FRAME_MAX 128u    /* bytes in one radio frame, all headers included */
 #define HAL_HOST_CHOICE_NONE (-1)   /* host_choice: nothing chosen */
+#define HAL_MODEL_MESSAGE_MAX 128u  /* bytes in one model-channel message (a model chunk's payload) */
 
 /* Result of HAL calls that can fail. */
 typedef enum hal_status {
@@ -173,6 +174,14 @@ typedef struct hal_ops {
      * changes it. Only the `host` controller reads it; a platform with no
      * such agent returns HAL_HOST_CHOICE_NONE. */
     int32_t (*host_choice)(void *ctx);
+
+    /* Model channel, host to robot (a trainer's model blobs, DESIGN.md's
+     * "model blobs" input): pop the oldest message delivered to this robot,
+     * one LCM-encoded proto model_chunk_t payload of at most
+     * HAL_MODEL_MESSAGE_MAX bytes, into buf (capacity cap); returns its
+     * length, 0 if none is waiting. A message longer than cap is dropped
+     * and counted, never truncated. A platform with no host link returns 0. */
+    size_t (*model_receive)(void *ctx, uint8_t *buf, size_t cap);
 } hal_ops_t;
 
 /* A bound HAL instance. */
@@ -224,6 +233,11 @@ static inline void hal_telemetry(const hal_t *h, uint8_t type_id, const uint8_t 
     h->ops->telemetry(h->ctx, type_id, payload, len);
 }
 static inline int32_t hal_host_choice(const hal_t *h) { return h->ops->host_choice(h->ctx); }
+
+static inline size_t hal_model_receive(const hal_t *h, uint8_t *buf, size_t cap)
+{
+    return h->ops->model_receive(h->ctx, buf, cap);
+}
 
 /* Bearing [rad] of IR sensor i, CCW from straight ahead. */
 static inline float hal_ir_bearing_rad(unsigned i) { return (float)i * HAL_IR_SPACING_RAD; }
