@@ -7,7 +7,9 @@ find_package(CLI11 CONFIG REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
 add_library(swarmhh_sim STATIC
+  physics/physics_world.cpp
   physics/box2d_world.cpp
+  physics/ode_world.cpp
   env/scenario.cpp
   env/scenario_file.cpp
   env/layout.cpp
@@ -24,7 +26,7 @@ add_library(swarmhh_sim STATIC
 )
 target_include_directories(swarmhh_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/hal/sim)
 target_link_libraries(swarmhh_sim
-  PUBLIC swarmhh_firmware swarmhh_proto box2d::box2d PkgConfig::TOMLPP nlohmann_json::nlohmann_json
+  PUBLIC swarmhh_firmware swarmhh_proto box2d::box2d PkgConfig::ODE PkgConfig::TOMLPP nlohmann_json::nlohmann_json
          PkgConfig::CAIRO PkgConfig::LCM
   PRIVATE swarmhh_warnings)
 

@@ -300,7 +300,10 @@ int run(int argc, char **argv)
         ->check(kUnsigned)
         ->check(kPositive);
     app.add_option("--radio-range", cfg.radio.range_m, "Radio: range [m]")->check(kNonNegative);
-    app.add_option("--physics", cfg.physics, "Physics backend: box2d");
+    app.add_option("--physics", cfg.physics,
+                   "Physics backend: box2d (top-down, falls by rule) or ode (3-D, gravity: falls by height); "
+                   "docs/physics.md")
+        ->default_str("box2d, or the scenario file's");
     app.add_option("--interval", cfg.interval_s,
                    "Metrics and reward interval T [s]: a learner's iteration (Table 4.2: 40 s; q and q:actions: "
                    "1 s, §5.5.1)")
@@ -342,6 +345,7 @@ int run(int argc, char **argv)
     } catch (const ScenarioError &e) {
         return fail_usage(e.what());
     }
+    if (app.count("--physics") == 0 && !cfg.scenario.physics.empty()) cfg.physics = cfg.scenario.physics;
     if (app.count("--width") > 0) cfg.scenario.width_m = o.width_m;
     if (app.count("--height") > 0) cfg.scenario.height_m = o.height_m;
     if (!o.dirt.empty()) cfg.scenario.dirt = o.dirt == "patchy" ? DirtPattern::kPatchy : DirtPattern::kUniform;

@@ -39,6 +39,9 @@ struct Scenario {
     float start_x_m = -1.0f;              // < 0: centre of the first surface
     float start_y_m = -1.0f;              // < 0: arena centre
     float start_radius_m = 1.2f;
+    // The physics backend this scenario asks for ("box2d" or "ode"); empty:
+    // the run's (--physics, default box2d). A command-line --physics wins.
+    std::string physics;
 };
 
 // A scenario problem: where (file, field) and what.

@@ -71,6 +71,8 @@ std::map<std::string, Field> field_table()
                                                         ? GapOrientation::kHorizontal
                                                         : GapOrientation::kVertical;
                             }, {"vertical", "horizontal"}};
+    t["physics"] = {Field::kEnum, [](Scenario &s, const Value &v) { s.physics = std::get<std::string>(v); },
+                    {"box2d", "ode"}};
     t["dirt"] = {Field::kEnum, [](Scenario &s, const Value &v) {
                      s.dirt = std::get<std::string>(v) == "patchy" ? DirtPattern::kPatchy : DirtPattern::kUniform;
                  }, {"uniform", "patchy"}};

@@ -32,6 +32,7 @@ Json scenario_json(const Scenario &s)
     j["start_x_m"] = json_float(s.start_x_m);
     j["start_y_m"] = json_float(s.start_y_m);
     j["start_radius_m"] = json_float(s.start_radius_m);
+    if (!s.physics.empty()) j["physics"] = s.physics;  // only when the file names one
     return j;
 }
 
@@ -72,6 +73,21 @@ Json config_json(const SimConfig &c)
     j["physics"] = Json{{"backend", c.physics},
                         {"velocity_iterations", c.physics_params.velocity_iterations},
                         {"position_iterations", c.physics_params.position_iterations}};
+    if (c.physics == "ode") {  // only then: Box2D runs' metrics.json stay as they were
+        const PhysicsParams::Ode &o = c.physics_params.ode;
+        j["physics"]["ode"] = Json{{"gravity_mps2", json_double(o.gravity_mps2)},
+                                   {"erp", json_double(o.erp)},
+                                   {"cfm", json_double(o.cfm)},
+                                   {"contact_erp", json_double(o.contact_erp)},
+                                   {"contact_cfm", json_double(o.contact_cfm)},
+                                   {"mu_robot", json_double(o.mu_robot)},
+                                   {"mu_ground", json_double(o.mu_ground)},
+                                   {"stepper", o.quickstep_iterations > 0 ? "quickstep" : "step"},
+                                   {"quickstep_iterations", o.quickstep_iterations},
+                                   {"fall_depth_m", json_double(o.fall_depth_m)},
+                                   {"body_height_m", json_float(c.body.height_m)},
+                                   {"body_mass_kg", json_float(c.body.mass_kg)}};
+    }
     j["noise"] = Json{{"enabled", c.noise.enabled},
                       {"ir_sigma", json_float(c.noise.ir_sigma)},
                       {"dirt_sigma", json_float(c.noise.dirt_sigma)},

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "physics/physics_world.hpp"
+#include "physics/box2d_world.hpp"
 
 namespace swarmhh::sim {
 namespace {
@@ -224,11 +224,6 @@ private:
 
 }  // namespace
 
-std::unique_ptr<PhysicsWorld> make_physics_world(const std::string &backend,
-                                                 const PhysicsParams &params)
-{
-    if (backend == "box2d") return std::make_unique<Box2dWorld>(params);
-    throw std::invalid_argument("unknown physics backend '" + backend + "' (have: box2d)");
-}
+std::unique_ptr<PhysicsWorld> make_box2d_world(const PhysicsParams &params) { return std::make_unique<Box2dWorld>(params); }
 
 }  // namespace swarmhh::sim

@@ -52,6 +52,7 @@ std::vector<std::string> sim_config_problems(const SimConfig &c)
     if (!(c.seconds > 0.0) || c.seconds > 1.0e8) p.push_back("seconds: must be in (0, 1e8]");
     if (c.control_hz < 1 || c.control_hz > 1000 || 1000000 % c.control_hz != 0)
         p.push_back("control_hz: must divide 1e6 and be in [1, 1000]");
+    if (!is_physics_backend(c.physics)) p.push_back("physics: unknown backend '" + c.physics + "' (have: box2d, ode)");
     if (c.physics_substeps < 1 || c.physics_substeps > 100) p.push_back("physics_substeps: must be in [1, 100]");
     if (!(c.interval_s >= 0.0)) p.push_back("interval_s: must be > 0 (or 0: the controller's)");
     if (c.radio.loss_prob < 0.0f || c.radio.loss_prob > 1.0f) p.push_back("radio loss: must be in [0, 1]");

@@ -102,6 +102,7 @@ private:
     void refresh_poses();
     void rebuild_index();
     void check_falls();
+    void fall(SimRobot &r);
     void release_grips_on(SimRobot &r);
     void move_obstacles();
     // The interval metrics: close the interval now; hand its row (rewards

@@ -8,6 +8,30 @@
 #include "sim/simulation.hpp"
 
 namespace swarmhh::sim {
+namespace {
+
+// The layout's surfaces as rectangles: the arena cut by the gap strips.
+std::vector<SurfaceRect> surface_rects(const Layout &l)
+{
+    const bool vertical = l.gap_orientation == GapOrientation::kVertical;
+    const float extent = vertical ? l.width_m : l.height_m;
+    std::vector<SurfaceRect> out;
+    float lo = 0.0f;
+    auto add = [&](float a, float b) {
+        if (b <= a) return;
+        out.push_back(vertical ? SurfaceRect{a, 0.0f, b, l.height_m} : SurfaceRect{0.0f, a, l.width_m, b});
+    };
+    std::vector<GapStrip> gaps = l.gaps;
+    std::sort(gaps.begin(), gaps.end(), [](const GapStrip &x, const GapStrip &y) { return x.lo < y.lo; });
+    for (const GapStrip &g : gaps) {
+        add(lo, g.lo);
+        lo = std::max(lo, g.hi);
+    }
+    add(lo, extent);
+    return out;
+}
+
+}  // namespace
 
 void Simulation::build_world(EnvType type, bool first)
 {
@@ -31,8 +55,11 @@ void Simulation::build_world(EnvType type, bool first)
     layout_.obstacles = place_obstacles(layout_, n_obstacles, cfg_.body.radius_m, robot_points, layout_rng_);
     dirt_ = DirtField(layout_, s.dirt_cell_m, s.dirt, s.patches, s.patch_radius_m, layout_rng_);
 
-    world_ = make_physics_world(cfg_.physics, cfg_.physics_params);
+    PhysicsParams params = cfg_.physics_params;
+    params.seed = cfg_.seed;
+    world_ = make_physics_world(cfg_.physics, params);
     world_->set_arena(layout_.width_m, layout_.height_m);
+    world_->set_surfaces(surface_rects(layout_));
     obstacle_bodies_.clear();
     for (const Vec2 &o : layout_.obstacles) obstacle_bodies_.push_back(world_->add_obstacle(o, layout_.obstacle_radius_m));
     for (size_t i = 0; i < robots_.size(); ++i) {
@@ -135,6 +162,13 @@ void Simulation::remove_robot(int i)
 
 void Simulation::check_falls()
 {
+    if (world_->models_falls()) {  // gravity decides (ODE): a body that dropped into a gap
+        for (auto &r : robots_) {
+            if (r->alive_ && world_->fallen(r->body_)) fall(*r);
+        }
+        return;
+    }
+    // The rule (Box2D, top-down): centre over a gap and no organism member on a surface.
     for (auto &r : robots_) {
         if (!r->alive_ || !layout_.over_gap(r->pose().p)) continue;
         bool held = false;
@@ -145,14 +179,19 @@ void Simulation::check_falls()
             }
         }
         if (held) continue;
-        // Falls: out of the run. Partners' grippers let go of it.
-        release_grips_on(*r);
-        r->alive_ = false;
-        r->fallen_ = true;
-        r->fell_at_s_ = time_s();
-        world_->remove_body(r->body_);
-        falls_++;
+        fall(*r);
     }
+}
+
+void Simulation::fall(SimRobot &r)
+{
+    // Out of the run. Partners' grippers let go of it.
+    release_grips_on(r);
+    r.alive_ = false;
+    r.fallen_ = true;
+    r.fell_at_s_ = time_s();
+    world_->remove_body(r.body_);
+    falls_++;
 }
 
 void Simulation::move_obstacles()

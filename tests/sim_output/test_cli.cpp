@@ -165,7 +165,7 @@ static void test_an_invalid_configuration_is_explained_and_exits_2(void **)
     expect_usage_error({"--fail", "0@10"}, "--fail");
     expect_usage_error({"--fail", "6@10"}, "failures: robot 6");
     expect_usage_error({"--fail", "2@x"}, "--fail");
-    expect_usage_error({"--physics", "ode"}, "ode");
+    expect_usage_error({"--physics", "bullet"}, "physics: unknown backend 'bullet' (have: box2d, ode)");
     expect_usage_error({"--scenario", "gaps", "--width", "3"}, "gaps");  // four gaps cannot fit in 3 m
 }
 
