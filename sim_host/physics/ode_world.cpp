@@ -6,18 +6,29 @@
 //   pillars static cylinders standing on the surfaces.
 // - A robot is one rigid body: an upright cylinder of the robot's radius and
 //   RobotBodyDef::height_m, its mass uniform (so its centre of mass is half
-//   way up). It stands on its whole base: it tips over an edge once its
+//   way up). It stands on its flat base, a disc: the engine's collider is
+//   not used for the base; each step the base gets a contact (normal up,
+//   no friction) at each of kRimPoints points of its rim that is over a
+//   surface and at or below the surface plane, and at each point where a
+//   surface's edge crosses the rim, so its support is the part of the disc
+//   over a surface, out to the edge exactly. It tips over an edge once its
 //   centre of mass is past it, so a lone robot falls when its centre passes
-//   a gap's edge, as the Box2D rule says, but by gravity.
+//   a gap's edge, as the Box2D rule says, but by gravity. The collision
+//   cylinder above the base (robots, pillars, walls, and the surfaces for a
+//   robot tipping into a gap) starts kBaseClearance_m up, so a member of a
+//   line held a millimetre low over a gap rides up onto the far surface
+//   instead of catching on its side (measured with a plain cylinder: a line
+//   of four stuck at a gap's far edge; with discrete feet instead of the
+//   disc: a lone robot driving along an edge tipped in).
 // - The wheels are driven as in Box2D (box2d_world.cpp): each step the body
 //   gets the horizontal impulse and the yaw impulse that would bring it to
 //   the commanded twist (v along the heading, no lateral slip, ω), each
 //   limited by the traction the wheels have (RobotBodyDef: 10 N, 1.5 N·m),
 //   then the same rolling resistance as Box2D's damping (2 /s). The wheels
-//   have traction only while the body touches a surface from above (a
-//   contact of the last collision pass whose normal is within ~45° of
-//   vertical), times the simulator's set_traction share; no surface under
-//   the body, no drive and no rolling resistance. Body–surface contacts have
+//   have traction only while the base has a support contact this step,
+//   times the simulator's set_traction share (0 while the centre is over a
+//   gap, as for Box2D); no surface under the base, no drive and no rolling
+//   resistance. Body–surface contacts have
 //   no friction of their own (mu_ground = 0): the drive is the traction
 //   model, as in Box2D, where there is no ground at all.
 // - A fall is decided from height: fallen(id) once the centre of mass is
@@ -47,18 +58,22 @@
 namespace swarmhh::sim {
 namespace {
 
-// Geom categories: robots collide with everything, static geoms only with robots.
+// Geom categories: a robot's cylinder meets robots, walls and pillars; its
+// feet meet only surfaces; static geoms never meet each other.
 constexpr unsigned long kCatSurface = 1ul;
 constexpr unsigned long kCatWall = 2ul;
 constexpr unsigned long kCatPillar = 4ul;
 constexpr unsigned long kCatRobot = 8ul;
 constexpr int kMaxContacts = 8;
+constexpr int kRimPoints = 12;
+constexpr double kBaseClearance_m = 0.02;
+constexpr double kBaseMaxDepth_m = 0.05;  // a rim point deeper under a surface than this is not standing on it
+
 constexpr double kWallThickness_m = 0.5;   // outside the arena, as Box2D's walls
 constexpr double kWallHeight_m = 4.0;      // centred on the surface plane: also bounds a falling robot
 constexpr double kSurfaceThickness_m = 1.0;
 constexpr double kPillarHeight_m = 1.0;
 constexpr double kRollingDamping_per_s = 2.0;  // Box2D backend's linear and angular damping
-constexpr double kSupportNormalZ = 0.7;        // a contact this close to vertical holds the body up
 constexpr double kContactSurfaceLayer_m = 0.001;
 constexpr double kMaxCorrectingVel_mps = 1.0;  // contacts push out of overlap no faster than this
 
@@ -72,6 +87,8 @@ void init_ode_once()
 struct Robot {
     dBodyID body = nullptr;
     dGeomID geom = nullptr;
+    double radius_m = 0.0;
+    double half_height_m = 0.0;
     double mass_kg = 0.0;
     double izz = 0.0;
     double v_mps = 0.0;
@@ -79,7 +96,7 @@ struct Robot {
     double max_force_n = 0.0;
     double max_torque_nm = 0.0;
     double traction = 1.0;
-    bool supported = false;  // touched a surface from above in the last collision pass
+    bool supported = false;  // the base had a support contact this step
 };
 
 class OdeWorld final : public PhysicsWorld {
@@ -127,6 +144,7 @@ public:
     {
         for (dGeomID g : surfaces_) dGeomDestroy(g);
         surfaces_.clear();
+        surface_rects_ = surfaces;
         for (const SurfaceRect &s : surfaces) {
             const double lx = s.x1 - s.x0, ly = s.y1 - s.y0;
             if (!(lx > 0.0) || !(ly > 0.0)) continue;
@@ -161,10 +179,13 @@ public:
         dRFromAxisAndAngle(rot, 0.0, 0.0, 1.0, rd.pose.heading_rad);
         dBodySetRotation(r.body, rot);
         dBodySetAutoDisableFlag(r.body, 0);
-        r.geom = dCreateCylinder(space_, rd.radius_m, rd.height_m);
+        r.geom = dCreateCylinder(space_, rd.radius_m, rd.height_m - kBaseClearance_m);
         dGeomSetBody(r.geom, r.body);
+        dGeomSetOffsetPosition(r.geom, 0.0, 0.0, kBaseClearance_m / 2.0);
         dGeomSetCategoryBits(r.geom, kCatRobot);
         dGeomSetCollideBits(r.geom, kCatSurface | kCatWall | kCatPillar | kCatRobot);
+        r.radius_m = rd.radius_m;
+        r.half_height_m = rd.height_m / 2.0;
         r.mass_kg = m.mass;
         r.izz = m.I[10];  // about the body's own axis, vertical while it stands
         r.max_force_n = rd.max_traction_n;
@@ -236,10 +257,11 @@ public:
     {
         const double dt = dt_s;
         dRandSetSeed(rand_state_);
-        for (Robot &r : robots_) r.supported = false;
         dSpaceCollide(space_, this, &OdeWorld::near_callback);
         for (Robot &r : robots_) {
-            if (r.body != nullptr) apply_drive(r, dt);
+            if (r.body == nullptr) continue;
+            r.supported = base_contacts(r);
+            apply_drive(r, dt);
         }
         if (params_.ode.quickstep_iterations > 0) dWorldQuickStep(world_, dt);
         else dWorldStep(world_, dt);
@@ -257,6 +279,12 @@ public:
         return r.body != nullptr && dBodyGetPosition(r.body)[2] < -params_.ode.fall_depth_m;
     }
 
+    float height_m(BodyId id) const override
+    {
+        const Robot &r = robots_.at(id);
+        return r.body != nullptr ? static_cast<float>(dBodyGetPosition(r.body)[2]) : 0.0f;
+    }
+
 private:
     static void near_callback(void *data, dGeomID a, dGeomID b) { static_cast<OdeWorld *>(data)->collide_pair(a, b); }
 
@@ -268,23 +296,85 @@ private:
         dContact c[kMaxContacts];
         const int n = dCollide(a, b, kMaxContacts, &c[0].geom, sizeof(dContact));
         if (n <= 0) return;
+        // A surface met by the cylinder (a robot tipping into a gap) is as
+        // slippery as the base's support.
         const bool ground = ((dGeomGetCategoryBits(a) | dGeomGetCategoryBits(b)) & kCatSurface) != 0;
-        bool holds_up = false;
         for (int i = 0; i < n; ++i) {
-            c[i].surface.mode = dContactSoftERP | dContactSoftCFM;
-            c[i].surface.mu = ground ? params_.ode.mu_ground : params_.ode.mu_robot;
-            if (c[i].surface.mu > 0.0) c[i].surface.mode |= dContactApprox1;
-            c[i].surface.soft_erp = params_.ode.contact_erp;
-            c[i].surface.soft_cfm = params_.ode.contact_cfm;
-            c[i].surface.bounce = 0.0;
+            set_surface_params(c[i], ground ? params_.ode.mu_ground : params_.ode.mu_robot);
             dJointID j = dJointCreateContact(world_, contacts_, &c[i]);
             dJointAttach(j, ba, bb);
-            holds_up = holds_up || std::fabs(c[i].geom.normal[2]) > kSupportNormalZ;
         }
-        if (ground && holds_up) {
-            dGeomID rg = ba != nullptr ? a : b;
-            robots_[static_cast<size_t>(reinterpret_cast<uintptr_t>(dGeomGetData(rg)))].supported = true;
+    }
+
+    void set_surface_params(dContact &c, double mu) const
+    {
+        c.surface.mode = dContactSoftERP | dContactSoftCFM;
+        c.surface.mu = mu;
+        if (mu > 0.0) c.surface.mode |= dContactApprox1;
+        c.surface.soft_erp = params_.ode.contact_erp;
+        c.surface.soft_cfm = params_.ode.contact_cfm;
+        c.surface.bounce = 0.0;
+    }
+
+    bool on_surface(double x, double y) const
+    {
+        constexpr double eps = 1e-9;  // a point on an edge stands on it
+        for (const SurfaceRect &s : surface_rects_) {
+            if (x >= s.x0 - eps && x <= s.x1 + eps && y >= s.y0 - eps && y <= s.y1 + eps) return true;
         }
+        return false;
+    }
+
+    // The base's support contacts (see the file's head); true if any.
+    bool base_contacts(const Robot &r)
+    {
+        const dReal *p = dBodyGetPosition(r.body);
+        const dReal *R = dBodyGetRotation(r.body);  // row-major 3×4
+        const double bz = -r.half_height_m;
+        // World coordinate `row` of the rim point at body angle th.
+        auto rim = [&](int row, double th) {
+            return p[row] + r.radius_m * (R[4 * row] * std::cos(th) + R[4 * row + 1] * std::sin(th)) + R[4 * row + 2] * bz;
+        };
+        double angles[kRimPoints + 64];
+        int n = 0;
+        for (int k = 0; k < kRimPoints; ++k) angles[n++] = 2.0 * M_PI * k / kRimPoints;
+        // Where an edge line (world x = e, or y = e) crosses the rim:
+        // A cos th + B sin th = C.
+        auto crossings = [&](int row, double e) {
+            const double A = r.radius_m * R[4 * row], B = r.radius_m * R[4 * row + 1];
+            const double C = e - p[row] - R[4 * row + 2] * bz;
+            const double AB = std::hypot(A, B);
+            if (AB < 1e-12 || std::fabs(C) > AB || n + 2 > kRimPoints + 64) return;
+            const double phi = std::atan2(B, A), d = std::acos(C / AB);
+            angles[n++] = phi + d;
+            angles[n++] = phi - d;
+        };
+        for (const SurfaceRect &s : surface_rects_) {
+            if (p[0] + r.radius_m < s.x0 || p[0] - r.radius_m > s.x1 || p[1] + r.radius_m < s.y0 ||
+                p[1] - r.radius_m > s.y1)
+                continue;
+            crossings(0, s.x0);
+            crossings(0, s.x1);
+            crossings(1, s.y0);
+            crossings(1, s.y1);
+        }
+        bool any = false;
+        for (int k = 0; k < n; ++k) {
+            const double x = rim(0, angles[k]), y = rim(1, angles[k]), z = rim(2, angles[k]);
+            if (z > 0.0 || z < -kBaseMaxDepth_m || !on_surface(x, y)) continue;
+            dContact c{};
+            c.geom.pos[0] = x;
+            c.geom.pos[1] = y;
+            c.geom.pos[2] = z;
+            c.geom.normal[2] = 1.0;
+            c.geom.depth = -z;
+            c.geom.g1 = r.geom;
+            set_surface_params(c, params_.ode.mu_ground);
+            dJointID j = dJointCreateContact(world_, contacts_, &c);
+            dJointAttach(j, r.body, nullptr);
+            any = true;
+        }
+        return any;
     }
 
     // As Box2dWorld::apply_traction, in the surface plane, as a force over
@@ -348,6 +438,7 @@ private:
     dJointGroupID contacts_ = nullptr;
     unsigned long rand_state_ = 0;
     std::vector<dGeomID> walls_, surfaces_, pillars_;
+    std::vector<SurfaceRect> surface_rects_;
     std::vector<Robot> robots_;
     std::vector<dJointID> joints_;
 };

@@ -56,7 +56,7 @@ struct PhysicsParams {
         double contact_cfm = 1e-4;        // contacts a little soft: 60 Hz with 5 kg bodies
         double mu_robot = 0.3;            // robot–robot, robot–pillar, robot–wall (as Box2D's fixtures)
         double mu_ground = 0.0;           // robot–surface: the wheel drive is the traction model
-        int quickstep_iterations = 0;     // 0: dWorldStep (direct); > 0: dWorldQuickStep with that many
+        int quickstep_iterations = 20;    // 0: dWorldStep (direct); > 0: dWorldQuickStep with that many
         double fall_depth_m = 0.3;        // fallen once the centre of mass is this far below the surface plane
     } ode;
     // The run's seed: a backend with its own random source (ODE's solver
@@ -105,6 +105,9 @@ public:
     // (centre over a gap and no organism member on a surface) does.
     virtual bool models_falls() const { return false; }
     virtual bool fallen(BodyId /*id*/) const { return false; }
+    // The body's centre of mass above the surface plane [m] (< 0: below it,
+    // in a gap); 0 for a top-down backend.
+    virtual float height_m(BodyId /*id*/) const { return 0.0f; }
 };
 
 // The backends this build has: "box2d", "ode". Throws std::invalid_argument

@@ -1,13 +1,26 @@
 # Software-in-the-loop tests: the real firmware on the simulator.
 set(SIL_TMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${SIL_TMP_DIR})
-foreach(name sensors falling cleaning radio world determinism scenario_files behaviours flocking mab bridging sweeping reward wide_gaps q q_actions)
+set(SIL_TESTS sensors falling statics cleaning radio world determinism scenario_files behaviours flocking mab bridging sweeping reward wide_gaps q q_actions)
+foreach(name ${SIL_TESTS})
   add_executable(test_sil_${name} test_${name}.cpp)
   target_link_libraries(test_sil_${name} PRIVATE swarmhh_sim swarmhh::cmocka swarmhh_warnings)
   target_compile_definitions(test_sil_${name} PRIVATE SIL_TMP_DIR="${SIL_TMP_DIR}")
   add_test(NAME test_sil_${name} COMMAND test_sil_${name})
-  set_tests_properties(test_sil_${name} PROPERTIES LABELS "sil" TIMEOUT 1500)
+  set_tests_properties(test_sil_${name} PROPERTIES LABELS "sil;sil-box2d" TIMEOUT 1500
+    ENVIRONMENT "SWARMHH_SIL_PHYSICS=box2d")
 endforeach()
+# The same tests, the same assertions, on the ODE backend (label sil-ode;
+# docs/physics.md): only in the optimised build, to keep CI time modest (the
+# ASan tree runs the Box2D ones).
+set(SIL_ODE_TESTS ${SIL_TESTS})
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  foreach(name ${SIL_ODE_TESTS})
+    add_test(NAME test_sil_${name}_ode COMMAND test_sil_${name})
+    set_tests_properties(test_sil_${name}_ode PROPERTIES LABELS "sil;sil-ode" TIMEOUT 1500
+      ENVIRONMENT "SWARMHH_SIL_PHYSICS=ode")
+  endforeach()
+endif()
 # Scenario files the tests load (tests/sil/scenarios).
 target_compile_definitions(test_sil_wide_gaps PRIVATE SIL_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 # Usage follows what the heuristics pay (tests/sil/mab_usage_check.py): 39

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 #include <cstddef>
+#include <cstdio>
+#include <cstdlib>
 #include <setjmp.h>
 extern "C" {
 #include <cmocka.h>  // its own extern "C" guard covers Windows only
@@ -19,10 +21,38 @@ namespace sil {
 
 using namespace swarmhh::sim;
 
+// The physics backend the SIL tests run on: SWARMHH_SIL_PHYSICS (ctest
+// sets it: label sil-box2d runs each test on "box2d", sil-ode on "ode"),
+// box2d when unset.
+inline std::string backend()
+{
+    const char *b = std::getenv("SWARMHH_SIL_PHYSICS");
+    return b != nullptr && *b != '\0' ? std::string(b) : std::string("box2d");
+}
+
+inline bool on_ode() { return backend() == "ode"; }
+
+// The firmware decides which gaps a line may cross from the Box2D fall
+// rule (bridging.h, "Gaps a line can span": (n − 1) · d_dock). On ODE a
+// rigid line tips as soon as its centre of mass passes the near edge, which
+// for a pair on a 0.67 m gap, or a short line probing a wide one, comes
+// before the far surface or the refusal (docs/physics.md, "Statics of a
+// line over a gap"). A test whose claim rests on that rule is skipped on
+// ODE, saying so, until the firmware's span follows the statics; call it
+// first in the test (cmocka's skip() leaves by longjmp).
+inline bool rests_on_the_span_rule()
+{
+    if (!on_ode()) return false;
+    std::printf("skipped on ode: rests on the firmware's span rule, which assumes the Box2D fall rule "
+                "(docs/physics.md, statics of a line over a gap)\n");
+    return true;
+}
+
 // Exact sensors, so a test's expectations are not blurred by noise.
 inline SimConfig quiet_config(const std::string &preset, int robots, double seconds, uint64_t seed = 1)
 {
     SimConfig c;
+    c.physics = backend();
     c.scenario = scenario_preset(preset);
     c.robots = robots;
     c.seconds = seconds;

@@ -139,6 +139,10 @@ static void test_bridging_h_line_crosses_gaps_and_none_falls(void **)
 // 180 s, a robot on the fifth surface within 600 s, nobody falls.
 static void test_bridging_h_on_the_gaps_preset_crosses_to_the_far_surface(void **)
 {
+    if (rests_on_the_span_rule()) {
+        skip();
+        return;
+    }
     for (uint64_t seed = 1; seed <= 3; ++seed) {
         SimConfig c = noisy_config("gaps", 5, 600.0, seed);
         c.controller = "fixed:bridging_h";

@@ -34,6 +34,7 @@ Trace run(const char *preset, uint64_t seed, double seconds)
 {
     SimConfig c;
     c.scenario = scenario_preset(preset);
+    c.physics = backend();
     c.robots = 5;
     c.seed = seed;
     c.seconds = seconds;  // noise on: it must be seeded too

@@ -16,8 +16,12 @@ static void test_lone_robot_with_gap_avoidance_off_falls_into_the_gap(void **)
     assert_int_equal(s.falls(), 1);
     assert_true(s.robot(0).fallen());
     assert_false(s.robot(0).alive());
-    // It fell as its centre passed the gap's edge, about 1.1 s after starting.
-    assert_true(s.robot(0).fell_at_s() > 1.0 && s.robot(0).fell_at_s() < 2.0);
+    // It fell as its centre passed the gap's edge, about 1.1 s after
+    // starting. On ODE the fall is counted later: the body first tips over
+    // the edge, then drops PhysicsParams::ode.fall_depth_m (0.3 m) into the
+    // gap (measured: 2.05 s), so its bound is 1 s longer.
+    const double latest_s = on_ode() ? 3.0 : 2.0;
+    assert_true(s.robot(0).fell_at_s() > 1.0 && s.robot(0).fell_at_s() < latest_s);
 }
 
 static void test_lone_explorer_with_gap_avoidance_never_falls_in_an_hour(void **)
@@ -47,7 +51,15 @@ static void test_a_lone_robot_never_crosses_a_gap(void **)
     assert_int_equal(s.falls(), 1);
 }
 
-static void test_two_connected_robots_cross_a_gap_and_neither_falls(void **)
+// A docked pair driven over the first gap (0.67 m). Box2D's rule lets it
+// cross: one centre is always over a surface. On ODE the pair is one rigid
+// body standing on the gap's near edge: once its centre of mass (0.36 m
+// ahead of the rear robot's centre) is past that edge, and before the front
+// robot's base reaches the far surface, nothing holds it up and it tips; the
+// front robot drops into the gap by gravity (docs/physics.md: statics of a
+// line over a gap — a pair cannot span 0.67 m, a line of three can). Same
+// run, each backend's physics: the assertions differ for that reason.
+static void test_two_connected_robots_cross_a_gap_by_rule_and_tip_into_it_by_gravity(void **)
 {
     SimConfig c = narrow_gaps_config(2, 20.0);
     c.controller = "none";
@@ -68,21 +80,64 @@ static void test_two_connected_robots_cross_a_gap_and_neither_falls(void **)
     s.set_script(1, [&](const hal_t *hal, uint64_t) { hal_motor_set(hal, go ? w : 0.0f, go ? w : 0.0f); });
     bool both_over_gap_once = false;
     bool one_over_gap_held = false;
+    bool gripping_when_fell = false;
     while (s.time_s() < 12.0) {
         s.tick();
-        assert_int_equal(s.falls(), 0);
+        if (!on_ode()) assert_int_equal(s.falls(), 0);
+        if (s.falls() > 0) break;
+        gripping_when_fell = s.robot(0).gripping() == 1;
         const bool g0 = s.layout().over_gap(s.robot(0).pose().p), g1 = s.layout().over_gap(s.robot(1).pose().p);
         both_over_gap_once = both_over_gap_once || (g0 && g1);
         one_over_gap_held = one_over_gap_held || g0 || g1;
     }
     assert_int_equal(connected, HAL_OK);
-    assert_int_equal(s.robot(0).gripping(), 1);
     assert_true(one_over_gap_held);
     assert_false(both_over_gap_once);
+    if (on_ode()) {
+        // The front robot fell by gravity, still gripped, its partner on the near surface.
+        assert_int_equal(s.falls(), 1);
+        assert_true(s.robot(1).fallen());
+        assert_true(gripping_when_fell);
+        assert_false(s.robot(0).fallen());
+        assert_int_equal(s.layout().surface_index(s.robot(0).pose().p), 0);
+        return;
+    }
+    assert_int_equal(s.robot(0).gripping(), 1);
     // Both are now on the second surface.
     assert_int_equal(s.layout().surface_index(s.robot(0).pose().p), 1);
     assert_int_equal(s.layout().surface_index(s.robot(1).pose().p), 1);
     assert_true(s.robot(0).pose().p.x > kGapHi);
+}
+
+// A docked pair driven at a 1.0 m gap, wider than the pair's 0.72 m
+// spacing: it cannot span it, and falls, on Box2D by the rule (both
+// centres over the gap, no member on a surface), on ODE by gravity (it
+// tips off the near edge before both centres are over the gap).
+static void test_a_docked_pair_driven_at_a_gap_it_cannot_span_falls(void **)
+{
+    SimConfig c = narrow_gaps_config(2, 15.0);
+    c.scenario.gaps = 1;
+    c.scenario.gap_width_m = 1.0f;
+    c.controller = "none";
+    Simulation probe(c);  // where the gap is
+    const float lo = probe.layout().gaps.at(0).lo;
+    c.start_poses = {{{lo - 1.5f, 4.0f}, 0.0f}, {{lo - 0.78f, 4.0f}, 0.0f}};
+    Simulation s(c);
+    hal_status_t connected = HAL_ERR_INVALID;
+    const float w = 0.3f / 0.167f;
+    s.set_script(0, [&](const hal_t *hal, uint64_t tick) {
+        if (tick == 0) connected = hal_gripper_connect(hal);
+        hal_motor_set(hal, w, w);
+    });
+    s.set_script(1, constant_wheels(w, w));
+    run_until(s, 15.0);
+    assert_int_equal(connected, HAL_OK);
+    assert_true(s.falls() >= 1);
+    assert_true(s.robot(1).fallen());  // the front one at least
+    // Neither reached the far surface.
+    for (int i = 0; i < 2; ++i) {
+        if (!s.robot(i).fallen()) assert_int_equal(s.layout().surface_index(s.robot(i).pose().p), 0);
+    }
 }
 
 static void test_released_robot_over_the_gap_falls(void **)
@@ -130,7 +185,8 @@ int main()
         cmocka_unit_test(test_lone_robot_with_gap_avoidance_off_falls_into_the_gap),
         cmocka_unit_test(test_lone_explorer_with_gap_avoidance_never_falls_in_an_hour),
         cmocka_unit_test(test_a_lone_robot_never_crosses_a_gap),
-        cmocka_unit_test(test_two_connected_robots_cross_a_gap_and_neither_falls),
+        cmocka_unit_test(test_two_connected_robots_cross_a_gap_by_rule_and_tip_into_it_by_gravity),
+        cmocka_unit_test(test_a_docked_pair_driven_at_a_gap_it_cannot_span_falls),
         cmocka_unit_test(test_released_robot_over_the_gap_falls),
         cmocka_unit_test(test_connect_fails_without_an_aligned_neighbour),
     };

@@ -150,6 +150,10 @@ static void test_the_swarm_keeps_deciding_when_a_robot_fails(void **)
 // campaigns in docs/ch4 measure how often that happens.)
 static void test_an_mab_swarm_on_gaps_bridges_to_a_second_surface(void **)
 {
+    if (rests_on_the_span_rule()) {
+        skip();
+        return;
+    }
     for (const char *decide : {"vote"}) {
         for (uint64_t seed = 1; seed <= 3; ++seed) {
             SimConfig c = quiet_config("gaps", 5, 2000.0, seed);

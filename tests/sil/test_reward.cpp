@@ -54,6 +54,7 @@ Scores measure(const std::string &reward_token)
         for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
             SimConfig c;
             c.scenario = scenario_preset("obstacles");
+            c.physics = backend();
             c.robots = 5;
             c.seconds = kSeconds;
             c.seed = seed;

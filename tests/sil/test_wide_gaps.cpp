@@ -29,6 +29,7 @@ Outcome run(const std::string &file, const std::string &controller, double secon
 {
     SimConfig c;
     c.scenario = scenario_from_file(std::string(SIL_SCENARIO_DIR) + "/" + file);
+    c.physics = backend();
     c.robots = 5;
     c.seconds = seconds;
     c.seed = seed;
@@ -66,6 +67,10 @@ const char *const kHorizontal = "wide_gaps_0_9_horizontal.toml";  // strips alon
 // turn back, longer lines cross it, and no robot falls.
 static void test_bridging_lines_meeting_0_9_m_gaps_lose_no_robot(void **)
 {
+    if (rests_on_the_span_rule()) {
+        skip();
+        return;
+    }
     int refused = 0, crossed = 0;
     for (uint64_t seed = 1; seed <= 3; ++seed) {
         const Outcome h = run(kVertical, "fixed:bridging_h", 600.0, seed);
@@ -101,6 +106,10 @@ static void test_other_self_assembling_runs_on_0_9_m_gaps_lose_no_robot(void **)
 // time, and its count drifted under the truth (line.c, track_gaps).
 static void test_lines_shorter_than_a_2_5_m_gap_turn_back_from_it(void **)
 {
+    if (rests_on_the_span_rule()) {
+        skip();
+        return;
+    }
     for (uint64_t seed = 1; seed <= 3; ++seed) {
         assert_int_equal(run("wide_gaps_2_5.toml", "fixed:bridging_h", 1000.0, seed).falls, 0);
     }
@@ -110,6 +119,10 @@ static void test_lines_shorter_than_a_2_5_m_gap_turn_back_from_it(void **)
 // lost 2–4 robots each before the rule.
 static void test_mab_swarms_on_0_9_m_gaps_lose_no_robot(void **)
 {
+    if (rests_on_the_span_rule()) {
+        skip();
+        return;
+    }
     assert_int_equal(run(kVertical, "mab", 2000.0, 1).falls, 0);
     assert_int_equal(run(kVertical, "mab", 2000.0, 3).falls, 0);
     assert_int_equal(run(kHorizontal, "mab", 2000.0, 4).falls, 0);
