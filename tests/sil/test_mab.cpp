@@ -13,7 +13,7 @@ namespace {
 // Collects the firmware's group_decision_t telemetry.
 struct DecisionLog final : RunObserver {
     std::vector<swarmhh_telemetry_group_decision_t> led;  // ROLE_LED only
-    int adopted = 0, alone = 0;
+    int adopted = 0, alone = 0, forced = 0;
     void on_telemetry(const Simulation &, int robot, uint8_t type_id, const uint8_t *payload, size_t len) override
     {
         if (robot < 0 || type_id != PROTO_TYPE_GROUP_DECISION) return;
@@ -22,6 +22,7 @@ struct DecisionLog final : RunObserver {
         if (m.group_decision.role == SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_LED) led.push_back(m.group_decision);
         if (m.group_decision.role == SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_ADOPTED) adopted++;
         if (m.group_decision.role == SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_ALONE) alone++;
+        if (m.group_decision.role == SWARMHH_TELEMETRY_GROUP_DECISION_T_ROLE_FORCED) forced++;
     }
 };
 
@@ -33,6 +34,7 @@ struct Agreement {
     int agreed = 0;   // of them, all robots ran one heuristic `settle_s` later
     int longest_split = 0;  // most consecutive decision points split
     std::vector<swarmhh_telemetry_group_decision_t> led;
+    int forced = 0;  // decisions the vote's round cap made (hh_decision.h: HH_RESULT_FORCED)
 };
 
 // Run `intervals` intervals of T = 40 s and look, `settle_s` after each
@@ -62,6 +64,7 @@ Agreement run(const std::string &decide, float loss, int robots, int intervals, 
                                static_cast<double>(loss), static_cast<unsigned long long>(seed), settle_s, k);
     }
     a.led = log.led;
+    a.forced = log.forced;
     return a;
 }
 
@@ -70,14 +73,18 @@ Agreement run(const std::string &decide, float loss, int robots, int intervals, 
 // Without loss every decision must reach every robot: the decision's own
 // timeouts (a 256 ms reply window per round, at most 32 voting rounds) end
 // within ~10 s, so 12 s after each decision point all five robots run the
-// same heuristic, every time. One decision is led per interval.
+// same heuristic, every time. One decision is made per interval: led, or,
+// for a vote whose every round was rejected, forced by the leader at the
+// round cap (hh_decision.h; none on Box2D, seed 1; one of 14 on ODE,
+// whose runs earn other rewards, so other votes).
 static void test_five_robots_agree_after_every_decision(void **)
 {
     for (const char *decide : {"vote", "maxsum", "maxmin"}) {
         const Agreement a = run(decide, 0.0f, 5, 15, 12.0, 1);
-        std::printf("%s: agreed %d of %d, %zu led decisions\n", decide, a.agreed, a.checked, a.led.size());
+        std::printf("%s: agreed %d of %d, %zu led decisions, %d forced\n", decide, a.agreed, a.checked, a.led.size(),
+                    a.forced);
         assert_int_equal(a.agreed, a.checked);
-        assert_int_equal(static_cast<int>(a.led.size()), a.checked);
+        assert_int_equal(static_cast<int>(a.led.size()) + a.forced, a.checked);
         for (const auto &d : a.led) {
             assert_true(d.consensus_ms <= 12000);
             // Score exchange is one request and one window (Fig. 4.12): the

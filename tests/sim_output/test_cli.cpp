@@ -439,6 +439,51 @@ static void test_the_same_flags_give_identical_files_and_another_seed_differs(vo
     assert_true(read_file(a + "/metrics.csv") != read_file(c + "/metrics.csv"));
 }
 
+// The physics backend: --physics, or a scenario file's `physics` key
+// (the flag wins); metrics.json records it, and ODE's parameters only on
+// ODE. Two ODE runs in two processes write identical files.
+static void test_the_physics_backend_is_chosen_recorded_and_ode_runs_repeat(void **)
+{
+    ScratchDir scratch;
+    const std::string toml = scratch / "ode_gaps.toml";
+    {
+        std::ofstream f(toml);
+        f << "preset = \"gaps\"\nphysics = \"ode\"\n";
+    }
+    auto backend_of = [](const std::string &dir) {
+        const Json m = Json::parse(read_file(dir + "/metrics.json"));
+        return std::make_pair(m["config"]["physics"]["backend"].get<std::string>(),
+                              m["config"]["physics"].contains("ode"));
+    };
+    const std::vector<std::string> base = {"--seconds", "30", "--robots", "3"};
+    std::vector<std::string> ode_flag = base, from_file = base, flag_wins = base;
+    ode_flag.insert(ode_flag.end(), {"--scenario", "gaps", "--physics", "ode"});
+    from_file.insert(from_file.end(), {"--scenario", toml});
+    flag_wins.insert(flag_wins.end(), {"--scenario", toml, "--physics", "box2d"});
+    const std::string a = scratch / "a", b = scratch / "b", c = scratch / "c", d = scratch / "d", e = scratch / "e";
+    assert_int_equal(run_sim(with_out(ode_flag, a), scratch).status, 0);
+    assert_int_equal(run_sim(with_out(ode_flag, b), scratch).status, 0);
+    assert_int_equal(run_sim(with_out(from_file, c), scratch).status, 0);
+    assert_int_equal(run_sim(with_out(flag_wins, d), scratch).status, 0);
+    std::vector<std::string> plain = base;
+    plain.insert(plain.end(), {"--scenario", "gaps"});
+    assert_int_equal(run_sim(with_out(plain, e), scratch).status, 0);
+    assert_true(backend_of(a) == std::make_pair(std::string("ode"), true));
+    assert_true(backend_of(c) == std::make_pair(std::string("ode"), true));
+    assert_true(backend_of(d) == std::make_pair(std::string("box2d"), false));
+    assert_true(backend_of(e) == std::make_pair(std::string("box2d"), false));  // the default
+    for (const auto &f : list_dir(a))
+        if (read_file(a + "/" + f) != read_file(b + "/" + f)) fail_msg("%s differs between identical ODE runs", f.c_str());
+    assert_true(read_file(a + "/metrics.csv") != read_file(e + "/metrics.csv"));  // another world
+    // A scenario file's unknown backend is named with the choices.
+    const std::string bad = scratch / "bad.toml";
+    {
+        std::ofstream f(bad);
+        f << "preset = \"gaps\"\nphysics = \"bullet\"\n";
+    }
+    expect_usage_error({"--scenario", bad}, "'bullet' is not one of: box2d, ode");
+}
+
 static void test_the_progress_bar_shows_only_on_a_terminal_and_changes_nothing(void **)
 {
     ScratchDir scratch;
@@ -478,6 +523,7 @@ int main(void)
         cmocka_unit_test(test_help_documents_every_flag),
         cmocka_unit_test(test_a_short_run_writes_every_output_and_a_summary),
         cmocka_unit_test(test_the_same_flags_give_identical_files_and_another_seed_differs),
+        cmocka_unit_test(test_the_physics_backend_is_chosen_recorded_and_ode_runs_repeat),
         cmocka_unit_test(test_the_progress_bar_shows_only_on_a_terminal_and_changes_nothing),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
