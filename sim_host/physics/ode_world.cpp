@@ -28,9 +28,9 @@
 //   have traction only while the base has a support contact this step,
 //   times the simulator's set_traction share (0 while the centre is over a
 //   gap, as for Box2D); no surface under the base, no drive and no rolling
-//   resistance. Body–surface contacts have
-//   no friction of their own (mu_ground = 0): the drive is the traction
-//   model, as in Box2D, where there is no ground at all.
+//   resistance. Body–surface contacts have no friction of their own
+//   (mu_ground = 0): the drive is the traction model, as in Box2D, where
+//   there is no ground at all.
 // - A fall is decided from height: fallen(id) once the centre of mass is
 //   PhysicsParams::ode.fall_depth_m below the surface plane.
 // - The gripper is an ODE fixed joint, created holding the pair's current
@@ -39,6 +39,9 @@
 // - Contacts: soft (contact ERP/CFM in PhysicsParams::ode), friction
 //   mu_robot between robots and against walls and pillars (Box2D's fixture
 //   friction), no restitution, at most kMaxContacts per pair.
+// - Stepper: dWorldQuickStep with PhysicsParams::ode.quickstep_iterations
+//   (20; 0 selects dWorldStep, the direct solver: the same statics table in
+//   tests/sil/test_statics.cpp, 3–4× slower).
 // - Determinism: single-threaded; the step is fixed (the simulator's 60 Hz);
 //   ODE's random source (used by dWorldQuickStep to reorder constraints) is
 //   seeded from the run's seed and saved and restored around each step, so
@@ -58,8 +61,9 @@
 namespace swarmhh::sim {
 namespace {
 
-// Geom categories: a robot's cylinder meets robots, walls and pillars; its
-// feet meet only surfaces; static geoms never meet each other.
+// Geom categories: a robot's cylinder meets robots, walls, pillars and
+// surfaces (its base's support is not a geom: base_contacts); static geoms
+// never meet each other.
 constexpr unsigned long kCatSurface = 1ul;
 constexpr unsigned long kCatWall = 2ul;
 constexpr unsigned long kCatPillar = 4ul;
