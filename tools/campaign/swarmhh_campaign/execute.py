@@ -1,8 +1,10 @@
-"""One run, the same on every engine: the simulator writes into
-<run>.tmp-<pid>; on success the outputs are checksummed, run.json is written
-beside them, everything is fsynced and the folder is renamed to <run>. The
-result (a plain dict) goes back to the runner, which alone writes the
-manifest. Nothing here imports an engine."""
+"""One run: the simulator writes into <run>.tmp-<pid>; on success the
+outputs are checksummed, run.json is written beside them, everything is
+fsynced and the folder is renamed to <run>. The result (a plain dict) goes
+back to the runner, which alone writes the manifest. The local engine runs
+execute_run; the Dask engine runs the same simulate() on a worker into the
+worker's own folder and the client commits what comes back (remote.py).
+Nothing here imports an engine."""
 
 from __future__ import annotations
 
@@ -58,33 +60,21 @@ def _tail(text: str, n: int = STDERR_KEEP_CHARS) -> str:
     return text if len(text) <= n else "…" + text[-n:]
 
 
-def execute_run(task: dict, register=None) -> dict:
-    """Run task (see runner.make_task); register(popen) lets a local engine
-    stop the process on an interrupt. Never raises for a failed run."""
-    run_dir = Path(task["run_dir"])
-    tmp = run_dir.with_name(f"{run_dir.name}.tmp-{os.getpid()}")
-    sim = task["simulator"]
-    argv = [sim["path"], *task["argv"], "--out", str(tmp)]
-    result = {"run": task["run"], "attempt": task["attempt"], "ok": False,
-              "host": socket.gethostname(), "pid": os.getpid(), "argv": argv,
-              "started": store.now_iso()}
+def simulate(task: dict, sim_path: str, tmp: Path, result: dict, register=None):
+    """Run the simulator of task with --out tmp and check what it wrote.
+    Returns (argv, files, stdout, stderr) on success, or None after filling
+    result with the failure (tmp and the simulator's leftovers removed).
+    Shared by execute_run (beside the run's folder) and remote.run_remote
+    (in a worker's own scratch folder)."""
+    argv = [str(sim_path), *task["argv"], "--out", str(tmp)]
+    result["argv"] = argv
     t0 = time.monotonic()
 
     def fail(reason, exit_code=None, stderr="", stdout=""):
-        store.remove_tree(tmp)
-        # A simulator killed outright (timeout) leaves its own temporary folder.
-        for d in tmp.parent.glob(f".{tmp.name}.partial-*"):
-            store.remove_tree(d)
+        discard(tmp)
         result.update(reason=reason, exit=exit_code, stderr=_tail(stderr), stdout=_tail(stdout, 2000),
                       wall_s=round(time.monotonic() - t0, 3), finished=store.now_iso())
-        return result
-
-    try:
-        if _simulator_sha(sim["path"]) != sim["sha256"]:
-            return fail(f"the simulator at {sim['path']} on {result['host']} is not the binary "
-                        f"the campaign was validated with (sha256 differs)")
-    except OSError as e:
-        return fail(f"simulator not found on {result['host']}: {e}")
+        return None
 
     store.remove_tree(tmp)
     tmp.parent.mkdir(parents=True, exist_ok=True)
@@ -110,7 +100,6 @@ def execute_run(task: dict, register=None) -> dict:
                else f"exit status {p.returncode}")
         return fail(f"swarmhh-sim: {how}", p.returncode, err, out)
 
-    # Checksum every output, then write run.json beside them.
     if not tmp.is_dir():
         return fail("swarmhh-sim exited 0 but wrote no output folder", 0, err, out)
     files = {}
@@ -120,8 +109,21 @@ def execute_run(task: dict, register=None) -> dict:
     problem = store.output_problem(files, task["argv"]) or store.marker_problem(tmp, files)
     if problem:
         return fail(f"swarmhh-sim exited 0 but: {problem}", 0, err, out)
-    wall_s = round(time.monotonic() - t0, 3)
-    info = {
+    return argv, files, out, err
+
+
+def discard(tmp: Path):
+    """Remove a run's temporary folder and, when a simulator killed outright
+    (timeout) left it, the simulator's own hidden one beside it."""
+    store.remove_tree(tmp)
+    if tmp.parent.is_dir():
+        for d in tmp.parent.glob(f".{tmp.name}.partial-*"):
+            store.remove_tree(d)
+
+
+def run_info(task: dict, result: dict, sim: dict, argv, files, out, err) -> dict:
+    """run.json's content for a finished run."""
+    return {
         "run": task["run"],
         "campaign": task["campaign"],
         "condition": task["condition"],
@@ -130,16 +132,21 @@ def execute_run(task: dict, register=None) -> dict:
         "config_hash": task["config_hash"],
         "command": argv,
         "command_line": shlex.join(argv),
-        "out_final": str(run_dir),
+        "out_final": task["run_dir"],
         "simulator": sim,
         "host": result["host"],
         "started": result["started"],
         "finished": store.now_iso(),
-        "wall_s": wall_s,
+        "wall_s": result["wall_s"],
         "stdout": _tail(out, 2000),
         "stderr": _tail(err, 2000),
         "files": files,
     }
+
+
+def commit(tmp: Path, run_dir: Path, info: dict):
+    """Write run.json into tmp, fsync everything and rename tmp to run_dir:
+    the run's folder appears whole or not at all."""
     store.write_json_atomic(tmp / store.RUN_JSON, info, fsync=False)
     for f in tmp.iterdir():
         fd = os.open(f, os.O_RDONLY)
@@ -152,5 +159,42 @@ def execute_run(task: dict, register=None) -> dict:
         store.remove_tree(run_dir)
     os.rename(tmp, run_dir)
     store.fsync_dir(run_dir.parent)
-    result.update(ok=True, files=files, wall_s=wall_s, finished=info["finished"])
+
+
+def new_result(task: dict) -> dict:
+    return {"run": task["run"], "attempt": task["attempt"], "ok": False,
+            "host": socket.gethostname(), "pid": os.getpid(), "argv": None,
+            "started": store.now_iso()}
+
+
+def execute_run(task: dict, register=None) -> dict:
+    """Run task (see runner.make_task) beside its run folder, on a machine
+    that sees the campaign folder; register(popen) lets a local engine
+    stop the process on an interrupt. Never raises for a failed run."""
+    run_dir = Path(task["run_dir"])
+    tmp = run_dir.with_name(f"{run_dir.name}.tmp-{os.getpid()}")
+    sim = task["simulator"]
+    result = new_result(task)
+    result["argv"] = [sim["path"], *task["argv"], "--out", str(tmp)]
+    t0 = time.monotonic()
+
+    def fail(reason):
+        result.update(reason=reason, wall_s=round(time.monotonic() - t0, 3), finished=store.now_iso())
+        return result
+
+    try:
+        if _simulator_sha(sim["path"]) != sim["sha256"]:
+            return fail(f"the simulator at {sim['path']} on {result['host']} is not the binary "
+                        f"the campaign was validated with (sha256 differs)")
+    except OSError as e:
+        return fail(f"simulator not found on {result['host']}: {e}")
+
+    done = simulate(task, sim["path"], tmp, result, register)
+    if done is None:
+        return result
+    argv, files, out, err = done
+    result["wall_s"] = round(time.monotonic() - t0, 3)
+    info = run_info(task, result, sim, argv, files, out, err)
+    commit(tmp, run_dir, info)
+    result.update(ok=True, files=files, finished=info["finished"])
     return result

@@ -1,5 +1,6 @@
 """The campaign runner: checks what is already done, reruns what is broken,
-runs the rest in parallel (local processes or a Dask distributed cluster),
+runs the rest in parallel (local processes, or a Dask distributed cluster:
+dask_engine.py),
 retries a failed run once, and records every outcome in the manifest.
 
 Only this module's main thread writes the manifest, so an engine's workers
@@ -114,74 +115,6 @@ class LocalEngine:
 
     def close(self):
         self.pool.shutdown(wait=True, cancel_futures=True)
-
-
-class DaskEngine:
-    """Runs as tasks on a Dask distributed cluster: the one at `scheduler`, or
-    a LocalCluster bound to 127.0.0.1 with no dashboard. Workers must see the
-    same simulator binary and the campaign folder (a shared file system)."""
-
-    name = "dask"
-
-    def __init__(self, jobs: int, scheduler=None):
-        try:
-            from dask.distributed import Client, LocalCluster
-        except ImportError as e:
-            raise RunnerError(f"--engine dask needs dask.distributed (python3-distributed): {e}") from e
-        import logging
-        self.cluster = None
-        if scheduler:
-            self.client = Client(scheduler, timeout="30s")
-            self._upload_package()
-        else:
-            # Workers are spawned processes: make sure they import this package.
-            pkg_parent = str(Path(__file__).resolve().parents[1])
-            pp = os.environ.get("PYTHONPATH", "")
-            if pkg_parent not in pp.split(os.pathsep):
-                os.environ["PYTHONPATH"] = pkg_parent + (os.pathsep + pp if pp else "")
-            # No dashboard; and the HTTP servers that scheduler and workers start
-            # anyway (health, metrics routes) would bind every interface unless
-            # told otherwise: keep everything on loopback.
-            self.cluster = LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
-                                        host=LOOPBACK, scheduler_port=0, dashboard_address=None,
-                                        scheduler_kwargs={"dashboard_address": f"{LOOPBACK}:0"},
-                                        worker_dashboard_address=f"{LOOPBACK}:0",
-                                        silence_logs=logging.ERROR)
-            self.client = Client(self.cluster)
-
-    def _upload_package(self):
-        import tempfile
-        import zipfile
-        pkg = Path(__file__).resolve().parent
-        with tempfile.TemporaryDirectory() as d:
-            z = Path(d) / "swarmhh_campaign.zip"
-            with zipfile.ZipFile(z, "w") as zf:
-                for f in sorted(pkg.glob("*.py")):
-                    zf.write(f, f"swarmhh_campaign/{f.name}")
-            self.client.upload_file(str(z))
-
-    def submit(self, task):
-        return self.client.submit(execute_run, task, key=f"{task['run']}#{task['attempt']}-{time.time_ns()}",
-                                  pure=False, retries=0)
-
-    def wait_first(self, futures):
-        from dask.distributed import wait
-        try:
-            res = wait(futures, timeout=0.5, return_when="FIRST_COMPLETED")
-        except Exception:  # distributed raises TimeoutError on timeout
-            return set()
-        return set(res.done)
-
-    def result(self, fut):
-        return fut.result()
-
-    def interrupt(self, futures):
-        self.client.cancel(list(futures))
-
-    def close(self):
-        self.client.close()
-        if self.cluster is not None:
-            self.cluster.close()
 
 
 class _Progress:
@@ -299,7 +232,11 @@ def run_campaign(camp, out_dir, jobs=None, engine="local", scheduler=None, retri
 
 def _execute(camp, out_dir, todo, jobs, engine_name, scheduler, retries, timeout_s,
              progress, log, manifest) -> int:
-    eng = DaskEngine(jobs, scheduler) if engine_name == "dask" else LocalEngine(jobs)
+    if engine_name == "dask":
+        from .dask_engine import DaskEngine
+        eng = DaskEngine(jobs, camp.sim_info.to_json(), scheduler, log)
+    else:
+        eng = LocalEngine(jobs)
     by_id = {r.id: r for r in todo}
     bar = _Progress(len(todo), progress)
     pending = {}
@@ -319,7 +256,8 @@ def _execute(camp, out_dir, todo, jobs, engine_name, scheduler, retries, timeout
             manifest.append({"event": "done", "run": run.id, "config_hash": run.config_hash,
                              "attempt": attempt, "seed": run.seed, "files": res["files"],
                              "wall_s": res.get("wall_s"), "host": res.get("host"),
-                             "simulator_sha256": camp.sim_info.sha256, "time": store.now_iso()})
+                             "simulator_sha256": res.get("simulator_sha256") or camp.sim_info.sha256,
+                             "time": store.now_iso()})
             done_count += 1
             events.emit("done", run.id)
             return "ok", f"ok     {run.id} ({res.get('wall_s', 0):.1f} s)"

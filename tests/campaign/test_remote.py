@@ -1,0 +1,90 @@
+"""remote.py without a cluster: a worker finds its simulator by --version
+(refusing other versions), sends a run's files compressed and checksummed,
+and the client writes them only when every byte matches."""
+
+import json
+import os
+import shutil
+import stat
+import sys
+import textwrap
+
+import pytest
+
+from conftest import tiny_campaign
+from swarmhh_campaign import remote, runner, spec, store
+
+
+def _fake_sim(path, version, log=None):
+    """An executable that answers --version with `version` and fails at
+    anything else (logging its arguments to `log`)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(textwrap.dedent(f"""\
+        #!{sys.executable}
+        import sys
+        if {str(log) if log else None!r}:
+            with open({str(log)!r}, "a") as f:
+                f.write(" ".join(sys.argv[1:]) + "\\n")
+        if sys.argv[1:] == ["--version"]:
+            print({version!r})
+            sys.exit(0)
+        sys.exit(3)
+    """))
+    path.chmod(path.stat().st_mode | stat.S_IXUSR)
+    return path
+
+
+def _task(tmp_path, sim, seed=1):
+    camp = spec.load(tiny_campaign(tmp_path, seeds=seed, seconds=40, scenarios='["empty"]'),
+                     simulator=sim, dry_check=False)
+    return camp, runner.make_task(camp, tmp_path / "out", camp.runs[-1], 1)
+
+
+def test_a_worker_takes_the_binary_of_the_clients_version_and_refuses_others(tmp_path, sim, monkeypatch):
+    _, task = _task(tmp_path, sim)
+    want = task["simulator"]
+    other = _fake_sim(tmp_path / "a" / "swarmhh-sim", "swarmhh-sim 0.0.0-other")
+    mine = tmp_path / "b" / "swarmhh-sim"
+    mine.parent.mkdir()
+    shutil.copy2(sim, mine)
+    monkeypatch.setenv(remote.SIM_PATH_ENV, os.pathsep.join([str(other.parent), str(mine.parent)]))
+    got = remote.locate(want["version"], want["sha256"], "/nonexistent/swarmhh-sim")
+    assert got["ok"] and got["path"] == str(mine.resolve()) and got["sha256"] == want["sha256"]
+
+    # Only another version where the worker is told to look: refused, even
+    # though the client's own path would have the right binary.
+    monkeypatch.setenv(remote.SIM_PATH_ENV, str(other.parent))
+    got = remote.locate(want["version"], want["sha256"], want["path"])
+    assert not got["ok"]
+    assert repr(want["version"]) in got["reason"] and "0.0.0-other" in got["reason"]
+
+
+def test_a_remote_run_arrives_whole_or_not_at_all(tmp_path, sim, monkeypatch):
+    monkeypatch.delenv(remote.SIM_PATH_ENV, raising=False)
+    camp, task = _task(tmp_path, sim)
+    res = remote.run_remote(task, remote.new_token())
+    assert res["ok"], res.get("reason")
+    assert res["payload"]["metrics.json"][0] == "zlib" and res["payload"]["final.png"][0] == "raw"
+    assert res["payload_bytes"] < sum(m["bytes"] for m in res["files"].values())
+    assert not os.path.exists(res["scratch"])  # the worker's scratch folder is gone
+    run_dir = store.run_dir_of(tmp_path / "out", task["run"])
+
+    # One byte changed on the way: a failed attempt, and nothing in the campaign folder.
+    # (a raw file: caught by its sha256; a compressed one: by zlib's check or the sha256)
+    for name, why in (("final.png", "size or sha256 differs"), ("metrics.json", "damaged")):
+        bad = json.loads(json.dumps({k: v for k, v in res.items() if k != "payload"}))
+        codec, data = res["payload"][name]
+        bad["payload"] = dict(res["payload"], **{name: (codec, data[:-1] + bytes([data[-1] ^ 1]))})
+        got = remote.commit_remote(task, bad)
+        assert not got["ok"] and f"{name} arrived from the worker damaged" in got["reason"]
+        assert why in got["reason"]
+        assert not run_dir.exists() and list(run_dir.parent.iterdir()) == []
+
+    got = remote.commit_remote(task, res)
+    assert got["ok"] and "payload" not in got
+    entry = {"config_hash": task["config_hash"], "files": got["files"]}
+    assert store.verify_run(run_dir, entry, task["argv"]) is None
+    info = json.loads((run_dir / store.RUN_JSON).read_text())
+    assert info["out_final"] == str(run_dir) and info["worker"]["transfer_bytes"] == res["payload_bytes"]
+    assert info["command"][-1] == res["scratch"]  # where the worker's simulator wrote
+    assert [p.name for p in run_dir.parent.iterdir()] == [run_dir.name]  # no .tmp left

@@ -1,0 +1,146 @@
+"""The Dask distributed engine: the campaign's runs as tasks on an existing
+cluster (--scheduler) or on a LocalCluster bound to 127.0.0.1.
+
+Workers need no folder in common with the client: each task finds the
+worker's own swarmhh-sim by the client's --version, runs into the worker's
+scratch folder and returns the run's files (remote.py); the client writes
+them into the campaign folder. At the start, and whenever runs are
+submitted after a new worker joined, the client asks each worker which
+binary it would use (remote.locate) and refuses those that have none of
+the client's version: runs are submitted to the accepted workers. A task
+that lands on a refused worker anyway (the accepted ones all gone) fails
+with the reason, and is retried like any failed run. A worker that dies
+mid-run leaves nothing in the campaign folder; the scheduler reruns its
+task on another worker (up to distributed.scheduler.allowed-failures,
+then the attempt fails and the runner retries it)."""
+
+from __future__ import annotations
+
+import logging
+import os
+import time
+from pathlib import Path
+
+from . import remote
+from .runner import LOOPBACK, RunnerError
+
+# How often submit() looks for workers that joined since the last look [s].
+WORKER_REFRESH_S = 2.0
+# How long to wait for an external scheduler to answer [s].
+CONNECT_TIMEOUT_S = 30
+
+
+class DaskEngine:
+    name = "dask"
+
+    def __init__(self, jobs: int, sim: dict, scheduler=None, log=print):
+        try:
+            from dask.distributed import Client, LocalCluster
+        except ImportError as e:
+            raise RunnerError(f"--engine dask needs dask.distributed (python3-distributed): {e}") from e
+        self.sim = sim
+        self.log = log
+        self.token = remote.new_token()
+        self.tasks = {}     # future key -> task
+        self.accepted = {}  # worker address -> remote.locate's answer
+        self.refused = {}   # worker address -> reason
+        self.last_refresh = 0.0
+        self.cluster = None
+        if scheduler:
+            try:
+                self.client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
+            except OSError as e:
+                raise RunnerError(f"no Dask scheduler at {scheduler}: {e}") from e
+            self._upload_package()
+        else:
+            # Workers are spawned processes: make sure they import this package.
+            pkg_parent = str(Path(__file__).resolve().parents[1])
+            pp = os.environ.get("PYTHONPATH", "")
+            if pkg_parent not in pp.split(os.pathsep):
+                os.environ["PYTHONPATH"] = pkg_parent + (os.pathsep + pp if pp else "")
+            # No dashboard; and the HTTP servers that scheduler and workers start
+            # anyway (health, metrics routes) would bind every interface unless
+            # told otherwise: keep everything on loopback.
+            self.cluster = LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
+                                        host=LOOPBACK, scheduler_port=0, dashboard_address=None,
+                                        scheduler_kwargs={"dashboard_address": f"{LOOPBACK}:0"},
+                                        worker_dashboard_address=f"{LOOPBACK}:0",
+                                        silence_logs=logging.ERROR)
+            self.client = Client(self.cluster)
+        try:
+            self._refresh()
+            if not self.accepted:
+                why = "; ".join(f"{a}: {r}" for a, r in sorted(self.refused.items()))
+                raise RunnerError(f"no Dask worker can run this campaign's simulator "
+                                  f"(version {sim['version']!r}): "
+                                  + (why or "the scheduler has no workers"))
+        except BaseException:
+            self.close()
+            raise
+        n = len(self.accepted)
+        log(f"dask: {n} worker(s) with swarmhh-sim {sim['version']}"
+            + (f", {len(self.refused)} refused" if self.refused else ""))
+
+    def _upload_package(self):
+        import tempfile
+        import zipfile
+        pkg = Path(__file__).resolve().parent
+        with tempfile.TemporaryDirectory() as d:
+            z = Path(d) / "swarmhh_campaign.zip"
+            with zipfile.ZipFile(z, "w") as zf:
+                for f in sorted(pkg.glob("*.py")):
+                    zf.write(f, f"swarmhh_campaign/{f.name}")
+            self.client.upload_file(str(z))
+
+    def _refresh(self):
+        """Ask the workers not seen before which simulator they would use."""
+        self.last_refresh = time.monotonic()
+        known = set(self.accepted) | set(self.refused)
+        new = [a for a in self.client.scheduler_info()["workers"] if a not in known]
+        if not new:
+            return
+        answers = self.client.run(remote.locate, self.sim["version"], self.sim["sha256"],
+                                  self.sim["path"], workers=new, on_error="return")
+        for addr, ans in sorted(answers.items()):
+            if isinstance(ans, dict) and ans.get("ok"):
+                self.accepted[addr] = ans
+            else:
+                reason = ans.get("reason") if isinstance(ans, dict) else f"{type(ans).__name__}: {ans}"
+                self.refused[addr] = reason
+                self.log(f"dask: refused worker {addr}: {reason}")
+
+    def submit(self, task):
+        if time.monotonic() - self.last_refresh > WORKER_REFRESH_S:
+            self._refresh()
+        fut = self.client.submit(remote.run_remote, task, self.token,
+                                 key=f"{task['run']}#{task['attempt']}-{time.time_ns()}",
+                                 pure=False, retries=0, workers=sorted(self.accepted),
+                                 allow_other_workers=True)
+        self.tasks[fut.key] = task
+        return fut
+
+    def wait_first(self, futures):
+        from dask.distributed import wait
+        try:
+            res = wait(futures, timeout=0.5, return_when="FIRST_COMPLETED")
+        except Exception:  # distributed raises TimeoutError on timeout
+            return set()
+        return set(res.done)
+
+    def result(self, fut):
+        task = self.tasks.pop(fut.key)
+        res = fut.result()
+        fut.release()  # the worker may drop the payload now
+        return remote.commit_remote(task, res)
+
+    def interrupt(self, futures):
+        self.client.cancel(list(futures))
+        try:
+            self.client.run(remote.stop_runs, self.token, on_error="ignore")
+        except Exception:  # a worker gone meanwhile: nothing of ours runs there
+            pass
+
+    def close(self):
+        self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
