@@ -1,13 +1,25 @@
-"""The Dask distributed engine (a LocalCluster on 127.0.0.1) gives the same
-runs and tables as the default local engine; the default needs no Dask."""
+"""The Dask distributed engine gives the same runs and tables as the default
+local engine, on a LocalCluster on 127.0.0.1 and on an external scheduler
+whose workers share no folder with the client (scheduler and workers on
+loopback, each worker in its own folder with its own simulator); a worker
+of another simulator version is refused; a worker killed mid-run leaves
+nothing half-written. The default engine needs no Dask."""
 
 import json
+import os
+import select
+import shutil
 import subprocess
 import sys
+import textwrap
+import threading
+import time
 
 import pytest
 
-from conftest import ROOT, cli, manifest_events, tiny_campaign
+from conftest import CLI, ROOT, Fifo, Gate, cli, make_wrapper, manifest_events, tiny_campaign
+from swarmhh_campaign import store
+from swarmhh_campaign.runner import LOOPBACK
 
 
 def _files(out):
@@ -45,3 +57,200 @@ def test_the_local_engine_never_imports_dask(tmp_path, sim):
     ) % (str(ROOT / "tools" / "campaign"), str(camp), str(tmp_path / "out"), str(sim), str(tmp_path / "out"))
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stdout + p.stderr
+
+
+# --- an external cluster whose workers share no folder with the client -------
+
+class LoopbackCluster:
+    """`dask scheduler` and `dask worker` processes on 127.0.0.1 only (every
+    listening socket, dashboards included), each worker in its own folder
+    with its own swarmhh-sim (SWARMHH_SIM_PATH) and without this package on
+    its path: the client uploads it, as to any cluster."""
+
+    def __init__(self, root):
+        self.root = root
+        self.procs, self.workers = [], {}
+        self.env = {k: v for k, v in os.environ.items()
+                    if k not in ("PYTHONPATH", "SWARMHH_SIM", "SWARMHH_SIM_PATH", "SWARMHH_CAMPAIGN_EVENTS")}
+        self.env["PYTHONDONTWRITEBYTECODE"] = "1"
+        d = root / "scheduler"
+        d.mkdir(parents=True)
+        p = self._start([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", LOOPBACK,
+                         "--port", "0", "--dashboard-address", f"{LOOPBACK}:0"], d, self.env)
+        self.address = self._read_until(p, "Scheduler at:").split("Scheduler at:")[1].strip()
+        assert self.address.startswith(f"tcp://{LOOPBACK}:"), self.address
+
+    def _start(self, argv, cwd, env):
+        p = subprocess.Popen(argv, cwd=cwd, env=env, stdin=subprocess.DEVNULL,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        self.procs.append(p)
+        return p
+
+    def _read_until(self, p, marker, timeout_s=60.0):
+        """Read p's stderr until a line holds marker (select, no sleep), then
+        copy the rest to a log file in the background so the pipe never fills."""
+        deadline, buf = time.monotonic() + timeout_s, b""
+        fd = p.stderr.fileno()
+        while True:
+            ready, _, _ = select.select([fd], [], [], max(0.0, deadline - time.monotonic()))
+            chunk = os.read(fd, 65536) if ready else b""
+            if not chunk:
+                raise AssertionError(f"no '{marker}' from {p.args[2]} within {timeout_s:g} s:\n{buf.decode()}")
+            buf += chunk
+            for line in buf.decode(errors="replace").splitlines():
+                if marker in line:
+                    log = open(self.root / f"log-{p.pid}.txt", "wb")
+                    log.write(buf)
+                    threading.Thread(target=shutil.copyfileobj, args=(p.stderr, log), daemon=True).start()
+                    return line
+
+    def add_worker(self, name, simulator, extra_env=None):
+        """A worker in root/<name>/ whose SWARMHH_SIM_PATH holds only a copy of simulator."""
+        d = self.root / name
+        (d / "bin").mkdir(parents=True)
+        shutil.copy2(simulator, d / "bin" / "swarmhh-sim")
+        env = dict(self.env, SWARMHH_SIM_PATH=str(d / "bin"), **(extra_env or {}))
+        p = self._start([sys.executable, "-m", "distributed.cli.dask_worker", self.address,
+                         "--host", LOOPBACK, "--dashboard-address", f"{LOOPBACK}:0", "--no-nanny",
+                         "--nthreads", "1", "--name", name, "--local-directory", str(d / "space")],
+                        d, env)
+        addr = self._read_until(p, "Start worker at:").split("Start worker at:")[1].strip()
+        self.workers[name] = (p, addr, d)
+        return addr
+
+    def wait_for_workers(self, n):
+        from distributed import Client
+        with Client(self.address, timeout="60s") as c:
+            c.wait_for_workers(n, timeout=60)
+
+    def close(self):
+        for p in reversed(self.procs):
+            if p.poll() is None:
+                p.terminate()
+        for p in self.procs:
+            try:
+                p.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+
+
+@pytest.fixture
+def cluster(tmp_path):
+    pytest.importorskip("distributed")
+    c = LoopbackCluster(tmp_path / "cluster")
+    yield c
+    c.close()
+
+
+def _fake_sim(path, version, log):
+    """A binary of another version: answers --version, logs and fails at anything else."""
+    path.write_text(textwrap.dedent(f"""\
+        #!{sys.executable}
+        import sys
+        with open({str(log)!r}, "a") as f:
+            f.write(" ".join(sys.argv[1:]) + "\\n")
+        if sys.argv[1:] == ["--version"]:
+            print({version!r})
+            sys.exit(0)
+        sys.exit(3)
+    """))
+    path.chmod(0o755)
+    return path
+
+
+def test_workers_without_a_shared_folder_run_the_campaign_and_a_worker_of_another_version_is_refused(
+        tmp_path, sim, cluster):
+    client_dir = tmp_path / "client"
+    client_dir.mkdir()
+    camp = tiny_campaign(client_dir, seeds=2, seconds=40)
+    out = client_dir / "out"
+    fake_log = tmp_path / "fake-calls.txt"
+    fake = _fake_sim(tmp_path / "other-swarmhh-sim", "0.0.0-another-build", fake_log)
+
+    # Only a worker of another version: refused, and nothing runs.
+    cluster.add_worker("old", fake)
+    cluster.wait_for_workers(1)
+    p = cli("run", camp, "--out", out, "--simulator", sim, "--engine", "dask",
+            "--scheduler", cluster.address, check=2)
+    assert "no Dask worker can run this campaign's simulator" in p.stderr
+    assert "0.0.0-another-build" in p.stderr
+    assert not any(store.run_dir_of(out, r).exists() for r in ("empty__fixed-exploring/seed-0001",))
+
+    w1, w2 = cluster.add_worker("w1", sim), cluster.add_worker("w2", sim)
+    cluster.wait_for_workers(3)
+    p = cli("run", camp, "--out", out, "--simulator", sim, "--engine", "dask",
+            "--scheduler", cluster.address, check=0)
+    assert "dask: 2 worker(s) with swarmhh-sim" in p.stderr and "1 refused" in p.stderr
+    assert "refused worker" in p.stderr
+    assert all(line == "--version" for line in fake_log.read_text().splitlines())  # never asked to run
+
+    # Every run is done and bit-identical to the local engine's, its files
+    # written by the client: each worker ran its own binary into its own folder.
+    local = client_dir / "local"
+    cli("run", camp, "--out", local, "--simulator", sim, "--jobs", "2", check=0)
+    a, b = _files(local), _files(out)
+    assert len(a) == 4 and a == b
+    used = {}
+    for rid in b:
+        info = json.loads((out / "runs" / rid / "run.json").read_text())
+        name = next(n for n, (_, addr, d) in cluster.workers.items() if addr == info["worker"]["address"])
+        d = cluster.workers[name][2]
+        assert info["command"][0] == str((d / "bin" / "swarmhh-sim").resolve())
+        assert info["command"][-1].startswith(str(d / "space"))  # --out in the worker's own folder
+        assert info["out_final"] == str(out / "runs" / rid)
+        used[name] = used.get(name, 0) + 1
+    assert set(used) == {"w1", "w2"}, used
+    for name in ("w1", "w2"):  # the workers' folders keep no run outputs
+        d = cluster.workers[name][2]
+        assert not [f for f in d.rglob("*") if f.name in store.REQUIRED_OUTPUTS]
+        assert out not in d.parents and d not in out.parents
+    cli("status", out, check=0)
+
+    # Resuming finds everything done and submits nothing.
+    p = cli("run", camp, "--out", out, "--simulator", sim, "--engine", "dask",
+            "--scheduler", cluster.address, check=0)
+    assert "4 done, 0 to run" in p.stderr
+
+
+def test_a_worker_killed_mid_run_leaves_nothing_half_written_and_the_run_finishes_elsewhere(
+        tmp_path, sim, cluster):
+    client_dir = tmp_path / "client"
+    client_dir.mkdir()
+    camp = tiny_campaign(client_dir, seeds=2, seconds=40)
+    out = client_dir / "out"
+    # w1's simulator (same version, another build: a wrapper) holds its first run at a gate.
+    gate = Gate(tmp_path, 0, 1)
+    events = Fifo(tmp_path / "events")
+    wrapped = make_wrapper(tmp_path, sim, tmp_path / "calls.log")
+    cluster.add_worker("w1", wrapped, dict(gate.env(), SWARMHH_CAMPAIGN_EVENTS=str(events.path)))
+    cluster.add_worker("w2", sim)
+    cluster.wait_for_workers(2)
+    runner_p = subprocess.Popen(
+        [sys.executable, str(CLI), "run", str(camp), "--out", str(out), "--simulator", str(sim),
+         "--engine", "dask", "--scheduler", cluster.address],
+        stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        events.wait_for(lambda lines: any(ln.startswith("gated ") for ln in lines), "gated run on w1")
+        w1 = cluster.workers["w1"][0]
+        w1.kill()  # SIGKILL mid-run: its simulator dies with it (PR_SET_PDEATHSIG)
+        w1.wait(timeout=30)
+        _, err = runner_p.communicate(timeout=240)
+    finally:
+        if runner_p.poll() is None:
+            runner_p.kill()
+            runner_p.wait()
+        gate.open()
+        events.close()
+    assert runner_p.returncode == 0, err
+    calls = (tmp_path / "calls.log").read_text().splitlines()
+    assert len(calls) == 1 and calls[0].startswith("start "), calls  # w1 began one run, never ended it
+    print(err)
+    done = _files(out)
+    assert len(done) == 4
+    for rid in done:
+        info = json.loads((out / "runs" / rid / "run.json").read_text())
+        assert info["worker"]["address"] == cluster.workers["w2"][1]  # w1 finished nothing
+    leftovers = [p for p in (out / "runs").rglob("*") if ".tmp-" in p.name or ".partial-" in p.name]
+    assert leftovers == []
+    assert cli("status", out, check=0)
