@@ -9,15 +9,17 @@ import json
 import os
 import select
 import shutil
+import signal
 import subprocess
 import sys
 import textwrap
 import threading
 import time
+from pathlib import Path
 
 import pytest
 
-from conftest import CLI, ROOT, Fifo, Gate, cli, make_wrapper, manifest_events, tiny_campaign
+from conftest import CLI, ROOT, Fifo, Gate, cli, make_wrapper, manifest_events, tiny_campaign, wait_gone
 from swarmhh_campaign import store
 from swarmhh_campaign.runner import LOOPBACK
 
@@ -245,7 +247,6 @@ def test_a_worker_killed_mid_run_leaves_nothing_half_written_and_the_run_finishe
     assert runner_p.returncode == 0, err
     calls = (tmp_path / "calls.log").read_text().splitlines()
     assert len(calls) == 1 and calls[0].startswith("start "), calls  # w1 began one run, never ended it
-    print(err)
     done = _files(out)
     assert len(done) == 4
     for rid in done:
@@ -254,3 +255,42 @@ def test_a_worker_killed_mid_run_leaves_nothing_half_written_and_the_run_finishe
     leftovers = [p for p in (out / "runs").rglob("*") if ".tmp-" in p.name or ".partial-" in p.name]
     assert leftovers == []
     assert cli("status", out, check=0)
+
+
+def _children(pid):
+    kids = []
+    for t in Path(f"/proc/{pid}/task").iterdir():
+        kids += [int(k) for k in (t / "children").read_text().split()]
+    return kids
+
+
+def test_an_interrupted_campaign_stops_its_simulators_on_the_workers(tmp_path, sim, cluster):
+    client_dir = tmp_path / "client"
+    client_dir.mkdir()
+    camp = tiny_campaign(client_dir, seeds=2, scenarios='["empty"]')
+    out = client_dir / "out"
+    gate, events = Gate(tmp_path, 0), Fifo(tmp_path / "events")  # every run waits at the gate
+    wrapped = make_wrapper(tmp_path, sim, tmp_path / "calls.log")
+    cluster.add_worker("w1", wrapped, dict(gate.env(), SWARMHH_CAMPAIGN_EVENTS=str(events.path)))
+    cluster.wait_for_workers(1)
+    runner_p = subprocess.Popen(
+        [sys.executable, str(CLI), "run", str(camp), "--out", str(out), "--simulator", str(sim),
+         "--engine", "dask", "--scheduler", cluster.address],
+        stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    try:
+        events.wait_for(lambda lines: any(ln.startswith("gated ") for ln in lines), "a gated run on w1")
+        held = _children(cluster.workers["w1"][0].pid)  # the simulator (wrapper) waiting at the gate
+        assert len(held) == 1
+        os.killpg(runner_p.pid, signal.SIGINT)
+        _, err = runner_p.communicate(timeout=120)
+        assert runner_p.returncode == 130, err
+        # Without the runner's stop the held run would wait at the gate until it opens.
+        wait_gone(held, "the worker's simulator after the interrupt")
+    finally:
+        if runner_p.poll() is None:
+            runner_p.kill()
+            runner_p.wait()
+        gate.open()
+        events.close()
+    assert not (out / "runs").exists() or not list((out / "runs").rglob("*.tmp-*"))
