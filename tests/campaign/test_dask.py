@@ -7,6 +7,7 @@ nothing half-written. The default engine needs no Dask."""
 
 import json
 import os
+import re
 import select
 import shutil
 import signal
@@ -79,7 +80,7 @@ class LoopbackCluster:
         d.mkdir(parents=True)
         p = self._start([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", LOOPBACK,
                          "--port", "0", "--dashboard-address", f"{LOOPBACK}:0"], d, self.env)
-        self.address = self._read_until(p, "Scheduler at:").split("Scheduler at:")[1].strip()
+        self.address = self._field(self._read_until(p, "Scheduler at:"), "Scheduler at:")
         assert self.address.startswith(f"tcp://{LOOPBACK}:"), self.address
 
     def _start(self, argv, cwd, env):
@@ -89,22 +90,25 @@ class LoopbackCluster:
         return p
 
     def _read_until(self, p, marker, timeout_s=60.0):
-        """Read p's stderr until a line holds marker (select, no sleep), then
-        copy the rest to a log file in the background so the pipe never fills."""
+        """Read p's stderr until a line holds marker (select, no sleep); return
+        what was read, and copy the rest to a log file in the background so
+        the pipe never fills."""
         deadline, buf = time.monotonic() + timeout_s, b""
         fd = p.stderr.fileno()
-        while True:
+        while marker.encode() not in buf or not buf.endswith(b"\n"):
             ready, _, _ = select.select([fd], [], [], max(0.0, deadline - time.monotonic()))
             chunk = os.read(fd, 65536) if ready else b""
             if not chunk:
                 raise AssertionError(f"no '{marker}' from {p.args[2]} within {timeout_s:g} s:\n{buf.decode()}")
             buf += chunk
-            for line in buf.decode(errors="replace").splitlines():
-                if marker in line:
-                    log = open(self.root / f"log-{p.pid}.txt", "wb")
-                    log.write(buf)
-                    threading.Thread(target=shutil.copyfileobj, args=(p.stderr, log), daemon=True).start()
-                    return line
+        log = open(self.root / f"log-{p.pid}.txt", "wb")
+        log.write(buf)
+        threading.Thread(target=shutil.copyfileobj, args=(p.stderr, log), daemon=True).start()
+        return buf.decode(errors="replace")
+
+    @staticmethod
+    def _field(text, label):
+        return re.search(rf"{label}\s+(tcp://\S+)", text).group(1)
 
     def add_worker(self, name, simulator, extra_env=None):
         """A worker in root/<name>/ whose SWARMHH_SIM_PATH holds only a copy of simulator."""
@@ -116,14 +120,11 @@ class LoopbackCluster:
                          "--host", LOOPBACK, "--dashboard-address", f"{LOOPBACK}:0", "--no-nanny",
                          "--nthreads", "1", "--name", name, "--local-directory", str(d / "space")],
                         d, env)
-        addr = self._read_until(p, "Start worker at:").split("Start worker at:")[1].strip()
+        # Registered with the scheduler once this line is out: no wait for workers is needed.
+        text = self._read_until(p, "Registered to:")
+        addr = self._field(text, "Start worker at:")
         self.workers[name] = (p, addr, d)
         return addr
-
-    def wait_for_workers(self, n):
-        from distributed import Client
-        with Client(self.address, timeout="60s") as c:
-            c.wait_for_workers(n, timeout=60)
 
     def close(self):
         for p in reversed(self.procs):
@@ -172,7 +173,6 @@ def test_workers_without_a_shared_folder_run_the_campaign_and_a_worker_of_anothe
 
     # Only a worker of another version: refused, and nothing runs.
     cluster.add_worker("old", fake)
-    cluster.wait_for_workers(1)
     p = cli("run", camp, "--out", out, "--simulator", sim, "--engine", "dask",
             "--scheduler", cluster.address, check=2)
     assert "no Dask worker can run this campaign's simulator" in p.stderr
@@ -180,7 +180,6 @@ def test_workers_without_a_shared_folder_run_the_campaign_and_a_worker_of_anothe
     assert not any(store.run_dir_of(out, r).exists() for r in ("empty__fixed-exploring/seed-0001",))
 
     w1, w2 = cluster.add_worker("w1", sim), cluster.add_worker("w2", sim)
-    cluster.wait_for_workers(3)
     p = cli("run", camp, "--out", out, "--simulator", sim, "--engine", "dask",
             "--scheduler", cluster.address, check=0)
     assert "dask: 2 worker(s) with swarmhh-sim" in p.stderr and "1 refused" in p.stderr
@@ -227,7 +226,6 @@ def test_a_worker_killed_mid_run_leaves_nothing_half_written_and_the_run_finishe
     wrapped = make_wrapper(tmp_path, sim, tmp_path / "calls.log")
     cluster.add_worker("w1", wrapped, dict(gate.env(), SWARMHH_CAMPAIGN_EVENTS=str(events.path)))
     cluster.add_worker("w2", sim)
-    cluster.wait_for_workers(2)
     runner_p = subprocess.Popen(
         [sys.executable, str(CLI), "run", str(camp), "--out", str(out), "--simulator", str(sim),
          "--engine", "dask", "--scheduler", cluster.address],
@@ -272,7 +270,6 @@ def test_an_interrupted_campaign_stops_its_simulators_on_the_workers(tmp_path, s
     gate, events = Gate(tmp_path, 0), Fifo(tmp_path / "events")  # every run waits at the gate
     wrapped = make_wrapper(tmp_path, sim, tmp_path / "calls.log")
     cluster.add_worker("w1", wrapped, dict(gate.env(), SWARMHH_CAMPAIGN_EVENTS=str(events.path)))
-    cluster.wait_for_workers(1)
     runner_p = subprocess.Popen(
         [sys.executable, str(CLI), "run", str(camp), "--out", str(out), "--simulator", str(sim),
          "--engine", "dask", "--scheduler", cluster.address],

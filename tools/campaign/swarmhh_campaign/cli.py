@@ -17,6 +17,7 @@ EPILOG = """examples:
   swarmhh-campaign validate campaigns/smoke.toml
   swarmhh-campaign run campaigns/baseline_single_heuristic.toml --out runs/baseline --jobs 2
   swarmhh-campaign run campaigns/smoke.toml --out runs/smoke --engine dask
+  swarmhh-campaign run campaigns/smoke.toml --out runs/smoke --engine dask --scheduler tcp://127.0.0.1:8786
   swarmhh-campaign status runs/baseline
   swarmhh-campaign report runs/baseline --into docs/baseline
   swarmhh-campaign report runs/baseline --html --snapshots    (the full report, in runs/baseline/report/)
@@ -54,7 +55,9 @@ def _parser():
     r.add_argument("--engine", choices=("local", "dask"), default="local",
                    help="local processes (default) or a Dask distributed cluster")
     r.add_argument("--scheduler", metavar="ADDRESS",
-                   help="Dask scheduler, e.g. tcp://127.0.0.1:8786 (default: a LocalCluster on 127.0.0.1)")
+                   help="an existing Dask cluster's scheduler, e.g. tcp://10.0.0.5:8786 (default: a "
+                        "LocalCluster on 127.0.0.1); its workers need no shared folder, only a "
+                        "swarmhh-sim of this --version ($SWARMHH_SIM_PATH on the worker)")
     r.add_argument("--retries", type=int, default=1, metavar="N", help="retries of a failed run (default 1)")
     r.add_argument("--timeout", type=float, default=None, metavar="S",
                    help="wall-clock limit of one run [s] (default: none)")

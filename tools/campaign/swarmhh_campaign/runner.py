@@ -220,7 +220,8 @@ def run_campaign(camp, out_dir, jobs=None, engine="local", scheduler=None, retri
         log(f"{camp.name}: {len(camp.runs)} runs ({len(camp.conditions)} conditions x "
             f"{len(camp.seeds)} seeds): {len(sc.done)} done, {len(todo)} to run"
             + (f" ({len(sc.invalid)} rerun as broken)" if sc.invalid else "")
-            + f"; engine {engine}, {jobs} jobs")
+            + (f"; engine dask, scheduler {scheduler}" if engine == "dask" and scheduler
+               else f"; engine {engine}, {jobs} jobs"))
         if not todo:
             return 0
         return _execute(camp, out_dir, todo, jobs, engine, scheduler, retries, timeout_s,
