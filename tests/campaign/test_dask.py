@@ -255,6 +255,21 @@ def test_a_worker_killed_mid_run_leaves_nothing_half_written_and_the_run_finishe
     assert cli("status", out, check=0)
 
 
+def test_runs_too_large_to_inline_are_streamed_from_their_worker(tmp_path, sim, cluster):
+    client_dir = tmp_path / "client"
+    client_dir.mkdir()
+    camp = tiny_campaign(client_dir, seeds=2, scenarios='["empty"]')
+    out = client_dir / "out"
+    cluster.add_worker("w1", sim)
+    cli("run", camp, "--out", out, "--simulator", sim, "--engine", "dask", "--scheduler", cluster.address,
+        env={"SWARMHH_DASK_INLINE_BYTES": "0"}, check=0)  # every run above the inline limit
+    for rid in _files(out):
+        info = json.loads((out / "runs" / rid / "run.json").read_text())
+        assert info["worker"]["transfer"] == "stream"
+    assert not list((cluster.workers["w1"][2] / "space").rglob("out.tmp-*"))  # each folder dropped
+    cli("status", out, check=0)
+
+
 def _children(pid):
     kids = []
     for t in Path(f"/proc/{pid}/task").iterdir():

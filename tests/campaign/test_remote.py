@@ -8,6 +8,7 @@ import shutil
 import stat
 import sys
 import textwrap
+import time
 
 import pytest
 
@@ -88,3 +89,48 @@ def test_a_remote_run_arrives_whole_or_not_at_all(tmp_path, sim, monkeypatch):
     assert info["out_final"] == str(run_dir) and info["worker"]["transfer_bytes"] == res["payload_bytes"]
     assert info["command"][-1] == res["scratch"]  # where the worker's simulator wrote
     assert [p.name for p in run_dir.parent.iterdir()] == [run_dir.name]  # no .tmp left
+
+
+def test_a_large_run_is_streamed_in_chunks_and_its_worker_folder_removed_after(tmp_path, sim, monkeypatch):
+    monkeypatch.delenv(remote.SIM_PATH_ENV, raising=False)
+    monkeypatch.setattr(remote, "STREAM_CHUNK_BYTES", 4096)  # several chunks per file
+    monkeypatch.setattr(remote, "_scratch_root", lambda: tmp_path / "worker" / remote.SCRATCH_DIR)
+    stale = tmp_path / "worker" / remote.SCRATCH_DIR / "a-run-no-client-fetched"
+    stale.mkdir(parents=True)
+    (stale / remote.AWAITING).touch()
+    old = time.time() - remote.STALE_STREAM_S - 60
+    os.utime(stale / remote.AWAITING, (old, old))
+    camp, task = _task(tmp_path, sim)
+    task = dict(task, inline_max_bytes=0)
+    res = remote.run_remote(task, remote.new_token())
+    assert res["ok"] and "payload" not in res and os.path.isdir(res["stream"])
+    assert not stale.exists()  # an abandoned streamed run's folder is swept by the next run
+    run_dir = store.run_dir_of(tmp_path / "out", task["run"])
+    calls = []
+
+    def fetch(folder, name, offset, length):
+        calls.append((name, offset))
+        return remote.read_chunk(folder, name, offset, length)
+
+    # The worker lost half-way: a failed attempt, nothing written.
+    def dies(folder, name, offset, length):
+        if len(calls) > 3:
+            raise OSError("worker gone")
+        return fetch(folder, name, offset, length)
+
+    got = remote.commit_remote(task, dict(res), dies)
+    assert not got["ok"] and "fetching" in got["reason"] and "worker gone" in got["reason"]
+    assert not run_dir.exists() and list(run_dir.parent.iterdir()) == []
+
+    calls.clear()
+    got = remote.commit_remote(task, dict(res), fetch)
+    assert got["ok"], got.get("reason")
+    big = max(res["files"], key=lambda n: res["files"][n]["bytes"])
+    assert [o for n, o in calls if n == big] == list(range(0, res["files"][big]["bytes"], 4096))
+    assert store.verify_run(run_dir, {"config_hash": task["config_hash"], "files": got["files"]},
+                            task["argv"]) is None
+    assert json.loads((run_dir / store.RUN_JSON).read_text())["worker"]["transfer"] == "stream"
+    with pytest.raises(ValueError):  # only the worker's own run folders can be read
+        remote.read_chunk(str(run_dir), "team.csv", 0, 10)
+    remote.drop_scratch(res["stream"])
+    assert list((tmp_path / "worker" / remote.SCRATCH_DIR).iterdir()) == []

@@ -3,8 +3,9 @@ cluster (--scheduler) or on a LocalCluster bound to 127.0.0.1.
 
 Workers need no folder in common with the client: each task finds the
 worker's own swarmhh-sim by the client's --version, runs into the worker's
-scratch folder and returns the run's files (remote.py); the client writes
-them into the campaign folder. At the start, and whenever runs are
+scratch folder and returns the run's files in its result, or streams them
+in chunks when they are large (remote.py); the client writes them into the
+campaign folder. At the start, and whenever runs are
 submitted after a new worker joined, the client asks each worker which
 binary it would use (remote.locate) and refuses those that have none of
 the client's version: runs are submitted to the accepted workers. A task
@@ -28,6 +29,9 @@ from .runner import LOOPBACK, RunnerError
 WORKER_REFRESH_S = 2.0
 # How long to wait for an external scheduler to answer [s].
 CONNECT_TIMEOUT_S = 30
+# The client's override of remote.INLINE_MAX_BYTES [bytes]: runs whose files
+# total more are streamed (0: every run; the tests use it).
+INLINE_ENV = "SWARMHH_DASK_INLINE_BYTES"
 
 
 class DaskEngine:
@@ -45,6 +49,7 @@ class DaskEngine:
         self.accepted = {}  # worker address -> remote.locate's answer
         self.refused = {}   # worker address -> reason
         self.last_refresh = 0.0
+        self.inline_max = int(os.environ.get(INLINE_ENV) or remote.INLINE_MAX_BYTES)
         self.cluster = None
         if scheduler:
             try:
@@ -112,6 +117,7 @@ class DaskEngine:
     def submit(self, task):
         if time.monotonic() - self.last_refresh > WORKER_REFRESH_S:
             self._refresh()
+        task = dict(task, inline_max_bytes=self.inline_max)
         fut = self.client.submit(remote.run_remote, task, self.token,
                                  key=f"{task['run']}#{task['attempt']}-{time.time_ns()}",
                                  pure=False, retries=0, workers=sorted(self.accepted),
@@ -131,7 +137,20 @@ class DaskEngine:
         task = self.tasks.pop(fut.key)
         res = fut.result()
         fut.release()  # the worker may drop the payload now
-        return remote.commit_remote(task, res)
+        stream, addr = res.get("stream"), res.get("worker")
+        if stream is None:
+            return remote.commit_remote(task, res)
+
+        def fetch(folder, name, offset, length):
+            return self.client.run(remote.read_chunk, folder, name, offset, length, workers=[addr])[addr]
+
+        try:
+            return remote.commit_remote(task, res, fetch)
+        finally:
+            try:
+                self.client.run(remote.drop_scratch, stream, workers=[addr], on_error="ignore")
+            except Exception:  # the worker gone: its folder goes with its local directory
+                pass
 
     def interrupt(self, futures):
         self.client.cancel(list(futures))

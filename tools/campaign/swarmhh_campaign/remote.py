@@ -1,20 +1,24 @@
 """Runs on Dask workers that share no folder with the client: the worker
 finds its own swarmhh-sim by the client's --version, runs into its own
-scratch folder and sends the run's files back in the task's result; the
-client writes and checksums them into the campaign folder, atomically as a
-local run (execute.commit).
+scratch folder and sends the run's files back; the client writes and
+checksums them into the campaign folder, atomically as a local run
+(execute.commit).
 
-The transfer, one task result per run:
+The transfer. The task's result lists the files as the worker read them,
+result["files"] = {name: {"sha256", "bytes"}}, and carries them one of two
+ways, chosen by their total size against the task's inline_max_bytes
+(INLINE_MAX_BYTES unless the client says otherwise):
 
-    result["files"]    {name: {"sha256", "bytes"}}  as the worker read them
-    result["payload"]  {name: (codec, data)}        codec "zlib" or "raw"
+- inline, up to that size: result["payload"] = {name: (codec, data)};
+- streamed, above it: result["stream"] names the worker's folder, which the
+  worker keeps; the client pulls each file in chunks of STREAM_CHUNK_BYTES
+  (read_chunk, through Client.run on that worker) and then has the folder
+  removed (drop_scratch). Neither side then holds more than a chunk.
 
-Each file is zlib-compressed when that saves at least a tenth (metrics.json
-and the CSVs do; the PNGs are deflated already); the client decompresses
-each one and checks its size and sha256 against the worker's before
-writing. The whole payload of one run is held in the worker's memory until
-the client fetches it, then in the client's: a run whose compressed outputs
-exceed TRANSFER_MAX_BYTES fails with that reason rather than exhaust either.
+Each file or chunk is zlib-compressed when that saves at least a tenth
+(codec "zlib", else "raw": metrics.json and the logs shrink, the PNGs are
+deflated already). The client decompresses, hashes as it writes, and checks
+every file's size and sha256 against the worker's before the run counts.
 
 Nothing here imports Dask at module level (the local engine never loads it).
 """
@@ -43,10 +47,18 @@ from .simulator import PROBE_TIMEOUT_S, file_sha256
 SIM_PATH_ENV = "SWARMHH_SIM_PATH"
 SIM_ENV = "SWARMHH_SIM"
 SIM_NAME = "swarmhh-sim"
-# The largest compressed payload one run may send back [bytes]: 1 GiB, far
-# above a long run's (metrics.json of ~30 MB compresses to a few MB), low
-# enough that one result never takes a worker's memory.
-TRANSFER_MAX_BYTES = 1 << 30
+# Runs whose files total at most this travel inside the task's result; larger
+# ones are streamed [bytes]. 64 MiB: every run measured so far (a 2000 s,
+# 5-robot run has 1.25 MB) goes in one round trip, and a result never holds
+# more than this in a worker's or the client's memory.
+INLINE_MAX_BYTES = 64 << 20
+# One streamed piece of a file [bytes] (before compression).
+STREAM_CHUNK_BYTES = 16 << 20
+# A streamed run's folder that no client fetched within this is removed by
+# the worker's next run (its client died) [s]; a fetch follows the run at once.
+STALE_STREAM_S = 6 * 3600
+# Written into a streamed run's scratch folder when it waits for its client.
+AWAITING = ".awaiting-client"
 # A file is sent compressed only if that saves at least this share of it.
 COMPRESS_MIN_SAVING = 0.1
 ZLIB_LEVEL = 6  # zlib's default: most of level 9's ratio at a fraction of its time
@@ -155,6 +167,20 @@ def _scratch_root() -> Path:
         return Path(tempfile.gettempdir()) / SCRATCH_DIR
 
 
+def _encode(raw: bytes):
+    """(codec, data): zlib when it saves at least COMPRESS_MIN_SAVING."""
+    packed = zlib.compress(raw, ZLIB_LEVEL)
+    return ("zlib", packed) if len(packed) <= (1 - COMPRESS_MIN_SAVING) * len(raw) else ("raw", raw)
+
+
+def _decode(codec, data) -> bytes:
+    if codec == "zlib":
+        return zlib.decompress(data)
+    if codec == "raw":
+        return data
+    raise ValueError(f"unknown transfer codec {codec!r}")
+
+
 def _pack(tmp: Path, files: dict):
     """{name: (codec, data)} of the run's files, each read once and checked
     against its listed sha256; (payload, bytes) or (None, problem)."""
@@ -163,14 +189,44 @@ def _pack(tmp: Path, files: dict):
         raw = (tmp / name).read_bytes()
         if hashlib.sha256(raw).hexdigest() != meta["sha256"]:
             return None, f"{name} changed on the worker after it was checksummed"
-        packed = zlib.compress(raw, ZLIB_LEVEL)
-        entry = ("zlib", packed) if len(packed) <= (1 - COMPRESS_MIN_SAVING) * len(raw) else ("raw", raw)
-        payload[name] = entry
-        total += len(entry[1])
-        if total > TRANSFER_MAX_BYTES:
-            return None, (f"the outputs are over {TRANSFER_MAX_BYTES} bytes compressed, more than "
-                          f"one run may send back to the client")
+        payload[name] = _encode(raw)
+        total += len(payload[name][1])
     return payload, total
+
+
+def _sweep_stale(root: Path):
+    """Remove streamed runs' folders that waited for a client too long."""
+    for marker in root.glob(f"*/{AWAITING}"):
+        try:
+            if time.time() - marker.stat().st_mtime > STALE_STREAM_S:
+                store.remove_tree(marker.parent)
+        except OSError:
+            pass  # another run of this worker removed it first
+
+
+def _inside_scratch(path: str) -> Path:
+    """path as a folder of this worker's scratch root, or ValueError: the
+    client names only folders that a run here returned."""
+    p, root = Path(path).resolve(), _scratch_root().resolve()
+    if root not in p.parents:
+        raise ValueError(f"{path} is not a run folder of this worker")
+    return p
+
+
+def read_chunk(path: str, name: str, offset: int, length: int):
+    """(codec, data) of bytes offset .. offset+length of a streamed run's
+    file (Client.run on the worker that ran it)."""
+    if not _plain_name(name):
+        raise ValueError(f"not a run's file: {name!r}")
+    with open(_inside_scratch(path) / name, "rb") as f:
+        f.seek(offset)
+        return _encode(f.read(min(length, STREAM_CHUNK_BYTES)))
+
+
+def drop_scratch(path: str) -> bool:
+    """Remove a streamed run's scratch folder once its client has it."""
+    store.remove_tree(_inside_scratch(path).parent)
+    return True
 
 
 def run_remote(task: dict, token: str) -> dict:
@@ -191,6 +247,7 @@ def run_remote(task: dict, token: str) -> dict:
         return result
     root = _scratch_root()
     root.mkdir(parents=True, exist_ok=True)
+    _sweep_stale(root)
     scratch = Path(tempfile.mkdtemp(prefix=f"{task['run'].replace('/', '__')}-", dir=root))
     tmp = scratch / f"out.tmp-{os.getpid()}"
 
@@ -199,24 +256,30 @@ def run_remote(task: dict, token: str) -> dict:
             live = _live.setdefault(token, set())
             (live.add if alive else live.discard)(p)
 
+    keep = False
     try:
         done = simulate(task, found["path"], tmp, result, register)
         if done is None:
             return result
         argv, files, out, err = done
+        result.update(argv=argv, files=files, stdout=out, stderr=err, scratch=str(tmp),
+                      simulator={k: found[k] for k in ("path", "version", "sha256")})
+        if sum(m["bytes"] for m in files.values()) > task.get("inline_max_bytes", INLINE_MAX_BYTES):
+            (scratch / AWAITING).touch()
+            keep = True
+            result.update(ok=True, stream=str(tmp), wall_s=round(time.monotonic() - t0, 3))
+            return result
         payload, size = _pack(tmp, files)
         if payload is None:
             result.update(reason=f"cannot send the run back: {size}", finished=store.now_iso(),
                           wall_s=round(time.monotonic() - t0, 3))
             return result
-        result.update(ok=True, argv=argv, files=files, payload=payload, payload_bytes=size,
-                      stdout=out, stderr=err, wall_s=round(time.monotonic() - t0, 3),
-                      simulator={k: found[k] for k in ("path", "version", "sha256")},
-                      scratch=str(tmp))
+        result.update(ok=True, payload=payload, payload_bytes=size, wall_s=round(time.monotonic() - t0, 3))
         return result
     finally:
-        discard(tmp)
-        store.remove_tree(scratch)
+        if not keep:
+            discard(tmp)
+            store.remove_tree(scratch)
         with _live_lock:
             if not _live.get(token):
                 _live.pop(token, None)
@@ -237,12 +300,14 @@ def _plain_name(name) -> bool:
             and os.sep not in name and not name.startswith(".") and name != store.RUN_JSON)
 
 
-def commit_remote(task: dict, res: dict) -> dict:
+def commit_remote(task: dict, res: dict, fetch=None) -> dict:
     """On the client: write a worker's result into task's run folder (via
     <run>.tmp-<pid>, checked and renamed as a local run) and return the
-    result without its payload; a payload that does not match its listing
-    is a failed attempt and leaves nothing behind."""
+    result without its payload. fetch(folder, name, offset, length) gives a
+    streamed run's chunks (read_chunk on its worker). Files that do not
+    match their listing are a failed attempt and leave nothing behind."""
     payload = res.pop("payload", None)
+    stream = res.pop("stream", None)
     if not res.get("ok"):
         return res
     run_dir = Path(task["run_dir"])
@@ -254,39 +319,56 @@ def commit_remote(task: dict, res: dict) -> dict:
         res.update(ok=False, reason=reason, files=None)
         return res
 
-    if not isinstance(payload, dict) or set(payload) != set(files) or not all(map(_plain_name, files)):
+    if not all(map(_plain_name, files)) or not (
+            (stream is not None and fetch is not None)
+            or (isinstance(payload, dict) and set(payload) == set(files))):
         return fail("the worker's result does not carry exactly the files it lists")
     store.remove_tree(tmp)
     tmp.mkdir(parents=True)
+    sent = 0
     try:
         for name in sorted(files):
-            codec, data = payload.pop(name)
-            if codec not in ("zlib", "raw"):
-                return fail(f"{name}: unknown transfer codec {codec!r}")
-            try:
-                raw = zlib.decompress(data) if codec == "zlib" else data
-            except zlib.error as e:
-                return fail(f"{name} arrived from the worker damaged (zlib: {e})")
-            meta = files[name]
-            if len(raw) != meta["bytes"] or hashlib.sha256(raw).hexdigest() != meta["sha256"]:
-                return fail(f"{name} arrived from the worker damaged (size or sha256 differs)")
+            meta, h, n = files[name], hashlib.sha256(), 0
             with open(tmp / name, "wb") as f:
-                f.write(raw)
-            del raw, data
+                while True:
+                    if stream is None:
+                        if name not in payload:
+                            break
+                        codec, data = payload.pop(name)
+                    elif n < meta["bytes"]:
+                        try:
+                            codec, data = fetch(stream, name, n, STREAM_CHUNK_BYTES)
+                        except Exception as e:  # the worker gone, or its folder
+                            return fail(f"fetching {name} from the worker: {type(e).__name__}: {e}")
+                    else:
+                        break
+                    try:
+                        raw = _decode(codec, data)
+                    except (ValueError, zlib.error) as e:
+                        return fail(f"{name} arrived from the worker damaged ({e})")
+                    if stream is not None and not raw:
+                        return fail(f"{name} arrived from the worker short ({n} of {meta['bytes']} bytes)")
+                    sent += len(data)
+                    h.update(raw)
+                    n += len(raw)
+                    f.write(raw)
+                    del raw, data
+            if n != meta["bytes"] or h.hexdigest() != meta["sha256"]:
+                return fail(f"{name} arrived from the worker damaged (size or sha256 differs)")
         problem = store.output_problem(files, task["argv"]) or store.marker_problem(tmp, files)
         if problem:
             return fail(f"the outputs the worker sent: {problem}")
         info = run_info(task, res, res["simulator"], res["argv"], files,
                         res.pop("stdout", ""), res.pop("stderr", ""))
         info["worker"] = {"address": res.get("worker"), "out": res.get("scratch"),
-                          "transfer_bytes": res.get("payload_bytes")}
+                          "transfer": "stream" if stream else "inline", "transfer_bytes": sent}
         commit(tmp, run_dir, info)
     except OSError as e:
         return fail(f"writing the worker's outputs: {e}")
     except BaseException:
         store.remove_tree(tmp)
         raise
-    res.update(finished=info["finished"], simulator_sha256=res["simulator"]["sha256"])
+    res.update(finished=info["finished"], simulator_sha256=res["simulator"]["sha256"], transfer_bytes=sent)
     return res
 
 
