@@ -87,8 +87,17 @@ class DaskEngine:
             + (f", {len(self.refused)} refused" if self.refused else ""))
 
     def _upload_package(self):
+        """Send this package to every worker. A worker that served an earlier
+        client keeps that client's modules in sys.modules (upload_file reloads
+        only the top-level package): forget them first, so every submodule is
+        imported afresh from this upload. exec and the code travel as a
+        builtin and a string, since the package may not be there yet."""
         import tempfile
         import zipfile
+        forget = ("import sys\n"
+                  "for m in [m for m in sys.modules if m.split('.')[0] == 'swarmhh_campaign']:\n"
+                  "    del sys.modules[m]\n")
+        self.client.run(exec, forget, {})
         pkg = Path(__file__).resolve().parent
         with tempfile.TemporaryDirectory() as d:
             z = Path(d) / "swarmhh_campaign.zip"
