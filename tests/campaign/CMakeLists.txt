@@ -1,7 +1,8 @@
 # The campaign runner and report tests (pytest, Debian's python3), run
 # against the swarmhh-sim of this build tree. The report's figure rules
 # (heat-map rows, self-comparisons, power notes) are their own test,
-# campaign_report_figures, labelled report too.
+# campaign_report_figures, labelled report too. The Dask tests (test_dask.py)
+# start their own scheduler and workers, bound to 127.0.0.1 only.
 add_test(NAME campaign_pytest
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/campaign
                  --ignore=tests/campaign/test_report_figures.py

@@ -56,7 +56,12 @@ class DaskEngine:
                 self.client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
             except OSError as e:
                 raise RunnerError(f"no Dask scheduler at {scheduler}: {e}") from e
-            self._upload_package()
+            try:
+                self._upload_package()
+            except Exception as e:  # whatever a worker raised while taking the package
+                self.client.close()
+                raise RunnerError(f"could not send this package to the workers of {scheduler}: "
+                                  f"{type(e).__name__}: {e}") from e
         else:
             # Workers are spawned processes: make sure they import this package.
             pkg_parent = str(Path(__file__).resolve().parents[1])
