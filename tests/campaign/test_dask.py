@@ -255,6 +255,43 @@ def test_a_worker_killed_mid_run_leaves_nothing_half_written_and_the_run_finishe
     assert cli("status", out, check=0)
 
 
+def test_runs_left_without_an_accepted_worker_fail_instead_of_waiting_and_rerun_on_a_new_one(
+        tmp_path, sim, cluster):
+    client_dir = tmp_path / "client"
+    client_dir.mkdir()
+    camp = tiny_campaign(client_dir, seeds=2, scenarios='["empty"]')
+    out = client_dir / "out"
+    fake_log = tmp_path / "fake-calls.txt"
+    cluster.add_worker("old", _fake_sim(tmp_path / "other-swarmhh-sim", "0.0.0-another-build", fake_log))
+    gate, events = Gate(tmp_path, 0), Fifo(tmp_path / "events")  # w1 holds whatever it starts
+    wrapped = make_wrapper(tmp_path, sim, tmp_path / "calls.log")
+    cluster.add_worker("w1", wrapped, dict(gate.env(), SWARMHH_CAMPAIGN_EVENTS=str(events.path)))
+    runner_p = subprocess.Popen(
+        [sys.executable, str(CLI), "run", str(camp), "--out", str(out), "--simulator", str(sim),
+         "--engine", "dask", "--scheduler", cluster.address],
+        stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        events.wait_for(lambda lines: any(ln.startswith("gated ") for ln in lines), "a gated run on w1")
+        cluster.workers["w1"][0].kill()  # the only accepted worker; the refused one stays idle
+        _, err = runner_p.communicate(timeout=120)
+    finally:
+        if runner_p.poll() is None:
+            runner_p.kill()
+            runner_p.wait()
+        gate.open()
+        events.close()
+    assert runner_p.returncode == 1, err
+    assert err.count("FAILED empty__fixed-exploring/seed-") == 2 * 2  # each run: its line and the summary's
+    assert "none of the workers this run was given to is connected any more" in err
+    assert all(line == "--version" for line in fake_log.read_text().splitlines())
+
+    cluster.add_worker("w2", sim)
+    p = cli("run", camp, "--out", out, "--simulator", sim, "--engine", "dask", "--scheduler", cluster.address,
+            check=0)
+    assert "0 done, 2 to run" in p.stderr and len(_files(out)) == 2
+    assert all(line == "--version" for line in fake_log.read_text().splitlines())
+
+
 def test_runs_too_large_to_inline_are_streamed_from_their_worker(tmp_path, sim, cluster):
     client_dir = tmp_path / "client"
     client_dir.mkdir()

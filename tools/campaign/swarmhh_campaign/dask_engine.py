@@ -8,9 +8,10 @@ in chunks when they are large (remote.py); the client writes them into the
 campaign folder. At the start, and whenever runs are
 submitted after a new worker joined, the client asks each worker which
 binary it would use (remote.locate) and refuses those that have none of
-the client's version: runs are submitted to the accepted workers. A task
-that lands on a refused worker anyway (the accepted ones all gone) fails
-with the reason, and is retried like any failed run. A worker that dies
+the client's version: each run is submitted to the workers accepted by
+then, and only to them. When none of those is connected any more, the run
+becomes a failed attempt, retried (on the workers accepted by then) like
+any failed run, rather than wait for ever. A worker that dies
 mid-run leaves nothing in the campaign folder; the scheduler reruns its
 task on another worker (up to distributed.scheduler.allowed-failures,
 then the attempt fails and the runner retries it)."""
@@ -48,6 +49,8 @@ class DaskEngine:
         self.tasks = {}     # future key -> task
         self.accepted = {}  # worker address -> remote.locate's answer
         self.refused = {}   # worker address -> reason
+        self.orphaned = set()  # keys of futures given up for want of an accepted worker
+        self.restricted = {}   # future key -> the accepted workers it was submitted to
         self.last_refresh = 0.0
         self.inline_max = int(os.environ.get(INLINE_ENV) or remote.INLINE_MAX_BYTES)
         self.cluster = None
@@ -111,13 +114,15 @@ class DaskEngine:
                     zf.write(f, f"swarmhh_campaign/{f.name}")
             self.client.upload_file(str(z))
 
-    def _refresh(self):
-        """Ask the workers not seen before which simulator they would use."""
+    def _refresh(self) -> set:
+        """Ask the workers not seen before which simulator they would use;
+        returns the addresses of the workers connected now."""
         self.last_refresh = time.monotonic()
         known = set(self.accepted) | set(self.refused)
-        new = [a for a in self.client.scheduler_info()["workers"] if a not in known]
+        connected = set(self.client.scheduler_info()["workers"])
+        new = sorted(connected - known)
         if not new:
-            return
+            return connected
         answers = self.client.run(remote.locate, self.sim["version"], self.sim["sha256"],
                                   self.sim["path"], workers=new, on_error="return")
         for addr, ans in sorted(answers.items()):
@@ -127,20 +132,34 @@ class DaskEngine:
                 reason = ans.get("reason") if isinstance(ans, dict) else f"{type(ans).__name__}: {ans}"
                 self.refused[addr] = reason
                 self.log(f"dask: refused worker {addr}: {reason}")
+        return connected
 
     def submit(self, task):
         if time.monotonic() - self.last_refresh > WORKER_REFRESH_S:
             self._refresh()
         task = dict(task, inline_max_bytes=self.inline_max)
+        # Strict restrictions: with loose ones Dask's work stealing hands
+        # queued runs to any idle worker, refused ones included.
         fut = self.client.submit(remote.run_remote, task, self.token,
                                  key=f"{task['run']}#{task['attempt']}-{time.time_ns()}",
                                  pure=False, retries=0, workers=sorted(self.accepted),
-                                 allow_other_workers=True)
+                                 allow_other_workers=False)
         self.tasks[fut.key] = task
+        self.restricted[fut.key] = frozenset(self.accepted)
         return fut
 
     def wait_first(self, futures):
         from dask.distributed import wait
+        if time.monotonic() - self.last_refresh > WORKER_REFRESH_S:
+            connected = self._refresh()
+            # A run none of whose workers is connected any more would wait for
+            # ever: it becomes a failed attempt, and its retry goes to the
+            # workers accepted by then.
+            orphans = [f for f in futures if not f.done() and not self.restricted[f.key] & connected]
+            if orphans:
+                self.client.cancel(orphans)
+                self.orphaned.update(f.key for f in orphans)
+                return set(orphans)
         try:
             res = wait(futures, timeout=0.5, return_when="FIRST_COMPLETED")
         except Exception:  # distributed raises TimeoutError on timeout
@@ -149,6 +168,12 @@ class DaskEngine:
 
     def result(self, fut):
         task = self.tasks.pop(fut.key)
+        allowed = self.restricted.pop(fut.key)
+        if fut.key in self.orphaned:
+            self.orphaned.discard(fut.key)
+            return {"run": task["run"], "attempt": task["attempt"], "ok": False,
+                    "reason": "none of the workers this run was given to is connected any more "
+                              f"({', '.join(sorted(allowed))})"}
         res = fut.result()
         fut.release()  # the worker may drop the payload now
         stream, addr = res.get("stream"), res.get("worker")
