@@ -127,10 +127,11 @@ class LoopbackCluster:
         return addr
 
     def close(self):
+        """Workers first, each gone before the next, the scheduler last: a
+        worker stopping after its scheduler waits out a connect timeout."""
         for p in reversed(self.procs):
             if p.poll() is None:
                 p.terminate()
-        for p in self.procs:
             try:
                 p.wait(timeout=30)
             except subprocess.TimeoutExpired:
