@@ -1,6 +1,7 @@
 """remote.py without a cluster: a worker finds its simulator by --version
-(refusing other versions), sends a run's files compressed and checksummed,
-and the client writes them only when every byte matches."""
+(refusing other versions), sends a run's files compressed and checksummed
+or streams a large run in chunks, and the client writes them only when
+every byte matches; a worker reads and removes only its own run folders."""
 
 import json
 import os
@@ -9,6 +10,7 @@ import stat
 import sys
 import textwrap
 import time
+from pathlib import Path
 
 import pytest
 
@@ -130,7 +132,10 @@ def test_a_large_run_is_streamed_in_chunks_and_its_worker_folder_removed_after(t
     assert store.verify_run(run_dir, {"config_hash": task["config_hash"], "files": got["files"]},
                             task["argv"]) is None
     assert json.loads((run_dir / store.RUN_JSON).read_text())["worker"]["transfer"] == "stream"
-    with pytest.raises(ValueError):  # only the worker's own run folders can be read
-        remote.read_chunk(str(run_dir), "team.csv", 0, 10)
+    for elsewhere in (run_dir, Path(res["stream"]).parent):  # only the worker's own run folders
+        with pytest.raises(ValueError):
+            remote.read_chunk(str(elsewhere), "team.csv", 0, 10)
+        with pytest.raises(ValueError):
+            remote.drop_scratch(str(elsewhere))
     remote.drop_scratch(res["stream"])
     assert list((tmp_path / "worker" / remote.SCRATCH_DIR).iterdir()) == []

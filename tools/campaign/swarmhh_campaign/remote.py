@@ -205,10 +205,10 @@ def _sweep_stale(root: Path):
 
 
 def _inside_scratch(path: str) -> Path:
-    """path as a folder of this worker's scratch root, or ValueError: the
-    client names only folders that a run here returned."""
+    """path as a run's output folder here (<scratch root>/<run>/<out>), or
+    ValueError: the client names only folders that a run here returned."""
     p, root = Path(path).resolve(), _scratch_root().resolve()
-    if root not in p.parents:
+    if p.parent.parent != root:
         raise ValueError(f"{path} is not a run folder of this worker")
     return p
 
