@@ -108,7 +108,7 @@ void ctrl_dqn_learner_between_ticks(ctrl_dqn_learner_t *l, const ctrl_env_t *env
     }
 }
 
-uint8_t ctrl_dqn_learner_greedy(const ctrl_dqn_learner_t *l, uint16_t s)
+uint8_t ctrl_dqn_learner_greedy(const ctrl_dqn_learner_t *l, uint16_t s, uint32_t tie_word)
 {
     const nn_net_t *net = nn_model_current(&l->model);
     if (net == NULL) {
@@ -121,14 +121,33 @@ uint8_t ctrl_dqn_learner_greedy(const ctrl_dqn_learner_t *l, uint16_t s)
     if (!nn_net_forward(net, in, out, scratch, sizeof scratch)) {
         return l->k; /* not reached: the holder checked the shape */
     }
-    return (uint8_t)nn_argmax_s8(out, l->k);
+    /* The largest output; equal int8 outputs (a quantisation step apart in
+     * the float network or less) tie, and the tie goes uniformly to one of
+     * them, as hh_qtable_greedy breaks Q's: the lowest index would favour
+     * the set's first heuristics in every state the int8 grid cannot
+     * resolve. */
+    const uint16_t top = nn_argmax_s8(out, l->k);
+    uint8_t ties = 0u;
+    for (uint8_t h = 0; h < l->k; ++h) {
+        ties = (uint8_t)(ties + (out[h] == out[top] ? 1u : 0u));
+    }
+    uint8_t nth = hh_random_select(tie_word, ties);
+    for (uint8_t h = 0; h < l->k; ++h) {
+        if (out[h] == out[top]) {
+            if (nth == 0u) {
+                return h;
+            }
+            nth--;
+        }
+    }
+    return (uint8_t)top; /* not reached: top is among the ties */
 }
 
 uint8_t ctrl_dqn_learner_select(ctrl_dqn_learner_t *l, uint16_t s, uint32_t random_word)
 {
     uint32_t index_word = 0u;
     const bool explore = hh_qtable_explores(l->epsilon, random_word, &index_word);
-    const uint8_t greedy = explore ? l->k : ctrl_dqn_learner_greedy(l, s);
+    const uint8_t greedy = explore ? l->k : ctrl_dqn_learner_greedy(l, s, index_word);
     if (greedy < l->k) {
         l->counters.greedy_choices++;
         return greedy;

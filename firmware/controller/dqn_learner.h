@@ -26,10 +26,14 @@
  *   hh/hh_qtable.h): from one random word, u < ε explores (a uniformly
  *   random index), else the argmax of the int8 network's outputs for the
  *   state's 13 bits (input code 127 for a set bit: the quantiser's s_x =
- *   1/127), the lowest index among equal outputs (nn_argmax_s8: int8
- *   outputs tie; a random tie rule would spend a second word). Before the
- *   first model is committed every choice is uniformly random (counted in
- *   random_choices): a robot with no network explores.
+ *   1/127); equal largest outputs (int8 outputs tie where the float
+ *   network's differ by less than a quantisation step) are broken
+ *   uniformly at random by the word's second half (hh_qtable_explores's
+ *   index word, unused when the choice is greedy), as Q's ties are. Before
+ *   the first model is committed every choice is uniformly random (counted
+ *   in random_choices): a robot with no network explores. The simulator's
+ *   trainers send the untrained network at the start (docs/dqn.md), so
+ *   that stretch is the first tick alone unless --dqn-initial random.
  *
  *   ε. Table 6.1's "ε 0.5 decaying as Table 5.2": the Q controller's
  *   schedule (ctrl_q_config_t.table's ε0, rate, period and reading,
@@ -98,8 +102,10 @@ nn_blob_status_t ctrl_dqn_learner_receive(ctrl_dqn_learner_t *l, const uint8_t *
 /* ε-greedy in state s (Table 5.1's bits) from one random word. */
 uint8_t ctrl_dqn_learner_select(ctrl_dqn_learner_t *l, uint16_t s, uint32_t random_word);
 
-/* The network's choice in s alone (no ε), or k when there is no model. */
-uint8_t ctrl_dqn_learner_greedy(const ctrl_dqn_learner_t *l, uint16_t s);
+/* The network's choice in s alone (no ε), or k when there is no model;
+ * equal largest outputs tie, broken by tie_word (uniformly over the tied,
+ * hh_random_select; 0 takes the lowest index). */
+uint8_t ctrl_dqn_learner_greedy(const ctrl_dqn_learner_t *l, uint16_t s, uint32_t tie_word);
 
 /* n iterations were learnt from (one transition of stretch n): ε's schedule. */
 void ctrl_dqn_learner_learnt(ctrl_dqn_learner_t *l, const ctrl_env_t *env, uint16_t n);

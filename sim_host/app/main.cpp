@@ -66,6 +66,9 @@ struct Options {
     std::string load_policy;   // DIR[:ROBOTS]
     std::string save_policy;   // DIR
     std::string dqn_train = "on";
+    std::string dqn_initial = "network";
+    std::string dqn_centre = "on";
+    std::string dqn_stretch = "each";
     std::string scenario = "empty";
     std::string out_dir = "runs/latest";
     std::vector<double> snapshots_s;
@@ -399,6 +402,19 @@ int run(int argc, char **argv)
     app.add_option("--dqn-blob-steps", cfg.dqn.blob_period_steps,
                    "dqn, dqn:actions: gradient steps between the blobs a trainer sends (K)")
         ->check(kAtLeastOne);
+    app.add_option("--dqn-initial", o.dqn_initial,
+                   "dqn, dqn:actions: network (default): each trainer sends its untrained network at the start, "
+                   "so robots act on a network from the first iteration (Alg. 13, 14); random: uniformly random "
+                   "choices until the first trained blob (400 transitions and K steps in)")
+        ->check(CLI::IsMember({"network", "random"}));
+    app.add_option("--dqn-centre", o.dqn_centre,
+                   "dqn, dqn:actions: on (default): blobs quantise the output layer centred on its mean over the "
+                   "outputs (the same argmax, the int8 codes spent on the differences); off: uncentred")
+        ->check(CLI::IsMember({"on", "off"}));
+    app.add_option("--dqn-stretch", o.dqn_stretch,
+                   "dqn, dqn:actions: each (default): a held stretch of n iterations is stored n times with n "
+                   "gradient steps, as q applies its target once per iteration; once: stored once, one step")
+        ->check(CLI::IsMember({"each", "once"}));
     app.add_flag("--quiet", o.quiet, "No progress bar (it is drawn only when stderr is a terminal)");
     app.footer("Exit status: 0 done, 2 bad flags or configuration, or an --out that holds files or cannot be written "
                "(nothing written), 1 failure while running, 128 + N stopped by signal N (SIGINT, SIGTERM: nothing "
@@ -425,6 +441,9 @@ int run(int argc, char **argv)
     if (!o.dirt.empty()) cfg.scenario.dirt = o.dirt == "patchy" ? DirtPattern::kPatchy : DirtPattern::kUniform;
     cfg.noise.enabled = !o.no_noise;
     cfg.dqn.enabled = o.dqn_train == "on";
+    cfg.dqn.initial_model = o.dqn_initial == "network";
+    cfg.dqn.centre_outputs = o.dqn_centre == "on";
+    cfg.dqn.stretch_per_iteration = o.dqn_stretch == "each";
     cfg.gap_avoidance = !o.no_gap_avoidance;
     cfg.collision_avoidance = !o.no_collision_avoidance;
     for (const std::string &f : o.failures) {

@@ -115,6 +115,15 @@ Json config_json(const SimConfig &c)
                          {"v_max_mps", json_float(c.cleaning.v_max_mps)},
                          {"max_rate_m2ps", json_float(c.cleaning.max_rate_m2ps)},
                          {"head_width_m", json_float(c.cleaning.head_width_m())}};
+    if (c.controller.rfind("dqn", 0) == 0) {  // only then: other runs' metrics.json stay as they were
+        j["dqn"] = Json{{"train", c.dqn.enabled},
+                        {"blob_steps", c.dqn.blob_period_steps},
+                        {"reward_scale", json_float(c.dqn.reward_scale)},
+                        {"per_channel", c.dqn.per_channel},
+                        {"centre_outputs", c.dqn.centre_outputs},
+                        {"initial", c.dqn.initial_model ? "network" : "random"},
+                        {"stretch", c.dqn.stretch_per_iteration ? "each" : "once"}};
+    }
     if (!c.failures.empty()) {
         Json fails = Json::array();
         for (const SimConfig::Failure &f : c.failures)

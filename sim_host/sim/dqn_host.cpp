@@ -79,6 +79,7 @@ std::vector<uint8_t> DqnHost::blob(uint32_t sequence) const
 {
     train::QuantOptions opt;
     opt.per_channel = cfg_.per_channel;
+    opt.centre_outputs = cfg_.centre_outputs;
     const train::QuantNet q = train::quantise(trainer_.online(), calibration(), opt);
     train::BlobMeta meta;
     meta.target_kind = target_kind_;
@@ -95,17 +96,33 @@ void DqnHost::on_transition(const swarmhh_telemetry_dqn_transition_t &t, std::ve
         return;
     }
     counters_.transitions++;
-    trainer_.observe(dqn_state_input(static_cast<uint16_t>(t.state), kStateBits), t.choice,
-                     t.reward * cfg_.reward_scale,
-                     dqn_state_input(static_cast<uint16_t>(t.next_state), kStateBits));  // line 18
-    if (!trainer_.train_step()) return;                                                  // lines 19-21
-    counters_.steps++;
-    if (counters_.steps % cfg_.blob_period_steps != 0) return;
+    // A held stretch of n iterations is n stored experiences and n steps,
+    // as the Q controller applies its one target once per iteration.
+    const int copies = cfg_.stretch_per_iteration ? std::clamp<int>(t.stretch, 1, kStretchCopiesMax) : 1;
+    const Eigen::VectorXf s = dqn_state_input(static_cast<uint16_t>(t.state), kStateBits);
+    const Eigen::VectorXf s_next = dqn_state_input(static_cast<uint16_t>(t.next_state), kStateBits);
+    for (int c = 0; c < copies; ++c) {
+        trainer_.observe(s, t.choice, t.reward * cfg_.reward_scale, s_next);  // line 18
+        if (!trainer_.train_step()) continue;                                 // lines 19-21
+        counters_.steps++;
+        if (counters_.steps % cfg_.blob_period_steps == 0) send_blob(out);
+    }
+}
+
+void DqnHost::send_blob(std::vector<std::vector<uint8_t>> &out)
+{
     sequence_++;
     const std::vector<std::vector<uint8_t>> msgs = dqn_model_chunks(robot_id_, sequence_, blob(sequence_));
     counters_.blobs++;
     counters_.chunks += msgs.size();
     out.insert(out.end(), msgs.begin(), msgs.end());
+}
+
+bool DqnHost::on_start(std::vector<std::vector<uint8_t>> &out)
+{
+    if (!cfg_.initial_model || sequence_ != 0) return false;  // random first choices, or a model was loaded
+    send_blob(out);
+    return true;
 }
 
 }  // namespace swarmhh::sim

@@ -13,9 +13,15 @@
 // they are stored (not in the thesis: r_u in percent units is 0-50 per
 // iteration, so γ = 0.99 puts Q near 10^3, where Adam's α = 0.001 moves a
 // network's outputs too slowly; a constant scale leaves every argmax, the
-// only thing the robot reads, as it was). One transition is one stored
-// experience and one gradient step (Alg. 14 lines 18-21), a held stretch
-// included (stored once, with its mean reward).
+// only thing the robot reads, at the fixed point; Adam's path to it is
+// not scale-free). One transition is one stored experience and one
+// gradient step (Alg. 14 lines 18-21); a held stretch of n iterations (one
+// transition with its mean reward) is stored n times with n steps, at most
+// kStretchCopiesMax, as the Q controller applies its target once per
+// iteration of the stretch (stretch_per_iteration; off: once). The blob's
+// output layer is centred (QuantOptions.centre_outputs) so that the int8
+// grid resolves the differences between heuristics, and the untrained
+// network is sent at the start (on_start; initial_model).
 #pragma once
 
 #include <cstdint>
@@ -32,6 +38,9 @@ extern "C" {
 namespace swarmhh::sim {
 
 
+
+// A held stretch's copies at most (the Q controller's hold cap is 180 s).
+inline constexpr int kStretchCopiesMax = 600;
 
 // What a trainer has done, for tests and the console.
 struct DqnHostCounters {
@@ -54,6 +63,12 @@ public:
     // messages of a new blob to `out` when one is due.
     void on_transition(const swarmhh_telemetry_dqn_transition_t &t, std::vector<std::vector<uint8_t>> &out);
 
+    // At the run's start: the untrained network as blob 1, so the robot
+    // acts on a network from its first iteration as Alg. 13 and 14 do
+    // (lines 3, 6-8: initialise the network, then act ε-greedily on it);
+    // false (nothing sent) with initial_model off or after a loaded model.
+    bool on_start(std::vector<std::vector<uint8_t>> &out);
+
     // The current float network as the robot's blob (sequence `sequence`).
     std::vector<uint8_t> blob(uint32_t sequence) const;
 
@@ -65,6 +80,8 @@ public:
     void set_sequence(uint32_t s) { sequence_ = s; }
 
 private:
+    void send_blob(std::vector<std::vector<uint8_t>> &out);
+
     uint16_t robot_id_;
     uint8_t target_kind_;
     std::string target_;

@@ -12,6 +12,9 @@ struct DqnTrainingConfig {
     uint64_t blob_period_steps = 100;  // K: a new blob every K gradient steps (not in the thesis)
     float reward_scale = 0.01f;        // stored r = r_percent · this (not in the thesis, above)
     bool per_channel = true;           // quantisation per output channel (docs/dqn.md)
+    bool centre_outputs = true;        // the output layer quantised centred (tools/train/quantise.hpp)
+    bool initial_model = true;         // the untrained network sent at the start (off: random until blob 1)
+    bool stretch_per_iteration = true; // a held stretch of n: n experiences and steps (off: one)
 };
 
 }  // namespace swarmhh::sim

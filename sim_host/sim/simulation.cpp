@@ -204,6 +204,12 @@ void Simulation::tick()
     if (tick_ == 0) {
         for (RunObserver *o : observers_) o->on_start(*this);
         started_ = true;
+        for (auto &r : robots_) {  // the DQN trainers' untrained networks (sim/dqn_host.hpp)
+            if (!r->trainer_) continue;
+            std::vector<std::vector<uint8_t>> msgs;
+            if (r->trainer_->on_start(msgs))
+                for (auto &msg : msgs) r->model_inbox_.push_back(std::move(msg));
+        }
         for (const EarlyTelemetry &e : early_telemetry_) emit(e.robot, e.type_id, e.bytes.data(), e.bytes.size());
         early_telemetry_.clear();
         emit_pose_telemetry();

@@ -32,7 +32,7 @@ static uint32_t g_model[CTRL_DQN_STORAGE_WORDS];
 static uint8_t g_blob[CTRL_DQN_BLOB_MAX];
 static hal_fake_t g_fake;
 
-static uint8_t choice(const ctrl_dqn_learner_t *l, uint16_t s) { return ctrl_dqn_learner_greedy(l, s); }
+static uint8_t choice(const ctrl_dqn_learner_t *l, uint16_t s) { return ctrl_dqn_learner_greedy(l, s, 0u); }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -131,7 +131,7 @@ static void test_a_robot_given_a_corrupted_blob_keeps_acting_on_its_previous_mod
     // What the acting model chooses in every state.
     const ctrl_dqn_learner_t *l = &r.firmware()->ctrl.state.dqn.learner;
     std::vector<uint8_t> choice(Q_STATE_COUNT);
-    for (uint32_t st = 0; st < Q_STATE_COUNT; ++st) choice[st] = ctrl_dqn_learner_greedy(l, static_cast<uint16_t>(st));
+    for (uint32_t st = 0; st < Q_STATE_COUNT; ++st) choice[st] = ctrl_dqn_learner_greedy(l, static_cast<uint16_t>(st), 0u);
     // The trainer's next blob, one byte flipped on the way.
     std::vector<uint8_t> blob = r.trainer()->blob(r.trainer()->sequence() + 1u);
     blob[blob.size() / 2] ^= 0x10u;
@@ -145,7 +145,7 @@ static void test_a_robot_given_a_corrupted_blob_keeps_acting_on_its_previous_mod
     assert_int_equal(model->rejected, 1);
     assert_int_equal(nn_model_sequence(model), before);
     for (uint32_t st = 0; st < Q_STATE_COUNT; ++st)
-        assert_int_equal(ctrl_dqn_learner_greedy(l, static_cast<uint16_t>(st)), choice[st]);
+        assert_int_equal(ctrl_dqn_learner_greedy(l, static_cast<uint16_t>(st), 0u), choice[st]);
     // It goes on acting: the transitions after it name the previous model
     // until the trainer's next good blob.
     run_until(s, s.time_s() + 20.0);

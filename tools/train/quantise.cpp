@@ -133,9 +133,16 @@ QuantNet quantise(const Mlp<float> &net, const Eigen::MatrixXf &calibration, con
     Eigen::MatrixXf a = calibration;
     double s_in = opt.input_scale;
     for (int l = 0; l < net.layers(); ++l) {
-        const Eigen::MatrixXf &w = net.weight(l);
-        const Eigen::VectorXf &b = net.bias(l);
         const bool hidden = l + 1 < net.layers();
+        Eigen::MatrixXf w = net.weight(l);
+        Eigen::VectorXf b = net.bias(l);
+        if (!hidden && opt.centre_outputs && w.rows() > 1) {
+            // Q(s, ·) − its mean over the outputs: the same argmax in every
+            // state, and the scale spent on the differences alone.
+            const Eigen::RowVectorXf w_mean = w.colwise().mean();
+            w.rowwise() -= w_mean;
+            b.array() -= b.mean();
+        }
         Eigen::MatrixXf z = (w * a).colwise() + b;
         Eigen::MatrixXf out = hidden ? Eigen::MatrixXf(z.cwiseMax(0.0f)) : z;
         double s_out = max_abs(out) / kActMax;

@@ -10,7 +10,8 @@
 //  - weights: symmetric, s_w = max |w| / 127 per output row (per-channel)
 //    or over the layer (per-layer); codes round to nearest, in −127 .. 127;
 //  - activations: s_l = max over the calibration inputs of layer l's float
-//    output (after ReLU for hidden layers, |Q| for the output) / 127: "max"
+//    output (after ReLU for hidden layers, |Q| for the output, or |Q − its
+//    mean over the outputs| with centre_outputs) / 127: "max"
 //    calibration, so no calibration input saturates. The default
 //    calibration set is every input of n_0 bits (all 2^13 = 8192 states of
 //    Table 5.1: the whole domain, so no state the robot meets saturates);
@@ -49,6 +50,16 @@ struct QuantNet {
 struct QuantOptions {
     bool per_channel = true;
     float input_scale = 1.0f / 127.0f; // s_x: the real value of input code 1
+    // Quantise the output layer centred: its weights and bias minus their
+    // mean over the outputs, so the int8 outputs are Q(s, h) − mean_h Q(s, h)
+    // (every argmax as the float network's, and Eq. 5.8's max − min too).
+    // A Q-network's outputs share most of their value in a state (with
+    // γ = 0.99 the value of going on), so uncentred "max" calibration
+    // spends the 127 codes on that shared part and rounds the differences
+    // that choose a heuristic to ties. The DQN trainers' blobs are centred
+    // (sim/dqn_host.hpp); the default, uncentred, is what the board's check
+    // model was generated with.
+    bool centre_outputs = false;
 };
 
 // M and n with M · 2^−n the closest such value to `real` (> 0): M in

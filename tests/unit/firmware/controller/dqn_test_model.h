@@ -1,8 +1,10 @@
 /* For the DQN controllers' tests: a known one-layer model blob and the
  * model-channel messages that carry it. The network is 13 → k with weight
- * 1 from input bit o to output o (o < k), no bias, M · 2^-n = 1: output o
- * is 127 when state bit o is set, else 0, so its argmax (lowest index
- * among equals) is the lowest set bit of the state below k, or 0. */
+ * k − o from input bit o to output o (o < k), bias 16 on output 0 alone,
+ * M · 2^-n = 1/16: output o is about 7.9 (k − o) when state bit o is set
+ * (input code 127), else 0, and output 0 gains 1. Its outputs never tie at
+ * the top: the argmax is the lowest set bit of the state below k, or 0 when
+ * none is set (the robot breaks ties at random, so a test model has none). */
 #ifndef SWARMHH_TESTS_DQN_TEST_MODEL_H
 #define SWARMHH_TESTS_DQN_TEST_MODEL_H
 
@@ -49,13 +51,14 @@ static inline size_t dqn_test_blob(uint8_t k, uint8_t kind, const char *target, 
     for (uint8_t o = 0; o < k; ++o) {
         const uint8_t bit = reverse ? (uint8_t)(k - 1u - o) : o;
         if (bit < 13u) { /* outputs past the 13 inputs read nothing: always 0 */
-            w[nn_dense_weight_offset(stride, k, o, bit)] = 1u;
+            w[nn_dense_weight_offset(stride, k, o, bit)] = (uint8_t)(k - o);
         }
     }
     uint8_t *bias = w + (size_t)k * stride;
     memset(bias, 0, 4u * (size_t)k);
+    nn_test_wr32(bias, 16u);                /* output 0's bias: 1 after the scale */
     nn_test_wr32(bias + 4u * k, 1u << 30); /* M = 2^30 ... */
-    bias[4u * k + 4u] = 30u;                /* ... n = 30: M · 2^-n = 1 */
+    bias[4u * k + 4u] = 34u;                /* ... n = 34: M · 2^-n = 1/16 */
     nn_test_seal(buf, len);
     return len;
 }

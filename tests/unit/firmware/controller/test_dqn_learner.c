@@ -2,7 +2,7 @@
  * channel, model and choice on the fake HAL — a blob sent in chunks is
  * reassembled, offered and committed at the next step; the network's choice
  * from a known blob in every state; before any model every choice is
- * random; a corrupted blob, a chunk out of order, another robot's chunk and
+ * random; tied outputs are broken at random; a corrupted blob, a chunk out of order, another robot's chunk and
  * an undecodable message are refused and counted and the robot keeps its
  * previous model; ε follows Table 5.2's schedule per iteration learnt. */
 #include <stdarg.h>
@@ -85,7 +85,7 @@ static void test_a_blob_in_chunks_is_committed_at_the_step_after_it_completes(vo
     assert_int_equal(g_l.counters.chunks, n);
     assert_int_equal(g_l.counters.blobs_offered, 1);
     assert_int_equal(ctrl_dqn_learner_sequence(&g_l), 0); /* staged, not acting yet */
-    assert_int_equal(ctrl_dqn_learner_greedy(&g_l, 5u), K);
+    assert_int_equal(ctrl_dqn_learner_greedy(&g_l, 5u, 0u), K);
     ctrl_dqn_learner_between_ticks(&g_l, &e);
     assert_int_equal(ctrl_dqn_learner_sequence(&g_l), 1);
 }
@@ -98,7 +98,7 @@ static void test_the_choice_from_a_known_blob_in_every_state(void **state)
     g_l.epsilon = 0.0f; /* greedy */
     for (uint32_t s = 0; s < Q_STATE_COUNT; ++s) {
         const uint8_t want = dqn_test_expected((uint16_t)s, K);
-        assert_int_equal(ctrl_dqn_learner_greedy(&g_l, (uint16_t)s), want);
+        assert_int_equal(ctrl_dqn_learner_greedy(&g_l, (uint16_t)s, 0u), want);
         assert_int_equal(ctrl_dqn_learner_select(&g_l, (uint16_t)s, hal_random_u32(&g_fake.hal)), want);
     }
     assert_int_equal(g_l.counters.greedy_choices, Q_STATE_COUNT);
@@ -122,6 +122,47 @@ static void test_before_any_model_every_choice_is_random(void **state)
     assert_int_equal(g_l.counters.random_choices, 800);
 }
 
+/* Equal largest int8 outputs: the network's choice goes to one of the tied
+ * outputs, uniformly over the words, never to another output. The blob is
+ * the known one with no weights and a bias that lifts outputs 2 and 5 to
+ * the same code (2), every other output 0. */
+static void test_tied_outputs_are_broken_at_random(void **state)
+{
+    (void)state;
+    setup();
+    const size_t len = dqn_test_blob(K, NN_BLOB_TARGET_HEURISTICS, TARGET, 1u, false, g_blob, sizeof g_blob);
+    assert_true(len > 0u);
+    const size_t h = (64u + strlen(TARGET) + 3u) / 4u * 4u;
+    uint8_t *w = g_blob + h;
+    memset(w, 0, (size_t)K * NN_STRIDE(13u));
+    uint8_t *bias = w + (size_t)K * NN_STRIDE(13u);
+    memset(bias, 0, 4u * (size_t)K);
+    nn_test_wr32(bias + 4u * 2u, 32u);
+    nn_test_wr32(bias + 4u * 5u, 32u);
+    nn_test_seal(g_blob, len);
+    assert_true(dqn_test_send(&g_fake, 3u, 1u, g_blob, len) > 0u);
+    const ctrl_env_t e = env();
+    ctrl_dqn_learner_between_ticks(&g_l, &e);
+    ctrl_dqn_learner_between_ticks(&g_l, &e);
+    assert_int_equal(ctrl_dqn_learner_sequence(&g_l), 1);
+    assert_int_equal(ctrl_dqn_learner_greedy(&g_l, 9u, 0u), 2); /* word 0: the lowest tied index */
+    g_l.epsilon = 0.0f;
+    unsigned seen[K] = { 0 };
+    for (unsigned i = 0; i < 1000u; ++i) {
+        const uint8_t c = ctrl_dqn_learner_select(&g_l, (uint16_t)(i % Q_STATE_COUNT), hal_random_u32(&g_fake.hal));
+        assert_true(c < K);
+        seen[c]++;
+    }
+    for (unsigned o = 0; o < K; ++o) {
+        if (o == 2u || o == 5u) {
+            assert_true(seen[o] > 400u); /* about 500 each */
+        } else {
+            assert_int_equal(seen[o], 0);
+        }
+    }
+    assert_int_equal(g_l.counters.greedy_choices, 1000);
+}
+
 static void test_a_corrupted_blob_is_counted_and_the_previous_model_kept(void **state)
 {
     (void)state;
@@ -137,12 +178,12 @@ static void test_a_corrupted_blob_is_counted_and_the_previous_model_kept(void **
     assert_int_equal(g_l.model.rejected_by[NN_BLOB_ERR_CRC], 1);
     assert_int_equal(ctrl_dqn_learner_sequence(&g_l), 1); /* still the first model ... */
     for (uint32_t s = 0; s < Q_STATE_COUNT; s += 7u) {
-        assert_int_equal(ctrl_dqn_learner_greedy(&g_l, (uint16_t)s), dqn_test_expected((uint16_t)s, K)); /* ... acting */
+        assert_int_equal(ctrl_dqn_learner_greedy(&g_l, (uint16_t)s, 0u), dqn_test_expected((uint16_t)s, K)); /* ... acting */
     }
     /* A good blob 3 is taken after it. */
     send_and_commit(3u, true);
     assert_int_equal(ctrl_dqn_learner_sequence(&g_l), 3);
-    assert_int_equal(ctrl_dqn_learner_greedy(&g_l, 1u << (K - 1u)), 0); /* reversed: bit k-1 is output 0 */
+    assert_int_equal(ctrl_dqn_learner_greedy(&g_l, 1u << (K - 1u), 0u), 0); /* reversed: bit k-1 is output 0 */
 }
 
 static void test_chunks_out_of_order_or_foreign_are_refused(void **state)
@@ -198,6 +239,7 @@ int main(void)
         cmocka_unit_test(test_a_blob_in_chunks_is_committed_at_the_step_after_it_completes),
         cmocka_unit_test(test_the_choice_from_a_known_blob_in_every_state),
         cmocka_unit_test(test_before_any_model_every_choice_is_random),
+        cmocka_unit_test(test_tied_outputs_are_broken_at_random),
         cmocka_unit_test(test_a_corrupted_blob_is_counted_and_the_previous_model_kept),
         cmocka_unit_test(test_chunks_out_of_order_or_foreign_are_refused),
         cmocka_unit_test(test_epsilon_follows_table_5_2_per_iteration_learnt),

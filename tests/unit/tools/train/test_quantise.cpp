@@ -231,6 +231,51 @@ void test_quantised_fig_6_1_network_equals_reference_on_every_state(void **)
     }
 }
 
+// A Q-network's outputs share most of their value (γ = 0.99): the same
+// network with 40 added to every output's bias. Uncentred, the int8 grid
+// spends its codes on the shared 40 and rounds the differences that pick a
+// heuristic to ties; centred (centre_outputs) it agrees with the float
+// argmax as the offset-free network does, and the firmware's outputs still
+// equal the reference bit for bit.
+void test_centred_outputs_keep_the_argmax_under_a_shared_offset(void **)
+{
+    Rng rng(23);
+    Mlp<float> net({ 13, 64, 64, 64, 64, 8 }, rng);
+    const int last = net.layers() - 1;
+    for (Eigen::Index i = 0; i < net.bias(last).size(); ++i) net.bias(last)(i) += 40.0f;
+    const Eigen::MatrixXf states = all_binary_inputs(13);
+    QuantOptions plain;
+    QuantOptions centred;
+    centred.centre_outputs = true;
+    const QuantNet qp = quantise(net, states, plain);
+    const QuantNet qc = quantise(net, states, centred);
+    const double agree_plain = argmax_agreement(net, qp, states);
+    const double agree_centred = argmax_agreement(net, qc, states);
+    int ties_plain = 0;
+    int ties_centred = 0;
+    Firmware fw;
+    load(qc, fw);
+    for (Eigen::Index s = 0; s < states.cols(); ++s) {
+        const std::vector<int8_t> in = quantise_input(qc, states.col(s));
+        const std::vector<int8_t> oc = reference_forward(qc, in);
+        const std::vector<int8_t> got = firmware_forward(fw, in);
+        assert_memory_equal(oc.data(), got.data(), oc.size());
+        const std::vector<int8_t> op = reference_forward(qp, in);
+        const auto top_ties = [](const std::vector<int8_t> &o) {
+            const int8_t m = *std::max_element(o.begin(), o.end());
+            return static_cast<int>(std::count(o.begin(), o.end(), m)) > 1 ? 1 : 0;
+        };
+        ties_plain += top_ties(op);
+        ties_centred += top_ties(oc);
+    }
+    print_message("shared offset 40: argmax agreement %.2f %% uncentred (%d states tied at the top), "
+                  "%.2f %% centred (%d tied)\n",
+                  100.0 * agree_plain, ties_plain, 100.0 * agree_centred, ties_centred);
+    assert_true(agree_centred > 0.9);
+    assert_true(agree_centred > agree_plain + 0.2);
+    assert_true(ties_centred < ties_plain);
+}
+
 } // namespace
 
 int main()
@@ -241,6 +286,7 @@ int main()
         cmocka_unit_test(test_reference_requantize_equals_the_firmware),
         cmocka_unit_test(test_firmware_equals_reference_on_random_networks),
         cmocka_unit_test(test_quantised_fig_6_1_network_equals_reference_on_every_state),
+        cmocka_unit_test(test_centred_outputs_keep_the_argmax_under_a_shared_offset),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
