@@ -14,3 +14,9 @@ target_link_libraries(swarmhh-bench-train PRIVATE swarmhh_train swarmhh_warnings
 # on, against the same run without, as a ratio: build/release/bench/swarmhh-bench-rtf-dqn
 add_executable(swarmhh-bench-rtf-dqn sim_rtf_dqn.cpp)
 target_link_libraries(swarmhh-bench-rtf-dqn PRIVATE swarmhh_sim swarmhh_warnings)
+
+# The simulator's real-time factor with authenticated radio (a radio key:
+# SipHash-2-4 on every frame, docs/security.md) against without, as a
+# ratio: build/release/bench/swarmhh-bench-rtf-auth [robots [seconds [repeats]]]
+add_executable(swarmhh-bench-rtf-auth sim_rtf_auth.cpp)
+target_link_libraries(swarmhh-bench-rtf-auth PRIVATE swarmhh_sim swarmhh_warnings)

@@ -27,6 +27,7 @@ set(swarmhh_lcm_files
   telemetry/q_iteration_t.lcm
   telemetry/mab_update_t.lcm
   telemetry/dqn_transition_t.lcm
+  telemetry/radio_rx_t.lcm
   # Host to robot: model blobs on the model channel (hal_ops_t.model_receive).
   model/model_chunk_t.lcm)
 

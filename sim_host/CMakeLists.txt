@@ -22,6 +22,7 @@ add_library(swarmhh_sim STATIC
   sim/interval_metrics.cpp
   sim/decision_tracker.cpp
   sim/simulation.cpp
+  sim/attacker.cpp
   sim/dqn_host.cpp
   ${PROJECT_SOURCE_DIR}/hal/sim/hal_sim.cpp
 )

@@ -50,3 +50,23 @@ swarmhh_qemu_test(bench_nn_runs swarmhh_bench_nn TIMEOUT 90
   ARGS -DEXPECT_EXIT=0 -DICOUNT_SHIFT=0 -DREPEAT_IDENTICAL=ON
        "-DEXPECT_REGEX=OK: instruction counts.*on all 8192 states, dsp and c on 1 in 32: identical.*every 8th of 8192 states.*identical.*random networks.*identical")
 set_tests_properties(bench_nn_runs PROPERTIES LABELS "board;qemu;bench")
+
+# swarmhh-bench-frames: instructions per radio frame, v1 (CRC) against v2
+# (SipHash-2-4 tag and replay window, docs/security.md), encode and decode,
+# for the smallest and largest radio message (frame_cost.c).
+#   cmake --build --preset cortex-m4 --target swarmhh-bench-frames
+swarmhh_board_image(swarmhh_bench_frames
+  SOURCES frame_cost.c
+  LIBS swarmhh_hal_board swarmhh_proto)
+add_custom_target(swarmhh-bench-frames
+  COMMAND ${SWARMHH_QEMU_ARM} ${SWARMHH_BENCH_QEMU_ARGS} -kernel $<TARGET_FILE:swarmhh_bench_frames>
+  DEPENDS swarmhh_bench_frames
+  USES_TERMINAL
+  VERBATIM)
+
+# Not a figure: that the benchmark runs, its frames decode, it measures on
+# the scale it states, and prints the same twice.
+swarmhh_qemu_test(bench_frames_runs swarmhh_bench_frames
+  ARGS -DEXPECT_EXIT=0 -DICOUNT_SHIFT=0 -DREPEAT_IDENTICAL=ON
+       "-DEXPECT_REGEX=OK: instruction counts.*open v2.*q_score.*frame cost: done")
+set_tests_properties(bench_frames_runs PROPERTIES LABELS "board;qemu;bench")

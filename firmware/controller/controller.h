@@ -12,10 +12,10 @@
  *   3. at an interval's end (T, Table 4.2) ctrl_interval_end with the reward
  *      credited to the heuristic that ran (robot/reward.h: over its own part
  *      of the interval); its answer may switch the heuristic at once.
- * A controller never touches the robot: it reads the HAL's random source,
- * robot id and hyper-heuristic receive queue, and sends through the radio
- * port the robot hands it, so its frames share the robot's sequence
- * numbers. It writes no telemetry: a group decision comes back in its
+ * A controller never touches the robot: it reads the HAL's random source
+ * and robot id, and sends and receives through the radio port the robot
+ * hands it, so its frames share the robot's frame counter and every frame
+ * it hears has passed the robot's checks. It writes no telemetry: a group decision comes back in its
  * answer and the robot reports it.
  *
  * Adding a controller (say a Q-learner):

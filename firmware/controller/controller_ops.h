@@ -19,13 +19,19 @@
 struct ctrl_mab_config;
 struct ctrl_q_config;
 
-/* The robot's radio as a controller sends on it: the robot frames the
- * message with its id and its next sequence number and queues it on the
- * hyper-heuristic channel. Returns HAL_OK, or why it was not queued
- * (HAL_ERR_FULL: dropped; HAL_ERR_INVALID: the codec refused it). */
+/* The robot's radio as a controller uses it on the hyper-heuristic channel.
+ * send: the robot frames the message with its id and its next frame
+ * counter and queues it. Returns HAL_OK, or why it was not queued
+ * (HAL_ERR_FULL: dropped; HAL_ERR_INVALID: the codec refused it).
+ * receive: the next frame waiting that passed the robot's checks (the
+ * codec's, and with a swarm key the MAC and the replay window, before the
+ * payload is read: docs/security.md), decoded into *hdr and *msg; false
+ * when none is left. Frames refused on the way are the robot's to count,
+ * so every controller hears only what the robot verified. */
 typedef struct ctrl_radio {
     void *owner;
     hal_status_t (*send)(void *owner, proto_type_t type, const proto_msg_t *msg);
+    bool (*receive)(void *owner, proto_frame_header_t *hdr, proto_msg_t *msg);
 } ctrl_radio_t;
 
 /* Memory the platform gives a controller that needs more than its state in
@@ -41,7 +47,7 @@ typedef struct ctrl_storage {
 } ctrl_storage_t;
 
 /* What a controller is given on every call: the HAL (random source, robot
- * id, the hyper-heuristic channel's receive queue), the radio port, its
+ * id; never its radio queues), the radio port, its
  * part of robot_config_t (views of the robot's fields of those names), and
  * what the robot perceives this tick (the learners' state, Table 5.1). */
 typedef struct ctrl_env {
@@ -134,7 +140,7 @@ typedef struct ctrl_answer {
 /* What a controller has done since init, for a console or a test. */
 typedef struct ctrl_counters {
     uint32_t decisions;         /* heuristics chosen at decision points (not the first) */
-    uint32_t rx_refused;        /* hyper-heuristic frames not for this set, or malformed */
+    uint32_t rx_refused;        /* hyper-heuristic frames not for this set (the robot counts malformed ones) */
     uint32_t tx_failed;         /* messages the radio did not queue */
 } ctrl_counters_t;
 

@@ -76,6 +76,14 @@ bool group_radio_decode(const uint8_t *frame, size_t len, const bhv_set_t *set, 
     if (proto_frame_decode(frame, len, &hdr, &msg) != PROTO_FRAME_OK) {
         return false;
     }
+    return group_radio_from(&hdr, &msg, set, m);
+}
+
+bool group_radio_from(const proto_frame_header_t *frame_hdr, const proto_msg_t *frame_msg, const bhv_set_t *set,
+                      hh_msg_t *m)
+{
+    const proto_frame_header_t hdr = *frame_hdr;
+    const proto_msg_t msg = *frame_msg;
     hh_msg_t out;
     memset(&out, 0, sizeof out);
     out.sender = hdr.sender_id;

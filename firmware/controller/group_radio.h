@@ -35,4 +35,8 @@ bool group_radio_encode(const hh_msg_t *m, const bhv_set_t *set, uint16_t sender
  * whose length is not the set's. */
 bool group_radio_decode(const uint8_t *frame, size_t len, const bhv_set_t *set, hh_msg_t *m);
 
+/* The same for a frame already decoded (and verified) by the robot's
+ * radio port (ctrl_radio_t.receive): its header and message. */
+bool group_radio_from(const proto_frame_header_t *hdr, const proto_msg_t *msg, const bhv_set_t *set, hh_msg_t *m);
+
 #endif /* SWARMHH_FIRMWARE_CONTROLLER_GROUP_RADIO_H */

@@ -57,8 +57,9 @@ static bhv_id_t host_actions_init(void *state, const ctrl_env_t *env)
 /* Nothing on the hyper-heuristic channel is for this controller. */
 static void drain(ctrl_host_t *h, const ctrl_env_t *env)
 {
-    uint8_t buf[HAL_RADIO_FRAME_MAX];
-    while (hal_radio_receive(env->hal, HAL_RADIO_HH, buf, sizeof buf) > 0u) {
+    proto_frame_header_t hdr;
+    proto_msg_t msg;
+    while (env->radio.receive(env->radio.owner, &hdr, &msg)) {
         h->rx_refused++;
     }
 }

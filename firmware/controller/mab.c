@@ -178,18 +178,17 @@ static void mab_interval_end(void *state, const ctrl_env_t *env, bhv_id_t ran, f
 }
 
 /* Sharing: a team frame heard (true: it was one, taken or refused). */
-static bool receive_team(ctrl_mab_t *m, const ctrl_env_t *env, const uint8_t *buf, size_t len, uint32_t now_ms)
+static bool receive_team(ctrl_mab_t *m, const ctrl_env_t *env, const proto_frame_header_t *hdr,
+                         const proto_msg_t *msg, uint32_t now_ms)
 {
-    proto_frame_header_t hdr;
-    proto_msg_t msg;
-    if (proto_frame_decode(buf, len, &hdr, &msg) != PROTO_FRAME_OK || hdr.type != PROTO_TYPE_TEAM) {
+    if (hdr->type != PROTO_TYPE_TEAM) {
         return false;
     }
-    if (hdr.sender_id == hal_robot_id(env->hal)) {
+    if (hdr->sender_id == hal_robot_id(env->hal)) {
         return true; /* our own frame, echoed */
     }
     hh_team_msg_t t;
-    if (!q_radio_team_from(&msg.team, env->set, &t) || t.from != hdr.sender_id) {
+    if (!q_radio_team_from(&msg->team, env->set, &t) || t.from != hdr->sender_id) {
         m->rx_refused++;
         return true;
     }
@@ -199,14 +198,14 @@ static bool receive_team(ctrl_mab_t *m, const ctrl_env_t *env, const uint8_t *bu
 
 static void receive(ctrl_mab_t *m, const ctrl_env_t *env, uint32_t now_ms)
 {
-    uint8_t buf[HAL_RADIO_FRAME_MAX];
-    size_t len;
-    while ((len = hal_radio_receive(env->hal, HAL_RADIO_HH, buf, sizeof buf)) > 0u) {
-        if (env->mab->teaming && receive_team(m, env, buf, len, now_ms)) {
+    proto_frame_header_t hdr;
+    proto_msg_t radio_msg;
+    while (env->radio.receive(env->radio.owner, &hdr, &radio_msg)) {
+        if (env->mab->teaming && receive_team(m, env, &hdr, &radio_msg, now_ms)) {
             continue;
         }
         hh_msg_t msg;
-        if (!group_radio_decode(buf, len, env->set, &msg)) {
+        if (!group_radio_from(&hdr, &radio_msg, env->set, &msg)) {
             m->rx_refused++;
             continue;
         }

@@ -89,7 +89,7 @@ typedef struct ctrl_mab {
     float weight;                 /* accumulated reward: Σ f of every interval (§4.2.4's weight) */
     bool pending;                 /* an agreed heuristic waits for the running one to unlock */
     bhv_id_t pending_id;
-    uint32_t rx_refused;          /* HH frames that were not for this set (or malformed) */
+    uint32_t rx_refused;          /* HH frames that were not for this set (the robot counts malformed ones) */
     uint32_t tx_failed;           /* messages the radio queue refused */
     uint32_t decisions;           /* results taken */
     bool leading;                 /* leading a decision, as last reported (ctrl_answer_t.lead_changed) */

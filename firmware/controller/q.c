@@ -335,15 +335,9 @@ static void on_q_score(ctrl_q_t *q, const ctrl_env_t *env, const swarmhh_radio_q
 
 static void receive(ctrl_q_t *q, const ctrl_env_t *env, uint32_t now_ms)
 {
-    uint8_t buf[HAL_RADIO_FRAME_MAX];
-    size_t len;
-    while ((len = hal_radio_receive(env->hal, HAL_RADIO_HH, buf, sizeof buf)) > 0u) {
-        proto_frame_header_t hdr;
-        proto_msg_t msg;
-        if (proto_frame_decode(buf, len, &hdr, &msg) != PROTO_FRAME_OK) {
-            q->rx_refused++;
-            continue;
-        }
+    proto_frame_header_t hdr;
+    proto_msg_t msg;
+    while (env->radio.receive(env->radio.owner, &hdr, &msg)) {
         if (hdr.sender_id == q->self) {
             continue; /* our own frame, echoed */
         }

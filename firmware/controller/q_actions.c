@@ -34,9 +34,9 @@ static bhv_id_t qa_init(void *state, const ctrl_env_t *env)
 
 void ctrl_q_actions_drain(const ctrl_env_t *env, uint32_t *rx_refused)
 {
-    uint8_t buf[HAL_RADIO_FRAME_MAX];
-    size_t len;
-    while ((len = hal_radio_receive(env->hal, HAL_RADIO_HH, buf, sizeof buf)) > 0u) {
+    proto_frame_header_t hdr;
+    proto_msg_t msg;
+    while (env->radio.receive(env->radio.owner, &hdr, &msg)) {
         (*rx_refused)++;
     }
 }

@@ -78,20 +78,42 @@ static void exit_heuristic(robot_t *robot, const bhv_ctx_t *ctx)
     apply_actuators(robot, &out);
 }
 
+/* The next frame waiting on `channel` that passes every check, decoded:
+ * the one receive path of both channels. With a swarm key a frame must be
+ * v2 with a valid MAC and fresh in its sender's window, all checked before
+ * its payload is decoded (proto_frame_open); its counter is then recorded.
+ * Every frame refused is counted by reason (DESIGN.md 7: no other side
+ * effect). False when the queue is empty. */
+static bool receive_frame(robot_t *robot, hal_radio_channel_t channel, proto_frame_header_t *hdr, proto_msg_t *msg)
+{
+    uint8_t buf[HAL_RADIO_FRAME_MAX];
+    size_t len;
+    while ((len = hal_radio_receive(robot->hal, channel, buf, sizeof buf)) > 0u) {
+        uint32_t counter = 0u;
+        const proto_frame_status_t status =
+            proto_frame_open(buf, len, robot->radio_auth ? &robot->radio_key : NULL,
+                             robot->radio_auth ? &robot->replay : NULL, hdr, msg, &counter);
+        if (status != PROTO_FRAME_OK) {
+            robot->rx_rejected++;
+            robot->rx_refused_by[status]++;
+            continue;
+        }
+        if (robot->radio_auth) {
+            proto_replay_accept(&robot->replay, hdr->sender_id, counter);
+        }
+        return true;
+    }
+    return false;
+}
+
 /* Everything waiting on the control channel: beacons go to the neighbour
- * table, control messages to the heuristic's inbox; frames the codec refuses are counted (DESIGN.md 7: no side effect). */
+ * table, control messages to the heuristic's inbox. */
 static void receive_control(robot_t *robot, uint32_t now_ms)
 {
     robot->inbox.count = 0u; /* last tick's messages were the heuristic's to read */
-    uint8_t buf[HAL_RADIO_FRAME_MAX];
-    size_t len;
-    while ((len = hal_radio_receive(robot->hal, HAL_RADIO_CONTROL, buf, sizeof buf)) > 0u) {
-        proto_frame_header_t hdr;
-        proto_msg_t msg;
-        if (proto_frame_decode(buf, len, &hdr, &msg) != PROTO_FRAME_OK) {
-            robot->rx_rejected++;
-            continue;
-        }
+    proto_frame_header_t hdr;
+    proto_msg_t msg;
+    while (receive_frame(robot, HAL_RADIO_CONTROL, &hdr, &msg)) {
         if (hdr.type == PROTO_TYPE_BEACON) {
             const neighbour_t n = { .id = hdr.sender_id,
                                     .heuristic = msg.beacon.heuristic,
@@ -119,14 +141,19 @@ static void receive_control(robot_t *robot, uint32_t now_ms)
     neighbours_expire(&robot->neighbours, now_ms, robot->cfg.neighbour_max_age_ms);
 }
 
-/* Frame `msg` of `type` from this robot with its next sequence number and
+/* Frame `msg` of `type` from this robot with its next frame counter (v2
+ * with a swarm key, else v1 with its low 16 bits as the sequence) and
  * queue it on `channel`. A number is used up even if the frame is not sent. */
 static hal_status_t send_frame(robot_t *robot, hal_radio_channel_t channel, proto_type_t type, const void *msg)
 {
-    const proto_frame_header_t hdr = proto_frame_header_for(type, hal_robot_id(robot->hal), robot->tx_sequence++);
+    const uint32_t counter = robot->tx_counter++;
+    const proto_frame_header_t hdr = proto_frame_header_for(type, hal_robot_id(robot->hal), (uint16_t)counter);
     uint8_t frame[PROTO_FRAME_MAX];
     size_t len = 0u;
-    if (proto_frame_encode(&hdr, msg, frame, sizeof frame, &len) != PROTO_FRAME_OK) {
+    const proto_frame_status_t status =
+        robot->radio_auth ? proto_frame_encode_auth(&hdr, counter, &robot->radio_key, msg, frame, sizeof frame, &len)
+                          : proto_frame_encode(&hdr, msg, frame, sizeof frame, &len);
+    if (status != PROTO_FRAME_OK) {
         return HAL_ERR_INVALID;
     }
     return hal_radio_send(robot->hal, channel, frame, len);
@@ -167,11 +194,17 @@ static hal_status_t send_hh(void *owner, proto_type_t type, const proto_msg_t *m
     return send_frame((robot_t *)owner, HAL_RADIO_HH, type, msg);
 }
 
+/* ... and what it hears there, verified here, centrally (receive_frame). */
+static bool receive_hh(void *owner, proto_frame_header_t *hdr, proto_msg_t *msg)
+{
+    return receive_frame((robot_t *)owner, HAL_RADIO_HH, hdr, msg);
+}
+
 /* What the controller sees of this robot (controller/controller.h). */
 static ctrl_env_t make_ctrl_env(robot_t *robot, const sense_t *s)
 {
     const ctrl_env_t env = { .hal = robot->hal,
-                             .radio = { .owner = robot, .send = send_hh },
+                             .radio = { .owner = robot, .send = send_hh, .receive = receive_hh },
                              .heuristic = robot->cfg.heuristic,
                              .set = &robot->cfg.set,
                              .mab = &robot->cfg.mab,
@@ -336,10 +369,16 @@ bool robot_init_with(robot_t *robot, const hal_t *hal, const robot_config_t *cfg
     neighbours_init(&robot->neighbours);
     robot->inbox.count = 0u;
     robot->inbox.dropped = 0u;
-    robot->tx_sequence = 0u;
+    robot->tx_counter = 0u;
     robot->last_beacon_ms = 0u;
     robot->beacon_sent = false;
+    robot->radio_auth = hal_radio_key(hal, robot->radio_key.bytes);
+    proto_replay_init(&robot->replay);
     robot->rx_rejected = 0u;
+    for (size_t i = 0; i < PROTO_FRAME_STATUS_COUNT; i++) {
+        robot->rx_refused_by[i] = 0u;
+    }
+    robot->rx_reported = 0u;
     robot->ticks = 0u;
     robot->gap_sensed = false;
     robot->gap_sensed_ms = 0u;
@@ -438,6 +477,11 @@ void robot_step(robot_t *robot)
         /* The lock changed (an organism reached or left a gap): say so. */
         robot->locked_reported = bhv_locked(&robot->bhv);
         telemetry_heuristic(hal, s.now_ms, robot->bhv.id, robot->locked_reported);
+    }
+    if (robot->rx_rejected != robot->rx_reported) {
+        /* Frames were refused this tick: the counts, for the host's metrics. */
+        robot->rx_reported = robot->rx_rejected;
+        telemetry_radio_rx(hal, s.now_ms, robot->rx_rejected, robot->rx_refused_by);
     }
 }
 

@@ -20,6 +20,7 @@
 #include "robot/reward.h"
 #include "perception/sense.h"
 #include "swarmhh/hal/hal.h"
+#include "swarmhh/proto/frame.h"
 #include "util/fw_random.h"
 
 typedef struct robot_config {
@@ -51,10 +52,19 @@ typedef struct robot {
     reward_t reward;
     neighbours_t neighbours;            /* from beacons on the control channel */
     bhv_inbox_t inbox;                  /* control messages for the running heuristic */
-    uint16_t tx_sequence;               /* frame sequence numbers, on both channels */
+    uint32_t tx_counter;                /* frames framed, on both channels: v1's sequence is its low
+                                         * 16 bits, v2's frame counter all 32 (proto frame.h) */
     uint32_t last_beacon_ms;
     bool beacon_sent;                   /* a beacon has gone out since init */
-    uint32_t rx_rejected;               /* frames the codec refused */
+    /* Authenticated radio (docs/security.md): with a swarm key from the HAL
+     * (hal_radio_key, read at init) every frame sent is v2 and every frame
+     * received must be v2, carry a valid MAC and be fresh in `replay`. */
+    bool radio_auth;
+    proto_frame_key_t radio_key;
+    proto_replay_t replay;              /* per-sender windows (v2 only) */
+    uint32_t rx_rejected;               /* frames refused, either channel, any reason */
+    uint32_t rx_refused_by[PROTO_FRAME_STATUS_COUNT]; /* ... by proto_frame_status_t */
+    uint32_t rx_reported;               /* rx_rejected as last sent in telemetry (radio_rx_t) */
     uint32_t gripper_refused;           /* connects the HAL refused */
     uint32_t ticks;                     /* control ticks run since robot_init */
     bool gap_sensed;                    /* a gap sensor has seen a gap since robot_init ... */

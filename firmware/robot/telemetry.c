@@ -13,6 +13,7 @@
 _Static_assert(PROTO_FRAME_MAX == HAL_RADIO_FRAME_MAX, "frame size: proto and HAL differ");
 _Static_assert((int)PROTO_CHANNEL_HH == (int)HAL_RADIO_HH, "hyper-heuristic channel: proto and HAL differ");
 _Static_assert((int)PROTO_CHANNEL_CONTROL == (int)HAL_RADIO_CONTROL, "control channel: proto and HAL differ");
+_Static_assert(PROTO_SIPHASH_KEY_SIZE == HAL_RADIO_KEY_SIZE, "radio key size: proto and HAL differ");
 
 static void emit(const hal_t *hal, proto_type_t type, const void *msg)
 {
@@ -139,4 +140,20 @@ void telemetry_dqn_transition(const hal_t *hal, uint32_t now_ms, const ctrl_iter
         .model_sequence = (int32_t)(model_sequence > 0x7FFFFFFFu ? 0x7FFFFFFFu : model_sequence),
     };
     emit(hal, PROTO_TYPE_DQN_TRANSITION, &m);
+}
+
+static int32_t clamp_count(uint32_t n) { return (int32_t)(n > 0x7FFFFFFFu ? 0x7FFFFFFFu : n); }
+
+void telemetry_radio_rx(const hal_t *hal, uint32_t now_ms, uint32_t rejected,
+                        const uint32_t by_status[PROTO_FRAME_STATUS_COUNT])
+{
+    swarmhh_telemetry_radio_rx_t m = {
+        .time_ms = (int64_t)now_ms,
+        .robot_id = (int16_t)hal_robot_id(hal),
+        .rejected = clamp_count(rejected),
+    };
+    for (size_t i = 1; i < PROTO_FRAME_STATUS_COUNT; i++) { /* [0] is ok: never a refusal */
+        m.by_status[i] = clamp_count(by_status[i]);
+    }
+    emit(hal, PROTO_TYPE_RADIO_RX, &m);
 }

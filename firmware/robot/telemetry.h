@@ -10,6 +10,7 @@
 #include "controller/controller_ops.h"
 #include "robot/reward.h"
 #include "swarmhh/hal/hal.h"
+#include "swarmhh/proto/status.h"
 
 /* The heuristic in use and its lock (swarmhh_telemetry_robot_heuristic_t). */
 void telemetry_heuristic(const hal_t *hal, uint32_t now_ms, bhv_id_t id, bool locked);
@@ -40,5 +41,10 @@ void telemetry_mab_update(const hal_t *hal, uint32_t now_ms, const bhv_set_t *se
  * the iteration it learnt from: s, the set index or action that ran, r,
  * s', the stretch, and the sequence of the model it acted with. */
 void telemetry_dqn_transition(const hal_t *hal, uint32_t now_ms, const ctrl_iteration_t *it, uint32_t model_sequence);
+
+/* The frames the robot refused so far (swarmhh_telemetry_radio_rx_t):
+ * `rejected` in all, by_status[s] with proto_frame_status_t s. */
+void telemetry_radio_rx(const hal_t *hal, uint32_t now_ms, uint32_t rejected,
+                        const uint32_t by_status[PROTO_FRAME_STATUS_COUNT]);
 
 #endif /* SWARMHH_FIRMWARE_ROBOT_TELEMETRY_H */

@@ -152,6 +152,16 @@ static size_t fake_model_receive(void *ctx, uint8_t *buf, size_t cap)
     return slot->len;
 }
 
+static bool fake_radio_key(void *ctx, uint8_t key[HAL_RADIO_KEY_SIZE])
+{
+    const hal_fake_t *f = as_fake(ctx);
+    if (!f->radio_key_set) {
+        return false;
+    }
+    memcpy(key, f->radio_key, HAL_RADIO_KEY_SIZE);
+    return true;
+}
+
 static const hal_ops_t fake_ops = {
     .robot_id = fake_robot_id,
     .motor_set = fake_motor_set,
@@ -172,6 +182,7 @@ static const hal_ops_t fake_ops = {
     .telemetry = fake_telemetry,
     .host_choice = fake_host_choice,
     .model_receive = fake_model_receive,
+    .radio_key = fake_radio_key,
 };
 
 void hal_fake_init(hal_fake_t *fake)

@@ -50,6 +50,8 @@ typedef struct hal_fake {
     uint32_t random_seed;
     size_t radio_tx_capacity;        /* sends beyond this return HAL_ERR_FULL */
     int32_t host_choice;             /* what host_choice returns (init: HAL_HOST_CHOICE_NONE) */
+    bool radio_key_set;              /* radio_key returns radio_key (init: false, v1 frames) */
+    uint8_t radio_key[HAL_RADIO_KEY_SIZE];
 
     /* ---- recorded outputs (tests read these) ---- */
     hal_fake_motor_cmd_t motor[HAL_FAKE_LOG_MAX];

@@ -26,6 +26,7 @@ const hal_ops_t kSimOps = {
     [](void *c, uint8_t t, const uint8_t *p, size_t n) { be(c)->hal_telemetry(t, p, n); },
     [](void *c) { return be(c)->hal_host_choice(); },
     [](void *c, uint8_t *b, size_t cap) { return be(c)->hal_model_receive(b, cap); },
+    [](void *c, uint8_t k[HAL_RADIO_KEY_SIZE]) { return be(c)->hal_radio_key(k); },
 };
 
 }  // namespace

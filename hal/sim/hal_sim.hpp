@@ -30,6 +30,7 @@ public:
     virtual void hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len) = 0;
     virtual int32_t hal_host_choice() = 0;
     virtual size_t hal_model_receive(uint8_t *buf, size_t cap) = 0;
+    virtual bool hal_radio_key(uint8_t key[HAL_RADIO_KEY_SIZE]) = 0;
 };
 
 // A hal_t whose calls reach `backend` (which must outlive it).

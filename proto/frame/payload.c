@@ -29,7 +29,8 @@
     X(PROTO_TYPE_MAB_UPDATE, swarmhh_telemetry_mab_update_t, mab_update, PROTO_CHANNEL_COUNT)         \
     X(PROTO_TYPE_DQN_TRANSITION, swarmhh_telemetry_dqn_transition_t, dqn_transition,               \
       PROTO_CHANNEL_COUNT)                                                                         \
-    X(PROTO_TYPE_MODEL_CHUNK, swarmhh_model_model_chunk_t, model_chunk, PROTO_CHANNEL_COUNT)
+    X(PROTO_TYPE_MODEL_CHUNK, swarmhh_model_model_chunk_t, model_chunk, PROTO_CHANNEL_COUNT)        \
+    X(PROTO_TYPE_RADIO_RX, swarmhh_telemetry_radio_rx_t, radio_rx, PROTO_CHANNEL_COUNT)
 
 #define COUNT_ONE(id, ctype, member, channel) +1
 static_assert(0 PROTO_TYPE_TABLE(COUNT_ONE) == PROTO_TYPE_COUNT, "PROTO_TYPE_TABLE lists every proto_type_t");
@@ -45,6 +46,10 @@ static_assert(ARRAY_LEN(((swarmhh_radio_q_score_t *)0)->q_scores) ==
               "q_score_t.lcm: Q_SCORES_MAX is the size of q_scores[]");
 static_assert(ARRAY_LEN(((swarmhh_model_model_chunk_t *)0)->data) == SWARMHH_MODEL_MODEL_CHUNK_T_DATA_MAX,
               "model_chunk_t.lcm: DATA_MAX is the size of data[]");
+static_assert(ARRAY_LEN(((swarmhh_telemetry_radio_rx_t *)0)->by_status) == SWARMHH_TELEMETRY_RADIO_RX_T_STATUS_MAX,
+              "radio_rx_t.lcm: STATUS_MAX is the size of by_status[]");
+static_assert(PROTO_FRAME_STATUS_COUNT <= SWARMHH_TELEMETRY_RADIO_RX_T_STATUS_MAX,
+              "radio_rx_t.lcm: by_status[] has a slot for every proto_frame_status_t");
 
 /* ---- Field checks ---------------------------------------------------------- */
 
@@ -187,6 +192,19 @@ static bool validate_model_chunk(const swarmhh_model_model_chunk_t *m)
     for (int32_t i = m->length; i < data_max; i++) {
         if (m->data[i] != 0u) {
             return false; /* bytes after length are zero: one encoding per chunk */
+        }
+    }
+    return true;
+}
+
+static bool validate_radio_rx(const swarmhh_telemetry_radio_rx_t *m)
+{
+    if (m->rejected < 0 || m->by_status[PROTO_FRAME_OK] != 0) {
+        return false;
+    }
+    for (int i = 0; i < SWARMHH_TELEMETRY_RADIO_RX_T_STATUS_MAX; i++) {
+        if (m->by_status[i] < 0 || (i >= (int)PROTO_FRAME_STATUS_COUNT && m->by_status[i] != 0)) {
+            return false;
         }
     }
     return true;

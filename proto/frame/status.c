@@ -18,6 +18,9 @@ static const char *const status_names[] = {
     [PROTO_FRAME_ERR_WRONG_CHANNEL] = "type on the wrong channel",
     [PROTO_FRAME_ERR_PAYLOAD] = "payload decode failed",
     [PROTO_FRAME_ERR_FIELD_RANGE] = "field out of range",
+    [PROTO_FRAME_ERR_BAD_VERSION] = "unknown frame version",
+    [PROTO_FRAME_ERR_BAD_MAC] = "bad MAC",
+    [PROTO_FRAME_ERR_REPLAYED] = "replayed",
 };
 static_assert(sizeof status_names / sizeof status_names[0] == PROTO_FRAME_STATUS_COUNT,
               "every proto_frame_status_t needs a name");

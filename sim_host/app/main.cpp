@@ -67,6 +67,8 @@ struct Options {
     std::string save_policy;   // DIR
     std::string dqn_train = "on";
     std::string scenario = "empty";
+    std::string radio_key;
+    std::string attacker;
     std::string out_dir = "runs/latest";
     std::vector<double> snapshots_s;
     std::vector<std::string> failures;
@@ -361,6 +363,15 @@ int run(int argc, char **argv)
         ->check(kUnsigned)
         ->check(kPositive);
     app.add_option("--radio-range", cfg.radio.range_m, "Radio: range [m]")->check(kNonNegative);
+    app.add_option("--radio-key", o.radio_key,
+                   "Radio: the swarm's key, 32 hex digits: every frame carries a SipHash-2-4 MAC and a fresh "
+                   "counter, and robots drop forged and replayed ones (docs/security.md)")
+        ->default_str("none, or the scenario file's radio_key");
+    app.add_option("--attacker", o.attacker,
+                   "An attacker on the radio: outsider[:RATE] sends RATE frames/s (default 10) without the key: "
+                   "forged MAB FINALs (v1, and v2 under a guessed key) and replays of frames it overheard "
+                   "(docs/security.md)")
+        ->default_str("none");
     app.add_option("--physics", cfg.physics,
                    "Physics backend: box2d (top-down, falls by rule) or ode (3-D, gravity: falls by height); "
                    "docs/physics.md")
@@ -420,6 +431,11 @@ int run(int argc, char **argv)
         return fail_usage(e.what());
     }
     if (app.count("--physics") == 0 && !cfg.scenario.physics.empty()) cfg.physics = cfg.scenario.physics;
+    if (app.count("--radio-key") > 0) cfg.scenario.radio_key = o.radio_key;
+    {
+        std::string why;
+        if (!parse_attacker(o.attacker, cfg.attacker, why)) return fail_usage(why);
+    }
     if (app.count("--width") > 0) cfg.scenario.width_m = o.width_m;
     if (app.count("--height") > 0) cfg.scenario.height_m = o.height_m;
     if (!o.dirt.empty()) cfg.scenario.dirt = o.dirt == "patchy" ? DirtPattern::kPatchy : DirtPattern::kUniform;

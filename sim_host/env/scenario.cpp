@@ -1,6 +1,7 @@
 // Scenario presets and semantic validation.
 #include "env/scenario.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace swarmhh::sim {
@@ -67,6 +68,28 @@ Scenario scenario_preset(const std::string &name)
     return s;
 }
 
+bool parse_radio_key(const std::string &hex, uint8_t *key)
+{
+    constexpr size_t kKeyBytes = 16;
+    if (hex.size() != 2 * kKeyBytes) return false;
+    uint8_t out[kKeyBytes];
+    for (size_t i = 0; i < kKeyBytes; ++i) {
+        unsigned byte = 0;
+        for (size_t d = 0; d < 2; ++d) {
+            const char c = hex[2 * i + d];
+            unsigned v;
+            if (c >= '0' && c <= '9') v = static_cast<unsigned>(c - '0');
+            else if (c >= 'a' && c <= 'f') v = static_cast<unsigned>(c - 'a' + 10);
+            else if (c >= 'A' && c <= 'F') v = static_cast<unsigned>(c - 'A' + 10);
+            else return false;
+            byte = byte << 4 | v;
+        }
+        out[i] = static_cast<uint8_t>(byte);
+    }
+    if (key != nullptr) std::copy(out, out + kKeyBytes, key);
+    return true;
+}
+
 std::vector<std::string> scenario_problems(const Scenario &s)
 {
     std::vector<std::string> p;
@@ -74,6 +97,8 @@ std::vector<std::string> scenario_problems(const Scenario &s)
         if (!ok) p.push_back(field + ": " + msg);
     };
     need(s.width_m >= 2.0f && s.width_m <= 5000.0f, "width_m", "must be in [2, 5000] m");
+    need(s.radio_key.empty() || parse_radio_key(s.radio_key, nullptr), "radio_key",
+         "must be 32 hex digits (16 bytes), or empty for none");
     need(s.height_m >= 2.0f && s.height_m <= 5000.0f, "height_m", "must be in [2, 5000] m");
     need(s.obstacles >= 0 && s.obstacles <= 1000000, "obstacles", "must be in [0, 1000000]");
     need(s.obstacle_radius_m > 0.0f && s.obstacle_radius_m <= 10.0f, "obstacle_radius_m",

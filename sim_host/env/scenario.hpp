@@ -42,7 +42,16 @@ struct Scenario {
     // The physics backend this scenario asks for ("box2d" or "ode"); empty:
     // the run's (--physics, default box2d). A command-line --physics wins.
     std::string physics;
+    // The swarm's radio key (docs/security.md): 32 hex digits, every robot
+    // given it through hal.h's radio_key, so frames are authenticated
+    // (format v2); empty, the default: unauthenticated v1 frames. A
+    // command-line --radio-key wins.
+    std::string radio_key;
 };
+
+// A radio key as 32 hex digits into key[0..15] (key may be null: only
+// check); false, key untouched, for anything else.
+bool parse_radio_key(const std::string &hex, uint8_t *key);
 
 // A scenario problem: where (file, field) and what.
 struct ScenarioError : std::runtime_error {

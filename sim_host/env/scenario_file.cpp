@@ -71,6 +71,7 @@ std::map<std::string, Field> field_table()
                                                         ? GapOrientation::kHorizontal
                                                         : GapOrientation::kVertical;
                             }, {"vertical", "horizontal"}};
+    t["radio_key"] = {Field::kEnum, [](Scenario &s, const Value &v) { s.radio_key = std::get<std::string>(v); }, {}};
     t["physics"] = {Field::kEnum, [](Scenario &s, const Value &v) { s.physics = std::get<std::string>(v); },
                     {"box2d", "ode"}};
     t["dirt"] = {Field::kEnum, [](Scenario &s, const Value &v) {

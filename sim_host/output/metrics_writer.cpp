@@ -134,12 +134,30 @@ void MetricsWriter::on_interval(const Simulation &, const IntervalRow &row)
                               {"robots", std::move(robots)}});
 }
 
+namespace {
+
+// Refused frames by the codec's reason, under its short names ("bad_mac", ...).
+Json radio_rx_json(const RadioRxMind &rx)
+{
+    static const char *const kNames[PROTO_FRAME_STATUS_COUNT] = {
+        "ok",           "arg",         "no_space",     "oversized",  "truncated",
+        "length_mismatch", "corrupted", "bad_channel", "unknown_type", "wrong_channel",
+        "payload",      "field_range", "bad_version",  "bad_mac",    "replayed"};
+    static_assert(PROTO_FRAME_STATUS_COUNT == 15, "a name for every proto_frame_status_t");
+    Json by = Json::object();
+    for (size_t s = 1; s < rx.by_status.size(); ++s) by[kNames[s]] = rx.by_status[s];
+    return Json{{"rejected", rx.rejected}, {"by_status", std::move(by)}};
+}
+
+}  // namespace
+
 void MetricsWriter::on_finish(const Simulation &sim)
 {
     note_falls(sim);
     const RadioStats &radio = sim.radio().stats();
 
     Json per_robot = Json::array();
+    RadioRxMind radio_rx;  // the robots' refusals, summed
     for (int i = 0; i < sim.robot_count(); ++i) {
         const SimRobot &r = sim.robot(i);
         Json jr{{"robot", r.id()},
@@ -168,6 +186,10 @@ void MetricsWriter::on_finish(const Simulation &sim)
                              {"reward_mean", json_double(b.reward_sum / n)},
                              {"learnt_mean", json_double(b.learnt_sum / n)}};
         }
+        const RadioRxMind &rx = r.mind().radio_rx;
+        if (rx.rejected > 0) jr["radio_rx"] = radio_rx_json(rx);
+        radio_rx.rejected += rx.rejected;
+        for (size_t s = 0; s < rx.by_status.size(); ++s) radio_rx.by_status[s] += rx.by_status[s];
         per_robot.push_back(std::move(jr));
     }
     Json falls = Json::array();
@@ -198,6 +220,10 @@ void MetricsWriter::on_finish(const Simulation &sim)
                        {"robots", std::move(per_robot)}};
     j["falls"] = std::move(falls);
     j["radio_drops"] = std::move(drops);
+    // Frames the robots' firmware refused (radio_rx_t telemetry): with a
+    // radio key, or when any was refused; absent otherwise, so
+    // unauthenticated clean runs' metrics.json stay as they were.
+    if (!sim.config().scenario.radio_key.empty() || radio_rx.rejected > 0) j["radio_rx"] = radio_rx_json(radio_rx);
 
     write_file_atomic(dir_, "metrics.json", j.dump(2) + "\n");
     robots_csv_->commit();

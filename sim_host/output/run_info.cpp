@@ -101,6 +101,10 @@ Json config_json(const SimConfig &c)
                       {"loss_prob", json_float(c.radio.loss_prob)},
                       {"bandwidth_Bps", c.radio.bandwidth_Bps},
                       {"rx_queue_frames", c.radio.rx_queue_frames}};
+    // Only with a key (never the key itself): unauthenticated runs' metrics.json stay as they were.
+    if (!c.scenario.radio_key.empty()) j["radio"]["auth"] = "siphash-2-4, frame v2";
+    if (!c.attacker.mode.empty())  // only with one: other runs' metrics.json stay as they were
+        j["attacker"] = Json{{"mode", c.attacker.mode}, {"rate_hz", json_double(c.attacker.rate_hz)}};
     j["geometry"] = Json{{"radius_m", json_float(c.geometry.radius_m)},
                          {"ir_range_m", json_float(c.geometry.ir_range_m)},
                          {"gap_sensor_offset_m", json_float(c.geometry.gap_sensor_offset_m)},

@@ -11,6 +11,7 @@
 #include "physics/physics_world.hpp"
 #include "radio/radio_channel.hpp"
 #include "sensors/sensing.hpp"
+#include "sim/attacker.hpp"
 #include "sim/dqn_training.hpp"
 
 extern "C" {
@@ -64,6 +65,8 @@ struct SimConfig {
     // The DQN controllers' in-process trainers (dqn, dqn:actions): one per
     // such robot, fed by its transitions, sending it a blob every K steps.
     DqnTrainingConfig dqn;
+    // An attacker on the radio (sim/attacker.hpp, docs/security.md); none by default.
+    AttackerConfig attacker;
 };
 
 // The firmware configuration for c's controller; false with `why` if the

@@ -53,6 +53,12 @@ size_t SimRobot::hal_model_receive(uint8_t *buf, size_t cap)
     return m.size();
 }
 
+bool SimRobot::hal_radio_key(uint8_t key[HAL_RADIO_KEY_SIZE])
+{
+    const std::string &hex = sim_.cfg_.scenario.radio_key;
+    return !hex.empty() && parse_radio_key(hex, key);  // validated with the configuration
+}
+
 void SimRobot::hal_motor_set(float left_radps, float right_radps)
 {
     const float lim = HAL_WHEEL_MAX_RADPS;  // hal.h: clamped to V_max / R
@@ -178,6 +184,11 @@ void SimRobot::hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len
             const int leader = static_cast<int>(static_cast<uint16_t>(d.leader_id)) - 1;  // id → index
             sim_.metrics_.decisions().on_result(index_, d.time_ms, d.heuristic, d.role, d.rounds, d.consensus_ms,
                                                 leader, in_range);
+        } else if (type_id == PROTO_TYPE_RADIO_RX) {
+            RadioRxMind &rx = mind_.radio_rx;  // cumulative counts: the last report holds them all
+            rx.rejected = static_cast<uint64_t>(std::max<int32_t>(m.radio_rx.rejected, 0));
+            for (size_t s = 0; s < rx.by_status.size(); ++s)
+                rx.by_status[s] = static_cast<uint64_t>(std::max<int32_t>(m.radio_rx.by_status[s], 0));
         } else if (type_id == PROTO_TYPE_GROUP_LEAD) {
             sim_.metrics_.decisions().on_lead(index_, m.group_lead.leading != 0);
         } else if (type_id == PROTO_TYPE_MAB_UPDATE) {

@@ -5,6 +5,7 @@
 // telemetry (DESIGN.md invariant 8); firmware() is for tests.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -53,6 +54,13 @@ struct MabMind {
     double learnt_sum = 0.0;         // sum of what Eq. 4.1 learnt from
 };
 
+// What the robot's radio_rx_t telemetry says it refused (cumulative, by
+// proto_frame_status_t): forged, replayed and malformed frames.
+struct RadioRxMind {
+    uint64_t rejected = 0;
+    std::array<uint64_t, PROTO_FRAME_STATUS_COUNT> by_status{};
+};
+
 struct RobotMind {
     int heuristic = -1;
     bool locked = false;
@@ -60,6 +68,7 @@ struct RobotMind {
     float last_reward = 0.0f;        // Eq. 3.4 f of the last interval [m/s]
     QMind q;
     MabMind mab;
+    RadioRxMind radio_rx;
 };
 
 // A test's stand-in for the firmware: called every tick with the robot's HAL.
@@ -112,6 +121,8 @@ public:
     void set_host_choice(int32_t choice) { host_choice_ = choice; }
 
     size_t hal_model_receive(uint8_t *buf, size_t cap) override;
+    // The scenario's radio_key (SimConfig.scenario), the same for every robot.
+    bool hal_radio_key(uint8_t key[HAL_RADIO_KEY_SIZE]) override;
 
     // The model channel (hal_ops_t.model_receive): queue one message (a
     // model chunk's payload) for the firmware's next read. The in-process

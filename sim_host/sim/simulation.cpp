@@ -46,7 +46,12 @@ Simulation::Simulation(const SimConfig &cfg)
     total_ticks_ = static_cast<uint64_t>(std::llround(cfg_.seconds * 1e6 / static_cast<double>(tick_us_)));
     interval_ticks_ = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(sim_interval_s(cfg_) * 1e6 / static_cast<double>(tick_us_))));
     pose_log_ticks_ = std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(cfg_.pose_log_period_s * 1e6 / static_cast<double>(tick_us_))));
-    radio_ = RadioChannel(cfg_.radio, cfg_.robots, cfg_.seed);
+    const bool outsider = cfg_.attacker.mode == "outsider";
+    radio_ = RadioChannel(cfg_.radio, cfg_.robots + (outsider ? 1 : 0), cfg_.seed);
+    if (outsider) {
+        const Vec2 centre{0.5f * cfg_.scenario.width_m, 0.5f * cfg_.scenario.height_m};
+        attacker_ = std::make_unique<OutsiderAttacker>(cfg_.attacker, cfg_.robots, centre, 0);
+    }
     metrics_ = IntervalMetrics(cfg_.robots);
     if (cfg_.scenario.obstacle_period_s > 0.0f) next_obstacle_move_us_ = period_us(cfg_.scenario.obstacle_period_s);
     if (cfg_.scenario.random_sequence) next_episode_us_ = period_us(cfg_.scenario.episode_s);
@@ -215,7 +220,12 @@ void Simulation::tick()
         alive[i] = robots_[i]->alive_ && !robots_[i]->failed_;  // a failed robot hears nothing
         if (alive[i]) pos[i] = robots_[i]->pose().p;
     }
+    if (attacker_) {  // it overhears from where it stands, then sends
+        pos.push_back(Vec2{0.5f * cfg_.scenario.width_m, 0.5f * cfg_.scenario.height_m});
+        alive.push_back(true);
+    }
     radio_.deliver(now_us_, pos, alive);
+    if (attacker_) attacker_->tick(radio_, now_us_);
 
     // 2. Every robot's firmware (or script) runs one tick, in id order.
     for (const SimConfig::Failure &f : cfg_.failures) {

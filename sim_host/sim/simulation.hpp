@@ -15,6 +15,7 @@
 #include "physics/physics_world.hpp"
 #include "radio/radio_channel.hpp"
 #include "sensors/sensing.hpp"
+#include "sim/attacker.hpp"
 #include "sim/interval_metrics.hpp"
 #include "sim/sim_config.hpp"
 #include "sim/sim_robot.hpp"
@@ -88,6 +89,8 @@ public:
     const Layout &layout() const { return layout_; }
     const DirtField &dirt() const { return dirt_; }
     const RadioChannel &radio() const { return radio_; }
+    // The attacker, if the run has one (frames it sent: sent()).
+    const OutsiderAttacker *attacker() const { return attacker_.get(); }
     int robot_count() const { return static_cast<int>(robots_.size()); }
     const SimRobot &robot(int i) const { return *robots_[static_cast<size_t>(i)]; }
     SimRobot &robot(int i) { return *robots_[static_cast<size_t>(i)]; }
@@ -133,6 +136,7 @@ private:
     std::vector<BodyId> obstacle_bodies_;
     std::vector<std::unique_ptr<SimRobot>> robots_;
     RadioChannel radio_;
+    std::unique_ptr<OutsiderAttacker> attacker_;  // cfg_.attacker, the radio slot after the robots
     DiscIndex index_;
     ConePattern dirt_cone_;
     int falls_ = 0;

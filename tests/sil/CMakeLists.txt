@@ -1,7 +1,7 @@
 # Software-in-the-loop tests: the real firmware on the simulator.
 set(SIL_TMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 file(MAKE_DIRECTORY ${SIL_TMP_DIR})
-set(SIL_TESTS sensors falling statics calibration cleaning radio world determinism scenario_files behaviours flocking mab bridging sweeping reward wide_gaps q q_actions dqn)
+set(SIL_TESTS sensors falling statics calibration cleaning radio world determinism scenario_files behaviours flocking mab bridging sweeping reward wide_gaps q q_actions dqn security)
 foreach(name ${SIL_TESTS})
   add_executable(test_sil_${name} test_${name}.cpp)
   target_link_libraries(test_sil_${name} PRIVATE swarmhh_sim swarmhh::cmocka swarmhh_warnings)

@@ -36,6 +36,25 @@ target_link_options(swarmhh_board_startup INTERFACE
 
 # The board HAL: every hal_ops_t entry (hal_board.c).
 add_library(swarmhh_hal_board STATIC hal_board.c)
+# The swarm's radio key in the board's default configuration (hal.h
+# radio_key, docs/security.md): 32 hex digits, or empty for none (v1 frames).
+set(SWARMHH_BOARD_RADIO_KEY "" CACHE STRING "The board's radio key: 32 hex digits (16 bytes), empty for none")
+if(NOT SWARMHH_BOARD_RADIO_KEY STREQUAL "")
+  if(NOT SWARMHH_BOARD_RADIO_KEY MATCHES "^[0-9A-Fa-f]+$")
+    message(FATAL_ERROR "SWARMHH_BOARD_RADIO_KEY must be 32 hex digits")
+  endif()
+  string(LENGTH "${SWARMHH_BOARD_RADIO_KEY}" key_digits)
+  if(NOT key_digits EQUAL 32)
+    message(FATAL_ERROR "SWARMHH_BOARD_RADIO_KEY must be 32 hex digits, not ${key_digits}")
+  endif()
+  set(key_bytes "")
+  foreach(i RANGE 0 30 2)
+    string(SUBSTRING "${SWARMHH_BOARD_RADIO_KEY}" ${i} 2 byte)
+    list(APPEND key_bytes "0x${byte}")
+  endforeach()
+  list(JOIN key_bytes "," key_bytes)
+  target_compile_definitions(swarmhh_hal_board PRIVATE "SWARMHH_BOARD_RADIO_KEY_BYTES=${key_bytes}")
+endif()
 target_include_directories(swarmhh_hal_board PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmhh_hal_board
   PUBLIC swarmhh_hal swarmhh_board_console m

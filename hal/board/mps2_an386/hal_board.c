@@ -5,6 +5,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
 #include "console.h"
 #include "fmt.h"
@@ -44,6 +45,12 @@ hal_board_config_t hal_board_default_config(void)
             [HAL_DIRT_BACK] = 0.05f,
             [HAL_DIRT_RIGHT] = 0.30f,
         },
+#ifdef SWARMHH_BOARD_RADIO_KEY_BYTES
+        .radio_key_set = true,
+        .radio_key = { SWARMHH_BOARD_RADIO_KEY_BYTES },
+#else
+        .radio_key_set = false,
+#endif
         .echo_limit = 8u,
         .echo_wheels = true,
     };
@@ -322,6 +329,16 @@ static size_t board_model_receive(void *ctx, uint8_t *buf, size_t cap)
     return 0u;
 }
 
+static bool board_radio_key(void *ctx, uint8_t key[HAL_RADIO_KEY_SIZE])
+{
+    const hal_board_t *b = board_of(ctx);
+    if (!b->cfg.radio_key_set) {
+        return false;
+    }
+    memcpy(key, b->cfg.radio_key, HAL_RADIO_KEY_SIZE);
+    return true;
+}
+
 static const hal_ops_t board_ops = {
     .robot_id = board_robot_id,
     .motor_set = board_motor_set,
@@ -342,6 +359,7 @@ static const hal_ops_t board_ops = {
     .telemetry = board_telemetry,
     .host_choice = board_host_choice,
     .model_receive = board_model_receive,
+    .radio_key = board_radio_key,
 };
 
 /* ---- Board control -------------------------------------------------------- */

@@ -40,6 +40,12 @@ typedef struct hal_board_config {
     hal_board_obstacle_t obstacle;
     float dirt[HAL_DIRT_COUNT]; /* fixed dirty fraction seen by each camera */
 
+    /* The swarm's radio key (hal.h radio_key): the default configuration's
+     * comes from the build's SWARMHH_BOARD_RADIO_KEY (32 hex digits; empty,
+     * the default: no key, v1 frames). */
+    bool radio_key_set;
+    uint8_t radio_key[HAL_RADIO_KEY_SIZE];
+
     uint32_t echo_limit;        /* radio and telemetry frames echoed each, then only counted */
     bool echo_wheels;           /* print every motor_set ("tick N wheels L=.. R=.. mrad/s"); off:
                                  * only counted (a benchmark's ticks then hold no console work) */

@@ -16,6 +16,8 @@ swarmhh_add_cmocka_test(test_proto_crc32 SOURCES frame/test_crc32.c LIBS swarmhh
 swarmhh_add_cmocka_test(test_proto_status SOURCES frame/test_status.c LIBS swarmhh_proto)
 swarmhh_add_cmocka_test(test_proto_payload SOURCES frame/test_payload.c LIBS swarmhh_proto_test_assert)
 swarmhh_add_cmocka_test(test_proto_frame SOURCES frame/test_frame.c LIBS swarmhh_proto_test_assert)
+swarmhh_add_cmocka_test(test_proto_siphash SOURCES frame/test_siphash.c LIBS swarmhh_proto)
+swarmhh_add_cmocka_test(test_proto_replay SOURCES frame/test_replay.c LIBS swarmhh_proto)
 
 # No mutable statics: objdump the archives for data objects in writable
 # sections. A canary library with one mutable static proves the check can fail.

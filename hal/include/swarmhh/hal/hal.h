@@ -38,6 +38,7 @@ extern "C" {
 #define HAL_RADIO_FRAME_MAX 128u    /* bytes in one radio frame, all headers included */
 #define HAL_HOST_CHOICE_NONE (-1)   /* host_choice: nothing chosen */
 #define HAL_MODEL_MESSAGE_MAX 128u  /* bytes in one model-channel message (a model chunk's payload) */
+#define HAL_RADIO_KEY_SIZE 16u      /* bytes in the swarm's radio key (radio_key) */
 
 /* Result of HAL calls that can fail. */
 typedef enum hal_status {
@@ -182,6 +183,16 @@ typedef struct hal_ops {
      * length, 0 if none is waiting. A message longer than cap is dropped
      * and counted, never truncated. A platform with no host link returns 0. */
     size_t (*model_receive)(void *ctx, uint8_t *buf, size_t cap);
+
+    /* Radio key: the swarm's secret for authenticated frames (the frame
+     * format v2's SipHash-2-4 MAC, proto/frame/include/swarmhh/proto/frame.h;
+     * docs/security.md), HAL_RADIO_KEY_SIZE bytes, any value, written to
+     * key[0 .. HAL_RADIO_KEY_SIZE-1]. Returns false, key untouched, when the
+     * swarm runs without authentication (v1 frames). The firmware reads it
+     * once, at robot_init: it is constant for a run, and every robot of a
+     * swarm holds the same one. The board's comes from its configuration,
+     * the simulator's from the scenario (radio_key) or --radio-key. */
+    bool (*radio_key)(void *ctx, uint8_t key[HAL_RADIO_KEY_SIZE]);
 } hal_ops_t;
 
 /* A bound HAL instance. */
@@ -237,6 +248,11 @@ static inline int32_t hal_host_choice(const hal_t *h) { return h->ops->host_choi
 static inline size_t hal_model_receive(const hal_t *h, uint8_t *buf, size_t cap)
 {
     return h->ops->model_receive(h->ctx, buf, cap);
+}
+
+static inline bool hal_radio_key(const hal_t *h, uint8_t key[HAL_RADIO_KEY_SIZE])
+{
+    return h->ops->radio_key(h->ctx, key);
 }
 
 /* Bearing [rad] of IR sensor i, CCW from straight ahead. */

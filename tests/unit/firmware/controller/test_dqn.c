@@ -17,6 +17,7 @@
 #include "controller/controller.h"
 #include "dqn_test_model.h"
 #include "hal_fake.h"
+#include "radio_port.h"
 
 typedef struct bot {
     hal_fake_t fake;
@@ -45,7 +46,7 @@ static hal_status_t port_send(void *owner, proto_type_t type, const proto_msg_t 
 static ctrl_env_t env_of(bot_t *b, bool with_storage)
 {
     ctrl_env_t env = { .hal = &b->fake.hal,
-                       .radio = { .owner = b, .send = port_send },
+                       .radio = { .owner = b, .send = port_send, .receive = radio_port_receive_owner },
                        .heuristic = BHV_COUNT,
                        .set = &b->set,
                        .q = &b->cfg,

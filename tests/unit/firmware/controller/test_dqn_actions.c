@@ -16,6 +16,7 @@
 #include "controller/controller.h"
 #include "dqn_test_model.h"
 #include "hal_fake.h"
+#include "radio_port.h"
 
 static uint32_t g_model[CTRL_DQN_STORAGE_WORDS];
 static uint8_t g_blob[CTRL_DQN_BLOB_MAX];
@@ -40,7 +41,7 @@ static ctrl_env_t env_of(bool with_storage)
 {
     sense_read(&g_fake.hal, &g_sense);
     ctrl_env_t env = { .hal = &g_fake.hal,
-                       .radio = { .owner = NULL, .send = port_send },
+                       .radio = { .owner = &g_fake, .send = port_send, .receive = radio_port_receive_owner },
                        .heuristic = BHV_COUNT,
                        .set = &g_set,
                        .q = &g_cfg,

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "hal_fake.h"
+#include "radio_port.h"
 #include "behaviours/action.h"
 #include "controller/controller.h"
 
@@ -42,7 +43,7 @@ static hal_status_t port_send(void *owner, proto_type_t type, const proto_msg_t 
 static ctrl_env_t env_of(bot_t *b)
 {
     const ctrl_env_t env = { .hal = &b->fake.hal,
-                             .radio = { .owner = b, .send = port_send },
+                             .radio = { .owner = b, .send = port_send, .receive = radio_port_receive_owner },
                              .heuristic = BHV_COUNT,
                              .set = &b->set,
                              .q = &b->cfg,

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "hal_fake.h"
+#include "radio_port.h"
 #include "controller/controller.h"
 #include "controller/group_radio.h"
 #include "perception/sense.h"
@@ -39,7 +40,7 @@ static hal_status_t port_send(void *owner, proto_type_t type, const proto_msg_t 
 static ctrl_env_t env_of(fixture_t *f)
 {
     const ctrl_env_t env = { .hal = &f->fake.hal,
-                             .radio = { .owner = f, .send = port_send },
+                             .radio = { .owner = f, .send = port_send, .receive = radio_port_receive_owner },
                              .heuristic = BHV_COUNT, /* not the MAB's */
                              .set = &f->set,
                              .mab = &f->cfg };

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "hal_fake.h"
+#include "radio_port.h"
 #include "controller/controller.h"
 #include "swarmhh/proto/frame.h"
 
@@ -56,7 +57,7 @@ static ctrl_env_t env_of(bot_t *b, unsigned i, bool with_storage)
                                 .counts_len = HH_QTABLE_STATES };
     const ctrl_storage_t none = { .values = NULL, .values_len = 0u, .counts = NULL, .counts_len = 0u };
     const ctrl_env_t env = { .hal = &b->fake.hal,
-                             .radio = { .owner = b, .send = port_send },
+                             .radio = { .owner = b, .send = port_send, .receive = radio_port_receive_owner },
                              .heuristic = BHV_COUNT,
                              .set = &b->set,
                              .mab = NULL,

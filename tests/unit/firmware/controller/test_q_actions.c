@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "hal_fake.h"
+#include "radio_port.h"
 #include "controller/controller.h"
 #include "swarmhh/proto/frame.h"
 
@@ -51,7 +52,7 @@ static ctrl_env_t env_of(bot_t *b, bool with_storage)
                                 .counts_len = HH_QTABLE_STATES };
     const ctrl_storage_t none = { .values = NULL, .values_len = 0u, .counts = NULL, .counts_len = 0u };
     const ctrl_env_t env = { .hal = &b->fake.hal,
-                             .radio = { .owner = b, .send = port_send },
+                             .radio = { .owner = b, .send = port_send, .receive = radio_port_receive_owner },
                              .heuristic = BHV_COUNT,
                              .set = &b->set,
                              .mab = NULL,
@@ -254,9 +255,16 @@ static void test_frames_on_the_hyper_heuristic_channel_are_refused(void **state)
     (void)state;
     setup();
     bot_t *b = &g_bot;
-    const uint8_t junk[4] = { 1, 2, 3, 4 };
-    assert_true(hal_fake_push_rx(&b->fake, HAL_RADIO_HH, junk, sizeof junk));
-    assert_true(hal_fake_push_rx(&b->fake, HAL_RADIO_HH, junk, sizeof junk));
+    /* Two well-formed frames (malformed ones never pass the robot's port). */
+    const swarmhh_radio_voting_t vote = { .sender_id = 9, .is_proposing = 1, .candidate_heuristic = 0,
+                                          .verdict = SWARMHH_RADIO_VOTING_T_VERDICT_NONE, .weight = 1.0f };
+    uint8_t frame[PROTO_FRAME_MAX];
+    size_t len = 0u;
+    for (uint16_t seq = 0u; seq < 2u; seq++) {
+        const proto_frame_header_t hdr = proto_frame_header_for(PROTO_TYPE_VOTING, 9u, seq);
+        assert_int_equal(proto_frame_encode(&hdr, &vote, frame, sizeof frame, &len), PROTO_FRAME_OK);
+        assert_true(hal_fake_push_rx(&b->fake, HAL_RADIO_HH, frame, len));
+    }
     step(false);
     assert_int_equal(ctrl_counters_of(&b->c).rx_refused, 2);
     assert_int_equal(b->fake.rx_count[HAL_RADIO_HH], 0);

@@ -241,9 +241,144 @@ static void test_beacons_heard_fill_the_neighbour_table_and_bad_frames_are_count
     assert_int_equal(robot.neighbours.n[0].id, 9);
     assert_float_equal(robot.neighbours.n[0].y_m, 2.5f, 0.0f);
     assert_int_equal(robot.rx_rejected, 1);
+    assert_int_equal(robot.rx_refused_by[PROTO_FRAME_ERR_CORRUPTED], 1);
     fake.now_ms = 1100u; /* not heard for over a second: forgotten */
     robot_step(&robot);
     assert_int_equal(robot.neighbours.count, 0);
+}
+
+/* ---- Authenticated radio (docs/security.md) ------------------------------------ */
+
+static const uint8_t swarm_key[HAL_RADIO_KEY_SIZE] = { 0x10, 0x32, 0x54, 0x76, 0x98, 0xba, 0xdc, 0xfe,
+                                                        0x01, 0x23, 0x45, 0x67, 0x89, 0xab, 0xcd, 0xef };
+
+static void give_key(hal_fake_t *fake)
+{
+    fake->radio_key_set = true;
+    memcpy(fake->radio_key, swarm_key, sizeof swarm_key);
+}
+
+/* A beacon from `sender` as a v2 frame under `key` with `counter`. */
+static size_t beacon_v2(uint16_t sender, uint32_t counter, const uint8_t key[HAL_RADIO_KEY_SIZE], uint8_t *frame)
+{
+    const swarmhh_radio_beacon_t b = { .sender_id = (int16_t)sender, .heuristic = BHV_FLOCKING, .state = 0,
+                                       .x_m = 1.0f, .y_m = 2.0f, .heading_rad = 0.0f };
+    const proto_frame_header_t hdr = proto_frame_header_for(PROTO_TYPE_BEACON, sender, 0u);
+    proto_frame_key_t k;
+    memcpy(k.bytes, key, sizeof k.bytes);
+    size_t len = 0u;
+    assert_int_equal(proto_frame_encode_auth(&hdr, counter, &k, &b, frame, PROTO_FRAME_MAX, &len), PROTO_FRAME_OK);
+    return len;
+}
+
+/* The last radio_rx_t telemetry the robot sent, or false. */
+static bool last_radio_rx(const hal_fake_t *fake, swarmhh_telemetry_radio_rx_t *out)
+{
+    for (unsigned i = fake->telemetry_count; i-- > 0u;) {
+        if (fake->telemetry[i].type_id == PROTO_TYPE_RADIO_RX) {
+            proto_msg_t m;
+            assert_int_equal(proto_payload_decode(PROTO_TYPE_RADIO_RX, fake->telemetry[i].bytes,
+                                                  fake->telemetry[i].len, &m),
+                             PROTO_FRAME_OK);
+            *out = m.radio_rx;
+            return true;
+        }
+    }
+    return false;
+}
+
+static void test_with_a_swarm_key_the_robot_sends_v2_frames_only(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    give_key(&fake);
+    robot_config_t cfg = robot_default_config();
+    cfg.heuristic = BHV_BRIDGING_H; /* beacons every period */
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    assert_true(robot.radio_auth);
+    robot_step(&robot);
+    assert_int_equal(fake.sent_count, 1);
+    proto_frame_key_t k;
+    memcpy(k.bytes, swarm_key, sizeof k.bytes);
+    proto_frame_header_t hdr;
+    proto_msg_t m;
+    uint32_t counter = 99u;
+    assert_int_equal(proto_frame_open(fake.sent[0].bytes, fake.sent[0].len, &k, NULL, &hdr, &m, &counter),
+                     PROTO_FRAME_OK);
+    assert_int_equal(hdr.version, PROTO_FRAME_VERSION_2);
+    assert_int_equal(counter, 0u);
+    /* A receiver without the key cannot take it. */
+    assert_int_equal(proto_frame_decode(fake.sent[0].bytes, fake.sent[0].len, &hdr, &m), PROTO_FRAME_ERR_BAD_MAC);
+}
+
+static void test_with_a_swarm_key_forged_replayed_and_unsigned_frames_are_dropped_and_counted(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    give_key(&fake);
+    const robot_config_t cfg = robot_default_config();
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    uint8_t frame[PROTO_FRAME_MAX];
+    size_t len = beacon_v2(9u, 5u, swarm_key, frame);
+    assert_true(hal_fake_push_rx(&fake, HAL_RADIO_CONTROL, frame, len));
+    assert_true(hal_fake_push_rx(&fake, HAL_RADIO_CONTROL, frame, len)); /* replayed */
+    uint8_t other_key[HAL_RADIO_KEY_SIZE];
+    memcpy(other_key, swarm_key, sizeof other_key);
+    other_key[0] ^= 0xFFu;
+    len = beacon_v2(11u, 6u, other_key, frame); /* an outsider's key */
+    assert_true(hal_fake_push_rx(&fake, HAL_RADIO_CONTROL, frame, len));
+    const swarmhh_radio_beacon_t b = { .sender_id = 12, .heuristic = BHV_FLOCKING };
+    const proto_frame_header_t hdr = proto_frame_header_for(PROTO_TYPE_BEACON, 12u, 7u);
+    assert_int_equal(proto_frame_encode(&hdr, &b, frame, sizeof frame, &len), PROTO_FRAME_OK);
+    assert_true(hal_fake_push_rx(&fake, HAL_RADIO_CONTROL, frame, len)); /* unauthenticated (v1) */
+    fake.now_ms = 50u;
+    robot_step(&robot);
+    assert_int_equal(robot.neighbours.count, 1);
+    assert_int_equal(robot.neighbours.n[0].id, 9);
+    assert_int_equal(robot.rx_rejected, 3);
+    assert_int_equal(robot.rx_refused_by[PROTO_FRAME_ERR_REPLAYED], 1);
+    assert_int_equal(robot.rx_refused_by[PROTO_FRAME_ERR_BAD_MAC], 2);
+    /* ... and reported for the host's metrics. */
+    swarmhh_telemetry_radio_rx_t rx;
+    assert_true(last_radio_rx(&fake, &rx));
+    assert_int_equal(rx.rejected, 3);
+    assert_int_equal(rx.by_status[PROTO_FRAME_ERR_REPLAYED], 1);
+    assert_int_equal(rx.by_status[PROTO_FRAME_ERR_BAD_MAC], 2);
+    /* Nothing new refused: nothing new reported. */
+    const unsigned reports = fake.telemetry_count;
+    fake.now_ms = 100u;
+    robot_step(&robot);
+    for (unsigned i = reports; i < fake.telemetry_count; i++) {
+        assert_int_not_equal(fake.telemetry[i].type_id, PROTO_TYPE_RADIO_RX);
+    }
+}
+
+static void test_with_a_swarm_key_a_forged_vote_never_reaches_the_controller(void **state)
+{
+    (void)state;
+    hal_fake_t fake;
+    hal_fake_init(&fake);
+    give_key(&fake);
+    robot_config_t cfg = robot_default_config();
+    cfg.controller = ROBOT_CTRL_MAB;
+    robot_t robot;
+    assert_true(robot_init(&robot, &fake.hal, &cfg));
+    /* A well-formed proposal, CRC and all, framed by someone without the key. */
+    const swarmhh_radio_voting_t v = { .sender_id = 40, .is_proposing = 1, .candidate_heuristic = BHV_FLOCKING,
+                                       .verdict = SWARMHH_RADIO_VOTING_T_VERDICT_NONE, .weight = 1e6f };
+    const proto_frame_header_t hdr = proto_frame_header_for(PROTO_TYPE_VOTING, 40u, 0u);
+    proto_frame_key_t guess = { .bytes = { 0 } };
+    uint8_t frame[PROTO_FRAME_MAX];
+    size_t len = 0u;
+    assert_int_equal(proto_frame_encode_auth(&hdr, 0u, &guess, &v, frame, sizeof frame, &len), PROTO_FRAME_OK);
+    assert_true(hal_fake_push_rx(&fake, HAL_RADIO_HH, frame, len));
+    robot_step(&robot);
+    assert_int_equal(robot.rx_refused_by[PROTO_FRAME_ERR_BAD_MAC], 1);
+    assert_int_equal(ctrl_counters_of(&robot.ctrl).rx_refused, 0); /* the controller never saw it */
 }
 
 static void test_control_frames_reach_the_heuristic_and_bridging_beacons_carry_its_state(void **state)
@@ -540,6 +675,9 @@ int main(void)
         cmocka_unit_test(test_flocking_robot_broadcasts_beacons_at_four_hertz),
         cmocka_unit_test(test_a_q_robot_beacons_whatever_its_heuristic),
         cmocka_unit_test(test_exploring_robot_keeps_radio_silence),
+        cmocka_unit_test(test_with_a_swarm_key_the_robot_sends_v2_frames_only),
+        cmocka_unit_test(test_with_a_swarm_key_forged_replayed_and_unsigned_frames_are_dropped_and_counted),
+        cmocka_unit_test(test_with_a_swarm_key_a_forged_vote_never_reaches_the_controller),
         cmocka_unit_test(test_control_frames_reach_the_heuristic_and_bridging_beacons_carry_its_state),
         cmocka_unit_test(test_select_heuristic_switches_at_once_and_releases_the_gripper),
         cmocka_unit_test(test_select_heuristic_credits_the_rest_of_the_interval_to_the_new_one),

@@ -179,6 +179,14 @@ void proto_assert_msg_equal(proto_type_t type, const proto_msg_t *want, const pr
         assert_memory_equal(a->data, b->data, sizeof a->data);
         return;
     }
+    case PROTO_TYPE_RADIO_RX: {
+        const swarmhh_telemetry_radio_rx_t *a = &want->radio_rx, *b = &got->radio_rx;
+        ASSERT_FIELD_EQUAL(a, b, time_ms);
+        ASSERT_FIELD_EQUAL(a, b, robot_id);
+        ASSERT_FIELD_EQUAL(a, b, rejected);
+        assert_memory_equal(a->by_status, b->by_status, sizeof a->by_status);
+        return;
+    }
     case PROTO_TYPE_COUNT:
         break;
     }

@@ -198,6 +198,17 @@ void proto_sample(proto_type_t type, unsigned variant, proto_msg_t *out)
         }
         break;
     }
+    case PROTO_TYPE_RADIO_RX: {
+        swarmhh_telemetry_radio_rx_t *m = &out->radio_rx;
+        m->time_ms = time_ms;
+        m->robot_id = id;
+        m->rejected = 0;
+        for (int s = 1; s < (int)PROTO_FRAME_STATUS_COUNT; s++) {
+            m->by_status[s] = s * (1 + v);
+            m->rejected += m->by_status[s];
+        }
+        break;
+    }
     case PROTO_TYPE_COUNT:
         break;
     }
@@ -222,6 +233,7 @@ const char *proto_sample_type_name(proto_type_t type)
     case PROTO_TYPE_MAB_UPDATE: return "mab_update";
     case PROTO_TYPE_DQN_TRANSITION: return "dqn_transition";
     case PROTO_TYPE_MODEL_CHUNK: return "model_chunk";
+    case PROTO_TYPE_RADIO_RX: return "radio_rx";
     case PROTO_TYPE_COUNT: break;
     }
     return "unknown";

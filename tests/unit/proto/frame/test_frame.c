@@ -309,7 +309,8 @@ static void test_decode_rejects_a_channel_outside_the_enum_as_bad_channel(void *
     (void)state;
     uint8_t buf[ROOM];
     const size_t len = encode_sample(PROTO_TYPE_VOTING, 0, buf, sizeof buf, NULL);
-    for (unsigned ch = PROTO_CHANNEL_COUNT; ch <= 0xFFu; ch += 0x3Fu) {
+    /* The channel is byte 2's low nibble (its high nibble is the version, v1: 0). */
+    for (unsigned ch = PROTO_CHANNEL_COUNT; ch <= 0x0Fu; ch++) {
         buf[2] = (uint8_t)ch;
         fix_crc(buf, len);
         expect_decode(buf, len, PROTO_FRAME_ERR_BAD_CHANNEL);
@@ -466,6 +467,183 @@ static void test_a_max_size_frame_passes_the_size_checks_and_one_more_byte_does_
     assert_true(largest <= PROTO_FRAME_MAX);
 }
 
+/* ---- Version 2: the MAC and the replay window ------------------------------------ */
+
+static const proto_frame_key_t test_key = { .bytes = { 0x00, 0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x09,
+                                                       0x0a, 0x0b, 0x0c, 0x0d, 0x0e, 0x0f } };
+
+/* Encodes sample `variant` of radio `type` as a v2 frame with `counter`. */
+static size_t encode_v2(proto_type_t type, unsigned variant, uint32_t counter, const proto_frame_key_t *key,
+                        uint8_t *buf, size_t cap)
+{
+    proto_msg_t msg;
+    proto_sample(type, variant, &msg);
+    const proto_frame_header_t hdr = proto_frame_header_for(type, (uint16_t)(0xBEE0u + variant), 0u);
+    size_t len = 0;
+    assert_int_equal(proto_frame_encode_auth(&hdr, counter, key, &msg, buf, cap, &len), PROTO_FRAME_OK);
+    return len;
+}
+
+/* proto_frame_open with test_key and `replay`; on failure, that nothing was written. */
+static proto_frame_status_t expect_open(const uint8_t *buf, size_t len, const proto_frame_key_t *key,
+                                        const proto_replay_t *replay, proto_frame_status_t want)
+{
+    proto_frame_header_t hdr;
+    proto_msg_t msg;
+    uint32_t counter = 0xA5A5A5A5u;
+    memset(&hdr, SENTINEL, sizeof hdr);
+    memset(&msg, SENTINEL, sizeof msg);
+    const proto_frame_header_t hdr_before = hdr;
+    const proto_msg_t msg_before = msg;
+    const proto_frame_status_t got = proto_frame_open(buf, len, key, replay, &hdr, &msg, &counter);
+    if (got != want) {
+        fail_msg("open: want \"%s\", got \"%s\"", proto_frame_status_str(want), proto_frame_status_str(got));
+    }
+    if (want != PROTO_FRAME_OK) {
+        assert_memory_equal(&hdr, &hdr_before, sizeof hdr);
+        assert_memory_equal(&msg, &msg_before, sizeof msg);
+        assert_int_equal(counter, 0xA5A5A5A5u);
+    }
+    return got;
+}
+
+static void test_every_radio_type_fits_a_v2_frame(void **state)
+{
+    (void)state;
+    for (int t = 0; t < (int)PROTO_TYPE_RADIO_COUNT; t++) {
+        assert_true(proto_payload_size((proto_type_t)t) <= PROTO_FRAME_V2_PAYLOAD_MAX);
+    }
+}
+
+static void test_v2_frames_round_trip_and_cost_eight_bytes_more(void **state)
+{
+    (void)state;
+    for (int t = 0; t < (int)PROTO_TYPE_RADIO_COUNT; t++) {
+        for (unsigned v = 0; v < PROTO_SAMPLE_VARIANTS; v++) {
+            uint8_t v1[ROOM], v2[ROOM];
+            proto_msg_t sent;
+            const size_t len1 = encode_sample((proto_type_t)t, v, v1, sizeof v1, &sent);
+            const size_t len2 = encode_v2((proto_type_t)t, v, 0x0102u + v, &test_key, v2, sizeof v2);
+            assert_int_equal(len2, len1 + PROTO_FRAME_TAG_SIZE);
+            assert_int_equal(v2[2] >> 4, PROTO_FRAME_VERSION_2 - 1u); /* the version nibble */
+            proto_frame_header_t hdr;
+            proto_msg_t got;
+            uint32_t counter = 0u;
+            assert_int_equal(proto_frame_open(v2, len2, &test_key, NULL, &hdr, &got, &counter), PROTO_FRAME_OK);
+            assert_int_equal(hdr.version, PROTO_FRAME_VERSION_2);
+            assert_int_equal(hdr.sequence, 0x0102u + v);
+            assert_int_equal(counter, 0x0102u + v);
+            assert_int_equal(hdr.channel, proto_type_channel((proto_type_t)t));
+            proto_assert_msg_equal((proto_type_t)t, &sent, &got);
+        }
+    }
+}
+
+static void test_v2_counter_high_half_is_inferred_from_the_window(void **state)
+{
+    (void)state;
+    uint8_t buf[ROOM];
+    proto_replay_t r;
+    proto_replay_init(&r);
+    const uint16_t sender = 0xBEE0u;
+    proto_replay_accept(&r, sender, 0x0001FFFEu);
+    const size_t len = encode_v2(PROTO_TYPE_VOTING, 0, 0x00020003u, &test_key, buf, sizeof buf);
+    proto_frame_header_t hdr;
+    proto_msg_t msg;
+    uint32_t counter = 0u;
+    assert_int_equal(proto_frame_open(buf, len, &test_key, &r, &hdr, &msg, &counter), PROTO_FRAME_OK);
+    assert_int_equal(counter, 0x00020003u);
+    /* Without the window the receiver guesses high half 0: the MAC, which
+     * covers all 32 bits, refuses the guess. */
+    expect_open(buf, len, &test_key, NULL, PROTO_FRAME_ERR_BAD_MAC);
+}
+
+static void test_v2_rejects_a_forged_or_foreign_frame_as_bad_mac_before_the_payload(void **state)
+{
+    (void)state;
+    uint8_t buf[ROOM];
+    const size_t len = encode_v2(PROTO_TYPE_Q_SCORE, 1, 7u, &test_key, buf, sizeof buf);
+    expect_open(buf, len, &test_key, NULL, PROTO_FRAME_OK);
+    /* Another swarm's key. */
+    proto_frame_key_t other = test_key;
+    other.bytes[15] ^= 0x80u;
+    expect_open(buf, len, &other, NULL, PROTO_FRAME_ERR_BAD_MAC);
+    /* Every byte before the CRC changed by a sender without the key, who
+     * then fixes the CRC: a tag byte, a header field (sender, sequence),
+     * a payload byte, even one that would not decode. */
+    const size_t at[] = { 0u, 1u, 4u, 5u, PROTO_FRAME_HEADER_SIZE, PROTO_FRAME_HEADER_SIZE + 20u,
+                          len - PROTO_FRAME_CRC_SIZE - PROTO_FRAME_TAG_SIZE,
+                          len - PROTO_FRAME_CRC_SIZE - 1u };
+    for (size_t i = 0; i < sizeof at / sizeof at[0]; i++) {
+        buf[at[i]] ^= 0x01u;
+        fix_crc(buf, len);
+        expect_open(buf, len, &test_key, NULL, PROTO_FRAME_ERR_BAD_MAC);
+        buf[at[i]] ^= 0x01u;
+        fix_crc(buf, len);
+    }
+    /* Noise (CRC not fixed) still reads as noise. */
+    buf[PROTO_FRAME_HEADER_SIZE + 3u] ^= 0x10u;
+    expect_open(buf, len, &test_key, NULL, PROTO_FRAME_ERR_CORRUPTED);
+}
+
+static void test_a_keyed_receiver_refuses_v1_and_a_keyless_one_refuses_v2(void **state)
+{
+    (void)state;
+    uint8_t v1[ROOM], v2[ROOM];
+    const size_t len1 = encode_sample(PROTO_TYPE_VOTING, 0, v1, sizeof v1, NULL);
+    const size_t len2 = encode_v2(PROTO_TYPE_VOTING, 0, 1u, &test_key, v2, sizeof v2);
+    expect_open(v1, len1, &test_key, NULL, PROTO_FRAME_ERR_BAD_MAC); /* an outsider's unauthenticated frame */
+    expect_decode(v2, len2, PROTO_FRAME_ERR_BAD_MAC);                /* cannot be verified without the key */
+}
+
+static void test_v2_rejects_a_replayed_frame_and_leaves_the_window(void **state)
+{
+    (void)state;
+    uint8_t buf[ROOM];
+    proto_replay_t r;
+    proto_replay_init(&r);
+    const size_t len = encode_v2(PROTO_TYPE_BEACON, 0, 42u, &test_key, buf, sizeof buf);
+    proto_frame_header_t hdr;
+    proto_msg_t msg;
+    uint32_t counter = 0u;
+    assert_int_equal(proto_frame_open(buf, len, &test_key, &r, &hdr, &msg, &counter), PROTO_FRAME_OK);
+    /* Opening checks only: the caller records the counter. */
+    expect_open(buf, len, &test_key, &r, PROTO_FRAME_OK);
+    proto_replay_accept(&r, hdr.sender_id, counter);
+    const proto_replay_t before = r;
+    expect_open(buf, len, &test_key, &r, PROTO_FRAME_ERR_REPLAYED);
+    assert_memory_equal(&r, &before, sizeof r);
+}
+
+static void test_an_unknown_version_is_rejected_as_bad_version(void **state)
+{
+    (void)state;
+    uint8_t buf[ROOM];
+    const size_t len = encode_sample(PROTO_TYPE_VOTING, 0, buf, sizeof buf, NULL);
+    for (unsigned nibble = PROTO_FRAME_VERSION_2; nibble <= 0x0Fu; nibble++) { /* versions 3 .. 16 */
+        buf[2] = (uint8_t)(nibble << 4 | PROTO_CHANNEL_HH);
+        fix_crc(buf, len);
+        expect_decode(buf, len, PROTO_FRAME_ERR_BAD_VERSION);
+        expect_open(buf, len, &test_key, NULL, PROTO_FRAME_ERR_BAD_VERSION);
+    }
+}
+
+static void test_v2_encode_needs_a_key_and_room_for_the_tag(void **state)
+{
+    (void)state;
+    proto_msg_t msg;
+    proto_sample(PROTO_TYPE_VOTING, 0, &msg);
+    const proto_frame_header_t hdr = proto_frame_header_for(PROTO_TYPE_VOTING, 1u, 0u);
+    uint8_t buf[ROOM];
+    size_t len = 0u;
+    assert_int_equal(proto_frame_encode_auth(&hdr, 0u, NULL, &msg, buf, sizeof buf, &len), PROTO_FRAME_ERR_ARG);
+    assert_int_equal(proto_frame_encode_auth(&hdr, 0u, &test_key, &msg, buf, sizeof buf, &len), PROTO_FRAME_OK);
+    size_t short_len = 0u;
+    assert_int_equal(proto_frame_encode_auth(&hdr, 0u, &test_key, &msg, buf, len - 1u, &short_len),
+                     PROTO_FRAME_ERR_NO_SPACE);
+    assert_int_equal(short_len, 0u);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -489,6 +667,14 @@ int main(void)
         cmocka_unit_test(test_decode_rejects_null_arguments),
         cmocka_unit_test(test_a_frame_with_any_single_bit_flipped_is_rejected),
         cmocka_unit_test(test_a_max_size_frame_passes_the_size_checks_and_one_more_byte_does_not),
+        cmocka_unit_test(test_every_radio_type_fits_a_v2_frame),
+        cmocka_unit_test(test_v2_frames_round_trip_and_cost_eight_bytes_more),
+        cmocka_unit_test(test_v2_counter_high_half_is_inferred_from_the_window),
+        cmocka_unit_test(test_v2_rejects_a_forged_or_foreign_frame_as_bad_mac_before_the_payload),
+        cmocka_unit_test(test_a_keyed_receiver_refuses_v1_and_a_keyless_one_refuses_v2),
+        cmocka_unit_test(test_v2_rejects_a_replayed_frame_and_leaves_the_window),
+        cmocka_unit_test(test_an_unknown_version_is_rejected_as_bad_version),
+        cmocka_unit_test(test_v2_encode_needs_a_key_and_room_for_the_tag),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -76,6 +76,7 @@ static void test_every_type_has_an_lcm_size_that_fits_a_frame(void **state)
         [PROTO_TYPE_MAB_UPDATE] = 8 + 8 + 2 + 4 + 1 + 4 + 4 + 1 + 1,
         [PROTO_TYPE_DQN_TRANSITION] = 8 + 8 + 2 + 4 + 2 + 1 + 1 + 4 + 2 + 2 + 4,
         [PROTO_TYPE_MODEL_CHUNK] = 8 + 2 + 4 + 4 + 4 + 2 + 88,
+        [PROTO_TYPE_RADIO_RX] = 8 + 8 + 2 + 4 + 16 * 4,
     };
     for (int t = 0; t < (int)PROTO_TYPE_COUNT; t++) {
         assert_int_equal(proto_payload_size((proto_type_t)t), expected[t]);

@@ -32,6 +32,7 @@
 #include "swarmhh_telemetry_robot_pose_t.h"
 #include "swarmhh_telemetry_dqn_transition_t.h"
 #include "swarmhh_model_model_chunk_t.h"
+#include "swarmhh_telemetry_radio_rx_t.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -57,6 +58,7 @@ typedef enum proto_type {
     PROTO_TYPE_MAB_UPDATE,       /* swarmhh_telemetry_mab_update_t */
     PROTO_TYPE_DQN_TRANSITION,   /* swarmhh_telemetry_dqn_transition_t: a DQN robot's (s, h, r, s') */
     PROTO_TYPE_MODEL_CHUNK,      /* swarmhh_model_model_chunk_t: host to robot, on the model channel */
+    PROTO_TYPE_RADIO_RX,         /* swarmhh_telemetry_radio_rx_t: frames the robot refused, by reason */
     PROTO_TYPE_COUNT
 } proto_type_t;
 
@@ -93,6 +95,7 @@ typedef union proto_msg {
     swarmhh_telemetry_mab_update_t mab_update;
     swarmhh_telemetry_dqn_transition_t dqn_transition;
     swarmhh_model_model_chunk_t model_chunk;
+    swarmhh_telemetry_radio_rx_t radio_rx;
 } proto_msg_t;
 
 /* True for the types that travel in radio frames. */

@@ -7,7 +7,8 @@
 extern "C" {
 #endif
 
-/* Decode checks run in this order and the first failing one is reported. */
+/* Decode checks run in the order proto_frame_open (frame.h) lists and the
+ * first failing one is reported; values are appended, never renumbered. */
 typedef enum proto_frame_status {
     PROTO_FRAME_OK = 0,
     PROTO_FRAME_ERR_ARG,             /* a NULL pointer (caller bug) */
@@ -21,6 +22,9 @@ typedef enum proto_frame_status {
     PROTO_FRAME_ERR_WRONG_CHANNEL,   /* the type never travels on that channel (telemetry: never on the radio) */
     PROTO_FRAME_ERR_PAYLOAD,         /* LCM decode failed: fingerprint mismatch, payload too short or too long */
     PROTO_FRAME_ERR_FIELD_RANGE,     /* a field outside the range its .lcm file documents */
+    PROTO_FRAME_ERR_BAD_VERSION,     /* the format version (frame.h, byte 2's high nibble) is unknown */
+    PROTO_FRAME_ERR_BAD_MAC,         /* v2: tag mismatch (forged, damaged, or another key); or a frame the receiver cannot verify (v2 with no key) or must not accept unverified (v1 with a key) */
+    PROTO_FRAME_ERR_REPLAYED,        /* v2: a counter already accepted from that sender, or below its window (replay.h) */
     PROTO_FRAME_STATUS_COUNT
 } proto_frame_status_t;
 
