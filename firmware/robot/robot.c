@@ -156,6 +156,12 @@ static hal_status_t send_frame(robot_t *robot, hal_radio_channel_t channel, prot
     if (status != PROTO_FRAME_OK) {
         return HAL_ERR_INVALID;
     }
+    if (robot->radio_auth) {
+        /* Its own counters are in its window too: the radio never brings a
+         * robot its own frames, so one that arrives is a replay (an
+         * outsider's recording), refused like anyone's. */
+        proto_replay_accept(&robot->replay, hdr.sender_id, counter);
+    }
     return hal_radio_send(robot->hal, channel, frame, len);
 }
 

@@ -171,6 +171,25 @@ static void test_telemetry_is_recorded(void **state)
     assert_memory_equal(f.telemetry[0].bytes, msg, 4);
 }
 
+static void test_radio_key_is_none_until_a_test_sets_one(void **state)
+{
+    (void)state;
+    hal_fake_t f;
+    hal_fake_init(&f);
+    uint8_t key[HAL_RADIO_KEY_SIZE];
+    memset(key, 0x5A, sizeof key);
+    assert_false(hal_radio_key(&f.hal, key));
+    for (unsigned i = 0; i < HAL_RADIO_KEY_SIZE; i++) {
+        assert_int_equal(key[i], 0x5A); /* untouched */
+    }
+    f.radio_key_set = true;
+    for (unsigned i = 0; i < HAL_RADIO_KEY_SIZE; i++) {
+        f.radio_key[i] = (uint8_t)(0xF0u + i);
+    }
+    assert_true(hal_radio_key(&f.hal, key));
+    assert_memory_equal(key, f.radio_key, sizeof key);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -184,6 +203,7 @@ int main(void)
         cmocka_unit_test(test_led_changes_are_recorded),
         cmocka_unit_test(test_random_replays_script_then_xorshift),
         cmocka_unit_test(test_telemetry_is_recorded),
+        cmocka_unit_test(test_radio_key_is_none_until_a_test_sets_one),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
