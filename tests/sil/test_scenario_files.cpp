@@ -69,6 +69,28 @@ static void test_each_class_of_bad_file_is_rejected_with_its_field(void **)
     expect_error(std::string(SIL_TMP_DIR) + "/missing.toml", {"missing.toml", "cannot open"});
 }
 
+static void test_a_radio_key_is_32_hex_digits_in_a_file_and_reaches_every_robot(void **)
+{
+    const Scenario k = scenario_from_file(write("key.toml", "radio_key = \"000102030405060708090A0B0C0D0E0F\"\n"));
+    assert_string_equal(k.radio_key.c_str(), "000102030405060708090A0B0C0D0E0F");
+    assert_true(scenario_from_file(write("nokey.toml", "gaps = 4\n")).radio_key.empty());  // default: none
+    expect_error(write("shortkey.toml", "radio_key = \"0011\"\n"), {"shortkey.toml", "radio_key", "32 hex digits"});
+    expect_error(write("hexkey.json", R"({"radio_key": "zz0102030405060708090a0b0c0d0e0f"})"),
+                 {"hexkey.json", "radio_key", "32 hex digits"});
+    uint8_t key[16];
+    assert_true(parse_radio_key(k.radio_key, key));
+    for (uint8_t i = 0; i < 16; ++i) assert_int_equal(key[i], i);
+    // Every robot's firmware holds it (and so frames v2).
+    SimConfig c = quiet_config("empty_small", 3, 1.0);
+    c.scenario.radio_key = k.radio_key;
+    c.controller = "fixed:exploring";
+    Simulation s(c);
+    for (int i = 0; i < s.robot_count(); ++i) {
+        assert_true(s.robot(i).firmware()->radio_auth);
+        assert_memory_equal(s.robot(i).firmware()->radio_key.bytes, key, sizeof key);
+    }
+}
+
 static void test_a_layout_that_cannot_hold_its_obstacles_stops_before_running(void **)
 {
     SimConfig c = quiet_config("empty_small", 5, 10.0);
@@ -106,6 +128,7 @@ int main()
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_toml_and_json_files_load_the_same_scenario),
         cmocka_unit_test(test_each_class_of_bad_file_is_rejected_with_its_field),
+        cmocka_unit_test(test_a_radio_key_is_32_hex_digits_in_a_file_and_reaches_every_robot),
         cmocka_unit_test(test_a_layout_that_cannot_hold_its_obstacles_stops_before_running),
         cmocka_unit_test(test_unknown_preset_and_bad_config_are_rejected),
     };

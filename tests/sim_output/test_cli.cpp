@@ -127,6 +127,9 @@ static void test_a_bad_value_is_named_and_exits_2(void **)
 {
     expect_usage_error({"--robots", "many"}, "--robots");
     expect_usage_error({"--radio-loss", "1.5"}, "--radio-loss");
+    expect_usage_error({"--radio-key", "0011"}, "radio_key");
+    expect_usage_error({"--attacker", "insider"}, "attacker");
+    expect_usage_error({"--attacker", "outsider:fast"}, "attacker");
     expect_usage_error({"--dirt", "muddy"}, "--dirt");
     expect_usage_error({"--seconds", "-5"}, "seconds");
     expect_usage_error({"--snapshot", "10,500", "--seconds", "100"}, "--snapshot");
@@ -467,7 +470,8 @@ static void test_help_documents_every_flag(void **)
                              "--trajectories", "--no-noise", "--no-gap-avoidance", "--no-collision-avoidance",
                              "--radio-loss", "--radio-latency-ms", "--radio-bandwidth", "--radio-range", "--physics",
                              "--interval", "--width", "--height", "--dirt", "--quiet", "--image-px", "--version",
-                             "--dqn-train", "--dqn-blob-steps", "--load-policy", "--save-policy"})
+                             "--dqn-train", "--dqn-blob-steps", "--load-policy", "--save-policy", "--radio-key",
+                             "--attacker"})
         if (!contains(r.out, flag)) fail_msg("--help does not mention %s", flag);
     assert_true(contains(r.out, "gaps_obstacles"));  // the preset names
     assert_true(contains(r.out, "--replace"));
