@@ -13,8 +13,8 @@ typedef enum proto_frame_status {
     PROTO_FRAME_OK = 0,
     PROTO_FRAME_ERR_ARG,             /* a NULL pointer (caller bug) */
     PROTO_FRAME_ERR_NO_SPACE,        /* encode: output buffer smaller than the frame */
-    PROTO_FRAME_ERR_OVERSIZED,       /* longer than PROTO_FRAME_MAX, or payload length field > PROTO_PAYLOAD_MAX */
-    PROTO_FRAME_ERR_TRUNCATED,       /* shorter than header + CRC, or than the payload length field says */
+    PROTO_FRAME_ERR_OVERSIZED,       /* longer than PROTO_FRAME_MAX, or payload length field > the version's maximum (frame.h) */
+    PROTO_FRAME_ERR_TRUNCATED,       /* shorter than the version's header and trailer, or than the payload length field says */
     PROTO_FRAME_ERR_LENGTH_MISMATCH, /* bytes after the CRC the length field announces */
     PROTO_FRAME_ERR_CORRUPTED,       /* CRC-32 mismatch */
     PROTO_FRAME_ERR_BAD_CHANNEL,     /* channel is not a proto_channel_t */
