@@ -31,9 +31,9 @@
  *   uniformly at random by the word's second half (hh_qtable_explores's
  *   index word, unused when the choice is greedy), as Q's ties are. Before
  *   the first model is committed every choice is uniformly random (counted
- *   in random_choices): a robot with no network explores. The simulator's
- *   trainers send the untrained network at the start (docs/dqn.md), so
- *   that stretch is the first tick alone unless --dqn-initial random.
+ *   in random_choices): a robot with no network explores (the simulator's
+ *   trainers can send the untrained network at the start instead:
+ *   --dqn-initial network, docs/dqn.md).
  *
  *   ε. Table 6.1's "ε 0.5 decaying as Table 5.2": the Q controller's
  *   schedule (ctrl_q_config_t.table's ε0, rate, period and reading,

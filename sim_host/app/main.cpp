@@ -66,7 +66,7 @@ struct Options {
     std::string load_policy;   // DIR[:ROBOTS]
     std::string save_policy;   // DIR
     std::string dqn_train = "on";
-    std::string dqn_initial = "network";
+    std::string dqn_initial = "random";
     std::string dqn_centre = "on";
     std::string dqn_stretch = "each";
     std::string scenario = "empty";
@@ -414,9 +414,10 @@ int run(int argc, char **argv)
                    "dqn, dqn:actions: gradient steps between the blobs a trainer sends (K)")
         ->check(kAtLeastOne);
     app.add_option("--dqn-initial", o.dqn_initial,
-                   "dqn, dqn:actions: network (default): each trainer sends its untrained network at the start, "
-                   "so robots act on a network from the first iteration (Alg. 13, 14); random: uniformly random "
-                   "choices until the first trained blob (400 transitions and K steps in)")
+                   "dqn, dqn:actions: random (default): uniformly random choices until the first trained blob "
+                   "(400 transitions and K steps in: the thesis's window \"without any learning\"); network: each "
+                   "trainer sends its untrained network at the start, so robots act on it from the first iteration "
+                   "(Alg. 13, 14 line 3)")
         ->check(CLI::IsMember({"network", "random"}));
     app.add_option("--dqn-centre", o.dqn_centre,
                    "dqn, dqn:actions: on (default): blobs quantise the output layer centred on its mean over the "

@@ -20,8 +20,8 @@
 // kStretchCopiesMax, as the Q controller applies its target once per
 // iteration of the stretch (stretch_per_iteration; off: once). The blob's
 // output layer is centred (QuantOptions.centre_outputs) so that the int8
-// grid resolves the differences between heuristics, and the untrained
-// network is sent at the start (on_start; initial_model).
+// grid resolves the differences between heuristics; with initial_model
+// the untrained network is sent at the start (on_start).
 #pragma once
 
 #include <cstdint>

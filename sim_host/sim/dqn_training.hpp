@@ -13,7 +13,7 @@ struct DqnTrainingConfig {
     float reward_scale = 0.01f;        // stored r = r_percent · this (not in the thesis, above)
     bool per_channel = true;           // quantisation per output channel (docs/dqn.md)
     bool centre_outputs = true;        // the output layer quantised centred (tools/train/quantise.hpp)
-    bool initial_model = true;         // the untrained network sent at the start (off: random until blob 1)
+    bool initial_model = false;        // the untrained network sent at the start (off: random until blob 1)
     bool stretch_per_iteration = true; // a held stretch of n: n experiences and steps (off: one)
 };
 
