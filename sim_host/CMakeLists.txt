@@ -25,6 +25,20 @@ add_library(swarmhh_sim STATIC
   sim/dqn_host.cpp
   ${PROJECT_SOURCE_DIR}/hal/sim/hal_sim.cpp
 )
+# Box2D's step timers without the clock (physics/box2d_timer.cpp): the
+# object goes into every program that links the simulator (an archive member
+# nothing references would be left out), and only against a shared Box2D,
+# whose b2Timer it interposes.
+get_target_property(SWARMHH_BOX2D_TYPE box2d::box2d TYPE)
+if(SWARMHH_BOX2D_TYPE STREQUAL "SHARED_LIBRARY" OR SWARMHH_BOX2D_TYPE STREQUAL "UNKNOWN_LIBRARY")
+  add_library(swarmhh_box2d_timer OBJECT physics/box2d_timer.cpp)
+  target_include_directories(swarmhh_box2d_timer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(swarmhh_box2d_timer PRIVATE box2d::box2d swarmhh_hal swarmhh_warnings)
+  target_sources(swarmhh_sim INTERFACE $<TARGET_OBJECTS:swarmhh_box2d_timer>)
+  target_link_libraries(swarmhh_sim PUBLIC ${CMAKE_DL_LIBS})
+else()
+  target_sources(swarmhh_sim PRIVATE physics/box2d_timer_none.cpp)
+endif()
 target_include_directories(swarmhh_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/hal/sim)
 target_link_libraries(swarmhh_sim
   PUBLIC swarmhh_firmware swarmhh_proto swarmhh_train box2d::box2d PkgConfig::ODE PkgConfig::TOMLPP nlohmann_json::nlohmann_json

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "core/geom.hpp"
+#include "core/huge_pages.hpp"
 #include "core/rng.hpp"
 #include "env/layout.hpp"
 #include "swarmhh/hal/robot_facts.h"
@@ -61,6 +62,9 @@ public:
     double hidden_m2() const;
     // Cells whose centre lies under a pillar now.
     size_t covered_cells() const { return covered_.size(); }
+    // Bytes the field holds: the grid and the dirt hidden under pillars
+    // (the bench's memory split).
+    size_t memory_bytes() const { return d_.capacity() * sizeof(float) + covered_.capacity() * sizeof(Covered); }
 
     int nx() const { return nx_; }
     int ny() const { return ny_; }
@@ -88,7 +92,7 @@ private:
     int nx_ = 0, ny_ = 0;
     float cell_ = 0.05f;
     float inv_cell_ = 20.0f;
-    std::vector<float> d_;
+    std::vector<float, HugePageAllocator<float>> d_;  // row-major, iy · nx + ix
     double initial_m2_ = 0.0;
     // Cells under a pillar: index into d_ and the dirt hidden there.
     struct Covered {
