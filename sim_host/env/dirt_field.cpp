@@ -12,7 +12,8 @@ DirtField::DirtField(const Layout &layout, float cell_m, DirtPattern pattern, in
       ny_(std::max(1, static_cast<int>(std::ceil(layout.height_m / cell_m)))),
       cell_(cell_m),
       inv_cell_(1.0f / cell_m),
-      d_(static_cast<size_t>(nx_) * static_cast<size_t>(ny_), 0.0f)
+      tiles_x_(static_cast<size_t>((nx_ + kTileMask) >> kTileShift)),
+      d_(tiles_x_ * static_cast<size_t>((ny_ + kTileMask) >> kTileShift) << (2 * kTileShift), 0.0f)
 {
     std::vector<Vec2> centres;
     if (pattern == DirtPattern::kPatchy) {
@@ -35,7 +36,7 @@ DirtField::DirtField(const Layout &layout, float cell_m, DirtPattern pattern, in
                     }
                 }
             }
-            d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)] = v;
+            d_[at(ix, iy)] = v;
         }
     }
     cover(layout);
@@ -59,10 +60,11 @@ void DirtField::cover(const Layout &layout)
             for (int ix = ix0; ix <= ix1; ++ix) {
                 const Vec2 c{(static_cast<float>(ix) + 0.5f) * cell_, (static_cast<float>(iy) + 0.5f) * cell_};
                 if (length_sq(c - o) >= r2) continue;
-                float &cell = d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)];
+                const size_t index = at(ix, iy);
+                float &cell = d_[index];
                 // A cell under two pillars is listed twice, the second time
                 // with nothing hidden, so giving back still restores it once.
-                covered_.push_back({static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix), cell});
+                covered_.push_back({index, cell});
                 cell = 0.0f;
             }
         }
@@ -79,7 +81,9 @@ double DirtField::hidden_m2() const
 double DirtField::remaining_m2() const
 {
     double sum = 0.0;
-    for (float v : d_) sum += v;
+    for (int iy = 0; iy < ny_; ++iy) {  // the field's order, so the sum is the same to the bit
+        for (int ix = 0; ix < nx_; ++ix) sum += d_[at(ix, iy)];
+    }
     return sum * static_cast<double>(cell_) * static_cast<double>(cell_);
 }
 
@@ -133,7 +137,7 @@ double DirtField::clean_segment(Pose from, Vec2 to, float dt_s, const CleaningPa
             const float a = dot(rel, along);
             if (a < 0.0f || a >= dist) continue;  // exact test on the cell centre
             if (std::fabs(dot(rel, side)) > half_w) continue;
-            float &cell = d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)];
+            float &cell = d_[at(ix, iy)];
             const float take = cell * fraction;
             cell -= take;
             removed += take;

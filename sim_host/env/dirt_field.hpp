@@ -77,7 +77,7 @@ public:
         if (ix >= nx_ || iy >= ny_) return 0.0f;
         return density(ix, iy);
     }
-    float density(int ix, int iy) const { return d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)]; }
+    float density(int ix, int iy) const { return d_[at(ix, iy)]; }
     // Total dirt [m²-equivalent] still on the reachable surface (not under a
     // pillar, not over a gap), and on it at the start.
     double remaining_m2() const;
@@ -89,10 +89,25 @@ public:
     double clean_segment(Pose from, Vec2 to, float dt_s, const CleaningParams &params);
 
 private:
+    // Storage: 4 × 4-cell tiles of one 64-byte cache line each, the tiles
+    // row-major and the cells row-major inside a tile. A dirt camera reads
+    // a disc 20 cells across and the cleaning head sweeps a strip 20 cells
+    // long each tick; row-major rows put each of those cells on its own
+    // line, tiles put four rows of four on one, so a tick misses the cache
+    // a quarter as often. Every loop still visits the cells in the order of
+    // the field (iy, then ix), so sums come out the same to the bit.
+    static constexpr int kTileShift = 2;              // 4 cells
+    static constexpr int kTileMask = (1 << kTileShift) - 1;
+    size_t at(int ix, int iy) const
+    {
+        const size_t tile = static_cast<size_t>(iy >> kTileShift) * tiles_x_ + static_cast<size_t>(ix >> kTileShift);
+        return (tile << (2 * kTileShift)) + static_cast<size_t>(((iy & kTileMask) << kTileShift) | (ix & kTileMask));
+    }
     int nx_ = 0, ny_ = 0;
     float cell_ = 0.05f;
     float inv_cell_ = 20.0f;
-    std::vector<float, HugePageAllocator<float>> d_;  // row-major, iy · nx + ix
+    size_t tiles_x_ = 0;  // tiles per row of tiles
+    std::vector<float, HugePageAllocator<float>> d_;  // at(ix, iy); padding cells hold 0
     double initial_m2_ = 0.0;
     // Cells under a pillar: index into d_ and the dirt hidden there.
     struct Covered {

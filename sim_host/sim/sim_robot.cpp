@@ -62,6 +62,7 @@ void SimRobot::hal_motor_set(float left_radps, float right_radps)
 
 void SimRobot::hal_ir_read(float proximity[HAL_IR_COUNT])
 {
+    StageScope stage(sim_.stages_, SimStage::kSensing);
     ir_ring(sim_.index_, sim_.layout_, index_, pose(), sim_.cfg_.geometry, proximity);
     if (sim_.cfg_.noise.enabled) add_unit_noise(proximity, HAL_IR_COUNT, sim_.cfg_.noise.ir_sigma, sensor_rng_);
 }
@@ -69,6 +70,7 @@ void SimRobot::hal_ir_read(float proximity[HAL_IR_COUNT])
 bool SimRobot::hal_gap_read(hal_gap_sensor_t which)
 {
     if (which >= HAL_GAP_COUNT) return false;
+    StageScope stage(sim_.stages_, SimStage::kSensing);
     bool gap = sim_.layout_.over_gap(gap_sensor_point(pose(), which == HAL_GAP_FRONT, sim_.cfg_.geometry));
     if (sim_.cfg_.noise.enabled && sim_.cfg_.noise.gap_flip_prob > 0.0f &&
         sensor_rng_.bernoulli(sim_.cfg_.noise.gap_flip_prob))
@@ -78,12 +80,14 @@ bool SimRobot::hal_gap_read(hal_gap_sensor_t which)
 
 void SimRobot::hal_dirt_read(float dirt[HAL_DIRT_COUNT])
 {
+    StageScope stage(sim_.stages_, SimStage::kSensing);
     dirt_cameras(sim_.dirt_, sim_.dirt_cone_, pose(), dirt);
     if (sim_.cfg_.noise.enabled) add_unit_noise(dirt, HAL_DIRT_COUNT, sim_.cfg_.noise.dirt_sigma, sensor_rng_);
 }
 
 hal_status_t SimRobot::hal_gripper_connect()
 {
+    StageScope stage(sim_.stages_, SimStage::kPhysics);  // a joint in the world
     if (gripped_ >= 0) return HAL_ERR_BUSY;
     const int j = sim_.aligned_in_front(index_);
     if (j < 0) return HAL_ERR_NOT_ALIGNED;
@@ -108,6 +112,7 @@ hal_gripper_state_t SimRobot::hal_gripper_state()
 
 hal_led_t SimRobot::hal_gripper_camera()
 {
+    StageScope stage(sim_.stages_, SimStage::kSensing);
     const int j = sim_.aligned_in_front(index_);
     return j < 0 ? HAL_LED_OFF : sim_.robot(j).led_;
 }
@@ -123,16 +128,19 @@ void SimRobot::hal_led_set(hal_led_t colour)
 
 hal_status_t SimRobot::hal_radio_send(hal_radio_channel_t channel, const uint8_t *frame, size_t len)
 {
+    StageScope stage(sim_.stages_, SimStage::kRadio);
     return sim_.radio_.send(index_, pose().p, channel, frame, len, sim_.now_us_);
 }
 
 size_t SimRobot::hal_radio_receive(hal_radio_channel_t channel, uint8_t *buf, size_t cap)
 {
+    StageScope stage(sim_.stages_, SimStage::kRadio);
     return sim_.radio_.receive(index_, channel, buf, cap);
 }
 
 hal_position_t SimRobot::hal_gps_read()
 {
+    StageScope stage(sim_.stages_, SimStage::kSensing);
     const Pose p = pose();
     hal_position_t out{p.p.x, p.p.y};
     if (sim_.cfg_.noise.enabled) {
@@ -144,6 +152,7 @@ hal_position_t SimRobot::hal_gps_read()
 
 float SimRobot::hal_compass_read()
 {
+    StageScope stage(sim_.stages_, SimStage::kSensing);
     float h = pose().heading_rad;
     if (sim_.cfg_.noise.enabled) h = wrap_angle(h + gauss(sensor_rng_, sim_.cfg_.noise.compass_sigma_rad));
     return h;
@@ -155,6 +164,7 @@ uint32_t SimRobot::hal_random_u32() { return fw_rng_.next_u32(); }
 void SimRobot::hal_telemetry(uint8_t type_id, const uint8_t *payload, size_t len)
 {
     // Learn what the firmware says of itself; pass everything on.
+    StageScope stage(sim_.stages_, SimStage::kOutputs);
     proto_msg_t m;
     if (type_id < PROTO_TYPE_COUNT &&
         proto_payload_decode(static_cast<proto_type_t>(type_id), payload, len, &m) == PROTO_FRAME_OK) {

@@ -201,6 +201,7 @@ void Simulation::report_interval()
 
 void Simulation::tick()
 {
+    stages_.begin_tick(tick_);  // outputs first
     if (tick_ == 0) {
         for (RunObserver *o : observers_) o->on_start(*this);
         started_ = true;
@@ -209,6 +210,7 @@ void Simulation::tick()
         emit_pose_telemetry();
     }
     // 1. Radio frames due now reach the receive queues.
+    stages_.enter(SimStage::kRadio);
     std::vector<Vec2> pos(robots_.size());
     std::vector<bool> alive(robots_.size());
     for (size_t i = 0; i < robots_.size(); ++i) {
@@ -218,6 +220,7 @@ void Simulation::tick()
     radio_.deliver(now_us_, pos, alive);
 
     // 2. Every robot's firmware (or script) runs one tick, in id order.
+    stages_.enter(SimStage::kFirmware);
     for (const SimConfig::Failure &f : cfg_.failures) {
         SimRobot &r = *robots_[static_cast<size_t>(f.robot_id - 1)];
         if (!r.failed_ && static_cast<double>(now_us_) >= f.at_s * 1e6) {
@@ -230,13 +233,16 @@ void Simulation::tick()
             r.hal_led_set(HAL_LED_OFF);
         }
     }
-    rebuild_index();
+    stages_.enter(SimStage::kSensing);
+    rebuild_index();  // the IR ring's and the gripper camera's neighbours
+    stages_.enter(SimStage::kFirmware);
     for (auto &r : robots_) {
         if (!r->alive_ || r->failed_) continue;
         r->tick_start_ = r->pose();
         if (r->script_) r->script_(&r->hal_, tick_);
         else if (r->has_fw_) robot_step(&r->fw_);
     }
+    stages_.enter(SimStage::kOutputs);
     emit_led_changes();
     {  // what each robot runs now, for the decisions' apply times
         std::vector<int> running(robots_.size());
@@ -246,6 +252,7 @@ void Simulation::tick()
     if (metrics_.pending()) report_interval();  // the firmware has now reported the closed interval
 
     // 3. Physics: wheels to body twist (inverse of Eq. 3.1, 3.2), 60 Hz.
+    stages_.enter(SimStage::kPhysics);
     const float dt = static_cast<float>(tick_us_) * 1e-6f / static_cast<float>(cfg_.physics_substeps);
     for (auto &r : robots_) {
         if (!r->alive_) continue;
@@ -260,6 +267,7 @@ void Simulation::tick()
     tick_++;
 
     // 4. Cleaning along each robot's path this tick, then falling.
+    stages_.enter(SimStage::kCleaning);
     const float tick_s = static_cast<float>(tick_us_) * 1e-6f;
     for (auto &r : robots_) {
         if (!r->alive_ || r->failed_) continue;
@@ -267,6 +275,7 @@ void Simulation::tick()
         r->cleaned_m2_ += got;
         metrics_.add_cleaned(r->index_, got);
     }
+    stages_.enter(SimStage::kPhysics);
     check_falls();
 
     // 5. Schedules: dynamic obstacles, episodes, intervals, pose log.
@@ -279,9 +288,11 @@ void Simulation::tick()
         build_world(draw_episode_type(layout_rng_), false);
         next_episode_us_ += period_us(cfg_.scenario.episode_s);
     }
+    stages_.enter(SimStage::kOutputs);
     if (tick_ % interval_ticks_ == 0) close_interval();
     if (tick_ % pose_log_ticks_ == 0) emit_pose_telemetry();
     for (RunObserver *o : observers_) o->on_tick(*this);
+    stages_.end_tick();
 }
 
 bool Simulation::run(const volatile std::sig_atomic_t *stop)

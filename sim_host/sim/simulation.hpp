@@ -18,6 +18,7 @@
 #include "sim/interval_metrics.hpp"
 #include "sim/sim_config.hpp"
 #include "sim/sim_robot.hpp"
+#include "sim/stage_timer.hpp"
 
 extern "C" {
 #include "robot/robot.h"
@@ -79,6 +80,11 @@ public:
     bool run(const volatile std::sig_atomic_t *stop = nullptr);
     // Flush the last interval and tell the observers.
     void finish();
+    // The profiling hook (sim/stage_timer.hpp): time one tick in `every`
+    // stage by stage with `clock` (null: off, the default). Only the bench
+    // sets it; what it measures never reaches the run.
+    void set_stage_clock(StageClock clock, uint32_t every) { stages_.configure(clock, every); }
+    const StageTimer &stage_timer() const { return stages_; }
 
     const SimConfig &config() const { return cfg_; }
     uint64_t ticks() const { return tick_; }
@@ -141,6 +147,7 @@ private:
     uint64_t next_episode_us_ = 0;        // 0: one environment for the run
     IntervalMetrics metrics_;
     std::vector<RunObserver *> observers_;
+    StageTimer stages_;
     // Telemetry emitted before the first tick (the firmware's robot_init
     // reports), delivered to the observers at tick 0 after on_start.
     struct EarlyTelemetry {
