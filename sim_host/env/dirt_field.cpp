@@ -39,8 +39,7 @@ DirtField::DirtField(const Layout &layout, float cell_m, DirtPattern pattern, in
             d_[at(ix, iy)] = v;
         }
     }
-    cover(layout);
-    for (Covered &c : covered_) c.hidden = 0.0f;  // the first pillars stand on no dirt
+    hide_under(layout, false);  // the first pillars stand on no dirt: nothing to give back
     initial_m2_ = remaining_m2();
 }
 
@@ -48,6 +47,12 @@ void DirtField::cover(const Layout &layout)
 {
     for (const Covered &c : covered_) d_[c.index] += c.hidden;  // the old pillars' dirt comes back
     covered_.clear();
+    hide_under(layout, true);
+}
+
+void DirtField::hide_under(const Layout &layout, bool keep)
+{
+    covered_cells_ = 0;
     const float r = layout.obstacle_radius_m;
     const float r2 = r * r;
     for (const Vec2 &o : layout.obstacles) {
@@ -62,9 +67,13 @@ void DirtField::cover(const Layout &layout)
                 if (length_sq(c - o) >= r2) continue;
                 const size_t index = at(ix, iy);
                 float &cell = d_[index];
-                // A cell under two pillars is listed twice, the second time
-                // with nothing hidden, so giving back still restores it once.
-                covered_.push_back({index, cell});
+                covered_cells_++;
+                // Only hidden dirt is kept to give back (giving back 0 would
+                // change nothing): so a cell under two pillars, or a clean
+                // one, is listed at most once, and the first pillars (whose
+                // cells start clean) list none: at scale, millions of zeros
+                // the field no longer holds.
+                if (keep && cell != 0.0f) covered_.push_back({index, cell});
                 cell = 0.0f;
             }
         }

@@ -61,10 +61,10 @@ public:
     // Dirt hidden under pillars that moved onto it [m²-equivalent].
     double hidden_m2() const;
     // Cells whose centre lies under a pillar now.
-    size_t covered_cells() const { return covered_.size(); }
+    size_t covered_cells() const { return covered_cells_; }
     // Bytes the field holds: the grid and the dirt hidden under pillars
     // (the bench's memory split).
-    size_t memory_bytes() const { return d_.capacity() * sizeof(float) + covered_.capacity() * sizeof(Covered); }
+    size_t memory_bytes() const { return d_.size() * sizeof(float) + covered_.capacity() * sizeof(Covered); }
 
     int nx() const { return nx_; }
     int ny() const { return ny_; }
@@ -89,6 +89,9 @@ public:
     double clean_segment(Pose from, Vec2 to, float dt_s, const CleaningParams &params);
 
 private:
+    // Zero the cells under layout.obstacles; with `keep`, list the dirt
+    // hidden there for cover() to give back.
+    void hide_under(const Layout &layout, bool keep);
     // Storage: 4 × 4-cell tiles of one 64-byte cache line each, the tiles
     // row-major and the cells row-major inside a tile. A dirt camera reads
     // a disc 20 cells across and the cleaning head sweeps a strip 20 cells
@@ -109,12 +112,13 @@ private:
     size_t tiles_x_ = 0;  // tiles per row of tiles
     std::vector<float, HugePageAllocator<float>> d_;  // at(ix, iy); padding cells hold 0
     double initial_m2_ = 0.0;
-    // Cells under a pillar: index into d_ and the dirt hidden there.
+    // Cells under a pillar that hide dirt: index into d_ and the dirt hidden there.
     struct Covered {
         size_t index;
         float hidden;
     };
     std::vector<Covered> covered_;
+    size_t covered_cells_ = 0;  // cells whose centre lies under a pillar, hiding dirt or not
 };
 
 // A dirt camera's view: the mean density over a cone sector with its apex
