@@ -6,25 +6,34 @@
 
 namespace swarmhh::sim {
 
-void DiscIndex::rebuild(const std::vector<Disc> &discs, float width_m, float height_m, float cell_m)
+void DiscIndex::set_fixed(const std::vector<Disc> &fixed, float width_m, float height_m, float cell_m)
 {
-    discs_ = discs;
     cell_ = cell_m;
     nx_ = std::max(1, static_cast<int>(std::ceil(width_m / cell_m)));
     ny_ = std::max(1, static_cast<int>(std::ceil(height_m / cell_m)));
+    bucket(fixed, fixed_);
+    moving_.start.assign(fixed_.start.size(), 0);
+    moving_.discs.clear();
+}
+
+void DiscIndex::set_moving(const std::vector<Disc> &moving) { bucket(moving, moving_); }
+
+void DiscIndex::bucket(const std::vector<Disc> &in, Buckets &out)
+{
+    // A counting sort by cell, stable within a cell.
     const size_t cells = static_cast<size_t>(nx_) * static_cast<size_t>(ny_);
-    start_.assign(cells + 1, 0);
-    items_.resize(discs_.size());
-    std::vector<size_t> cell_of(discs_.size());
-    for (size_t i = 0; i < discs_.size(); ++i) {
-        const int x = clampi(static_cast<int>(discs_[i].c.x / cell_));
-        const int y = clampy(static_cast<int>(discs_[i].c.y / cell_));
-        cell_of[i] = static_cast<size_t>(y) * static_cast<size_t>(nx_) + static_cast<size_t>(x);
-        start_[cell_of[i] + 1]++;
+    out.start.assign(cells + 1, 0);
+    cell_of_.resize(in.size());
+    for (size_t i = 0; i < in.size(); ++i) {
+        const int x = clampi(static_cast<int>(in[i].c.x / cell_));
+        const int y = clampy(static_cast<int>(in[i].c.y / cell_));
+        cell_of_[i] = static_cast<uint32_t>(static_cast<size_t>(y) * static_cast<size_t>(nx_) + static_cast<size_t>(x));
+        out.start[cell_of_[i] + 1]++;
     }
-    for (size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
-    std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (size_t i = 0; i < discs_.size(); ++i) items_[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
+    for (size_t c = 0; c < cells; ++c) out.start[c + 1] += out.start[c];
+    fill_.assign(out.start.begin(), out.start.end() - 1);
+    out.discs.resize(in.size());
+    for (size_t i = 0; i < in.size(); ++i) out.discs[fill_[cell_of_[i]]++] = in[i];
 }
 
 void ir_ring(const DiscIndex &index, const Layout &layout, int self, Pose pose,

@@ -48,28 +48,42 @@ struct Disc {
     int owner;
 };
 
+// The fixed discs (pillars) are bucketed once per layout, the moving ones
+// (robots) every tick; each bucket stores its discs themselves, so a query
+// reads them in a row. A query visits the cells row by row and, in each,
+// the fixed discs in the order given, then the moving ones in the order
+// given: the order one list of both (fixed first) would give.
 class DiscIndex {
 public:
-    void rebuild(const std::vector<Disc> &discs, float width_m, float height_m, float cell_m);
+    // The grid over the arena, and the fixed discs in it.
+    void set_fixed(const std::vector<Disc> &fixed, float width_m, float height_m, float cell_m);
+    // The moving discs (after set_fixed).
+    void set_moving(const std::vector<Disc> &moving);
     template <typename F>
     void for_each_near(Vec2 p, float reach_m, F &&f) const
     {
-        if (start_.empty()) return;
+        if (fixed_.start.empty() || moving_.start.empty()) return;
         const int x0 = clampi(static_cast<int>((p.x - reach_m) / cell_)), x1 = clampi(static_cast<int>((p.x + reach_m) / cell_));
         const int y0 = clampy(static_cast<int>((p.y - reach_m) / cell_)), y1 = clampy(static_cast<int>((p.y + reach_m) / cell_));
         for (int y = y0; y <= y1; ++y) {
             for (int x = x0; x <= x1; ++x) {
                 const size_t c = static_cast<size_t>(y) * static_cast<size_t>(nx_) + static_cast<size_t>(x);
-                for (uint32_t i = start_[c]; i < start_[c + 1]; ++i) f(discs_[items_[i]]);
+                for (uint32_t i = fixed_.start[c]; i < fixed_.start[c + 1]; ++i) f(fixed_.discs[i]);
+                for (uint32_t i = moving_.start[c]; i < moving_.start[c + 1]; ++i) f(moving_.discs[i]);
             }
         }
     }
 
 private:
+    struct Buckets {
+        std::vector<uint32_t> start;  // per cell, its first disc; one past the end last
+        std::vector<Disc> discs;      // by cell, in the order given within a cell
+    };
+    void bucket(const std::vector<Disc> &in, Buckets &out);
     int clampi(int v) const { return v < 0 ? 0 : (v >= nx_ ? nx_ - 1 : v); }
     int clampy(int v) const { return v < 0 ? 0 : (v >= ny_ ? ny_ - 1 : v); }
-    std::vector<Disc> discs_;
-    std::vector<uint32_t> start_, items_;
+    Buckets fixed_, moving_;
+    std::vector<uint32_t> cell_of_, fill_;  // bucket()'s scratch, kept to spare allocations
     int nx_ = 1, ny_ = 1;
     float cell_ = 2.0f;
 };

@@ -140,6 +140,8 @@ private:
     std::vector<std::unique_ptr<SimRobot>> robots_;
     RadioChannel radio_;
     DiscIndex index_;
+    bool index_fixed_stale_ = true;    // the pillars moved or a world was built since the index took them
+    std::vector<Disc> index_moving_;   // rebuild_index()'s robots, kept to spare allocations
     ConePattern dirt_cone_;
     int falls_ = 0;
     int episode_ = 0;

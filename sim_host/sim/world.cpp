@@ -80,6 +80,7 @@ void Simulation::build_world(EnvType type, bool first)
         }
     }
     refresh_poses();
+    index_fixed_stale_ = true;
     rebuild_index();
 }
 
@@ -92,14 +93,19 @@ void Simulation::refresh_poses()
 
 void Simulation::rebuild_index()
 {
-    std::vector<Disc> discs;
-    discs.reserve(robots_.size() + layout_.obstacles.size());
-    for (const Vec2 &o : layout_.obstacles) discs.push_back({o, layout_.obstacle_radius_m, -1});
-    for (const auto &r : robots_) {
-        if (r->alive_) discs.push_back({r->pose().p, cfg_.body.radius_m, r->index_});
+    if (index_fixed_stale_) {  // the pillars: once per layout and move
+        std::vector<Disc> fixed;
+        fixed.reserve(layout_.obstacles.size());
+        for (const Vec2 &o : layout_.obstacles) fixed.push_back({o, layout_.obstacle_radius_m, -1});
+        const float reach = 2.0f * std::max(layout_.obstacle_radius_m, cfg_.body.radius_m) + cfg_.geometry.ir_range_m;
+        index_.set_fixed(fixed, layout_.width_m, layout_.height_m, std::max(1.0f, reach));
+        index_fixed_stale_ = false;
     }
-    const float reach = 2.0f * std::max(layout_.obstacle_radius_m, cfg_.body.radius_m) + cfg_.geometry.ir_range_m;
-    index_.rebuild(discs, layout_.width_m, layout_.height_m, std::max(1.0f, reach));
+    index_moving_.clear();
+    for (const auto &r : robots_) {
+        if (r->alive_) index_moving_.push_back({r->pose().p, cfg_.body.radius_m, r->index_});
+    }
+    index_.set_moving(index_moving_);
 }
 
 int Simulation::aligned_in_front(int i) const
@@ -204,6 +210,7 @@ void Simulation::move_obstacles()
         return;  // the robots block too much of the surface this time: keep the obstacles where they are
     }
     for (size_t k = 0; k < obstacle_bodies_.size(); ++k) world_->move_obstacle(obstacle_bodies_[k], layout_.obstacles[k]);
+    index_fixed_stale_ = true;  // the neighbour index takes the new places at its next rebuild, as the robots' do
     dirt_.cover(layout_);  // the dirt under the new places is hidden, the old places' given back
 }
 
