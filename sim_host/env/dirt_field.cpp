@@ -12,7 +12,8 @@ DirtField::DirtField(const Layout &layout, float cell_m, DirtPattern pattern, in
       ny_(std::max(1, static_cast<int>(std::ceil(layout.height_m / cell_m)))),
       cell_(cell_m),
       inv_cell_(1.0f / cell_m),
-      d_(static_cast<size_t>(nx_) * static_cast<size_t>(ny_), 0.0f)
+      tiles_x_(static_cast<size_t>((nx_ + kTileMask) >> kTileShift)),
+      d_(tiles_x_ * static_cast<size_t>((ny_ + kTileMask) >> kTileShift) << (2 * kTileShift), 0.0f)
 {
     std::vector<Vec2> centres;
     if (pattern == DirtPattern::kPatchy) {
@@ -35,11 +36,10 @@ DirtField::DirtField(const Layout &layout, float cell_m, DirtPattern pattern, in
                     }
                 }
             }
-            d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)] = v;
+            d_[at(ix, iy)] = v;
         }
     }
-    cover(layout);
-    for (Covered &c : covered_) c.hidden = 0.0f;  // the first pillars stand on no dirt
+    hide_under(layout, false);  // the first pillars stand on no dirt: nothing to give back
     initial_m2_ = remaining_m2();
 }
 
@@ -47,6 +47,12 @@ void DirtField::cover(const Layout &layout)
 {
     for (const Covered &c : covered_) d_[c.index] += c.hidden;  // the old pillars' dirt comes back
     covered_.clear();
+    hide_under(layout, true);
+}
+
+void DirtField::hide_under(const Layout &layout, bool keep)
+{
+    covered_cells_ = 0;
     const float r = layout.obstacle_radius_m;
     const float r2 = r * r;
     for (const Vec2 &o : layout.obstacles) {
@@ -59,10 +65,15 @@ void DirtField::cover(const Layout &layout)
             for (int ix = ix0; ix <= ix1; ++ix) {
                 const Vec2 c{(static_cast<float>(ix) + 0.5f) * cell_, (static_cast<float>(iy) + 0.5f) * cell_};
                 if (length_sq(c - o) >= r2) continue;
-                float &cell = d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)];
-                // A cell under two pillars is listed twice, the second time
-                // with nothing hidden, so giving back still restores it once.
-                covered_.push_back({static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix), cell});
+                const size_t index = at(ix, iy);
+                float &cell = d_[index];
+                covered_cells_++;
+                // Only hidden dirt is kept to give back (giving back 0 would
+                // change nothing): so a cell under two pillars, or a clean
+                // one, is listed at most once, and the first pillars (whose
+                // cells start clean) list none: at scale, millions of zeros
+                // the field no longer holds.
+                if (keep && cell != 0.0f) covered_.push_back({index, cell});
                 cell = 0.0f;
             }
         }
@@ -79,7 +90,9 @@ double DirtField::hidden_m2() const
 double DirtField::remaining_m2() const
 {
     double sum = 0.0;
-    for (float v : d_) sum += v;
+    for (int iy = 0; iy < ny_; ++iy) {  // the field's order, so the sum is the same to the bit
+        for (int ix = 0; ix < nx_; ++ix) sum += d_[at(ix, iy)];
+    }
     return sum * static_cast<double>(cell_) * static_cast<double>(cell_);
 }
 
@@ -133,7 +146,7 @@ double DirtField::clean_segment(Pose from, Vec2 to, float dt_s, const CleaningPa
             const float a = dot(rel, along);
             if (a < 0.0f || a >= dist) continue;  // exact test on the cell centre
             if (std::fabs(dot(rel, side)) > half_w) continue;
-            float &cell = d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)];
+            float &cell = d_[at(ix, iy)];
             const float take = cell * fraction;
             cell -= take;
             removed += take;

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "core/geom.hpp"
+#include "core/huge_pages.hpp"
 #include "core/rng.hpp"
 #include "env/layout.hpp"
 #include "swarmhh/hal/robot_facts.h"
@@ -60,7 +61,10 @@ public:
     // Dirt hidden under pillars that moved onto it [m²-equivalent].
     double hidden_m2() const;
     // Cells whose centre lies under a pillar now.
-    size_t covered_cells() const { return covered_.size(); }
+    size_t covered_cells() const { return covered_cells_; }
+    // Bytes the field holds: the grid and the dirt hidden under pillars
+    // (the bench's memory split).
+    size_t memory_bytes() const { return d_.size() * sizeof(float) + covered_.capacity() * sizeof(Covered); }
 
     int nx() const { return nx_; }
     int ny() const { return ny_; }
@@ -73,7 +77,7 @@ public:
         if (ix >= nx_ || iy >= ny_) return 0.0f;
         return density(ix, iy);
     }
-    float density(int ix, int iy) const { return d_[static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix)]; }
+    float density(int ix, int iy) const { return d_[at(ix, iy)]; }
     // Total dirt [m²-equivalent] still on the reachable surface (not under a
     // pillar, not over a gap), and on it at the start.
     double remaining_m2() const;
@@ -85,17 +89,36 @@ public:
     double clean_segment(Pose from, Vec2 to, float dt_s, const CleaningParams &params);
 
 private:
+    // Zero the cells under layout.obstacles; with `keep`, list the dirt
+    // hidden there for cover() to give back.
+    void hide_under(const Layout &layout, bool keep);
+    // Storage: 4 × 4-cell tiles of one 64-byte cache line each, the tiles
+    // row-major and the cells row-major inside a tile. A dirt camera reads
+    // a disc 20 cells across and the cleaning head sweeps a strip 20 cells
+    // long each tick; row-major rows put each of those cells on its own
+    // line, tiles put four rows of four on one, so a tick misses the cache
+    // a quarter as often. Every loop still visits the cells in the order of
+    // the field (iy, then ix), so sums come out the same to the bit.
+    static constexpr int kTileShift = 2;              // 4 cells
+    static constexpr int kTileMask = (1 << kTileShift) - 1;
+    size_t at(int ix, int iy) const
+    {
+        const size_t tile = static_cast<size_t>(iy >> kTileShift) * tiles_x_ + static_cast<size_t>(ix >> kTileShift);
+        return (tile << (2 * kTileShift)) + static_cast<size_t>(((iy & kTileMask) << kTileShift) | (ix & kTileMask));
+    }
     int nx_ = 0, ny_ = 0;
     float cell_ = 0.05f;
     float inv_cell_ = 20.0f;
-    std::vector<float> d_;
+    size_t tiles_x_ = 0;  // tiles per row of tiles
+    std::vector<float, HugePageAllocator<float>> d_;  // at(ix, iy); padding cells hold 0
     double initial_m2_ = 0.0;
-    // Cells under a pillar: index into d_ and the dirt hidden there.
+    // Cells under a pillar that hide dirt: index into d_ and the dirt hidden there.
     struct Covered {
         size_t index;
         float hidden;
     };
     std::vector<Covered> covered_;
+    size_t covered_cells_ = 0;  // cells whose centre lies under a pillar, hiding dirt or not
 };
 
 // A dirt camera's view: the mean density over a cone sector with its apex

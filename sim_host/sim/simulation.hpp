@@ -19,6 +19,7 @@
 #include "sim/interval_metrics.hpp"
 #include "sim/sim_config.hpp"
 #include "sim/sim_robot.hpp"
+#include "sim/stage_timer.hpp"
 
 extern "C" {
 #include "robot/robot.h"
@@ -80,6 +81,11 @@ public:
     bool run(const volatile std::sig_atomic_t *stop = nullptr);
     // Flush the last interval and tell the observers.
     void finish();
+    // The profiling hook (sim/stage_timer.hpp): time one tick in `every`
+    // stage by stage with `clock` (null: off, the default). Only the bench
+    // sets it; what it measures never reaches the run.
+    void set_stage_clock(StageClock clock, uint32_t every) { stages_.configure(clock, every); }
+    const StageTimer &stage_timer() const { return stages_; }
 
     const SimConfig &config() const { return cfg_; }
     uint64_t ticks() const { return tick_; }
@@ -138,6 +144,8 @@ private:
     RadioChannel radio_;
     std::unique_ptr<OutsiderAttacker> attacker_;  // cfg_.attacker, the radio slot after the robots
     DiscIndex index_;
+    bool index_fixed_stale_ = true;    // the pillars moved or a world was built since the index took them
+    std::vector<Disc> index_moving_;   // rebuild_index()'s robots, kept to spare allocations
     ConePattern dirt_cone_;
     int falls_ = 0;
     int episode_ = 0;
@@ -145,6 +153,7 @@ private:
     uint64_t next_episode_us_ = 0;        // 0: one environment for the run
     IntervalMetrics metrics_;
     std::vector<RunObserver *> observers_;
+    StageTimer stages_;
     // Telemetry emitted before the first tick (the firmware's robot_init
     // reports), delivered to the observers at tick 0 after on_start.
     struct EarlyTelemetry {
