@@ -76,11 +76,14 @@ def load_campaign(folder: Path):
     return out
 
 
-# Table 7.2's heuristics in its order (H0-H7) and its rows for the Q and MAB
-# hyper-heuristics, in percent.
+# Table 7.2's heuristics in its order (H0-H7) and its rows for the deep-Q, Q
+# and MAB hyper-heuristics, in percent.
 TABLE_7_2_ORDER = ["bridging_h", "raster_h", "circling", "neighbourhood", "raster_v", "flocking", "sweeping",
                    "exploring"]
 TABLE_7_2 = {
+    ("empty", "DQN"): [2.25, 0.95, 0.98, 3.19, 1.09, 14.04, 1.94, 76.37],
+    ("obstacles", "DQN"): [11.52, 0.86, 1.87, 23.02, 1.28, 24.04, 7.93, 29.79],
+    ("gaps", "DQN"): [24.79, 1.79, 4.30, 26.99, 2.25, 12.99, 9.39, 17.66],
     ("empty", "Q"): [18.5, 1.36, 2.65, 20.3, 1.28, 15.66, 14.69, 26.33],
     ("empty", "MAB"): [13.72, 3.46, 5.18, 20.84, 1.79, 19.54, 12.47, 23.83],
     ("obstacles", "Q"): [23.10, 1.68, 3.50, 17.94, 2.76, 15.82, 15.60, 16.59],
@@ -162,7 +165,7 @@ def main(argv=None):
         adj = stats.holm(raw_p)
         md.append(f"### {env}: {len(cs[0]['runs'])} runs per strategy, {n_it} iterations of 1 s\n")
         md.append("| strategy | team reward, first 300 it. | final 10 % | cleaned [m²] | dirt left | falls / run | "
-                  "p vs Q (raw / Holm), A: first 300 | final 10 % | cleaned |")
+                  f"p vs {a.reference} (raw / Holm), A: first 300 | final 10 % | cleaned |")
         md.append("| --- | ---: | ---: | ---: | ---: | ---: | --- | --- | --- |")
         for k, (c, tests) in enumerate(rows):
             left = np.mean([r["dirt_left_m2"] / r["dirt_initial_m2"] for r in c["runs"]]) * 100
@@ -259,14 +262,15 @@ def main(argv=None):
               " | Spearman ρ with the thesis's row |")
     md.append("| --- |" + " ---: |" * (len(TABLE_7_2_ORDER) + 1))
     for c in conds:
-        if not c["runs"] or c["strategy"] not in ("Q", "Q + advising", "MAB", "MAB + sharing"):
+        if not c["runs"] or c["strategy"] not in ("Q", "Q + advising", "MAB", "MAB + sharing", "DQN"):
             continue
         u = np.mean([r["usage"] for r in c["runs"]], axis=0)
-        key = (c["env"].split()[0], "MAB" if c["strategy"].startswith("MAB") else "Q")
+        key = (c["env"].split()[0], "MAB" if c["strategy"].startswith("MAB") else
+               "DQN" if c["strategy"] == "DQN" else "Q")
         ref_row = TABLE_7_2.get(key)
         rho = sps.spearmanr(u, ref_row).statistic if ref_row else math.nan
         md.append(f"| {c['env']}, {c['strategy']} | " + " | ".join(f"{v:.1f}" for v in u) + f" | {fmt(rho)} |")
-        if ref_row and c["strategy"] in ("Q", "MAB"):
+        if ref_row and c["strategy"] in ("Q", "MAB", "DQN"):
             md.append(f"| *thesis: {key[0]}, {key[1]} HH* | " + " | ".join(f"{v:.1f}" for v in ref_row) + " | |")
     md.append("")
     (a.into / "tables.md").write_text("\n".join(md) + "\n", encoding="utf-8")
