@@ -159,6 +159,42 @@ static void test_a_robot_given_a_corrupted_blob_keeps_acting_on_its_previous_mod
                   tx.got.size() - seen);
 }
 
+// --dqn-initial network (DqnTrainingConfig.initial_model): every robot acts
+// on its trainer's untrained network (blob 1) from its second iteration
+// (the blob sent at tick 0 is committed at the controller's next step), so
+// at most its first choice is random, and its transitions name model 1
+// until the first trained blob; the default (random) acts on no model then.
+static void test_with_an_initial_network_robots_act_on_it_from_the_start(void **state)
+{
+    (void)state;
+    for (int initial = 0; initial < 2; ++initial) {
+        SimConfig c = dqn_config("dqn", 60.0, 3, true);
+        c.dqn.initial_model = initial != 0;
+        Simulation s(c);
+        Transitions tx;
+        tx.robot = 1;
+        s.add_observer(&tx);
+        s.run();
+        assert_true(tx.got.size() > 30u);
+        for (int i = 0; i < s.robot_count(); ++i) {
+            const nn_model_t *model = nullptr;
+            const ctrl_dqn_counters_t *k = robot_dqn_counters(s.robot(i).firmware(), &model);
+            assert_non_null(k);
+            assert_int_equal(s.robot(i).trainer()->counters().steps, 0);  // fewer than 400 transitions
+            if (initial != 0) {
+                assert_int_equal(nn_model_sequence(model), 1);
+                assert_true(k->random_choices <= 1u);
+                assert_true(k->greedy_choices > 0u);
+            } else {
+                assert_int_equal(nn_model_sequence(model), 0);
+                assert_int_equal(k->greedy_choices, 0);
+            }
+        }
+        for (size_t i = 1; i < tx.got.size(); ++i)
+            assert_int_equal(tx.got[i].model_sequence, initial != 0 ? 1 : 0);
+    }
+}
+
 // Everything a robot reports, blobs' effects included, per seed.
 struct Bytes final : RunObserver {
     std::vector<uint8_t> all;
@@ -194,6 +230,7 @@ int main()
         cmocka_unit_test(test_with_training_the_team_reward_rises_over_a_gaps_run),
         cmocka_unit_test(test_a_robot_given_a_corrupted_blob_keeps_acting_on_its_previous_model),
         cmocka_unit_test(test_the_same_seed_gives_the_same_run),
+        cmocka_unit_test(test_with_an_initial_network_robots_act_on_it_from_the_start),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
